@@ -1,0 +1,20 @@
+set(classes
+  vtkExtractMaterialSurfaces
+  vtkMaterialMeshCheck
+  vtkMultiMaterialDualContouring)
+# The pure C++ core (no pipeline code) is compiled into the module; its unit tests compile
+# the same sources directly (see Testing/Cxx).
+set(core_sources
+  Core/mmCubeTables.cxx
+  Core/mmMeshCheck.cxx)
+set(core_headers
+  Core/mmBoundaryFunction.h
+  Core/mmCubeTables.h
+  Core/mmDualContouring.h
+  Core/mmDualContouring.txx
+  Core/mmMeshCheck.h
+  vtkMaterialMeshInput.h)
+vtk_module_add_module(MultiMaterialMeshing::Filters
+  CLASSES ${classes}
+  SOURCES ${core_sources}
+  PRIVATE_HEADERS ${core_headers})

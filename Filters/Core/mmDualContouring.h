@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file mmDualContouring.h
+ * @brief Watertight, per-label 2-manifold multi-material dual contouring of a label grid.
+ *
+ * This is the pure algorithmic core of vtkMultiMaterialDualContouring (no pipeline code;
+ * threads through vtkSMPTools only). It follows Rashid, Sultana and Audette, "Watertight and
+ * 2-Manifold Surface Meshes Using Dual Contouring With Tetrahedral Decomposition of Grid
+ * Cubes" (IMR 2016), re-implemented from the description of the method.
+ *
+ * Terms. Grid points carry labels; a *cube* spans 2x2x2 grid points. A grid edge, a face
+ * diagonal or a cube-centre-to-corner edge is a *crossing edge* when its two end labels
+ * differ. Every crossing edge gets one closed dual polygon, made of the dual vertices of the
+ * cells around it, and that polygon separates the two labels. The union of the polygons
+ * whose label pair holds L is the surface of L.
+ *
+ * Why it is 2-manifold per label. A cube whose corners of label L are edge-connected, whose
+ * other corners are edge-connected too, and none of whose faces holds L on one diagonal
+ * only (a *simple* cube for L, see SimpleMaskTable) is cut by a single disk of L's surface,
+ * so one dual vertex represents that disk. Every active cube that is not simple for some
+ * foreground label is *decomposed* into 12 tetrahedra (its centre joined to the two
+ * half-triangles of each face); a tetrahedron is always simple. Both cubes sharing a face
+ * pick the same face diagonal, so the complex of simple cubes and tetrahedra is conforming
+ * and every dual edge is shared by exactly two polygons of each label: the surfaces are
+ * closed, and their vertex links are single cycles. Which diagonal or centre label is
+ * chosen only decides *which* voxels connect, never manifoldness:
+ *  - Face diagonal: a face whose corners hold one foreground label on one diagonal and
+ *    other labels on the other ("ambiguous") joins that label's pair. When both diagonals
+ *    hold a foreground pair, the label occurring more often among the 8 points next to the
+ *    face (4 on each side) is joined; then the smaller label. Other faces use the default
+ *    diagonal from the lowest to the highest corner index. In iso-value mode the bilinear
+ *    saddle value decides (asymptotic decider). The rule reads only data around the face,
+ *    so both cubes agree.
+ *  - Cube centre label: the most frequent corner label; ties go to a foreground label over
+ *    the background, then to the smaller label. In iso-value mode the mean of the 8 values.
+ *
+ * Passes (count, prefix sum, allocate, fill, as in VTK's Flying Edges):
+ *  1. per cube row: find active cubes (corners not all equal), classify them (simple or
+ *     decomposed, with face diagonals and active tetrahedra);
+ *  2. per active cube: count its dual vertices and the triangles and extra points of the
+ *     crossing edges it owns (its corner-0 edges along +x,+y,+z, its 8 interior edges, and
+ *     the diagonals of its three low faces); prefix sums;
+ *  3. per active cube: write vertex positions and its triangles, with no locks.
+ * Polygons of 3 or 4 cells are written as 1 or 2 triangles (the shorter diagonal); larger
+ * ones (next to decomposed cubes) are fanned around an extra point on the crossing edge.
+ * Output order depends on the data only, never on the thread count.
+ */
+#ifndef mmDualContouring_h
+#define mmDualContouring_h
+
+#include "mmCubeTables.h"
+
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace mm
+{
+/// Progress sink; Report() is only ever called from the thread that runs the algorithm.
+struct ProgressSink
+{
+  virtual ~ProgressSink() = default;
+  /// Return false to abort.
+  virtual bool Report(double fraction) = 0;
+};
+
+enum class Placement
+{
+  MassPoint = 0, ///< mean of the crossing points of the cell's edges
+  QEF = 1        ///< QEF minimiser of the crossing tangent planes, clamped to the cube
+};
+
+/**
+ * A block of labelled grid points (x fastest). Cube (i,j,k) has corner 0 at point (i,j,k).
+ * Ranges are inclusive cube index ranges, block-local: {ilo, ihi, jlo, jhi, klo, khi}.
+ */
+template <typename T>
+struct LabelGrid
+{
+  const T* Labels = nullptr;
+  int Dims[3] = { 0, 0, 0 };   ///< point dimensions of the block
+  int Offset[3] = { 0, 0, 0 }; ///< global index of the block's first point
+  T Background{};
+  /// Optional per-point crossing weights w: an edge (p,q) is cut at t = w_p / (w_p + w_q).
+  const float* Weights = nullptr;
+  /// Optional signed values (value - iso) for iso-value mode: decide diagonals and centres.
+  const float* Signed = nullptr;
+  int Valid[6] = { 0, -1, 0, -1, 0, -1 }; ///< cubes allowed in output polygons
+  int Owned[6] = { 0, -1, 0, -1, 0, -1 }; ///< cubes whose own crossing edges are emitted
+};
+
+struct ContourStats
+{
+  int64_t ActiveCubes = 0;
+  int64_t DecomposedCubes = 0;
+  int64_t ActiveTets = 0;
+  int64_t Points = 0;
+  int64_t Triangles = 0;
+};
+
+template <typename T>
+class DualContouring
+{
+public:
+  /// Passes 1 and 2. Returns false when aborted.
+  bool Build(const LabelGrid<T>& grid, Placement placement, ProgressSink* progress);
+  int64_t GetNumberOfPoints() const { return this->NumCubeVerts + this->NumExtra; }
+  int64_t GetNumberOfTriangles() const { return this->NumTris; }
+  /**
+   * Pass 3. indexToWorld is a row-major 3x4 matrix applied to global grid indices.
+   * points: 3 per point; tris: 3 per triangle; labels: 2 per triangle (the label pair in
+   * the BoundaryLabels convention); nodeTypes: per point, the number of labels meeting there.
+   * Points that no owned triangle uses (piece mode) are removed; returns the final number
+   * of points, or -1 when aborted.
+   */
+  int64_t Fill(const double indexToWorld[12], float* points, int64_t* tris, T* labels,
+    uint8_t* nodeTypes, ProgressSink* progress);
+  const ContourStats& GetStats() const { return this->Stats; }
+
+  ///@{
+  /// The documented rules, exposed for tests. (i,j,k) is a block-local cube index.
+  static bool NeedsDecomposition(const T c[8], T background);
+  static int FaceDiagonal(const LabelGrid<T>& g, int i, int j, int k, int face);
+  static T CentreLabel(const LabelGrid<T>& g, int i, int j, int k);
+  /// Canonical BoundaryLabels order: background second, else ascending.
+  static void OrderPair(T a, T b, T background, T& l0, T& l1)
+  {
+    if (b == background || (a != background && a < b))
+    {
+      l0 = a;
+      l1 = b;
+    }
+    else
+    {
+      l0 = b;
+      l1 = a;
+    }
+  }
+  ///@}
+
+private:
+  struct Cube
+  {
+    int32_t X;
+    uint8_t Kind; // 1 simple, 2 decomposed
+    uint8_t Diag; // bit f: diagonal of face f (decomposed only)
+    uint16_t TetMask;
+  };
+  struct Ring
+  {
+    int N = 0;
+    int64_t Ids[8];
+    double Angle[8];
+  };
+
+  LabelGrid<T> G;
+  Placement Place = Placement::MassPoint;
+  int64_t Nx = 0, Ny = 0, Nz = 0, CubeRowsY = 0, NumRows = 0;
+  std::vector<int64_t> RowStart;
+  std::vector<Cube> Cubes;
+  std::vector<int64_t> VertOffset, TriOffset, ExtraOffset;
+  int64_t NumCubeVerts = 0, NumExtra = 0, NumTris = 0;
+  ContourStats Stats;
+
+  int64_t PointIndex(int64_t i, int64_t j, int64_t k) const
+  {
+    return i + this->Nx * (j + this->Ny * k);
+  }
+  T Label(int64_t i, int64_t j, int64_t k) const { return this->G.Labels[PointIndex(i, j, k)]; }
+  float Weight(int64_t p) const { return this->G.Weights ? this->G.Weights[p] : 1.0f; }
+  void CornerLabels(int i, int j, int k, T c[8]) const
+  {
+    for (int n = 0; n < 8; ++n)
+    {
+      c[n] = Label(i + CornerOffset[n][0], j + CornerOffset[n][1], k + CornerOffset[n][2]);
+    }
+  }
+  bool InRange(const int r[6], int i, int j, int k) const
+  {
+    return i >= r[0] && i <= r[1] && j >= r[2] && j <= r[3] && k >= r[4] && k <= r[5];
+  }
+  int64_t Find(int i, int j, int k) const;
+  bool RunChunked(int64_t n, double p0, double p1, ProgressSink* progress,
+    const std::function<void(int64_t, int64_t)>& fn);
+  void ClassifyRow(int64_t row, bool fill, int64_t& count);
+  void CountCube(int64_t c, int i, int j, int k, int64_t& tris, int64_t& extra) const;
+  // Rings: return the number of cells (0 if the polygon is not emitted here).
+  int GridEdgeRing(int i, int j, int k, int axis, Ring* ring) const;
+  int InteriorEdgeRing(int64_t c, int i, int j, int k, int corner, Ring* ring) const;
+  int DiagonalRing(
+    int64_t c, int i, int j, int k, int axis, int diagA, int diagB, Ring* ring) const;
+  void AddCubeCells(int64_t c, int i, int j, int k, const int* corners, int nCorners,
+    const double P[3], const double axisU[3], const double axisW[3], Ring* ring) const;
+  double CentreWeight(int i, int j, int k) const;
+  void Crossing(const double p[3], double wp, const double q[3], double wq, double out[3]) const;
+};
+}
+
+#include "mmDualContouring.txx"
+
+#endif

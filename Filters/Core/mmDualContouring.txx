@@ -1,0 +1,1084 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Implementation of mm::DualContouring<T>; included by mmDualContouring.h only.
+
+#include <functional>
+
+namespace mm
+{
+namespace dc_detail
+{
+inline int Popcount16(unsigned v)
+{
+  int n = 0;
+  for (; v; v &= v - 1)
+  {
+    ++n;
+  }
+  return n;
+}
+
+// The two axes other than `axis`, ascending; face corner cycle is (0,0),(1,0),(1,1),(0,1).
+inline void OtherAxes(int axis, int& b, int& c)
+{
+  b = axis == 0 ? 1 : 0;
+  c = axis == 2 ? 1 : 2;
+}
+
+inline void Normalize(double v[3])
+{
+  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (n > 0)
+  {
+    v[0] /= n;
+    v[1] /= n;
+    v[2] /= n;
+  }
+}
+
+inline void Cross(const double a[3], const double b[3], double out[3])
+{
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+inline void ToWorld(const double m[12], const double p[3], float* out)
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    out[r] = static_cast<float>(
+      m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3]);
+  }
+}
+
+template <typename T>
+int DistinctCount(const T* v, int n)
+{
+  int distinct = 0;
+  for (int a = 0; a < n; ++a)
+  {
+    bool seen = false;
+    for (int b = 0; b < a && !seen; ++b)
+    {
+      seen = v[b] == v[a];
+    }
+    distinct += seen ? 0 : 1;
+  }
+  return distinct;
+}
+
+// Solve the 3x3 symmetric system A x = b by Cramer's rule; false if singular.
+inline bool Solve3(const double A[9], const double b[3], double x[3])
+{
+  const double det = A[0] * (A[4] * A[8] - A[5] * A[7]) - A[1] * (A[3] * A[8] - A[5] * A[6]) +
+    A[2] * (A[3] * A[7] - A[4] * A[6]);
+  if (std::fabs(det) < 1e-14)
+  {
+    return false;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    double M[9];
+    std::copy(A, A + 9, M);
+    for (int r = 0; r < 3; ++r)
+    {
+      M[3 * r + c] = b[r];
+    }
+    x[c] = (M[0] * (M[4] * M[8] - M[5] * M[7]) - M[1] * (M[3] * M[8] - M[5] * M[6]) +
+             M[2] * (M[3] * M[7] - M[4] * M[6])) /
+      det;
+  }
+  return true;
+}
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+bool DualContouring<T>::NeedsDecomposition(const T c[8], T background)
+{
+  const auto& simple = SimpleMaskTable();
+  unsigned done = 0;
+  for (int a = 0; a < 8; ++a)
+  {
+    if (done & (1u << a))
+    {
+      continue;
+    }
+    unsigned mask = 0;
+    for (int b = a; b < 8; ++b)
+    {
+      mask |= (c[b] == c[a]) ? (1u << b) : 0u;
+    }
+    done |= mask;
+    if (c[a] != background && mask != 0xffu && !simple[mask])
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+int DualContouring<T>::FaceDiagonal(const LabelGrid<T>& g, int i, int j, int k, int face)
+{
+  const int axis = face >> 1;
+  int base[3] = { i, j, k };
+  base[axis] += face & 1;
+  int b, c;
+  dc_detail::OtherAxes(axis, b, c);
+  const int64_t nx = g.Dims[0], nxy = int64_t(g.Dims[0]) * g.Dims[1];
+  const int64_t stride[3] = { 1, nx, nxy };
+  const int64_t p00 = base[0] + nx * base[1] + nxy * base[2];
+  const int64_t p[4] = { p00, p00 + stride[b], p00 + stride[b] + stride[c], p00 + stride[c] };
+  const T la = g.Labels[p[0]], lb = g.Labels[p[1]], lc = g.Labels[p[2]], ld = g.Labels[p[3]];
+  const T bg = g.Background;
+  const bool acAmb = la == lc && la != bg && la != lb && la != ld;
+  const bool bdAmb = lb == ld && lb != bg && lb != la && lb != lc;
+  if (!acAmb && !bdAmb)
+  {
+    return 0;
+  }
+  if (g.Signed)
+  {
+    const float sa = g.Signed[p[0]], sb = g.Signed[p[1]], sc = g.Signed[p[2]], sd = g.Signed[p[3]];
+    const double denom = double(sa) + sc - sb - sd;
+    const double saddle = denom != 0 ? (double(sa) * sc - double(sb) * sd) / denom : 0.0;
+    const bool insideIsAC = sa >= 0;
+    return (saddle >= 0) == insideIsAC ? 0 : 1;
+  }
+  if (acAmb != bdAmb)
+  {
+    return acAmb ? 0 : 1;
+  }
+  // Both diagonals hold a foreground pair: count them on the two point layers beside the face.
+  int ca = 0, cb = 0;
+  for (int side = -1; side <= 1; side += 2)
+  {
+    const int plane = base[axis] + side;
+    if (plane < 0 || plane >= g.Dims[axis])
+    {
+      continue;
+    }
+    for (int n = 0; n < 4; ++n)
+    {
+      const T v = g.Labels[p[n] + side * stride[axis]];
+      ca += v == la ? 1 : 0;
+      cb += v == lb ? 1 : 0;
+    }
+  }
+  if (ca != cb)
+  {
+    return ca > cb ? 0 : 1;
+  }
+  return la < lb ? 0 : 1;
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+T DualContouring<T>::CentreLabel(const LabelGrid<T>& g, int i, int j, int k)
+{
+  const int64_t nx = g.Dims[0], nxy = int64_t(g.Dims[0]) * g.Dims[1];
+  int64_t p[8];
+  T c[8];
+  for (int n = 0; n < 8; ++n)
+  {
+    p[n] =
+      (i + CornerOffset[n][0]) + nx * (j + CornerOffset[n][1]) + nxy * (k + CornerOffset[n][2]);
+    c[n] = g.Labels[p[n]];
+  }
+  if (g.Signed)
+  {
+    double sum = 0;
+    for (int n = 0; n < 8; ++n)
+    {
+      sum += g.Signed[p[n]];
+    }
+    const bool inside = sum >= 0;
+    for (int n = 0; n < 8; ++n)
+    {
+      if ((g.Signed[p[n]] >= 0) == inside)
+      {
+        return c[n];
+      }
+    }
+    return c[0];
+  }
+  const T bg = g.Background;
+  T best = c[0];
+  int bestCount = 0;
+  for (int a = 0; a < 8; ++a)
+  {
+    int count = 0;
+    for (int b = 0; b < 8; ++b)
+    {
+      count += c[b] == c[a] ? 1 : 0;
+    }
+    bool better = count > bestCount;
+    if (count == bestCount && c[a] != best)
+    {
+      better = (best == bg) || (c[a] != bg && c[a] < best);
+    }
+    if (better)
+    {
+      best = c[a];
+      bestCount = count;
+    }
+  }
+  return best;
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+int64_t DualContouring<T>::Find(int i, int j, int k) const
+{
+  if (i < 0 || j < 0 || k < 0 || i >= this->Nx - 1 || j >= this->Ny - 1 || k >= this->Nz - 1)
+  {
+    return -1;
+  }
+  const int64_t row = j + this->CubeRowsY * k;
+  const Cube* b = this->Cubes.data() + this->RowStart[row];
+  const Cube* e = this->Cubes.data() + this->RowStart[row + 1];
+  const Cube* it = std::lower_bound(b, e, i, [](const Cube& cube, int x) { return cube.X < x; });
+  return (it != e && it->X == i) ? (it - this->Cubes.data()) : -1;
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+bool DualContouring<T>::RunChunked(int64_t n, double p0, double p1, ProgressSink* progress,
+  const std::function<void(int64_t, int64_t)>& fn)
+{
+  const int64_t chunks = std::max<int64_t>(1, std::min<int64_t>(n, 16));
+  for (int64_t c = 0; c < chunks; ++c)
+  {
+    const int64_t b = n * c / chunks, e = n * (c + 1) / chunks;
+    vtkSMPTools::For(b, e, [&](int64_t first, int64_t last) { fn(first, last); });
+    if (progress && !progress->Report(p0 + (p1 - p0) * double(c + 1) / double(chunks)))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+void DualContouring<T>::ClassifyRow(int64_t row, bool fill, int64_t& count)
+{
+  const int64_t j = row % this->CubeRowsY, k = row / this->CubeRowsY;
+  const T* r00 = this->G.Labels + PointIndex(0, j, k);
+  const T* r10 = r00 + this->Nx;
+  const T* r01 = r00 + this->Nx * this->Ny;
+  const T* r11 = r01 + this->Nx;
+  const int64_t n = this->Nx - 1;
+  Cube* out = fill ? this->Cubes.data() + this->RowStart[row] : nullptr;
+  int64_t found = 0;
+  for (int64_t i = 0; i < n; ++i)
+  {
+    const T v = r00[i];
+    const bool uniform = (r00[i + 1] == v) & (r10[i] == v) & (r10[i + 1] == v) & (r01[i] == v) &
+      (r01[i + 1] == v) & (r11[i] == v) & (r11[i + 1] == v);
+    if (uniform)
+    {
+      continue;
+    }
+    if (fill)
+    {
+      T c[8] = { r00[i], r00[i + 1], r10[i], r10[i + 1], r01[i], r01[i + 1], r11[i], r11[i + 1] };
+      Cube& cube = out[found];
+      cube.X = static_cast<int32_t>(i);
+      cube.Diag = 0;
+      cube.TetMask = 0;
+      cube.Kind = NeedsDecomposition(c, this->G.Background) ? 2 : 1;
+      if (cube.Kind == 2)
+      {
+        const int ii = static_cast<int>(i), jj = static_cast<int>(j), kk = static_cast<int>(k);
+        for (int f = 0; f < 6; ++f)
+        {
+          cube.Diag |= static_cast<uint8_t>(FaceDiagonal(this->G, ii, jj, kk, f) << f);
+        }
+        const T lc = CentreLabel(this->G, ii, jj, kk);
+        for (int t = 0; t < 12; ++t)
+        {
+          int tc[3];
+          TetCorners(t, (cube.Diag >> (t >> 1)) & 1, tc);
+          if (c[tc[0]] != lc || c[tc[1]] != lc || c[tc[2]] != lc)
+          {
+            cube.TetMask |= static_cast<uint16_t>(1u << t);
+          }
+        }
+      }
+    }
+    ++found;
+  }
+  count = found;
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, ProgressSink* progress)
+{
+  this->G = grid;
+  this->Place = placement;
+  this->Nx = grid.Dims[0];
+  this->Ny = grid.Dims[1];
+  this->Nz = grid.Dims[2];
+  this->Stats = ContourStats();
+  this->Cubes.clear();
+  this->NumCubeVerts = this->NumExtra = this->NumTris = 0;
+  if (this->Nx < 2 || this->Ny < 2 || this->Nz < 2)
+  {
+    this->RowStart.assign(1, 0);
+    return true;
+  }
+  this->CubeRowsY = this->Ny - 1;
+  this->NumRows = (this->Ny - 1) * (this->Nz - 1);
+
+  // Pass 1: active cubes per row, then their classification.
+  std::vector<int64_t> counts(this->NumRows + 1, 0);
+  if (!RunChunked(this->NumRows, 0.0, 0.15, progress,
+        [&](int64_t b, int64_t e)
+        {
+          for (int64_t r = b; r < e; ++r)
+          {
+            ClassifyRow(r, false, counts[r]);
+          }
+        }))
+  {
+    return false;
+  }
+  this->RowStart.assign(this->NumRows + 1, 0);
+  for (int64_t r = 0; r < this->NumRows; ++r)
+  {
+    this->RowStart[r + 1] = this->RowStart[r] + counts[r];
+  }
+  const int64_t numCubes = this->RowStart[this->NumRows];
+  this->Cubes.resize(numCubes);
+  if (!RunChunked(this->NumRows, 0.15, 0.35, progress,
+        [&](int64_t b, int64_t e)
+        {
+          int64_t dummy;
+          for (int64_t r = b; r < e; ++r)
+          {
+            if (this->RowStart[r + 1] > this->RowStart[r])
+            {
+              ClassifyRow(r, true, dummy);
+            }
+          }
+        }))
+  {
+    return false;
+  }
+
+  // Pass 2: per-cube counts.
+  this->VertOffset.assign(numCubes + 1, 0);
+  this->TriOffset.assign(numCubes + 1, 0);
+  this->ExtraOffset.assign(numCubes + 1, 0);
+  if (!RunChunked(this->NumRows, 0.35, 0.5, progress,
+        [&](int64_t b, int64_t e)
+        {
+          for (int64_t r = b; r < e; ++r)
+          {
+            const int j = static_cast<int>(r % this->CubeRowsY),
+                      k = static_cast<int>(r / this->CubeRowsY);
+            for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+            {
+              const Cube& cube = this->Cubes[c];
+              this->VertOffset[c] = cube.Kind == 1 ? 1 : dc_detail::Popcount16(cube.TetMask);
+              if (InRange(this->G.Owned, cube.X, j, k) && InRange(this->G.Valid, cube.X, j, k))
+              {
+                int64_t tris = 0, extra = 0;
+                CountCube(c, cube.X, j, k, tris, extra);
+                this->TriOffset[c] = tris;
+                this->ExtraOffset[c] = extra;
+              }
+            }
+          }
+        }))
+  {
+    return false;
+  }
+  int64_t v = 0, t = 0, x = 0;
+  for (int64_t c = 0; c <= numCubes; ++c)
+  {
+    const int64_t nv = this->VertOffset[c], nt = this->TriOffset[c], ne = this->ExtraOffset[c];
+    this->VertOffset[c] = v;
+    this->TriOffset[c] = t;
+    this->ExtraOffset[c] = x;
+    v += nv;
+    t += nt;
+    x += ne;
+    if (c < numCubes && this->Cubes[c].Kind == 2)
+    {
+      ++this->Stats.DecomposedCubes;
+      this->Stats.ActiveTets += nv;
+    }
+  }
+  this->NumCubeVerts = this->VertOffset[numCubes];
+  this->NumTris = this->TriOffset[numCubes];
+  this->NumExtra = this->ExtraOffset[numCubes];
+  this->Stats.ActiveCubes = numCubes;
+  this->Stats.Points = this->NumCubeVerts + this->NumExtra;
+  this->Stats.Triangles = this->NumTris;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+double DualContouring<T>::CentreWeight(int i, int j, int k) const
+{
+  double sum = 0;
+  for (int n = 0; n < 8; ++n)
+  {
+    const int64_t p =
+      PointIndex(i + CornerOffset[n][0], j + CornerOffset[n][1], k + CornerOffset[n][2]);
+    sum += this->G.Signed ? this->G.Signed[p] : Weight(p);
+  }
+  return this->G.Signed ? std::fabs(sum / 8.0) : sum / 8.0;
+}
+
+template <typename T>
+void DualContouring<T>::Crossing(
+  const double p[3], double wp, const double q[3], double wq, double out[3]) const
+{
+  double t = (wp + wq) > 1e-20 ? wp / (wp + wq) : 0.5;
+  t = std::min(0.99, std::max(0.01, t));
+  for (int a = 0; a < 3; ++a)
+  {
+    out[a] = p[a] + t * (q[a] - p[a]);
+  }
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+void DualContouring<T>::AddCubeCells(int64_t c, int i, int j, int k, const int* corners,
+  int nCorners, const double P[3], const double U[3], const double W[3], Ring* ring) const
+{
+  const Cube& cube = this->Cubes[c];
+  const double o[3] = { double(i) + this->G.Offset[0], double(j) + this->G.Offset[1],
+    double(k) + this->G.Offset[2] };
+  auto angleOf = [&](const double ref[3])
+  {
+    const double r[3] = { ref[0] - P[0], ref[1] - P[1], ref[2] - P[2] };
+    return std::atan2(
+      r[0] * W[0] + r[1] * W[1] + r[2] * W[2], r[0] * U[0] + r[1] * U[1] + r[2] * U[2]);
+  };
+  if (cube.Kind == 1)
+  {
+    const double ref[3] = { o[0] + 0.5, o[1] + 0.5, o[2] + 0.5 };
+    ring->Ids[ring->N] = this->VertOffset[c];
+    ring->Angle[ring->N++] = angleOf(ref);
+    return;
+  }
+  int local = 0;
+  for (int t = 0; t < 12; ++t)
+  {
+    if (!(cube.TetMask & (1u << t)))
+    {
+      continue;
+    }
+    int tc[3];
+    TetCorners(t, (cube.Diag >> (t >> 1)) & 1, tc);
+    bool all = true;
+    for (int n = 0; n < nCorners && all; ++n)
+    {
+      all = tc[0] == corners[n] || tc[1] == corners[n] || tc[2] == corners[n];
+    }
+    if (all)
+    {
+      double ref[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        ref[a] = o[a] +
+          (0.5 + CornerOffset[tc[0]][a] + CornerOffset[tc[1]][a] + CornerOffset[tc[2]][a]) / 4.0;
+      }
+      ring->Ids[ring->N] = this->VertOffset[c] + local;
+      ring->Angle[ring->N++] = angleOf(ref);
+    }
+    ++local;
+  }
+}
+
+namespace dc_detail
+{
+inline void SortRing(int n, int64_t* ids, double* angle)
+{
+  for (int a = 1; a < n; ++a)
+  {
+    for (int b = a; b > 0 && angle[b] < angle[b - 1]; --b)
+    {
+      std::swap(angle[b], angle[b - 1]);
+      std::swap(ids[b], ids[b - 1]);
+    }
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+int DualContouring<T>::GridEdgeRing(int i, int j, int k, int axis, Ring* ring) const
+{
+  int e[3] = { 0, 0, 0 };
+  e[axis] = 1;
+  if (i + e[0] >= this->Nx || j + e[1] >= this->Ny || k + e[2] >= this->Nz)
+  {
+    return 0;
+  }
+  if (Label(i, j, k) == Label(i + e[0], j + e[1], k + e[2]))
+  {
+    return 0;
+  }
+  const int b = (axis + 1) % 3, c = (axis + 2) % 3; // right-handed (axis, b, c)
+  static const int order[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  int64_t cells[4];
+  int cc[4][3];
+  int n = 0;
+  bool allSimple = true;
+  for (int q = 0; q < 4; ++q)
+  {
+    int idx[3] = { i, j, k };
+    idx[b] -= order[q][0];
+    idx[c] -= order[q][1];
+    if (!InRange(this->G.Valid, idx[0], idx[1], idx[2]))
+    {
+      return 0;
+    }
+    cells[q] = Find(idx[0], idx[1], idx[2]);
+    if (cells[q] < 0)
+    {
+      return 0; // cannot happen for a crossing edge inside the block
+    }
+    std::copy(idx, idx + 3, cc[q]);
+    const bool simple = this->Cubes[cells[q]].Kind == 1;
+    allSimple = allSimple && simple;
+    n += simple ? 1 : 2;
+  }
+  if (!ring)
+  {
+    return n;
+  }
+  ring->N = 0;
+  if (allSimple)
+  {
+    for (int q = 0; q < 4; ++q)
+    {
+      ring->Ids[q] = this->VertOffset[cells[q]];
+    }
+    ring->N = 4;
+    return 4;
+  }
+  const double P[3] = { double(i) + this->G.Offset[0], double(j) + this->G.Offset[1],
+    double(k) + this->G.Offset[2] };
+  double U[3] = { 0, 0, 0 }, W[3] = { 0, 0, 0 };
+  U[b] = 1;
+  W[c] = 1;
+  for (int q = 0; q < 4; ++q)
+  {
+    // Local corner indices of the edge's two end points in cube q.
+    int corners[2];
+    for (int end = 0; end < 2; ++end)
+    {
+      const int pi = i + end * e[0] - cc[q][0], pj = j + end * e[1] - cc[q][1],
+                pk = k + end * e[2] - cc[q][2];
+      corners[end] = pi | (pj << 1) | (pk << 2);
+    }
+    AddCubeCells(cells[q], cc[q][0], cc[q][1], cc[q][2], corners, 2, P, U, W, ring);
+  }
+  dc_detail::SortRing(ring->N, ring->Ids, ring->Angle);
+  return ring->N;
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+int DualContouring<T>::InteriorEdgeRing(
+  int64_t c, int i, int j, int k, int corner, Ring* ring) const
+{
+  const Cube& cube = this->Cubes[c];
+  int n = 0;
+  for (int t = 0; t < 12; ++t)
+  {
+    int tc[3];
+    TetCorners(t, (cube.Diag >> (t >> 1)) & 1, tc);
+    n += (tc[0] == corner || tc[1] == corner || tc[2] == corner) ? 1 : 0;
+  }
+  if (!ring)
+  {
+    return n;
+  }
+  ring->N = 0;
+  const double P[3] = { double(i) + this->G.Offset[0] + 0.5, double(j) + this->G.Offset[1] + 0.5,
+    double(k) + this->G.Offset[2] + 0.5 };
+  const double d[3] = { CornerOffset[corner][0] - 0.5, CornerOffset[corner][1] - 0.5,
+    CornerOffset[corner][2] - 0.5 };
+  double U[3] = { d[1], -d[0], 0.0 }, W[3];
+  dc_detail::Normalize(U);
+  double dn[3] = { d[0], d[1], d[2] };
+  dc_detail::Normalize(dn);
+  dc_detail::Cross(dn, U, W);
+  AddCubeCells(c, i, j, k, &corner, 1, P, U, W, ring);
+  dc_detail::SortRing(ring->N, ring->Ids, ring->Angle);
+  return ring->N;
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+int DualContouring<T>::DiagonalRing(
+  int64_t c, int i, int j, int k, int axis, int diagA, int diagB, Ring* ring) const
+{
+  int r[3] = { i, j, k };
+  r[axis] -= 1;
+  if (!InRange(this->G.Valid, r[0], r[1], r[2]))
+  {
+    return 0;
+  }
+  const int64_t rc = Find(r[0], r[1], r[2]);
+  if (rc < 0)
+  {
+    return 0;
+  }
+  const bool qDec = this->Cubes[c].Kind == 2, rDec = this->Cubes[rc].Kind == 2;
+  const int n = (qDec ? 2 : 1) + (rDec ? 2 : 1);
+  if (!ring)
+  {
+    return n;
+  }
+  ring->N = 0;
+  const double P[3] = { double(i + CornerOffset[diagA][0]) + this->G.Offset[0],
+    double(j + CornerOffset[diagA][1]) + this->G.Offset[1],
+    double(k + CornerOffset[diagA][2]) + this->G.Offset[2] };
+  double d[3], U[3] = { 0, 0, 0 }, W[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    d[a] = CornerOffset[diagB][a] - CornerOffset[diagA][a];
+  }
+  dc_detail::Normalize(d);
+  U[axis] = 1;
+  dc_detail::Cross(d, U, W);
+  const int qCorners[2] = { diagA, diagB };
+  const int rCorners[2] = { diagA | (1 << axis), diagB | (1 << axis) };
+  AddCubeCells(c, i, j, k, qCorners, 2, P, U, W, ring);
+  AddCubeCells(rc, r[0], r[1], r[2], rCorners, 2, P, U, W, ring);
+  dc_detail::SortRing(ring->N, ring->Ids, ring->Angle);
+  return ring->N;
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+void DualContouring<T>::CountCube(
+  int64_t c, int i, int j, int k, int64_t& tris, int64_t& extra) const
+{
+  auto add = [&](int n)
+  {
+    if (n == 3)
+    {
+      tris += 1;
+    }
+    else if (n == 4)
+    {
+      tris += 2;
+    }
+    else if (n >= 5)
+    {
+      tris += n;
+      extra += 1;
+    }
+  };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    add(GridEdgeRing(i, j, k, axis, nullptr));
+  }
+  const Cube& cube = this->Cubes[c];
+  if (cube.Kind == 2)
+  {
+    const T lc = CentreLabel(this->G, i, j, k);
+    for (int u = 0; u < 8; ++u)
+    {
+      if (Label(i + CornerOffset[u][0], j + CornerOffset[u][1], k + CornerOffset[u][2]) != lc)
+      {
+        add(InteriorEdgeRing(c, i, j, k, u, nullptr));
+      }
+    }
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int face = 2 * axis;
+    const int diag = FaceDiagonal(this->G, i, j, k, face);
+    const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
+    if (Label(i + CornerOffset[a][0], j + CornerOffset[a][1], k + CornerOffset[a][2]) ==
+      Label(i + CornerOffset[b][0], j + CornerOffset[b][1], k + CornerOffset[b][2]))
+    {
+      continue;
+    }
+    int r[3] = { i, j, k };
+    r[axis] -= 1;
+    const int64_t rc = Find(r[0], r[1], r[2]);
+    if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
+    {
+      continue;
+    }
+    add(DiagonalRing(c, i, j, k, axis, a, b, nullptr));
+  }
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris, T* labels,
+  uint8_t* nodeTypes, ProgressSink* progress)
+{
+  const int64_t numCubes = static_cast<int64_t>(this->Cubes.size());
+  const T bg = this->G.Background;
+  const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
+
+  // Pass 3a: dual vertex positions and node types.
+  auto placeRows = [&](int64_t rb, int64_t re)
+  {
+    for (int64_t r = rb; r < re; ++r)
+    {
+      const int j = static_cast<int>(r % this->CubeRowsY),
+                k = static_cast<int>(r / this->CubeRowsY);
+      for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+      {
+        const Cube& cube = this->Cubes[c];
+        const int i = cube.X;
+        T lab[8];
+        int64_t pid[8];
+        double pos[8][3];
+        for (int n = 0; n < 8; ++n)
+        {
+          pid[n] =
+            PointIndex(i + CornerOffset[n][0], j + CornerOffset[n][1], k + CornerOffset[n][2]);
+          lab[n] = this->G.Labels[pid[n]];
+          pos[n][0] = double(i + CornerOffset[n][0] + ox);
+          pos[n][1] = double(j + CornerOffset[n][1] + oy);
+          pos[n][2] = double(k + CornerOffset[n][2] + oz);
+        }
+        if (cube.Kind == 1)
+        {
+          double sum[3] = { 0, 0, 0 }, x[3];
+          int count = 0;
+          double A[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 }, rhs[3] = { 0, 0, 0 };
+          double cross[12][3];
+          int crossEdge[12];
+          for (int e = 0; e < 12; ++e)
+          {
+            const int a = CubeEdges[e][0], b = CubeEdges[e][1];
+            if (lab[a] == lab[b])
+            {
+              continue;
+            }
+            Crossing(pos[a], Weight(pid[a]), pos[b], Weight(pid[b]), x);
+            for (int d = 0; d < 3; ++d)
+            {
+              sum[d] += x[d];
+              cross[count][d] = x[d];
+            }
+            crossEdge[count++] = e;
+          }
+          double mass[3] = { sum[0] / count, sum[1] / count, sum[2] / count };
+          double v[3] = { mass[0], mass[1], mass[2] };
+          if (this->Place == Placement::QEF)
+          {
+            for (int n = 0; n < count; ++n)
+            {
+              const int a = CubeEdges[crossEdge[n]][0], b = CubeEdges[crossEdge[n]][1];
+              double val[8];
+              for (int q = 0; q < 8; ++q)
+              {
+                if (this->G.Signed)
+                {
+                  val[q] = this->G.Signed[pid[q]];
+                }
+                else
+                {
+                  val[q] =
+                    lab[q] == lab[a] ? Weight(pid[q]) : (lab[q] == lab[b] ? -Weight(pid[q]) : 0.0);
+                }
+              }
+              const double lx = cross[n][0] - pos[0][0], ly = cross[n][1] - pos[0][1],
+                           lz = cross[n][2] - pos[0][2];
+              double g[3] = { 0, 0, 0 };
+              for (int q = 0; q < 8; ++q)
+              {
+                const int qx = CornerOffset[q][0], qy = CornerOffset[q][1], qz = CornerOffset[q][2];
+                const double wx = qx ? lx : 1 - lx, wy = qy ? ly : 1 - ly, wz = qz ? lz : 1 - lz;
+                g[0] += val[q] * (qx ? 1 : -1) * wy * wz;
+                g[1] += val[q] * (qy ? 1 : -1) * wx * wz;
+                g[2] += val[q] * (qz ? 1 : -1) * wx * wy;
+              }
+              const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+              if (gn < 1e-12)
+              {
+                continue;
+              }
+              double nn[3] = { g[0] / gn, g[1] / gn, g[2] / gn };
+              const double dist = nn[0] * (cross[n][0] - mass[0]) +
+                nn[1] * (cross[n][1] - mass[1]) + nn[2] * (cross[n][2] - mass[2]);
+              for (int r0 = 0; r0 < 3; ++r0)
+              {
+                for (int c0 = 0; c0 < 3; ++c0)
+                {
+                  A[3 * r0 + c0] += nn[r0] * nn[c0];
+                }
+                rhs[r0] += nn[r0] * dist;
+              }
+            }
+            const double eps = 0.05 * count;
+            A[0] += eps;
+            A[4] += eps;
+            A[8] += eps;
+            double z[3];
+            if (dc_detail::Solve3(A, rhs, z))
+            {
+              double y[3] = { mass[0] + z[0], mass[1] + z[1], mass[2] + z[2] };
+              if (y[0] >= pos[0][0] && y[0] <= pos[7][0] && y[1] >= pos[0][1] &&
+                y[1] <= pos[7][1] && y[2] >= pos[0][2] && y[2] <= pos[7][2])
+              {
+                std::copy(y, y + 3, v);
+              }
+            }
+          }
+          const int64_t id = this->VertOffset[c];
+          dc_detail::ToWorld(m, v, points + 3 * id);
+          nodeTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(lab, 8));
+        }
+        else
+        {
+          const T lc = CentreLabel(this->G, i, j, k);
+          const double wc = CentreWeight(i, j, k);
+          const double pc[3] = { pos[0][0] + 0.5, pos[0][1] + 0.5, pos[0][2] + 0.5 };
+          int64_t id = this->VertOffset[c];
+          for (int t = 0; t < 12; ++t)
+          {
+            if (!(cube.TetMask & (1u << t)))
+            {
+              continue;
+            }
+            int tc[3];
+            TetCorners(t, (cube.Diag >> (t >> 1)) & 1, tc);
+            const T tl[4] = { lc, lab[tc[0]], lab[tc[1]], lab[tc[2]] };
+            const double* tp[4] = { pc, pos[tc[0]], pos[tc[1]], pos[tc[2]] };
+            const double tw[4] = { wc, Weight(pid[tc[0]]), Weight(pid[tc[1]]), Weight(pid[tc[2]]) };
+            double sum[3] = { 0, 0, 0 }, x[3];
+            int count = 0;
+            for (int a = 0; a < 4; ++a)
+            {
+              for (int b = a + 1; b < 4; ++b)
+              {
+                if (tl[a] != tl[b])
+                {
+                  Crossing(tp[a], tw[a], tp[b], tw[b], x);
+                  sum[0] += x[0];
+                  sum[1] += x[1];
+                  sum[2] += x[2];
+                  ++count;
+                }
+              }
+            }
+            const double v[3] = { sum[0] / count, sum[1] / count, sum[2] / count };
+            dc_detail::ToWorld(m, v, points + 3 * id);
+            nodeTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(tl, 4));
+            ++id;
+          }
+        }
+      }
+    }
+  };
+  if (!RunChunked(this->NumRows, 0.5, 0.7, progress, placeRows))
+  {
+    return -1;
+  }
+
+  // Pass 3b: triangles of the crossing edges each owned cube is responsible for.
+  auto emitRows = [&](int64_t rb, int64_t re)
+  {
+    Ring ring;
+    for (int64_t r = rb; r < re; ++r)
+    {
+      const int j = static_cast<int>(r % this->CubeRowsY),
+                k = static_cast<int>(r / this->CubeRowsY);
+      for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+      {
+        if (this->TriOffset[c + 1] == this->TriOffset[c])
+        {
+          continue;
+        }
+        const Cube& cube = this->Cubes[c];
+        const int i = cube.X;
+        int64_t tri = this->TriOffset[c];
+        int64_t extra = this->NumCubeVerts + this->ExtraOffset[c];
+        // Emit the polygon `ring` dual to the crossing edge P->Q (global index coordinates).
+        auto emit = [&](const double P[3], T lP, double wP, const double Q[3], T lQ, double wQ)
+        {
+          T l0, l1;
+          OrderPair(lP, lQ, bg, l0, l1);
+          const int n = ring.N;
+          if (lP != l0)
+          {
+            std::reverse(ring.Ids, ring.Ids + n);
+          }
+          auto put = [&](int64_t a, int64_t b, int64_t cc)
+          {
+            tris[3 * tri] = a;
+            tris[3 * tri + 1] = b;
+            tris[3 * tri + 2] = cc;
+            labels[2 * tri] = l0;
+            labels[2 * tri + 1] = l1;
+            ++tri;
+          };
+          const int64_t* v = ring.Ids;
+          if (n == 3)
+          {
+            put(v[0], v[1], v[2]);
+          }
+          else if (n == 4)
+          {
+            auto d2 = [&](int64_t a, int64_t b)
+            {
+              double s = 0;
+              for (int d = 0; d < 3; ++d)
+              {
+                const double t = double(points[3 * a + d]) - double(points[3 * b + d]);
+                s += t * t;
+              }
+              return s;
+            };
+            if (d2(v[0], v[2]) <= d2(v[1], v[3]))
+            {
+              put(v[0], v[1], v[2]);
+              put(v[0], v[2], v[3]);
+            }
+            else
+            {
+              put(v[1], v[2], v[3]);
+              put(v[1], v[3], v[0]);
+            }
+          }
+          else
+          {
+            double x[3];
+            Crossing(P, wP, Q, wQ, x);
+            dc_detail::ToWorld(m, x, points + 3 * extra);
+            nodeTypes[extra] = 2;
+            for (int a = 0; a < n; ++a)
+            {
+              put(extra, v[a], v[(a + 1) % n]);
+            }
+            ++extra;
+          }
+        };
+        double P[3], Q[3];
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          if (GridEdgeRing(i, j, k, axis, &ring) > 0)
+          {
+            int e[3] = { 0, 0, 0 };
+            e[axis] = 1;
+            P[0] = double(i + ox);
+            P[1] = double(j + oy);
+            P[2] = double(k + oz);
+            Q[0] = P[0] + e[0];
+            Q[1] = P[1] + e[1];
+            Q[2] = P[2] + e[2];
+            const int64_t pp = PointIndex(i, j, k), qq = PointIndex(i + e[0], j + e[1], k + e[2]);
+            emit(P, this->G.Labels[pp], Weight(pp), Q, this->G.Labels[qq], Weight(qq));
+          }
+        }
+        if (cube.Kind == 2)
+        {
+          const T lc = CentreLabel(this->G, i, j, k);
+          const double wc = CentreWeight(i, j, k);
+          P[0] = double(i + ox) + 0.5;
+          P[1] = double(j + oy) + 0.5;
+          P[2] = double(k + oz) + 0.5;
+          for (int u = 0; u < 8; ++u)
+          {
+            const int64_t qq =
+              PointIndex(i + CornerOffset[u][0], j + CornerOffset[u][1], k + CornerOffset[u][2]);
+            if (this->G.Labels[qq] == lc)
+            {
+              continue;
+            }
+            InteriorEdgeRing(c, i, j, k, u, &ring);
+            Q[0] = double(i + CornerOffset[u][0] + ox);
+            Q[1] = double(j + CornerOffset[u][1] + oy);
+            Q[2] = double(k + CornerOffset[u][2] + oz);
+            emit(P, lc, wc, Q, this->G.Labels[qq], Weight(qq));
+          }
+        }
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          const int face = 2 * axis;
+          const int diag = FaceDiagonal(this->G, i, j, k, face);
+          const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
+          const int64_t pa =
+            PointIndex(i + CornerOffset[a][0], j + CornerOffset[a][1], k + CornerOffset[a][2]);
+          const int64_t pb =
+            PointIndex(i + CornerOffset[b][0], j + CornerOffset[b][1], k + CornerOffset[b][2]);
+          if (this->G.Labels[pa] == this->G.Labels[pb])
+          {
+            continue;
+          }
+          int rr[3] = { i, j, k };
+          rr[axis] -= 1;
+          const int64_t rc = Find(rr[0], rr[1], rr[2]);
+          if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
+          {
+            continue;
+          }
+          if (DiagonalRing(c, i, j, k, axis, a, b, &ring) == 0)
+          {
+            continue;
+          }
+          for (int d = 0; d < 3; ++d)
+          {
+            P[d] = double(CornerOffset[a][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
+            Q[d] = double(CornerOffset[b][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
+          }
+          emit(P, this->G.Labels[pa], Weight(pa), Q, this->G.Labels[pb], Weight(pb));
+        }
+      }
+    }
+  };
+  if (!RunChunked(this->NumRows, 0.7, 0.95, progress, emitRows))
+  {
+    return -1;
+  }
+  (void)numCubes;
+
+  // Drop points that no emitted triangle uses (piece mode, or no padding).
+  int64_t numPts = this->NumCubeVerts + this->NumExtra;
+  std::vector<int64_t> map(numPts, -1);
+  for (int64_t t = 0; t < 3 * this->NumTris; ++t)
+  {
+    map[tris[t]] = 0;
+  }
+  int64_t used = 0;
+  for (int64_t p = 0; p < numPts; ++p)
+  {
+    if (map[p] == 0)
+    {
+      map[p] = used++;
+    }
+  }
+  if (used != numPts)
+  {
+    for (int64_t p = 0; p < numPts; ++p)
+    {
+      if (map[p] >= 0 && map[p] != p)
+      {
+        std::copy(points + 3 * p, points + 3 * p + 3, points + 3 * map[p]);
+        nodeTypes[map[p]] = nodeTypes[p];
+      }
+    }
+    for (int64_t t = 0; t < 3 * this->NumTris; ++t)
+    {
+      tris[t] = map[tris[t]];
+    }
+  }
+  if (progress)
+  {
+    progress->Report(1.0);
+  }
+  return used;
+}
+}

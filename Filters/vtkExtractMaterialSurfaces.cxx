@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkExtractMaterialSurfaces: for each chosen label L, gather the triangles whose
+// BoundaryLabels hold L, flip those where L is component 1, compact the points and write the
+// result as block "L" (or the label's name) of a multiblock.
+#include "vtkExtractMaterialSurfaces.h"
+
+#include "vtkMaterialMeshInput.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkMultiProcessController.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeInt64Array.h>
+
+#include <algorithm>
+#include <set>
+
+vtkStandardNewMacro(vtkExtractMaterialSurfaces);
+
+vtkExtractMaterialSurfaces::vtkExtractMaterialSurfaces() = default;
+vtkExtractMaterialSurfaces::~vtkExtractMaterialSurfaces() = default;
+
+void vtkExtractMaterialSurfaces::SetNumberOfLabels(int n)
+{
+  if (n >= 0 && static_cast<size_t>(n) != this->Labels.size())
+  {
+    this->Labels.resize(n, 0.0);
+    this->Modified();
+  }
+}
+
+void vtkExtractMaterialSurfaces::SetLabel(int i, double value)
+{
+  if (i < 0)
+  {
+    return;
+  }
+  if (static_cast<size_t>(i) >= this->Labels.size())
+  {
+    this->Labels.resize(i + 1, 0.0);
+  }
+  this->Labels[i] = value;
+  this->Modified();
+}
+
+void vtkExtractMaterialSurfaces::AddLabel(double value)
+{
+  this->Labels.push_back(value);
+  this->Modified();
+}
+
+void vtkExtractMaterialSurfaces::RemoveAllLabels()
+{
+  this->Labels.clear();
+  this->Modified();
+}
+
+int vtkExtractMaterialSurfaces::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+int vtkExtractMaterialSurfaces::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
+  output->Initialize();
+  std::vector<int64_t> tris, pairs;
+  const std::string error = mmvtk::ReadLabeledTriangles(input, tris, pairs);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
+  const vtkIdType numTris = static_cast<vtkIdType>(pairs.size() / 2);
+
+  // The labels: chosen ones, or all present; gathered from every rank under MPI.
+  std::set<int64_t> present;
+  for (int64_t l : pairs)
+  {
+    if (l != bg)
+    {
+      present.insert(l);
+    }
+  }
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    vtkNew<vtkTypeInt64Array> mine, all;
+    for (int64_t l : present)
+    {
+      mine->InsertNextValue(l);
+    }
+    controller->AllGatherV(mine, all);
+    for (vtkIdType i = 0; i < all->GetNumberOfValues(); ++i)
+    {
+      present.insert(all->GetValue(i));
+    }
+  }
+  std::vector<int64_t> labels;
+  if (this->Labels.empty())
+  {
+    labels.assign(present.begin(), present.end());
+  }
+  else
+  {
+    for (double l : this->Labels)
+    {
+      if (static_cast<int64_t>(l) != bg)
+      {
+        labels.push_back(static_cast<int64_t>(l));
+      }
+    }
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    for (int64_t l : labels)
+    {
+      if (!present.count(l))
+      {
+        vtkWarningMacro(<< "Label " << l << " has no triangles in the input; its block is empty.");
+      }
+    }
+  }
+  const auto names = mmvtk::LabelNames(input);
+  vtkDataArray* inLabels = input->GetCellData()->GetArray("BoundaryLabels");
+
+  output->SetNumberOfBlocks(static_cast<unsigned int>(labels.size()));
+  std::vector<vtkIdType> map(input->GetNumberOfPoints(), -1);
+  for (size_t b = 0; b < labels.size(); ++b)
+  {
+    const int64_t L = labels[b];
+    std::vector<vtkIdType> cells;
+    for (vtkIdType t = 0; t < numTris; ++t)
+    {
+      if (pairs[2 * t] == L || pairs[2 * t + 1] == L)
+      {
+        cells.push_back(t);
+      }
+    }
+    std::fill(map.begin(), map.end(), -1);
+    std::vector<vtkIdType> usedPoints;
+    vtkNew<vtkIdTypeArray> conn;
+    conn->SetNumberOfValues(3 * static_cast<vtkIdType>(cells.size()));
+    vtkSmartPointer<vtkDataArray> blockLabels = vtk::TakeSmartPointer(inLabels->NewInstance());
+    blockLabels->SetName("BoundaryLabels");
+    blockLabels->SetNumberOfComponents(2);
+    blockLabels->SetNumberOfTuples(static_cast<vtkIdType>(cells.size()));
+    for (size_t c = 0; c < cells.size(); ++c)
+    {
+      const vtkIdType t = cells[c];
+      const bool flip = pairs[2 * t] != L;
+      const int64_t* tri = &tris[3 * t];
+      const int64_t order[3] = { tri[0], flip ? tri[2] : tri[1], flip ? tri[1] : tri[2] };
+      for (int k = 0; k < 3; ++k)
+      {
+        if (map[order[k]] < 0)
+        {
+          map[order[k]] = static_cast<vtkIdType>(usedPoints.size());
+          usedPoints.push_back(order[k]);
+        }
+        conn->SetValue(3 * static_cast<vtkIdType>(c) + k, map[order[k]]);
+      }
+      blockLabels->SetComponent(
+        static_cast<vtkIdType>(c), 0, inLabels->GetComponent(t, flip ? 1 : 0));
+      blockLabels->SetComponent(
+        static_cast<vtkIdType>(c), 1, inLabels->GetComponent(t, flip ? 0 : 1));
+    }
+    vtkNew<vtkPolyData> block;
+    vtkNew<vtkPoints> points;
+    points->SetDataType(input->GetPoints() ? input->GetPoints()->GetDataType() : VTK_FLOAT);
+    points->SetNumberOfPoints(static_cast<vtkIdType>(usedPoints.size()));
+    block->GetPointData()->CopyAllocate(
+      input->GetPointData(), static_cast<vtkIdType>(usedPoints.size()));
+    for (size_t p = 0; p < usedPoints.size(); ++p)
+    {
+      points->SetPoint(static_cast<vtkIdType>(p), input->GetPoint(usedPoints[p]));
+      block->GetPointData()->CopyData(
+        input->GetPointData(), usedPoints[p], static_cast<vtkIdType>(p));
+    }
+    vtkNew<vtkCellArray> polys;
+    polys->SetData(3, conn);
+    block->SetPoints(points);
+    block->SetPolys(polys);
+    block->GetCellData()->AddArray(blockLabels);
+    vtkNew<vtkTypeInt64Array> labelField;
+    labelField->SetName("Label");
+    labelField->InsertNextValue(L);
+    block->GetFieldData()->AddArray(labelField);
+    output->SetBlock(static_cast<unsigned int>(b), block);
+    const auto it = names.find(L);
+    const std::string blockName =
+      it != names.end() && !it->second.empty() ? it->second : "Label " + std::to_string(L);
+    output->GetMetaData(static_cast<unsigned int>(b))
+      ->Set(vtkCompositeDataSet::NAME(), blockName.c_str());
+    this->UpdateProgress(double(b + 1) / double(labels.size()));
+    if (this->CheckAbort())
+    {
+      output->Initialize();
+      return 1;
+    }
+  }
+  return 1;
+}
+
+void vtkExtractMaterialSurfaces::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Labels:";
+  for (double l : this->Labels)
+  {
+    os << " " << l;
+  }
+  os << (this->Labels.empty() ? " (all)\n" : "\n");
+  os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
+}

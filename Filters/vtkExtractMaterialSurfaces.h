@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkExtractMaterialSurfaces
+ * @brief one closed, outward-oriented surface per label, as a multiblock
+ *
+ * Input: a vtkPolyData of triangles with the 2-component cell array "BoundaryLabels"
+ * (normal from region [0] into region [1]). Output: a vtkMultiBlockDataSet with one
+ * vtkPolyData block per chosen label, named after the label (its name when the input has
+ * the field arrays "LabelValues"/"LabelNames", else "Label <value>"). Block L holds every
+ * triangle whose pair contains L, flipped where L is component 1 so all normals point out of
+ * L, and its "BoundaryLabels" are reordered to (L, neighbour). Points are compacted; point
+ * arrays are carried over. Every block gets the field array "Label".
+ *
+ * Under MPI, the label list is gathered from every rank so all ranks build the same block
+ * structure.
+ *
+ * @sa vtkMultiMaterialDualContouring vtkMaterialMeshCheck
+ */
+#ifndef vtkExtractMaterialSurfaces_h
+#define vtkExtractMaterialSurfaces_h
+
+#include "MultiMaterialMeshingFiltersModule.h"
+#include "vtkMultiBlockDataSetAlgorithm.h"
+
+#include <vector>
+
+class MULTIMATERIALMESHINGFILTERS_EXPORT vtkExtractMaterialSurfaces
+  : public vtkMultiBlockDataSetAlgorithm
+{
+public:
+  static vtkExtractMaterialSurfaces* New();
+  vtkTypeMacro(vtkExtractMaterialSurfaces, vtkMultiBlockDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Labels to extract; empty (default) = every label other than the background.
+  void SetNumberOfLabels(int n);
+  void SetLabel(int i, double value);
+  void AddLabel(double value);
+  void RemoveAllLabels();
+  int GetNumberOfLabels() const { return static_cast<int>(this->Labels.size()); }
+  ///@}
+
+  ///@{
+  /// The background label (default 0): it gets no block.
+  vtkSetMacro(BackgroundLabel, double);
+  vtkGetMacro(BackgroundLabel, double);
+  ///@}
+
+protected:
+  vtkExtractMaterialSurfaces();
+  ~vtkExtractMaterialSurfaces() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::vector<double> Labels;
+  double BackgroundLabel = 0;
+
+private:
+  vtkExtractMaterialSurfaces(const vtkExtractMaterialSurfaces&) = delete;
+  void operator=(const vtkExtractMaterialSurfaces&) = delete;
+};
+
+#endif

@@ -1,0 +1,710 @@
+// SPDX-License-Identifier: BSD-3-Clause
+//==============================================================================
+// vtkMultiMaterialDualContouring: the VTK face of mm::DualContouring.
+//
+// The filter only validates, converts and dispatches; the algorithm, its terms and the
+// argument for manifoldness are in Core/mmDualContouring.h. RequestData:
+//  1. find the label array (point data = voxel centres; cell data = voxels) and validate it;
+//  2. lay out a *block*: the input piece (ghosts included) plus one background layer on
+//     every side where the piece touches the whole extent, in the smallest integer type
+//     that holds every label (uint8, uint16, int32, int64); labels outside a non-empty
+//     Labels list become background;
+//  3. decide which cubes this piece owns (non-ghost cells) and which may appear in polygons;
+//  4. run the core (count, allocate, fill) straight into the output arrays, with positions
+//     mapped through the image's index-to-physical matrix (origin, spacing, direction).
+//==============================================================================
+#include "vtkMultiMaterialDualContouring.h"
+
+#include "Core/mmBoundaryFunction.h"
+#include "Core/mmDualContouring.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkDataSetAttributes.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <sstream>
+
+vtkStandardNewMacro(vtkMultiMaterialDualContouring);
+
+namespace
+{
+constexpr int GhostLevelsNeeded = 3;
+
+struct PipelineProgress : public mm::ProgressSink
+{
+  vtkAlgorithm* Algorithm;
+  double Lo, Hi;
+  PipelineProgress(vtkAlgorithm* a, double lo, double hi)
+    : Algorithm(a)
+    , Lo(lo)
+    , Hi(hi)
+  {
+  }
+  bool Report(double f) override
+  {
+    this->Algorithm->UpdateProgress(this->Lo + (this->Hi - this->Lo) * f);
+    return !this->Algorithm->CheckAbort();
+  }
+};
+
+// Where the block sits relative to the label array and the global grid.
+struct BlockLayout
+{
+  int ArrayDims[3]; // elements of the label array per axis
+  int Pad[3][2];    // background layers added below / above
+  int Dims[3];      // block point dimensions
+  int Offset[3];    // global grid index of block point 0
+  int64_t Size() const { return int64_t(Dims[0]) * Dims[1] * Dims[2]; }
+};
+
+// Labels-mode block fill: copy (or map to background) with one-entry caching of the lookup.
+struct Selection
+{
+  std::vector<double> Sorted; // empty = everything selected
+  std::vector<std::atomic<unsigned char>>* Seen = nullptr;
+  int Find(double v) const
+  {
+    auto it = std::lower_bound(this->Sorted.begin(), this->Sorted.end(), v);
+    return (it != this->Sorted.end() && *it == v) ? static_cast<int>(it - this->Sorted.begin())
+                                                  : -1;
+  }
+};
+
+template <typename InT, typename B>
+bool FillLabelBlock(
+  const InT* in, const BlockLayout& L, B background, const Selection& sel, std::vector<B>& out)
+{
+  out.assign(L.Size(), background);
+  std::atomic<bool> fractional(false);
+  const int64_t ax = L.ArrayDims[0], axy = int64_t(L.ArrayDims[0]) * L.ArrayDims[1];
+  const int64_t bx = L.Dims[0], bxy = int64_t(L.Dims[0]) * L.Dims[1];
+  const bool all = sel.Sorted.empty();
+  vtkSMPTools::For(0, L.ArrayDims[2],
+    [&](int64_t kb, int64_t ke)
+    {
+      bool frac = false;
+      for (int64_t k = kb; k < ke; ++k)
+      {
+        for (int64_t j = 0; j < L.ArrayDims[1]; ++j)
+        {
+          const InT* src = in + ax * j + axy * k;
+          B* dst = out.data() + L.Pad[0][0] + bx * (j + L.Pad[1][0]) + bxy * (k + L.Pad[2][0]);
+          InT last = src[0];
+          B lastOut = background;
+          bool haveLast = false;
+          for (int64_t i = 0; i < ax; ++i)
+          {
+            const InT v = src[i];
+            if (!haveLast || !(v == last))
+            {
+              const double dv = static_cast<double>(v);
+              if (std::is_floating_point<InT>::value &&
+                !(dv == std::floor(dv) && std::isfinite(dv)))
+              {
+                frac = true;
+              }
+              if (all)
+              {
+                lastOut = static_cast<B>(v);
+              }
+              else
+              {
+                const int idx = sel.Find(dv);
+                if (idx >= 0)
+                {
+                  (*sel.Seen)[idx].store(1, std::memory_order_relaxed);
+                }
+                lastOut = idx >= 0 ? static_cast<B>(v) : background;
+              }
+              last = v;
+              haveLast = true;
+            }
+            dst[i] = lastOut;
+          }
+        }
+      }
+      if (frac)
+      {
+        fractional = true;
+      }
+    });
+  return !fractional;
+}
+
+// Iso-value block: binary labels (1 inside, 0 outside), signed values and crossing weights.
+template <typename InT>
+void FillIsoBlock(const InT* in, const BlockLayout& L, double iso, std::vector<uint8_t>& labels,
+  std::vector<float>& signedValues, std::vector<float>& weights)
+{
+  labels.assign(L.Size(), 0);
+  signedValues.assign(L.Size(), -1.0f);
+  weights.assign(L.Size(), 1.0f);
+  const int64_t ax = L.ArrayDims[0], ay = L.ArrayDims[1], az = L.ArrayDims[2];
+  const int64_t bx = L.Dims[0], bxy = int64_t(L.Dims[0]) * L.Dims[1];
+  vtkSMPTools::For(0, L.Dims[2],
+    [&](int64_t kb, int64_t ke)
+    {
+      for (int64_t k = kb; k < ke; ++k)
+      {
+        for (int64_t j = 0; j < L.Dims[1]; ++j)
+        {
+          for (int64_t i = 0; i < L.Dims[0]; ++i)
+          {
+            const int64_t si = i - L.Pad[0][0], sj = j - L.Pad[1][0], sk = k - L.Pad[2][0];
+            const bool inArray = si >= 0 && sj >= 0 && sk >= 0 && si < ax && sj < ay && sk < az;
+            // Pad points copy the weight of the nearest array point, so a crossing into the pad
+            // sits half-way; they are always outside.
+            const int64_t ci = std::min<int64_t>(std::max<int64_t>(si, 0), ax - 1);
+            const int64_t cj = std::min<int64_t>(std::max<int64_t>(sj, 0), ay - 1);
+            const int64_t ck = std::min<int64_t>(std::max<int64_t>(sk, 0), az - 1);
+            const double v = static_cast<double>(in[ci + ax * (cj + ay * ck)]) - iso;
+            const int64_t p = i + bx * j + bxy * k;
+            const float w = static_cast<float>(std::max(std::fabs(v), 1e-6));
+            weights[p] = w;
+            if (inArray && v >= 0)
+            {
+              labels[p] = 1;
+              signedValues[p] = static_cast<float>(v);
+            }
+            else
+            {
+              signedValues[p] = inArray ? static_cast<float>(v) : -w;
+            }
+          }
+        }
+      }
+    });
+}
+
+template <typename OutT, typename B>
+void CopyPairs(const std::vector<B>& src, OutT* dst)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(src.size()),
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType n = b; n < e; ++n)
+      {
+        dst[n] = static_cast<OutT>(src[n]);
+      }
+    });
+}
+
+// Run the core on a block of type B and write the output polydata.
+template <typename B>
+bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::Placement placement,
+  const double world[12], int outLabelType, vtkPolyData* output)
+{
+  mm::DualContouring<B> dc;
+  PipelineProgress countProgress(self, 0.1, 0.5);
+  if (!dc.Build(grid, placement, &countProgress))
+  {
+    return false;
+  }
+  const vtkIdType numPts = dc.GetNumberOfPoints(), numTris = dc.GetNumberOfTriangles();
+  vtkNew<vtkFloatArray> coords;
+  coords->SetNumberOfComponents(3);
+  coords->SetNumberOfTuples(numPts);
+  vtkNew<vtkIdTypeArray> conn;
+  conn->SetNumberOfValues(3 * numTris);
+  std::vector<B> pairs(2 * numTris);
+  vtkNew<vtkUnsignedCharArray> nodeTypes;
+  nodeTypes->SetName(vtkMultiMaterialDualContouring::NodeTypesArrayName());
+  nodeTypes->SetNumberOfValues(numPts);
+  static_assert(sizeof(vtkIdType) == sizeof(int64_t), "64-bit vtkIdType expected");
+  PipelineProgress fillProgress(self, 0.5, 0.95);
+  const int64_t used =
+    dc.Fill(world, coords->GetPointer(0), reinterpret_cast<int64_t*>(conn->GetPointer(0)),
+      pairs.data(), nodeTypes->GetPointer(0), &fillProgress);
+  if (used < 0)
+  {
+    return false;
+  }
+  coords->SetNumberOfTuples(used);
+  nodeTypes->SetNumberOfValues(used);
+
+  vtkSmartPointer<vtkDataArray> labels =
+    vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(outLabelType));
+  labels->SetName(vtkMultiMaterialDualContouring::BoundaryLabelsArrayName());
+  labels->SetNumberOfComponents(2);
+  labels->SetNumberOfTuples(numTris);
+  switch (outLabelType)
+  {
+    vtkTemplateMacro(CopyPairs(pairs, static_cast<VTK_TT*>(labels->GetVoidPointer(0))));
+  }
+  vtkNew<vtkPoints> points;
+  points->SetData(coords);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(3, conn);
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetCellData()->AddArray(labels);
+  output->GetPointData()->AddArray(nodeTypes);
+  vtkDebugWithObjectMacro(self, << "active cubes " << dc.GetStats().ActiveCubes << ", decomposed "
+                                << dc.GetStats().DecomposedCubes << ", triangles " << numTris);
+  return true;
+}
+
+bool IsIntegralType(int t)
+{
+  switch (t)
+  {
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+    case VTK_UNSIGNED_CHAR:
+    case VTK_SHORT:
+    case VTK_UNSIGNED_SHORT:
+    case VTK_INT:
+    case VTK_UNSIGNED_INT:
+    case VTK_LONG:
+    case VTK_UNSIGNED_LONG:
+    case VTK_LONG_LONG:
+    case VTK_UNSIGNED_LONG_LONG:
+    case VTK_ID_TYPE:
+      return true;
+    default:
+      return false;
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+vtkMultiMaterialDualContouring::vtkMultiMaterialDualContouring()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkMultiMaterialDualContouring::~vtkMultiMaterialDualContouring() = default;
+
+void vtkMultiMaterialDualContouring::SetNumberOfLabels(int n)
+{
+  if (n >= 0 && static_cast<size_t>(n) != this->Labels.size())
+  {
+    this->Labels.resize(n, 0.0);
+    this->Modified();
+  }
+}
+
+void vtkMultiMaterialDualContouring::SetLabel(int i, double value)
+{
+  if (i < 0)
+  {
+    return;
+  }
+  if (static_cast<size_t>(i) >= this->Labels.size())
+  {
+    this->Labels.resize(i + 1, 0.0);
+  }
+  else if (this->Labels[i] == value)
+  {
+    return;
+  }
+  this->Labels[i] = value;
+  this->Modified();
+}
+
+void vtkMultiMaterialDualContouring::AddLabel(double value)
+{
+  this->Labels.push_back(value);
+  this->Modified();
+}
+
+void vtkMultiMaterialDualContouring::RemoveAllLabels()
+{
+  if (!this->Labels.empty())
+  {
+    this->Labels.clear();
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkMultiMaterialDualContouring::FillInputPortInformation(int, vtkInformation* info)
+{
+  // Any data set is accepted so that a wrong type gets a clear message from RequestData.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+int vtkMultiMaterialDualContouring::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int ghosts =
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
+  if (outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(),
+      ghosts + GhostLevelsNeeded);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMultiMaterialDualContouring::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkDataObject* inObj = inInfo->Get(vtkDataObject::DATA_OBJECT());
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+
+  // 1. The input and its label array.
+  vtkImageData* input = vtkImageData::SafeDownCast(inObj);
+  if (!input)
+  {
+    vtkErrorMacro(<< "The input is a " << (inObj ? inObj->GetClassName() : "null object")
+                  << ", but Multi-Material Dual Contouring needs a vtkImageData label map. "
+                     "Resample the data to an image first (e.g. Resample To Image).");
+    return 0;
+  }
+  int ext[6];
+  input->GetExtent(ext);
+  if (ext[1] < ext[0] || ext[3] < ext[2] || ext[5] < ext[4])
+  {
+    if (this->GetNumberOfInputConnections(0) > 0 &&
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1)
+    {
+      return 1; // an empty piece of a distributed image: nothing to do here
+    }
+    vtkErrorMacro(<< "The input image has an empty extent (" << ext[0] << " " << ext[1] << " "
+                  << ext[2] << " " << ext[3] << " " << ext[4] << " " << ext[5]
+                  << "): there are no voxels to contour.");
+    return 0;
+  }
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
+  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+  const char* requested = arrayInfo->Has(vtkDataObject::FIELD_NAME())
+    ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (!array && requested && *requested)
+  {
+    vtkErrorMacro(<< "The input image has no point or cell array named '" << requested
+                  << "'. Choose one of its arrays as the label array.");
+    return 0;
+  }
+  if (!array)
+  {
+    // Nothing named: fall back to the active point scalars, then the active cell scalars.
+    if ((array = input->GetPointData()->GetScalars()))
+    {
+      association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    }
+    else if ((array = input->GetCellData()->GetScalars()))
+    {
+      association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
+    }
+  }
+  if (!array)
+  {
+    vtkErrorMacro(<< "The input image has no label array to contour: select a point or cell "
+                     "array (the Scalars property), or give the image point scalars.");
+    return 0;
+  }
+  if (array->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro(<< "The array '" << (array->GetName() ? array->GetName() : "") << "' has "
+                  << array->GetNumberOfComponents()
+                  << " components; labels need one. Extract one component first "
+                     "(e.g. Extract Component, or Calculator).");
+    return 0;
+  }
+  const bool cellLabels = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  const bool isoMode = this->ContourMode == ISO_VALUE;
+  if (!isoMode && !IsIntegralType(array->GetDataType()) && array->GetDataType() != VTK_FLOAT &&
+    array->GetDataType() != VTK_DOUBLE)
+  {
+    vtkErrorMacro(<< "The label array '" << array->GetName() << "' has type "
+                  << array->GetDataTypeAsString() << ", which cannot hold labels.");
+    return 0;
+  }
+
+  // 2. The block layout.
+  int wext[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wext);
+  if (wext[1] < wext[0])
+  {
+    std::copy(ext, ext + 6, wext);
+  }
+  BlockLayout layout;
+  int arrayLo[3], wholeLo[3], wholeHi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const int shrink = cellLabels ? 1 : 0;
+    arrayLo[a] = ext[2 * a];
+    layout.ArrayDims[a] = std::max(ext[2 * a + 1] - ext[2 * a] + 1 - shrink, cellLabels ? 1 : 0);
+    wholeLo[a] = wext[2 * a];
+    wholeHi[a] = wext[2 * a + 1] - shrink;
+    if (cellLabels && ext[2 * a + 1] == ext[2 * a])
+    {
+      layout.ArrayDims[a] = 1; // a single layer of voxels
+      wholeHi[a] = wholeLo[a];
+    }
+  }
+  const vtkIdType expected =
+    vtkIdType(layout.ArrayDims[0]) * layout.ArrayDims[1] * layout.ArrayDims[2];
+  if (array->GetNumberOfTuples() != expected)
+  {
+    vtkErrorMacro(<< "The array '" << array->GetName() << "' has " << array->GetNumberOfTuples()
+                  << " values, but the image has " << expected
+                  << (cellLabels ? " cells." : " points."));
+    return 0;
+  }
+  const char* axisName[3] = { "X", "Y", "Z" };
+  for (int a = 0; a < 3; ++a)
+  {
+    if (wholeHi[a] - wholeLo[a] + 1 < 2)
+    {
+      vtkErrorMacro(<< "The image is only one voxel thick along " << axisName[a]
+                    << "; dual contouring needs a 3D image with at least 2 voxels per axis. "
+                       "Pad or resample the image first.");
+      return 0;
+    }
+    const int hi = arrayLo[a] + layout.ArrayDims[a] - 1;
+    layout.Pad[a][0] = arrayLo[a] == wholeLo[a] ? 1 : 0;
+    layout.Pad[a][1] = hi == wholeHi[a] ? 1 : 0;
+    layout.Dims[a] = layout.ArrayDims[a] + layout.Pad[a][0] + layout.Pad[a][1];
+    layout.Offset[a] = arrayLo[a] - layout.Pad[a][0];
+  }
+
+  // 3. Owned and valid cubes (block-local, inclusive).
+  int valid[6], owned[6];
+  for (int a = 0; a < 3; ++a)
+  {
+    valid[2 * a] = this->PadBoundary ? 0 : layout.Pad[a][0];
+    valid[2 * a + 1] = layout.Dims[a] - 2 - (this->PadBoundary ? 0 : layout.Pad[a][1]);
+    owned[2 * a] = 0;
+    owned[2 * a + 1] = layout.Dims[a] - 2;
+  }
+  if (vtkUnsignedCharArray* ghosts = input->GetCellGhostArray())
+  {
+    // The cells of an image are exactly the dual-contouring cubes (point labels) or the
+    // voxels (cell labels); the non-ghost ones form a box.
+    int cdims[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      cdims[a] = std::max(ext[2 * a + 1] - ext[2 * a], 1);
+    }
+    int lo[3] = { std::numeric_limits<int>::max(), std::numeric_limits<int>::max(),
+      std::numeric_limits<int>::max() };
+    int hi[3] = { -1, -1, -1 };
+    const unsigned char* g = ghosts->GetPointer(0);
+    for (int k = 0; k < cdims[2]; ++k)
+      for (int j = 0; j < cdims[1]; ++j)
+        for (int i = 0; i < cdims[0]; ++i)
+        {
+          if (g[i + cdims[0] * (j + int64_t(cdims[1]) * k)] & vtkDataSetAttributes::DUPLICATECELL)
+            continue;
+          const int c[3] = { i, j, k };
+          for (int a = 0; a < 3; ++a)
+          {
+            lo[a] = std::min(lo[a], c[a]);
+            hi[a] = std::max(hi[a], c[a]);
+          }
+        }
+    if (hi[0] < 0)
+    {
+      return 1; // every cell is a ghost: this piece owns nothing
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      int glo = arrayLo[a] + lo[a], ghi = arrayLo[a] + hi[a];
+      if (glo == wholeLo[a])
+      {
+        glo -= 1; // the pad cube below the image
+      }
+      if (!cellLabels && ghi == wholeHi[a] - 1)
+      {
+        ghi += 1; // the pad cube above the image
+      }
+      owned[2 * a] = std::max(glo - layout.Offset[a], 0);
+      owned[2 * a + 1] = std::min(ghi - layout.Offset[a], layout.Dims[a] - 2);
+    }
+  }
+
+  // World placement: global grid index -> physical point.
+  double world[12];
+  {
+    vtkMatrix4x4* m = input->GetIndexToPhysicalMatrix();
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        world[4 * r + c] = m->GetElement(r, c);
+      }
+      if (cellLabels) // grid points are cell centres
+      {
+        world[4 * r + 3] += 0.5 * (world[4 * r] + world[4 * r + 1] + world[4 * r + 2]);
+      }
+    }
+  }
+  const mm::Placement placement =
+    this->VertexPlacement == QEF ? mm::Placement::QEF : mm::Placement::MassPoint;
+  this->UpdateProgress(0.0);
+
+  // 4. Build the block and run.
+  auto setup = [&](auto& grid, const auto& labels)
+  {
+    grid.Labels = labels.data();
+    for (int a = 0; a < 3; ++a)
+    {
+      grid.Dims[a] = layout.Dims[a];
+      grid.Offset[a] = layout.Offset[a];
+    }
+    std::copy(valid, valid + 6, grid.Valid);
+    std::copy(owned, owned + 6, grid.Owned);
+  };
+  bool ok = true;
+  if (isoMode)
+  {
+    std::vector<uint8_t> labels;
+    std::vector<float> signedValues, weights;
+    switch (array->GetDataType())
+    {
+      vtkTemplateMacro(FillIsoBlock(static_cast<const VTK_TT*>(array->GetVoidPointer(0)), layout,
+        this->IsoValue, labels, signedValues, weights));
+      default:
+        vtkErrorMacro(<< "Unsupported array type " << array->GetDataTypeAsString());
+        return 0;
+    }
+    mm::LabelGrid<uint8_t> grid;
+    setup(grid, labels);
+    grid.Background = 0;
+    grid.Weights = weights.data();
+    grid.Signed = signedValues.data();
+    ok = RunCore(this, grid, placement, world, VTK_UNSIGNED_CHAR, output);
+  }
+  else
+  {
+    double range[2];
+    array->GetRange(range, 0);
+    const double bg = this->BackgroundLabel;
+    const double lo = std::min(range[0], bg), hi = std::max(range[1], bg);
+    const int outType =
+      IsIntegralType(array->GetDataType()) ? array->GetDataType() : VTK_TYPE_INT64;
+    Selection sel;
+    sel.Sorted = this->Labels;
+    std::sort(sel.Sorted.begin(), sel.Sorted.end());
+    sel.Sorted.erase(std::unique(sel.Sorted.begin(), sel.Sorted.end()), sel.Sorted.end());
+    sel.Sorted.erase(std::remove(sel.Sorted.begin(), sel.Sorted.end(), bg), sel.Sorted.end());
+    std::vector<std::atomic<unsigned char>> seen(sel.Sorted.size());
+    for (auto& s : seen)
+    {
+      s = 0;
+    }
+    sel.Seen = &seen;
+
+    auto runWith = [&](auto tag) -> bool
+    {
+      using B = decltype(tag);
+      std::vector<B> labels;
+      bool integral = true;
+      switch (array->GetDataType())
+      {
+        vtkTemplateMacro(
+          integral = FillLabelBlock(static_cast<const VTK_TT*>(array->GetVoidPointer(0)), layout,
+            static_cast<B>(bg), sel, labels));
+      }
+      if (!integral)
+      {
+        vtkErrorMacro(<< "The label array '" << array->GetName()
+                      << "' holds fractional (or non-finite) values, so it is not a label map. "
+                         "Round it to integers, or contour it by value (ContourMode = Iso-Value).");
+        return false;
+      }
+      if (this->CheckAbort())
+      {
+        return false;
+      }
+      std::vector<float> weights;
+      mm::LabelGrid<B> grid;
+      setup(grid, labels);
+      grid.Background = static_cast<B>(bg);
+      if (this->BoundarySmoothing)
+      {
+        weights.resize(labels.size());
+        mm::ComputeBoundaryFunction(labels.data(), layout.Dims, weights.data());
+        grid.Weights = weights.data();
+      }
+      this->UpdateProgress(0.1);
+      return RunCore(this, grid, placement, world, outType, output);
+    };
+    if (lo >= 0 && hi <= 255)
+      ok = runWith(uint8_t());
+    else if (lo >= 0 && hi <= 65535)
+      ok = runWith(uint16_t());
+    else if (lo >= std::numeric_limits<int32_t>::min() && hi <= std::numeric_limits<int32_t>::max())
+      ok = runWith(int32_t());
+    else
+      ok = runWith(int64_t());
+
+    if (ok)
+    {
+      std::ostringstream absent;
+      int numAbsent = 0;
+      for (size_t n = 0; n < seen.size(); ++n)
+      {
+        if (!seen[n])
+        {
+          absent << (numAbsent++ ? ", " : "") << sel.Sorted[n];
+        }
+      }
+      if (numAbsent &&
+        inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) <= 1)
+      {
+        vtkWarningMacro(<< "Label" << (numAbsent > 1 ? "s " : " ") << absent.str()
+                        << (numAbsent > 1 ? " do" : " does")
+                        << " not occur in the input and produce no surface.");
+      }
+    }
+  }
+  if (!ok)
+  {
+    output->Initialize();
+    return this->CheckAbort() ? 1 : 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMultiMaterialDualContouring::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Labels:";
+  for (double l : this->Labels)
+  {
+    os << " " << l;
+  }
+  os << (this->Labels.empty() ? " (all)\n" : "\n");
+  os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
+  os << indent << "ContourMode: " << (this->ContourMode == ISO_VALUE ? "IsoValue" : "Labels")
+     << "\n";
+  os << indent << "IsoValue: " << this->IsoValue << "\n";
+  os << indent << "VertexPlacement: " << (this->VertexPlacement == QEF ? "QEF" : "MassPoint")
+     << "\n";
+  os << indent << "PadBoundary: " << this->PadBoundary << "\n";
+  os << indent << "BoundarySmoothing: " << this->BoundarySmoothing << "\n";
+}

@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkMultiMaterialDualContouring
+ * @brief watertight, per-label 2-manifold multi-material surfaces of a label image
+ *
+ * vtkMultiMaterialDualContouring turns a label image (vtkImageData with an integer label
+ * array, as point data on voxel centres or as cell data) into one triangle mesh in world
+ * coordinates in which every label's surface is closed, 2-manifold and consistently
+ * oriented, and the interface between two labels is a single set of shared triangles.
+ *
+ * Output arrays:
+ * - cell array "BoundaryLabels" (2 components, the input label type): the two labels a
+ *   triangle separates, in vtkSurfaceNets3D's convention: the background label is always
+ *   component 1, otherwise the smaller label is component 0. The triangle's winding gives a
+ *   normal pointing from region [0] into region [1], i.e. outward for component 0. The
+ *   triangles whose BoundaryLabels hold L, flipped where L is component 1, form L's closed
+ *   outward surface (vtkExtractMaterialSurfaces extracts exactly that).
+ * - point array "NodeTypes" (uint8): how many labels meet at the vertex: 2 on an interface,
+ *   3 on a junction curve, 4 or more at a junction point.
+ *
+ * Method: dual contouring with tetrahedral decomposition of ambiguous cubes (Rashid,
+ * Sultana, Audette, IMR 2016); see Filters/Core/mmDualContouring.h for the rules, the
+ * passes and why the output is manifold. A scalar image can be contoured instead
+ * (ContourMode = iso-value): inside is value >= IsoValue, crossings are interpolated, and
+ * the output is the same kind of closed, manifold, oriented surface with labels (1, 0).
+ *
+ * Distributed input (pvbatch under MPI): the filter asks for 3 ghost levels and emits only
+ * the triangles of the cubes its piece owns, with positions computed from global indices,
+ * so the pieces are seam-free and together equal the serial output.
+ *
+ * @warning Threads come from vtkSMPTools; ParaView 5.11 on Debian defaults to the Sequential
+ * backend. Set VTK_SMP_BACKEND_IN_USE=STDThread to use every core; the output is identical.
+ *
+ * @sa vtkMaterialMeshCheck vtkExtractMaterialSurfaces vtkDiscreteFlyingEdges3D
+ */
+#ifndef vtkMultiMaterialDualContouring_h
+#define vtkMultiMaterialDualContouring_h
+
+#include "MultiMaterialMeshingFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <vector>
+
+class MULTIMATERIALMESHINGFILTERS_EXPORT vtkMultiMaterialDualContouring
+  : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMultiMaterialDualContouring* New();
+  vtkTypeMacro(vtkMultiMaterialDualContouring, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Names of the output arrays.
+  static const char* BoundaryLabelsArrayName() { return "BoundaryLabels"; }
+  static const char* NodeTypesArrayName() { return "NodeTypes"; }
+
+  ///@{
+  /**
+   * The labels to extract. Empty (the default) extracts every label other than the
+   * background. Labels not in a non-empty list are treated as background. Values are
+   * exact up to 2^53.
+   */
+  void SetNumberOfLabels(int n);
+  void SetLabel(int i, double value);
+  void AddLabel(double value);
+  void RemoveAllLabels();
+  int GetNumberOfLabels() const { return static_cast<int>(this->Labels.size()); }
+  double GetLabel(int i) const { return this->Labels[i]; }
+  ///@}
+
+  ///@{
+  /// The background label (default 0): it gets no surface of its own.
+  vtkSetMacro(BackgroundLabel, double);
+  vtkGetMacro(BackgroundLabel, double);
+  ///@}
+
+  enum ContourModes
+  {
+    LABELS = 0,
+    ISO_VALUE = 1
+  };
+  ///@{
+  /// LABELS (default): the array holds labels. ISO_VALUE: contour value >= IsoValue.
+  vtkSetClampMacro(ContourMode, int, LABELS, ISO_VALUE);
+  vtkGetMacro(ContourMode, int);
+  vtkSetMacro(IsoValue, double);
+  vtkGetMacro(IsoValue, double);
+  ///@}
+
+  enum VertexPlacements
+  {
+    MASS_POINT = 0,
+    QEF = 1
+  };
+  ///@{
+  /// Where a cube's dual vertex goes: mean of its edge crossings (default) or the QEF
+  /// minimiser of the crossing tangent planes, clamped to the cube.
+  vtkSetClampMacro(VertexPlacement, int, MASS_POINT, QEF);
+  vtkGetMacro(VertexPlacement, int);
+  ///@}
+
+  ///@{
+  /**
+   * When on (default), the image is surrounded by one layer of background so that surfaces
+   * touching the image border close. When off, nothing is emitted on the border and such
+   * surfaces stay open there.
+   */
+  vtkSetMacro(PadBoundary, bool);
+  vtkGetMacro(PadBoundary, bool);
+  vtkBooleanMacro(PadBoundary, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Boundary-function smoothing (Feng's Gaussian rule, method-notes 5.1): edge crossings move
+   * off the voxel mid-points according to a 3x3x3-blurred per-label indicator. Only
+   * positions change; topology and manifoldness do not. Off by default.
+   */
+  vtkSetMacro(BoundarySmoothing, bool);
+  vtkGetMacro(BoundarySmoothing, bool);
+  vtkBooleanMacro(BoundarySmoothing, bool);
+  ///@}
+
+protected:
+  vtkMultiMaterialDualContouring();
+  ~vtkMultiMaterialDualContouring() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::vector<double> Labels;
+  double BackgroundLabel = 0;
+  int ContourMode = LABELS;
+  double IsoValue = 0;
+  int VertexPlacement = MASS_POINT;
+  bool PadBoundary = true;
+  bool BoundarySmoothing = false;
+
+private:
+  vtkMultiMaterialDualContouring(const vtkMultiMaterialDualContouring&) = delete;
+  void operator=(const vtkMultiMaterialDualContouring&) = delete;
+};
+
+#endif

@@ -1,0 +1,15 @@
+# Unit tests of the pure core: the core sources are compiled into each test, so the
+# sanitizer option instruments them (ParaView's own libraries are not instrumented).
+set(core_dir "${PROJECT_SOURCE_DIR}/Filters/Core")
+set(core_sources "${core_dir}/mmCubeTables.cxx" "${core_dir}/mmMeshCheck.cxx")
+function (mm_add_core_test name)
+  add_executable(${name} ${name}.cxx ${core_sources})
+  target_include_directories(${name} PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE VTK::CommonCore)
+  if (MM_ENABLE_SANITIZERS)
+    target_compile_options(${name} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(${name} PRIVATE -fsanitize=address,undefined)
+  endif ()
+  add_test(NAME Core.${name} COMMAND ${name} ${ARGN})
+endfunction ()
+mm_add_core_test(TestDualContouringExhaustive)

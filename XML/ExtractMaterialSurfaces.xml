@@ -1,0 +1,46 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <!-- ==================================================================== -->
+    <SourceProxy name="ExtractMaterialSurfaces" class="vtkExtractMaterialSurfaces"
+                 label="Extract Material Surfaces">
+      <Documentation
+        long_help="Splits a multi-material mesh into one closed, outward-oriented surface per label, one block each."
+        short_help="One closed surface per label.">
+        Input: a triangle mesh with the 2-component cell array BoundaryLabels (for example
+        the output of Multi-Material Dual Contouring). Output: a multiblock dataset with one
+        block per chosen label, named after the label ("Label 31", or its name when the input
+        carries label names). Block L holds every triangle that borders L, flipped where
+        needed so all normals point out of L, and its BoundaryLabels are reordered to
+        (L, neighbour). Shared interface triangles appear in both neighbours' blocks, with
+        opposite orientations. Point arrays (such as NodeTypes) are carried over. Colour by
+        block to see each structure; each block can be saved as its own closed surface.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" number_of_components="2"/>
+        <Documentation>A triangle mesh with the cell array BoundaryLabels.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Labels" command="SetLabel"
+                            set_number_command="SetNumberOfLabels"
+                            number_of_elements="0" number_of_elements_per_command="1"
+                            repeatable="1" use_index="1">
+        <Documentation>The labels to extract, one block each. Leave empty (the default) for
+        every label present except the background.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BackgroundLabel" command="SetBackgroundLabel"
+                            number_of_elements="1" default_values="0">
+        <Documentation>The background label (default 0); it gets no block.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Multi-Material Meshing"/>
+      </Hints>
+    </SourceProxy>
+    <!-- End ExtractMaterialSurfaces -->
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,45 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <!-- ==================================================================== -->
+    <SourceProxy name="MaterialMeshCheck" class="vtkMaterialMeshCheck" label="Material Mesh Check">
+      <Documentation
+        long_help="Tabulates, per label, whether its surface is closed, 2-manifold and oriented, with its topology, volume, area and triangle quality."
+        short_help="Per-label topology and quality table.">
+        Input: a triangle mesh with the 2-component cell array BoundaryLabels (the output of
+        Multi-Material Dual Contouring, or any mesh in the same convention: each triangle's
+        normal points from the region of component 0 into that of component 1). The surface
+        of a label L is every triangle whose BoundaryLabels hold L, flipped where L is
+        component 1. Output: a table with one row per label other than the background:
+        Label; Name (when the input carries label names); Triangles; Points; BoundaryEdges
+        (edges used once: holes); NonManifoldEdges (edges used 3 or more times);
+        NonManifoldVertices (vertices whose surrounding triangles do not form one fan);
+        Oriented (1 when every edge is traversed once in each direction); Components;
+        EulerCharacteristic (V - E + F); Genus ((2 Components - EulerCharacteristic) / 2);
+        Volume (enclosed, positive for an outward surface, in world units cubed); Area;
+        MinRadiusRatio and PoorTriangles (radius ratio 2 r_in / r_circ, 1 for an equilateral
+        triangle; poor below 0.2). A watertight, manifold label has zero boundary and
+        non-manifold counts and Oriented 1. Show the table in a Spreadsheet view.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" number_of_components="2"/>
+        <Documentation>A triangle mesh with the cell array BoundaryLabels.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="BackgroundLabel" command="SetBackgroundLabel"
+                            number_of_elements="1" default_values="0">
+        <Documentation>The background label (default 0); it gets no row.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Multi-Material Meshing"/>
+        <View type="SpreadSheetView"/>
+      </Hints>
+    </SourceProxy>
+    <!-- End MaterialMeshCheck -->
+  </ProxyGroup>
+</ServerManagerConfiguration>

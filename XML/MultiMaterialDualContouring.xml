@@ -1,0 +1,153 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <!-- ==================================================================== -->
+    <SourceProxy name="MultiMaterialDualContouring"
+                 class="vtkMultiMaterialDualContouring"
+                 label="Multi-Material Dual Contouring">
+      <Documentation
+        long_help="Turns a label image into one triangle mesh in which every label's surface is closed, 2-manifold and outward oriented, and every interface is a single set of shared triangles."
+        short_help="Watertight, manifold multi-label surfaces.">
+        Input: an image (vtkImageData) with an integer label array, either as point data
+        (one label per voxel centre) or as cell data (one label per voxel), with any origin,
+        spacing and direction. Output: triangles in world coordinates with the cell array
+        BoundaryLabels (2 components): the two labels each triangle separates. The
+        background label is always component 1, otherwise the smaller label is component 0,
+        and each triangle's normal points from the region of component 0 into the region of
+        component 1. The triangles whose BoundaryLabels hold a label L (flipped where L is
+        component 1) form L's closed outward surface; Extract Material Surfaces gives them
+        one block each, and Material Mesh Check counts their boundary and non-manifold
+        edges (always 0). The point array NodeTypes tells how many labels meet at each
+        vertex: 2 on an interface, 3 on a junction curve, 4 or more at a junction point.
+        Method: dual contouring in which every grid cube that one dual vertex cannot
+        represent manifoldly is split into 12 tetrahedra (Rashid, Sultana and Audette,
+        "Watertight and 2-Manifold Surface Meshes Using Dual Contouring With Tetrahedral
+        Decomposition of Grid Cubes", IMR 2016). Unlike Contour or discrete marching cubes,
+        interfaces between structures are not duplicated and no surface has gaps.
+        A scalar image (for example CT) can be contoured instead by choosing Contour Mode
+        "Iso-Value": inside is value &gt;= Iso Value.
+        Threads: set VTK_SMP_BACKEND_IN_USE=STDThread before starting ParaView to use all
+        cores; the result does not depend on the number of threads. Under mpirun pvbatch the
+        filter requests ghost layers and its pieces join without seams.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="any" number_of_components="1"/>
+        <Documentation>An image with a one-component label (or scalar) array.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="Scalars" label="Label Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5" element_types="0 0 0 0 2"
+                            animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The array to contour: labels (integers; floating-point arrays must
+        hold whole numbers) in Labels mode, any scalar in Iso-Value mode. Point data is
+        taken as one value per voxel centre, cell data as one value per voxel.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ContourMode" command="SetContourMode"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Labels"/>
+          <Entry value="1" text="Iso-Value"/>
+        </EnumerationDomain>
+        <Documentation>Labels (default): the array is a label map and every label gets its
+        own closed surface. Iso-Value: the array is a scalar field (for example CT in HU) and
+        the surface encloses the voxels whose value is at least Iso Value; crossings are
+        interpolated linearly, and the output labels are 1 (inside) and 0 (outside).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="IsoValue" command="SetIsoValue"
+                            number_of_elements="1" default_values="0">
+        <ArrayRangeDomain name="range">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+            <Property name="Scalars" function="ArraySelection"/>
+          </RequiredProperties>
+        </ArrayRangeDomain>
+        <Documentation>In Iso-Value mode, the value (in the array's units) that separates
+        inside (value &gt;= Iso Value) from outside.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ContourMode" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Labels" command="SetLabel"
+                            set_number_command="SetNumberOfLabels"
+                            number_of_elements="0" number_of_elements_per_command="1"
+                            repeatable="1" use_index="1">
+        <Documentation>The labels to extract. Leave empty (the default) to extract every
+        label except the background. Labels not in a non-empty list are treated as
+        background, so their neighbours' surfaces still close. Labels that do not occur in
+        the image give a warning.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ContourMode" value="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BackgroundLabel" command="SetBackgroundLabel"
+                            number_of_elements="1" default_values="0">
+        <Documentation>The label of the space around the structures (default 0). It gets no
+        surface; triangles between a structure and the background carry it as component 1
+        of BoundaryLabels.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ContourMode" value="0"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PadBoundary" command="SetPadBoundary"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>On (default): the image is treated as surrounded by background, so
+        structures touching the image border get closed surfaces there. Off: nothing is
+        generated on the border and such surfaces stay open.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VertexPlacement" command="SetVertexPlacement"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Mass Point"/>
+          <Entry value="1" text="QEF (clamped)"/>
+        </EnumerationDomain>
+        <Documentation>Where each grid cube's vertex goes. Mass Point (default): the mean of
+        the points where the cube's edges cross a label boundary. QEF: the point that best
+        fits the tangent planes at those crossings (Ju et al. 2002), replaced by the mass
+        point when it falls outside the cube. Tetrahedra of split cubes always use their mass
+        point. Only positions change, never the topology.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BoundarySmoothing" command="SetBoundarySmoothing"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Moves the edge crossings off the voxel mid-points according to a
+        3x3x3 Gaussian-blurred indicator of each label (Feng's boundary function), which
+        softens the staircase a little. Topology, manifoldness and shared interfaces are
+        unaffected. Labels mode only. Off by default.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ContourMode" value="0"/>
+        </Hints>
+      </IntVectorProperty>
+      <PropertyGroup label="Labels">
+        <Property name="Scalars"/>
+        <Property name="ContourMode"/>
+        <Property name="IsoValue"/>
+        <Property name="Labels"/>
+        <Property name="BackgroundLabel"/>
+      </PropertyGroup>
+      <PropertyGroup label="Surface">
+        <Property name="PadBoundary"/>
+        <Property name="VertexPlacement"/>
+        <Property name="BoundarySmoothing"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Multi-Material Meshing"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+    <!-- End MultiMaterialDualContouring -->
+  </ProxyGroup>
+</ServerManagerConfiguration>
