@@ -13,3 +13,17 @@ function (mm_add_core_test name)
   add_test(NAME Core.${name} COMMAND ${name} ${ARGN})
 endfunction ()
 mm_add_core_test(TestDualContouringExhaustive)
+mm_add_core_test(TestDualContouringCases)
+
+# Tests of the VTK filters (link the plugin's module).
+function (mm_add_vtk_test name)
+  add_executable(${name} ${name}.cxx)
+  target_include_directories(${name} PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage VTK::IOXML)
+  target_sources(${name} PRIVATE "${core_dir}/mmMeshCheck.cxx")
+  add_test(NAME Filters.${name} COMMAND ${name} ${ARGN})
+endfunction ()
+mm_add_vtk_test(TestMultiMaterialFilters)
+mm_add_vtk_test(TestRealData "${MM_SHARED_DATA_DIR}")
+set_tests_properties(Filters.TestRealData PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -1,0 +1,384 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Hand-built cases with exact expectations, seeded random volumes, thread-count invariance
+// and piece (ghost/owned) decomposition equal to the serial result.
+#include "mmTestUtilities.h"
+
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <random>
+
+namespace
+{
+int failures = 0;
+#define EXPECT(cond, ...)                                                                          \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(cond))                                                                                   \
+    {                                                                                              \
+      std::printf("FAIL %s:%d: %s: ", __FILE__, __LINE__, #cond);                                  \
+      std::printf(__VA_ARGS__);                                                                    \
+      std::printf("\n");                                                                           \
+      ++failures;                                                                                  \
+    }                                                                                              \
+  } while (0)
+
+mmtest::Volume Make(int nx, int ny, int nz, int value = 0)
+{
+  mmtest::Volume v;
+  v.Dims[0] = nx;
+  v.Dims[1] = ny;
+  v.Dims[2] = nz;
+  v.Labels.assign(size_t(nx) * ny * nz, value);
+  return v;
+}
+
+std::map<int64_t, mm::LabelSurfaceStats> Stats(const mmtest::Mesh& m)
+{
+  std::map<int64_t, mm::LabelSurfaceStats> out;
+  for (const auto& s : mmtest::Analyze(m))
+    out[s.Label] = s;
+  return out;
+}
+
+// Contour a padded volume, check the generic invariants, return per-label stats.
+std::map<int64_t, mm::LabelSurfaceStats> Run(
+  const mmtest::Volume& v, const char* what, mmtest::Mesh* meshOut = nullptr)
+{
+  const auto padded = mmtest::Pad(v);
+  EXPECT(mmtest::CheckBlock(padded, what) == 0, "%s: generic invariants", what);
+  const auto mesh = mmtest::Contour(mmtest::Grid(padded));
+  if (meshOut)
+    *meshOut = mesh;
+  return Stats(mesh);
+}
+
+void HandBuilt()
+{
+  {
+    // One voxel: 8 simple cubes, each vertex at (+-1/6)^3: a cube of side 1/3.
+    auto v = Make(1, 1, 1, 1);
+    mmtest::Mesh m;
+    auto s = Run(v, "one voxel", &m);
+    EXPECT(m.NumTris() == 12 && m.NumPoints() == 8, "tris %lld points %lld", (long long)m.NumTris(),
+      (long long)m.NumPoints());
+    EXPECT(std::fabs(s[1].Volume - 1.0 / 27.0) < 1e-6, "volume %g", s[1].Volume);
+    EXPECT(s[1].EulerCharacteristic == 2 && s[1].Components == 1, "chi %lld",
+      (long long)s[1].EulerCharacteristic);
+  }
+  {
+    // Face checkerboard, foreground vs background: the diagonal joins the foreground pair.
+    auto v = Make(2, 2, 1, 0);
+    v.At(0, 0, 0) = v.At(1, 1, 0) = 1;
+    auto s = Run(v, "face checkerboard 1/0");
+    EXPECT(s[1].Components == 1 && s[1].EulerCharacteristic == 2, "components %lld chi %lld",
+      (long long)s[1].Components, (long long)s[1].EulerCharacteristic);
+  }
+  {
+    // Two foreground pairs on one face: a tie on both sides, so the smaller label joins.
+    auto v = Make(2, 2, 1, 0);
+    v.At(0, 0, 0) = v.At(1, 1, 0) = 1;
+    v.At(1, 0, 0) = v.At(0, 1, 0) = 2;
+    auto s = Run(v, "face checkerboard 1/2");
+    EXPECT(s[1].Components == 1 && s[1].EulerCharacteristic == 2, "label 1 components %lld",
+      (long long)s[1].Components);
+    EXPECT(s[2].Components == 2 && s[2].EulerCharacteristic == 4, "label 2 components %lld",
+      (long long)s[2].Components);
+    // Label 2 present on the layer beside the face outvotes label 1.
+    auto w = Make(2, 2, 2, 0);
+    w.At(0, 0, 0) = w.At(1, 1, 0) = 1;
+    w.At(1, 0, 0) = w.At(0, 1, 0) = 2;
+    w.At(1, 0, 1) = 2;
+    auto t = Run(w, "face checkerboard 1/2 + vote");
+    EXPECT(t[2].Components == 1, "label 2 components %lld", (long long)t[2].Components);
+    EXPECT(t[1].Components == 2, "label 1 components %lld", (long long)t[1].Components);
+  }
+  {
+    // Body diagonal (MC case 4): the centre takes the majority (background): two pieces.
+    auto v = Make(2, 2, 2, 0);
+    v.At(0, 0, 0) = v.At(1, 1, 1) = 1;
+    auto s = Run(v, "body diagonal");
+    EXPECT(s[1].Components == 2 && s[1].EulerCharacteristic == 4, "components %lld",
+      (long long)s[1].Components);
+    // Its complement: the centre is foreground, one piece of genus 0.
+    auto c = Make(2, 2, 2, 1);
+    c.At(0, 0, 0) = c.At(1, 1, 1) = 0;
+    auto t = Run(c, "body diagonal complement");
+    EXPECT(t[1].Components == 1 && t[1].EulerCharacteristic == 2, "components %lld chi %lld",
+      (long long)t[1].Components, (long long)t[1].EulerCharacteristic);
+  }
+  {
+    // 2x2 boxes of four materials (3x3x3 voxels each): a quadruple junction line whose ends
+    // meet the background (5 labels).
+    auto v = Make(6, 6, 3, 0);
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 6; ++j)
+        for (int i = 0; i < 6; ++i)
+          v.At(i, j, k) = 1 + (i >= 3 ? 1 : 0) + (j >= 3 ? 2 : 0);
+    mmtest::Mesh m;
+    auto s = Run(v, "four boxes", &m);
+    for (int L = 1; L <= 4; ++L)
+      EXPECT(s[L].Components == 1 && s[L].EulerCharacteristic == 2 && s[L].Oriented, "label %d", L);
+    int maxType = 0;
+    std::set<int> types(m.NodeTypes.begin(), m.NodeTypes.end());
+    for (int t : types)
+      maxType = std::max(maxType, t);
+    EXPECT(types.count(2) && types.count(3) && maxType >= 4, "node types up to %d", maxType);
+    // Interfaces are shared: every (1,2) triangle appears once, in both labels' surfaces.
+    int64_t t12 = 0;
+    for (int64_t t = 0; t < m.NumTris(); ++t)
+      t12 += (m.Pairs[2 * t] == 1 && m.Pairs[2 * t + 1] == 2) ? 1 : 0;
+    EXPECT(t12 > 0, "no 1|2 interface triangles");
+    // BoundaryLabels convention: background second, else ascending.
+    bool conv = true;
+    for (int64_t t = 0; t < m.NumTris(); ++t)
+      conv = conv && (m.Pairs[2 * t + 1] == 0 || m.Pairs[2 * t] < m.Pairs[2 * t + 1]) &&
+        m.Pairs[2 * t] != 0;
+    EXPECT(conv, "label pair convention");
+  }
+  {
+    // Eight octants of eight materials.
+    auto v = Make(4, 4, 4, 0);
+    for (int k = 0; k < 4; ++k)
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i)
+          v.At(i, j, k) = 1 + (i >= 2) + 2 * (j >= 2) + 4 * (k >= 2);
+    auto s = Run(v, "octants");
+    for (int L = 1; L <= 8; ++L)
+      EXPECT(s[L].Components == 1 && s[L].EulerCharacteristic == 2, "octant %d", L);
+  }
+  {
+    // Hollow shell: outer and inner surface, chi 4, genus 0 each.
+    auto v = Make(5, 5, 5, 1);
+    for (int k = 1; k < 4; ++k)
+      for (int j = 1; j < 4; ++j)
+        for (int i = 1; i < 4; ++i)
+          v.At(i, j, k) = 0;
+    auto s = Run(v, "hollow shell");
+    EXPECT(s[1].Components == 2 && s[1].EulerCharacteristic == 4, "components %lld chi %lld",
+      (long long)s[1].Components, (long long)s[1].EulerCharacteristic);
+  }
+  {
+    // Torus: a square ring of 8 voxels; genus 1.
+    auto v = Make(3, 3, 1, 1);
+    v.At(1, 1, 0) = 0;
+    auto s = Run(v, "torus");
+    EXPECT(s[1].Components == 1 && s[1].EulerCharacteristic == 0 && s[1].Genus == 1, "chi %lld",
+      (long long)s[1].EulerCharacteristic);
+    // A double torus.
+    auto d = Make(5, 3, 1, 1);
+    d.At(1, 1, 0) = d.At(3, 1, 0) = 0;
+    auto t = Run(d, "double torus");
+    EXPECT(t[1].EulerCharacteristic == -2 && t[1].Genus == 2, "chi %lld",
+      (long long)t[1].EulerCharacteristic);
+  }
+  {
+    // Nested: label 2 inside label 1; label 1 has an outer surface and the interface.
+    auto v = Make(5, 5, 5, 1);
+    v.At(2, 2, 2) = 2;
+    mmtest::Mesh m;
+    auto s = Run(v, "nested", &m);
+    EXPECT(s[1].Components == 2 && s[2].Components == 1, "components %lld %lld",
+      (long long)s[1].Components, (long long)s[2].Components);
+    int64_t t12 = 0;
+    for (int64_t t = 0; t < m.NumTris(); ++t)
+      t12 += (m.Pairs[2 * t] == 1 && m.Pairs[2 * t + 1] == 2) ? 1 : 0;
+    EXPECT(t12 == s[2].Triangles, "interface %lld vs label 2 %lld", (long long)t12,
+      (long long)s[2].Triangles);
+  }
+  {
+    // Touching the border: the whole image is label 1. Padded: one closed cube. Without the
+    // pad layer in the valid range nothing is emitted; half an image gives an open surface.
+    auto v = Make(3, 3, 3, 1);
+    auto s = Run(v, "full image");
+    EXPECT(s[1].Components == 1 && s[1].EulerCharacteristic == 2, "full image chi");
+    auto padded = mmtest::Pad(v);
+    auto g = mmtest::Grid(padded);
+    for (int a = 0; a < 3; ++a)
+    {
+      g.Valid[2 * a] = 1;
+      g.Valid[2 * a + 1] = padded.Dims[a] - 3;
+    }
+    auto m = mmtest::Contour(g);
+    EXPECT(m.NumTris() == 0 && m.NumPoints() == 0, "unpadded full image: %lld triangles",
+      (long long)m.NumTris());
+    auto h = Make(4, 3, 3, 0);
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 2; ++i)
+          h.At(i, j, k) = 1;
+    auto hp = mmtest::Pad(h);
+    auto hg = mmtest::Grid(hp);
+    for (int a = 0; a < 3; ++a)
+    {
+      hg.Valid[2 * a] = 1;
+      hg.Valid[2 * a + 1] = hp.Dims[a] - 3;
+    }
+    auto hm = mmtest::Contour(hg);
+    auto hs = Stats(hm);
+    EXPECT(hm.NumTris() > 0 && hs[1].BoundaryEdges > 0 && hs[1].NonManifoldEdges == 0,
+      "unpadded half image: boundary %lld", (long long)hs[1].BoundaryEdges);
+  }
+}
+
+// Random volumes: speckle, blobs and checkerboards of 2..6 labels, several sizes.
+void Random()
+{
+  std::mt19937 rng(20261213);
+  int count = 0;
+  int64_t tris = 0;
+  for (int n = 0; n < 1200; ++n)
+  {
+    const int nx = 2 + rng() % 9, ny = 2 + rng() % 9, nz = 2 + rng() % 9;
+    const int labels = 2 + rng() % 5;
+    auto v = Make(nx, ny, nz);
+    const int kind = n % 4;
+    const int cell = 1 + rng() % 3;
+    std::vector<std::array<double, 4>> seeds(6);
+    for (auto& s : seeds)
+      s = { double(rng() % 100) / 100.0 * nx, double(rng() % 100) / 100.0 * ny,
+        double(rng() % 100) / 100.0 * nz, double(rng() % labels) };
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+        {
+          int l = 0;
+          if (kind == 0) // speckle
+            l = static_cast<int>(rng() % labels);
+          else if (kind == 1) // checkerboard of blocks
+            l = ((i / cell + j / cell + k / cell) % 2) ? 1 + (i / cell) % (labels - 1) : 0;
+          else if (kind == 2) // Voronoi blobs
+          {
+            double best = 1e30;
+            for (const auto& s : seeds)
+            {
+              const double d =
+                (i - s[0]) * (i - s[0]) + (j - s[1]) * (j - s[1]) + (k - s[2]) * (k - s[2]);
+              if (d < best)
+              {
+                best = d;
+                l = static_cast<int>(s[3]);
+              }
+            }
+          }
+          else // sparse speckle: mostly background
+            l = (rng() % 3 == 0) ? 1 + static_cast<int>(rng() % (labels - 1)) : 0;
+          v.At(i, j, k) = l;
+        }
+    const int f = mmtest::CheckBlock(mmtest::Pad(v), "random " + std::to_string(n), &tris,
+      n % 5 == 0 ? mm::Placement::QEF : mm::Placement::MassPoint);
+    EXPECT(f == 0, "random volume %d (%dx%dx%d, %d labels, kind %d)", n, nx, ny, nz, labels, kind);
+    ++count;
+    if (failures > 20)
+      break;
+  }
+  std::printf("random: %d volumes, %lld triangles\n", count, (long long)tris);
+}
+
+using TriKey = std::array<float, 11>;
+std::vector<TriKey> Canonical(const mmtest::Mesh& m)
+{
+  std::vector<TriKey> keys;
+  for (int64_t t = 0; t < m.NumTris(); ++t)
+  {
+    std::array<std::array<float, 3>, 3> p;
+    for (int c = 0; c < 3; ++c)
+      for (int d = 0; d < 3; ++d)
+        p[c][d] = m.Points[3 * m.Tris[3 * t + c] + d];
+    const int first = int(std::min_element(p.begin(), p.end()) - p.begin()); // keep winding
+    TriKey k;
+    for (int c = 0; c < 3; ++c)
+      for (int d = 0; d < 3; ++d)
+        k[3 * c + d] = p[(first + c) % 3][d];
+    k[9] = float(m.Pairs[2 * t]);
+    k[10] = float(m.Pairs[2 * t + 1]);
+    keys.push_back(k);
+  }
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+// Split along z into two pieces with 3 ghost layers each, as the VTK filter does under MPI.
+void Pieces()
+{
+  std::mt19937 rng(7);
+  for (int n = 0; n < 40; ++n)
+  {
+    const int nx = 6 + rng() % 8, ny = 6 + rng() % 8, nz = 10 + rng() % 10, labels = 2 + rng() % 4;
+    auto v = Make(nx, ny, nz);
+    for (auto& l : v.Labels)
+      l = (rng() % 3 == 0) ? 0 : static_cast<int>(rng() % labels);
+    auto padded = mmtest::Pad(v);
+    auto sg = mmtest::Grid(padded);
+    sg.Offset[0] = sg.Offset[1] = sg.Offset[2] = -1; // global index = image index
+    const auto serial = Canonical(mmtest::Contour(sg));
+    const int split = 3 + rng() % (nz - 6); // first z cell of piece 1 (image indices)
+    std::vector<TriKey> merged;
+    for (int piece = 0; piece < 2; ++piece)
+    {
+      // Cell range owned (image cell indices along z): [0, split-1] or [split, nz-2].
+      const int clo = piece == 0 ? 0 : split, chi = piece == 0 ? split - 1 : nz - 2;
+      const int plo = std::max(0, clo - 3), phi = std::min(nz - 1, chi + 1 + 3); // points + ghosts
+      mmtest::Volume b = Make(nx, ny, phi - plo + 1);
+      for (int k = plo; k <= phi; ++k)
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i)
+            b.At(i, j, k - plo) = v.Get(i, j, k);
+      // Pad only where the piece touches the whole image (x, y always; z at the ends).
+      const int padLo = plo == 0 ? 1 : 0, padHi = phi == nz - 1 ? 1 : 0;
+      mmtest::Volume pb = Make(nx + 2, ny + 2, b.Dims[2] + padLo + padHi);
+      for (int k = 0; k < b.Dims[2]; ++k)
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i)
+            pb.At(i + 1, j + 1, k + padLo) = b.Get(i, j, k);
+      auto g = mmtest::Grid(pb);
+      g.Offset[0] = -1;
+      g.Offset[1] = -1;
+      g.Offset[2] = plo - padLo;
+      int glo = clo == 0 ? -1 : clo, ghi = chi == nz - 2 ? nz - 1 : chi;
+      g.Owned[4] = glo - g.Offset[2];
+      g.Owned[5] = ghi - g.Offset[2];
+      auto m = mmtest::Contour(g);
+      auto keys = Canonical(m);
+      merged.insert(merged.end(), keys.begin(), keys.end());
+    }
+    std::sort(merged.begin(), merged.end());
+    EXPECT(merged == serial, "pieces %d: %zu merged vs %zu serial triangles", n, merged.size(),
+      serial.size());
+  }
+}
+
+void Threads()
+{
+  std::mt19937 rng(11);
+  auto v = Make(48, 40, 36);
+  for (auto& l : v.Labels)
+    l = (rng() % 4 == 0) ? 0 : static_cast<int>(rng() % 6);
+  auto padded = mmtest::Pad(v);
+  vtkSMPTools::SetBackend("Sequential");
+  const auto a = mmtest::Contour(mmtest::Grid(padded));
+  vtkSMPTools::SetBackend("STDThread");
+  vtkSMPTools::Initialize(2);
+  const auto b = mmtest::Contour(mmtest::Grid(padded));
+  EXPECT(
+    a.Points == b.Points && a.Tris == b.Tris && a.Pairs == b.Pairs && a.NodeTypes == b.NodeTypes,
+    "Sequential and STDThread outputs differ (%lld vs %lld triangles)", (long long)a.NumTris(),
+    (long long)b.NumTris());
+  std::printf("threads: %s vs Sequential identical on %lld triangles\n", vtkSMPTools::GetBackend(),
+    (long long)a.NumTris());
+  vtkSMPTools::SetBackend("Sequential");
+}
+}
+
+int main()
+{
+  HandBuilt();
+  Random();
+  Pieces();
+  Threads();
+  std::printf("%d failures\n", failures);
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}

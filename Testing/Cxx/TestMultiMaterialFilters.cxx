@@ -1,0 +1,480 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The VTK filters: bad input (clear error, empty output, input untouched), label types,
+// world placement (origin, spacing, direction), cell labels, iso-value mode, padding,
+// progress and abort, Material Mesh Check and Extract Material Surfaces.
+#include "mmMeshCheck.h"
+#include "vtkExtractMaterialSurfaces.h"
+#include "vtkMaterialMeshCheck.h"
+#include "vtkMultiMaterialDualContouring.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkIntArray.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkShortArray.h>
+#include <vtkTable.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace
+{
+int failures = 0;
+#define EXPECT(cond, ...)                                                                          \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(cond))                                                                                   \
+    {                                                                                              \
+      std::printf("FAIL %s:%d: %s: ", __FILE__, __LINE__, #cond);                                  \
+      std::printf(__VA_ARGS__);                                                                    \
+      std::printf("\n");                                                                           \
+      ++failures;                                                                                  \
+    }                                                                                              \
+  } while (0)
+
+// Records errors and warnings instead of printing them.
+class Messages : public vtkCommand
+{
+public:
+  static Messages* New() { return new Messages; }
+  std::string Errors, Warnings;
+  int Progress = 0;
+  double LastProgress = -1;
+  double MaxBelowOne = -1;
+  bool Monotone = true;
+  double AbortAt = 2;
+  void Execute(vtkObject* caller, unsigned long event, void* data) override
+  {
+    if (event == vtkCommand::ErrorEvent)
+      Errors += static_cast<const char*>(data);
+    else if (event == vtkCommand::WarningEvent)
+      Warnings += static_cast<const char*>(data);
+    else if (event == vtkCommand::ProgressEvent)
+    {
+      const double p = *static_cast<double*>(data);
+      Monotone = Monotone && p >= LastProgress;
+      LastProgress = p;
+      if (p < 1.0)
+        MaxBelowOne = std::max(MaxBelowOne, p);
+      ++Progress;
+      if (p >= AbortAt)
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  }
+  void Clear()
+  {
+    Errors.clear();
+    Warnings.clear();
+    Progress = 0;
+    LastProgress = -1;
+    MaxBelowOne = -1;
+    Monotone = true;
+  }
+};
+
+template <typename ArrayT>
+vtkSmartPointer<vtkImageData> Image(int nx, int ny, int nz, bool cells = false)
+{
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetDimensions(nx + (cells ? 1 : 0), ny + (cells ? 1 : 0), nz + (cells ? 1 : 0));
+  vtkNew<ArrayT> a;
+  a->SetName("labels");
+  a->SetNumberOfValues(vtkIdType(nx) * ny * nz);
+  a->Fill(0);
+  if (cells)
+    img->GetCellData()->SetScalars(a);
+  else
+    img->GetPointData()->SetScalars(a);
+  return img;
+}
+
+vtkDataArray* Labels(vtkImageData* img)
+{
+  return img->GetPointData()->GetScalars() ? img->GetPointData()->GetScalars()
+                                           : img->GetCellData()->GetScalars();
+}
+
+void Box(vtkImageData* img, int i0, int i1, int j0, int j1, int k0, int k1, double value)
+{
+  int d[3];
+  img->GetDimensions(d);
+  const bool cells = img->GetCellData()->GetScalars() != nullptr;
+  const int nx = d[0] - cells, ny = d[1] - cells;
+  for (int k = k0; k <= k1; ++k)
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+        Labels(img)->SetComponent(i + nx * (j + ny * k), 0, value);
+}
+
+struct Result
+{
+  vtkSmartPointer<vtkPolyData> Mesh;
+  std::vector<mm::LabelSurfaceStats> Stats;
+};
+
+Result Analyze(vtkPolyData* mesh)
+{
+  Result r;
+  r.Mesh = mesh;
+  std::vector<double> pts(3 * mesh->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+    mesh->GetPoint(p, &pts[3 * p]);
+  std::vector<int64_t> tris, pairs;
+  vtkDataArray* bl = mesh->GetCellData()->GetArray("BoundaryLabels");
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkIdType c = 0;
+  for (mesh->GetPolys()->InitTraversal(); mesh->GetPolys()->GetNextCell(n, ids); ++c)
+  {
+    tris.insert(tris.end(), ids, ids + 3);
+    pairs.push_back(static_cast<int64_t>(bl->GetComponent(c, 0)));
+    pairs.push_back(static_cast<int64_t>(bl->GetComponent(c, 1)));
+  }
+  r.Stats = mm::AnalyzeLabelSurfaces(pts.data(), mesh->GetNumberOfPoints(), tris.data(),
+    static_cast<int64_t>(pairs.size() / 2), pairs.data(), 0);
+  return r;
+}
+
+bool AllClosed(const Result& r)
+{
+  bool ok = !r.Stats.empty();
+  for (const auto& s : r.Stats)
+    ok = ok && s.ClosedManifold() && s.Oriented && s.Volume > 0;
+  return ok;
+}
+
+Result Run(vtkDataObject* input, Messages* msgs, vtkMultiMaterialDualContouring* f = nullptr)
+{
+  vtkNew<vtkMultiMaterialDualContouring> local;
+  if (!f)
+    f = local;
+  f->AddObserver(vtkCommand::ErrorEvent, msgs);
+  f->AddObserver(vtkCommand::WarningEvent, msgs);
+  f->AddObserver(vtkCommand::ProgressEvent, msgs);
+  f->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, msgs);
+  f->SetInputDataObject(input);
+  f->Update();
+  return Analyze(f->GetOutput());
+}
+
+void BadInput()
+{
+  vtkNew<Messages> m;
+  {
+    vtkNew<vtkPolyData> notImage;
+    auto r = Run(notImage, m);
+    EXPECT(m->Errors.find("needs a vtkImageData") != std::string::npos, "%s", m->Errors.c_str());
+    EXPECT(r.Mesh->GetNumberOfCells() == 0, "not an image: output not empty");
+  }
+  {
+    m->Clear();
+    vtkNew<vtkImageData> img;
+    img->SetDimensions(4, 4, 4);
+    auto r = Run(img, m);
+    EXPECT(m->Errors.find("no label array") != std::string::npos, "%s", m->Errors.c_str());
+    EXPECT(r.Mesh->GetNumberOfCells() == 0, "no scalars: output not empty");
+  }
+  {
+    m->Clear();
+    auto img = Image<vtkFloatArray>(4, 4, 4);
+    Box(img, 1, 2, 1, 2, 1, 2, 2.5);
+    const vtkMTimeType before = Labels(img)->GetMTime();
+    auto r = Run(img, m);
+    EXPECT(m->Errors.find("fractional") != std::string::npos, "%s", m->Errors.c_str());
+    EXPECT(r.Mesh->GetNumberOfCells() == 0, "fractional: output not empty");
+    EXPECT(Labels(img)->GetMTime() == before && Labels(img)->GetComponent(21, 0) == 2.5,
+      "input modified");
+  }
+  {
+    m->Clear();
+    vtkNew<vtkImageData> img;
+    img->SetExtent(0, -1, 0, -1, 0, -1);
+    vtkNew<vtkIntArray> a;
+    img->GetPointData()->SetScalars(a);
+    auto r = Run(img, m);
+    EXPECT(m->Errors.find("empty extent") != std::string::npos, "%s", m->Errors.c_str());
+  }
+  {
+    m->Clear();
+    auto img = Image<vtkIntArray>(6, 6, 1);
+    Box(img, 1, 3, 1, 3, 0, 0, 1);
+    auto r = Run(img, m);
+    EXPECT(m->Errors.find("one voxel thick along Z") != std::string::npos, "%s", m->Errors.c_str());
+    EXPECT(r.Mesh->GetNumberOfCells() == 0, "thin: output not empty");
+  }
+  {
+    m->Clear();
+    auto img = Image<vtkIntArray>(5, 5, 5);
+    Box(img, 1, 3, 1, 3, 1, 3, 3);
+    vtkNew<vtkMultiMaterialDualContouring> f;
+    f->AddLabel(3);
+    f->AddLabel(99);
+    auto r = Run(img, m, f);
+    EXPECT(m->Warnings.find("99 does not occur") != std::string::npos, "%s", m->Warnings.c_str());
+    EXPECT(m->Errors.empty() && AllClosed(r), "absent label: %s", m->Errors.c_str());
+  }
+  {
+    m->Clear();
+    auto img = Image<vtkIntArray>(5, 5, 5);
+    auto r = Run(img, m);
+    EXPECT(m->Errors.empty() && m->Warnings.empty(), "all background: %s", m->Errors.c_str());
+    EXPECT(r.Mesh->GetNumberOfCells() == 0 && r.Mesh->GetNumberOfPoints() == 0, "not empty");
+    EXPECT(r.Mesh->GetCellData()->GetArray("BoundaryLabels") != nullptr, "no BoundaryLabels");
+  }
+  {
+    m->Clear();
+    vtkNew<vtkImageData> img;
+    img->SetDimensions(4, 4, 4);
+    vtkNew<vtkDoubleArray> a;
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(64);
+    a->Fill(0);
+    img->GetPointData()->SetScalars(a);
+    Run(img, m);
+    EXPECT(m->Errors.find("3 components") != std::string::npos, "%s", m->Errors.c_str());
+  }
+}
+
+void LabelTypes()
+{
+  vtkNew<Messages> m;
+  {
+    // Negative labels; short array type kept.
+    auto img = Image<vtkShortArray>(8, 8, 8);
+    Box(img, 1, 3, 1, 6, 1, 6, -5);
+    Box(img, 4, 6, 1, 6, 1, 6, 7);
+    auto r = Run(img, m);
+    EXPECT(AllClosed(r) && r.Stats.size() == 2 && r.Stats[0].Label == -5 && r.Stats[1].Label == 7,
+      "negative labels");
+    EXPECT(r.Mesh->GetCellData()->GetArray("BoundaryLabels")->GetDataType() == VTK_SHORT, "type");
+  }
+  {
+    // 64-bit labels above 2^32 survive exactly.
+    const int64_t big = (int64_t(1) << 40) + 3;
+    auto img = Image<vtkTypeInt64Array>(8, 8, 8);
+    Box(img, 1, 3, 1, 6, 1, 6, static_cast<double>(big));
+    Box(img, 4, 6, 1, 6, 1, 6, static_cast<double>(big + 2));
+    auto r = Run(img, m);
+    auto* bl = vtkTypeInt64Array::SafeDownCast(r.Mesh->GetCellData()->GetArray("BoundaryLabels"));
+    bool exact = bl != nullptr;
+    for (vtkIdType t = 0; bl && t < bl->GetNumberOfTuples(); ++t)
+      exact = exact && (bl->GetValue(2 * t) == big || bl->GetValue(2 * t) == big + 2);
+    EXPECT(AllClosed(r) && exact, "64-bit labels");
+  }
+  {
+    // Float labels holding whole numbers are labels; output as int64.
+    auto img = Image<vtkFloatArray>(6, 6, 6);
+    Box(img, 1, 4, 1, 4, 1, 4, 4);
+    auto r = Run(img, m);
+    EXPECT(m->Errors.empty() && AllClosed(r), "float labels");
+    EXPECT(
+      r.Mesh->GetCellData()->GetArray("BoundaryLabels")->GetDataType() == VTK_TYPE_INT64, "type");
+  }
+}
+
+void Placement()
+{
+  vtkNew<Messages> m;
+  for (int cells = 0; cells < 2; ++cells)
+  {
+    auto img = Image<vtkUnsignedCharArray>(7, 8, 9, cells != 0);
+    img->SetOrigin(10, -20, 5);
+    img->SetSpacing(0.5, 1.0, 2.0);
+    img->SetDirectionMatrix(0, -1, 0, 1, 0, 0, 0, 0, 1); // 90 degrees about z
+    Box(img, 2, 2, 3, 3, 4, 4, 1);                       // one voxel
+    auto r = Run(img, m);
+    EXPECT(AllClosed(r) && r.Mesh->GetNumberOfPoints() == 8, "placement %d", cells);
+    double c[3] = { 0, 0, 0 }, x[3];
+    for (vtkIdType p = 0; p < r.Mesh->GetNumberOfPoints(); ++p)
+    {
+      r.Mesh->GetPoint(p, x);
+      for (int a = 0; a < 3; ++a)
+        c[a] += x[a] / 8.0;
+    }
+    double expected[3];
+    const double o = cells ? 0.5 : 0.0; // cell labels sit at cell centres
+    img->TransformContinuousIndexToPhysicalPoint(2 + o, 3 + o, 4 + o, expected);
+    const double err =
+      std::fabs(c[0] - expected[0]) + std::fabs(c[1] - expected[1]) + std::fabs(c[2] - expected[2]);
+    EXPECT(err < 1e-5, "centroid (%g %g %g) expected (%g %g %g)", c[0], c[1], c[2], expected[0],
+      expected[1], expected[2]);
+    // A voxel becomes a box of 1/3 of the spacing: volume 1/27 of a voxel's.
+    EXPECT(std::fabs(r.Stats[0].Volume - 1.0 / 27.0) < 1e-5, "volume %g", r.Stats[0].Volume);
+  }
+}
+
+void IsoValue()
+{
+  vtkNew<Messages> m;
+  const int n = 40;
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(n, n, n);
+  img->SetSpacing(0.5, 0.5, 0.5);
+  vtkNew<vtkFloatArray> a;
+  a->SetName("field");
+  a->SetNumberOfValues(n * n * n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const double x = i - 19.3, y = j - 19.6, z = k - 19.1;
+        a->SetValue(
+          i + n * (j + n * k), static_cast<float>(20.0 - std::sqrt(x * x + y * y + z * z)));
+      }
+  img->GetPointData()->SetScalars(a);
+  vtkNew<vtkMultiMaterialDualContouring> f;
+  f->SetContourMode(vtkMultiMaterialDualContouring::ISO_VALUE);
+  f->SetIsoValue(8.0); // radius 12 voxels = 6 world units
+  auto r = Run(img, m, f);
+  const double expected = 4.0 / 3.0 * M_PI * 216.0;
+  EXPECT(AllClosed(r) && r.Stats.size() == 1 && r.Stats[0].EulerCharacteristic == 2, "iso sphere");
+  EXPECT(std::fabs(r.Stats[0].Volume / expected - 1) < 0.02, "iso volume %g vs %g",
+    r.Stats[0].Volume, expected);
+  std::printf("iso sphere: volume %.2f (exact %.2f), %lld triangles\n", r.Stats[0].Volume, expected,
+    (long long)r.Stats[0].Triangles);
+  // A sphere cut by the image border: padded, it closes.
+  f->SetIsoValue(-2.0); // radius 22 voxels > half the image
+  r = Run(img, m, f);
+  EXPECT(AllClosed(r), "iso sphere cut by the border");
+}
+
+void PaddingProgressAbort()
+{
+  vtkNew<Messages> m;
+  auto img = Image<vtkIntArray>(30, 30, 30);
+  Box(img, 0, 14, 0, 29, 0, 29, 1);
+  Box(img, 15, 29, 0, 29, 0, 14, 2);
+  Box(img, 10, 20, 10, 20, 10, 20, 3);
+  auto r = Run(img, m);
+  EXPECT(AllClosed(r) && r.Stats.size() == 3, "padded");
+  EXPECT(m->Progress >= 10 && m->Monotone && m->LastProgress == 1.0, "progress events %d last %g",
+    m->Progress, m->LastProgress);
+  vtkNew<vtkMultiMaterialDualContouring> f;
+  f->SetPadBoundary(false);
+  r = Run(img, m, f);
+  bool open = false;
+  for (const auto& s : r.Stats)
+    open = open || s.BoundaryEdges > 0;
+  EXPECT(open, "no padding: surfaces touching the border must be open");
+  // Abort part-way: empty output, no error.
+  m->Clear();
+  m->AbortAt = 0.3;
+  vtkNew<vtkMultiMaterialDualContouring> g;
+  r = Run(img, m, g);
+  EXPECT(r.Mesh->GetNumberOfCells() == 0 && m->MaxBelowOne < 0.6, "abort: %lld cells, progress %g",
+    (long long)r.Mesh->GetNumberOfCells(), m->MaxBelowOne);
+  EXPECT(m->Errors.empty(), "abort: %s", m->Errors.c_str());
+  // QEF placement and boundary smoothing keep the topology.
+  for (int mode = 0; mode < 2; ++mode)
+  {
+    vtkNew<Messages> mm2;
+    vtkNew<vtkMultiMaterialDualContouring> h;
+    h->SetVertexPlacement(
+      mode == 0 ? vtkMultiMaterialDualContouring::QEF : vtkMultiMaterialDualContouring::MASS_POINT);
+    h->SetBoundarySmoothing(mode == 1);
+    auto rr = Run(img, mm2, h);
+    EXPECT(AllClosed(rr) && rr.Stats.size() == 3, "mode %d", mode);
+  }
+}
+
+void CheckAndExtract()
+{
+  auto img = Image<vtkIntArray>(12, 12, 6);
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 12; ++j)
+      for (int i = 0; i < 12; ++i)
+        Labels(img)->SetComponent(i + 12 * (j + 12 * k), 0, 1 + (i >= 6) + 2 * (j >= 6));
+  vtkNew<vtkMultiMaterialDualContouring> dc;
+  dc->SetInputData(img);
+  vtkNew<vtkMaterialMeshCheck> check;
+  check->SetInputConnection(dc->GetOutputPort());
+  check->Update();
+  vtkTable* t = check->GetOutput();
+  EXPECT(t->GetNumberOfRows() == 4, "rows %lld", (long long)t->GetNumberOfRows());
+  for (vtkIdType r = 0; r < t->GetNumberOfRows(); ++r)
+  {
+    EXPECT(t->GetValueByName(r, "Label").ToInt() == r + 1, "label");
+    EXPECT(t->GetValueByName(r, "BoundaryEdges").ToInt() == 0 &&
+        t->GetValueByName(r, "NonManifoldEdges").ToInt() == 0 &&
+        t->GetValueByName(r, "NonManifoldVertices").ToInt() == 0 &&
+        t->GetValueByName(r, "Oriented").ToInt() == 1 &&
+        t->GetValueByName(r, "EulerCharacteristic").ToInt() == 2 &&
+        t->GetValueByName(r, "Genus").ToDouble() == 0 &&
+        t->GetValueByName(r, "Volume").ToDouble() > 100,
+      "row %lld", (long long)r);
+  }
+  vtkNew<vtkExtractMaterialSurfaces> ex;
+  ex->SetInputConnection(dc->GetOutputPort());
+  ex->Update();
+  vtkMultiBlockDataSet* mb = ex->GetOutput();
+  EXPECT(mb->GetNumberOfBlocks() == 4, "blocks %u", mb->GetNumberOfBlocks());
+  for (unsigned b = 0; b < mb->GetNumberOfBlocks(); ++b)
+  {
+    auto* block = vtkPolyData::SafeDownCast(mb->GetBlock(b));
+    const char* name = mb->GetMetaData(b)->Get(vtkCompositeDataSet::NAME());
+    EXPECT(
+      block && name && std::string(name) == "Label " + std::to_string(b + 1), "block %u name", b);
+    auto r = Analyze(block);
+    bool found = false;
+    for (const auto& s : r.Stats)
+      if (s.Label == int64_t(b + 1))
+        found = s.ClosedManifold() && s.Oriented && s.Volume > 100 &&
+          s.Triangles == block->GetNumberOfCells();
+    EXPECT(found, "block %u closed outward", b);
+    bool first = true;
+    auto* bl = block->GetCellData()->GetArray("BoundaryLabels");
+    for (vtkIdType c = 0; c < bl->GetNumberOfTuples(); ++c)
+      first = first && bl->GetComponent(c, 0) == b + 1;
+    EXPECT(first, "block %u labels reordered to (L, neighbour)", b);
+  }
+  ex->AddLabel(2);
+  ex->Update();
+  EXPECT(ex->GetOutput()->GetNumberOfBlocks() == 1, "one chosen label");
+  // Bad input for the check.
+  vtkNew<Messages> m;
+  vtkNew<vtkPolyData> bare;
+  vtkNew<vtkMaterialMeshCheck> c2;
+  c2->AddObserver(vtkCommand::ErrorEvent, m);
+  c2->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, m);
+  c2->SetInputData(bare);
+  c2->Update();
+  EXPECT(
+    m->Errors.find("no cell array 'BoundaryLabels'") != std::string::npos, "%s", m->Errors.c_str());
+  m->Clear();
+  vtkNew<vtkPolyData> one;
+  vtkNew<vtkIntArray> bl;
+  bl->SetName("BoundaryLabels");
+  one->GetCellData()->AddArray(bl);
+  c2->SetInputData(one);
+  c2->Update();
+  EXPECT(m->Errors.find("1 component") != std::string::npos, "%s", m->Errors.c_str());
+}
+}
+
+int main()
+{
+  BadInput();
+  LabelTypes();
+  Placement();
+  IsoValue();
+  PaddingProgressAbort();
+  CheckAndExtract();
+  std::printf("%d failures\n", failures);
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}

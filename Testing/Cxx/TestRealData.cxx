@@ -1,0 +1,210 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Real label maps from ../shared/data (skipped, exit 77, when absent): every label closed,
+// 2-manifold and outward oriented, no duplicate triangles (interfaces are shared once), and
+// each label's enclosed volume close to its voxel volume. Usage: TestRealData <data dir>.
+#include "mmMeshCheck.h"
+#include "vtkMultiMaterialDualContouring.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkMetaImageReader.h>
+#include <vtkNIFTIImageReader.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace
+{
+int failures = 0;
+
+vtkSmartPointer<vtkImageData> Read(const std::string& path)
+{
+  vtkSmartPointer<vtkImageData> out;
+  if (path.find(".nii") != std::string::npos)
+  {
+    vtkNew<vtkNIFTIImageReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    out = r->GetOutput();
+  }
+  else
+  {
+    vtkNew<vtkMetaImageReader> r;
+    r->SetFileName(path.c_str());
+    r->Update();
+    out = r->GetOutput();
+  }
+  return out;
+}
+
+struct Case
+{
+  const char* File;
+  const char* What;
+  int Mode;          // 0 labels, 1 iso
+  double Iso;        // iso value
+  int64_t MinVoxels; // volume check for labels with at least this many voxels
+  double Tolerance;  // relative volume tolerance
+};
+
+void RunCase(const std::string& dir, const Case& c)
+{
+  const std::string path = dir + "/" + c.File;
+  if (!vtksys::SystemTools::FileExists(path))
+  {
+    std::printf("%-28s skipped (no %s)\n", c.What, path.c_str());
+    return;
+  }
+  auto img = Read(path);
+  vtkDataArray* labels = img->GetPointData()->GetScalars();
+  const double* sp = img->GetSpacing();
+  const double voxel = sp[0] * sp[1] * sp[2];
+  std::map<int64_t, int64_t> voxels;
+  if (c.Mode == 0)
+  {
+    for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
+      ++voxels[static_cast<int64_t>(labels->GetComponent(i, 0))];
+    voxels.erase(0);
+  }
+  vtkNew<vtkMultiMaterialDualContouring> f;
+  f->SetInputData(img);
+  if (c.Mode == 1)
+  {
+    f->SetContourMode(vtkMultiMaterialDualContouring::ISO_VALUE);
+    f->SetIsoValue(c.Iso);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  f->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  vtkPolyData* mesh = f->GetOutput();
+  std::vector<float> pts(3 * mesh->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    mesh->GetPoint(p, x);
+    for (int a = 0; a < 3; ++a)
+      pts[3 * p + a] = static_cast<float>(x[a]);
+  }
+  std::vector<int64_t> tris, pairs;
+  vtkDataArray* bl = mesh->GetCellData()->GetArray("BoundaryLabels");
+  vtkIdType n;
+  const vtkIdType* ids;
+  vtkIdType cell = 0;
+  for (mesh->GetPolys()->InitTraversal(); mesh->GetPolys()->GetNextCell(n, ids); ++cell)
+  {
+    tris.insert(tris.end(), ids, ids + 3);
+    pairs.push_back(static_cast<int64_t>(bl->GetComponent(cell, 0)));
+    pairs.push_back(static_cast<int64_t>(bl->GetComponent(cell, 1)));
+  }
+  const int64_t nt = static_cast<int64_t>(pairs.size() / 2);
+  const auto stats = mm::AnalyzeLabelSurfaces(
+    pts.data(), mesh->GetNumberOfPoints(), tris.data(), nt, pairs.data(), 0);
+  const int64_t dup = mm::CountDuplicateTriangles(tris.data(), nt);
+  int bad = 0, checkedVolumes = 0, poor = 0;
+  double worst = 0, worstSmall = 0, worstDepth = 0;
+  const double h = std::cbrt(voxel);
+  for (const auto& s : stats)
+  {
+    if (!(s.ClosedManifold() && s.Oriented && s.Volume > 0))
+    {
+      std::printf("  label %lld: boundary %lld, non-manifold edges %lld, vertices %lld, "
+                  "misoriented %lld, volume %g\n",
+        (long long)s.Label, (long long)s.BoundaryEdges, (long long)s.NonManifoldEdges,
+        (long long)s.NonManifoldVertices, (long long)s.MisorientedEdges, s.Volume);
+      ++bad;
+    }
+    poor += static_cast<int>(s.PoorTriangles);
+    if (c.Mode == 0)
+    {
+      const double expected = voxels[s.Label] * voxel;
+      const double err = std::fabs(s.Volume - expected) / expected;
+      // The mean depth by which the surface departs from the voxel boundary, in voxels:
+      // volume difference per unit area. Thin structures have large relative volume errors
+      // with a small depth; the depth must stay below a third of a voxel for every label of 100+
+      // voxels.
+      const double depth = std::fabs(s.Volume - expected) / (s.Area * h);
+      if (voxels[s.Label] >= 100)
+        worstDepth = std::max(worstDepth, depth);
+      if (depth > 0.34 && voxels[s.Label] >= 100)
+      {
+        std::printf("  label %lld: volume %.1f vs %.1f: mean depth %.2f voxel\n",
+          (long long)s.Label, s.Volume, expected, depth);
+        ++bad;
+      }
+      // Compact labels (volume / area above 2 voxels) must match within the tolerance.
+      if (voxels[s.Label] >= c.MinVoxels && s.Volume / s.Area > 2 * h)
+      {
+        ++checkedVolumes;
+        worst = std::max(worst, err);
+        if (err > c.Tolerance)
+        {
+          std::printf("  label %lld: volume %.1f vs %lld voxels (%.1f): %.1f %%\n",
+            (long long)s.Label, s.Volume, (long long)voxels[s.Label], expected, 100 * err);
+          ++bad;
+        }
+      }
+      else
+      {
+        worstSmall = std::max(worstSmall, err);
+      }
+    }
+  }
+  if (c.Mode == 0 && stats.size() != voxels.size())
+  {
+    std::printf("  %zu surfaces for %zu labels\n", stats.size(), voxels.size());
+    ++bad;
+  }
+  if (dup)
+  {
+    std::printf("  %lld duplicate triangles\n", (long long)dup);
+    ++bad;
+  }
+  std::printf("%-28s %3zu labels, %9lld triangles, %8lld points, %.3f s, %d not closed-manifold-"
+              "oriented, duplicates %lld, poor %d, worst volume error %.2f %% (%d labels >= %lld "
+              "voxels), smaller or thin labels %.1f %%, worst depth %.3f voxel\n",
+    c.What, stats.size(), (long long)nt, (long long)mesh->GetNumberOfPoints(), seconds, bad,
+    (long long)dup, poor, 100 * worst, checkedVolumes, (long long)c.MinVoxels, 100 * worstSmall,
+    worstDepth);
+  failures += bad;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const std::string dir = argc > 1 ? argv[1] : "../shared/data";
+  if (!vtksys::SystemTools::FileIsDirectory(dir))
+  {
+    std::printf("no data folder %s: skipped\n", dir.c_str());
+    return 77;
+  }
+  const Case cases[] = {
+    { "brain_cit168_subcortical/CIT168_maxprob_thr25_on_T1w_grid.mha", "CIT168 (32 nuclei)", 0, 0,
+      500, 0.05 },
+    { "ct_abdomen_totalsegmentator/example_seg_fast_force_split.nii.gz", "TotalSegmentator (61)", 0,
+      0, 1000, 0.05 },
+    { "ct_abdomen_totalsegmentator/example_seg.nii.gz", "TotalSegmentator slab (41)", 0, 0, 1000,
+      0.06 },
+    { "brain_colin27_aal/aal.nii.gz", "AAL (116 regions)", 0, 0, 2000, 0.05 },
+    { "frog_tissue_labels/frogtissue.mhd", "frog (25 values)", 0, 0, 5000, 0.05 },
+    { "stanford_dragon_decimated/dragon_binary_h1.mha", "voxelized dragon", 0, 0, 1000, 0.02 },
+    { "head_ct_mr_vtk_classic/headsq.mha", "headsq CT skin (iso 500)", 1, 500, 0, 0 },
+    { "head_ct_mr_vtk_classic/headsq.mha", "headsq CT bone (iso 1150)", 1, 1150, 0, 0 },
+  };
+  for (const auto& c : cases)
+    RunCase(dir, c);
+  std::printf("%d failures\n", failures);
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}
