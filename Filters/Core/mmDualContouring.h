@@ -162,6 +162,7 @@ private:
   Placement Place = Placement::MassPoint;
   int64_t Nx = 0, Ny = 0, Nz = 0, CubeRowsY = 0, NumRows = 0;
   std::vector<int64_t> RowStart;
+  std::vector<uint8_t> PointRowUniform; // point row (j,k) holds a single label
   std::vector<Cube> Cubes;
   std::vector<int64_t> VertOffset, TriOffset, ExtraOffset;
   int64_t NumCubeVerts = 0, NumExtra = 0, NumTris = 0;
@@ -184,16 +185,42 @@ private:
   {
     return i >= r[0] && i <= r[1] && j >= r[2] && j <= r[3] && k >= r[4] && k <= r[5];
   }
-  int64_t Find(int i, int j, int k) const;
+  // Cursors over the active cubes of rows (j-1|j, k-1|k) while a row is walked in x order:
+  // every ring of a cube's own crossing edges uses cubes at offsets in {-1,0}^3 only.
+  struct Neighbours
+  {
+    const Cube* Base = nullptr;
+    const Cube* P[2][2] = { { nullptr, nullptr }, { nullptr, nullptr } };
+    const Cube* E[2][2] = { { nullptr, nullptr }, { nullptr, nullptr } };
+    void Seek(int i)
+    {
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b)
+          while (P[a][b] < E[a][b] && P[a][b]->X < i - 1)
+            ++P[a][b];
+    }
+    /// Active-cube index of (i+di, j+dj, k+dk), di,dj,dk in {-1,0}; -1 if inactive.
+    int64_t At(int x, int dj, int dk) const
+    {
+      const Cube* p = P[dj + 1][dk + 1];
+      const Cube* e = E[dj + 1][dk + 1];
+      for (; p < e && p->X <= x; ++p)
+        if (p->X == x)
+          return p - Base;
+      return -1;
+    }
+  };
+  Neighbours RowNeighbours(int64_t j, int64_t k) const;
   bool RunChunked(int64_t n, double p0, double p1, ProgressSink* progress,
     const std::function<void(int64_t, int64_t)>& fn);
   void ClassifyRow(int64_t row, bool fill, int64_t& count);
-  void CountCube(int64_t c, int i, int j, int k, int64_t& tris, int64_t& extra) const;
+  void CountCube(
+    const Neighbours& nb, int64_t c, int i, int j, int k, int64_t& tris, int64_t& extra) const;
   // Rings: return the number of cells (0 if the polygon is not emitted here).
-  int GridEdgeRing(int i, int j, int k, int axis, Ring* ring) const;
+  int GridEdgeRing(const Neighbours& nb, int i, int j, int k, int axis, Ring* ring) const;
   int InteriorEdgeRing(int64_t c, int i, int j, int k, int corner, Ring* ring) const;
   int DiagonalRing(
-    int64_t c, int i, int j, int k, int axis, int diagA, int diagB, Ring* ring) const;
+    int64_t c, int64_t rc, int i, int j, int k, int axis, int diagA, int diagB, Ring* ring) const;
   void AddCubeCells(int64_t c, int i, int j, int k, const int* corners, int nCorners,
     const double P[3], const double axisU[3], const double axisW[3], Ring* ring) const;
   double CentreWeight(int i, int j, int k) const;

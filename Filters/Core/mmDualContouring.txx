@@ -230,17 +230,24 @@ T DualContouring<T>::CentreLabel(const LabelGrid<T>& g, int i, int j, int k)
 
 //------------------------------------------------------------------------------
 template <typename T>
-int64_t DualContouring<T>::Find(int i, int j, int k) const
+typename DualContouring<T>::Neighbours DualContouring<T>::RowNeighbours(int64_t j, int64_t k) const
 {
-  if (i < 0 || j < 0 || k < 0 || i >= this->Nx - 1 || j >= this->Ny - 1 || k >= this->Nz - 1)
-  {
-    return -1;
-  }
-  const int64_t row = j + this->CubeRowsY * k;
-  const Cube* b = this->Cubes.data() + this->RowStart[row];
-  const Cube* e = this->Cubes.data() + this->RowStart[row + 1];
-  const Cube* it = std::lower_bound(b, e, i, [](const Cube& cube, int x) { return cube.X < x; });
-  return (it != e && it->X == i) ? (it - this->Cubes.data()) : -1;
+  Neighbours nb;
+  nb.Base = this->Cubes.data();
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b)
+    {
+      const int64_t jj = j - 1 + a, kk = k - 1 + b;
+      if (jj < 0 || kk < 0)
+      {
+        nb.P[a][b] = nb.E[a][b] = nb.Base;
+        continue;
+      }
+      const int64_t row = jj + this->CubeRowsY * kk;
+      nb.P[a][b] = nb.Base + this->RowStart[row];
+      nb.E[a][b] = nb.Base + this->RowStart[row + 1];
+    }
+  return nb;
 }
 
 //------------------------------------------------------------------------------
@@ -270,6 +277,13 @@ void DualContouring<T>::ClassifyRow(int64_t row, bool fill, int64_t& count)
   const T* r10 = r00 + this->Nx;
   const T* r01 = r00 + this->Nx * this->Ny;
   const T* r11 = r01 + this->Nx;
+  const uint8_t* uni = this->PointRowUniform.data();
+  if (uni[j + this->Ny * k] && uni[j + 1 + this->Ny * k] && uni[j + this->Ny * (k + 1)] &&
+    uni[j + 1 + this->Ny * (k + 1)] && r00[0] == r10[0] && r00[0] == r01[0] && r00[0] == r11[0])
+  {
+    count = 0; // four constant point rows of one label: no active cube
+    return;
+  }
   const int64_t n = this->Nx - 1;
   Cube* out = fill ? this->Cubes.data() + this->RowStart[row] : nullptr;
   int64_t found = 0;
@@ -334,6 +348,24 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, Pro
   this->CubeRowsY = this->Ny - 1;
   this->NumRows = (this->Ny - 1) * (this->Nz - 1);
 
+  // Pass 0: which point rows hold a single label (most rows of a label map do).
+  this->PointRowUniform.assign(this->Ny * this->Nz, 0);
+  vtkSMPTools::For(0, this->Ny * this->Nz,
+    [&](int64_t b, int64_t e)
+    {
+      for (int64_t r = b; r < e; ++r)
+      {
+        const T* row = this->G.Labels + this->Nx * r;
+        const T v = row[0];
+        bool same = true;
+        for (int64_t i = 1; i < this->Nx; ++i)
+        {
+          same &= row[i] == v;
+        }
+        this->PointRowUniform[r] = same ? 1 : 0;
+      }
+    });
+
   // Pass 1: active cubes per row, then their classification.
   std::vector<int64_t> counts(this->NumRows + 1, 0);
   if (!RunChunked(this->NumRows, 0.0, 0.15, progress,
@@ -381,6 +413,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, Pro
           {
             const int j = static_cast<int>(r % this->CubeRowsY),
                       k = static_cast<int>(r / this->CubeRowsY);
+            Neighbours nb = RowNeighbours(j, k);
             for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
             {
               const Cube& cube = this->Cubes[c];
@@ -388,7 +421,8 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, Pro
               if (InRange(this->G.Owned, cube.X, j, k) && InRange(this->G.Valid, cube.X, j, k))
               {
                 int64_t tris = 0, extra = 0;
-                CountCube(c, cube.X, j, k, tris, extra);
+                nb.Seek(cube.X);
+                CountCube(nb, c, cube.X, j, k, tris, extra);
                 this->TriOffset[c] = tris;
                 this->ExtraOffset[c] = extra;
               }
@@ -516,7 +550,8 @@ inline void SortRing(int n, int64_t* ids, double* angle)
 
 //------------------------------------------------------------------------------
 template <typename T>
-int DualContouring<T>::GridEdgeRing(int i, int j, int k, int axis, Ring* ring) const
+int DualContouring<T>::GridEdgeRing(
+  const Neighbours& nb, int i, int j, int k, int axis, Ring* ring) const
 {
   int e[3] = { 0, 0, 0 };
   e[axis] = 1;
@@ -543,7 +578,7 @@ int DualContouring<T>::GridEdgeRing(int i, int j, int k, int axis, Ring* ring) c
     {
       return 0;
     }
-    cells[q] = Find(idx[0], idx[1], idx[2]);
+    cells[q] = nb.At(idx[0], idx[1] - j, idx[2] - k);
     if (cells[q] < 0)
     {
       return 0; // cannot happen for a crossing edge inside the block
@@ -623,16 +658,11 @@ int DualContouring<T>::InteriorEdgeRing(
 //------------------------------------------------------------------------------
 template <typename T>
 int DualContouring<T>::DiagonalRing(
-  int64_t c, int i, int j, int k, int axis, int diagA, int diagB, Ring* ring) const
+  int64_t c, int64_t rc, int i, int j, int k, int axis, int diagA, int diagB, Ring* ring) const
 {
   int r[3] = { i, j, k };
   r[axis] -= 1;
-  if (!InRange(this->G.Valid, r[0], r[1], r[2]))
-  {
-    return 0;
-  }
-  const int64_t rc = Find(r[0], r[1], r[2]);
-  if (rc < 0)
+  if (rc < 0 || !InRange(this->G.Valid, r[0], r[1], r[2]))
   {
     return 0;
   }
@@ -665,7 +695,7 @@ int DualContouring<T>::DiagonalRing(
 //------------------------------------------------------------------------------
 template <typename T>
 void DualContouring<T>::CountCube(
-  int64_t c, int i, int j, int k, int64_t& tris, int64_t& extra) const
+  const Neighbours& nb, int64_t c, int i, int j, int k, int64_t& tris, int64_t& extra) const
 {
   auto add = [&](int n)
   {
@@ -685,7 +715,7 @@ void DualContouring<T>::CountCube(
   };
   for (int axis = 0; axis < 3; ++axis)
   {
-    add(GridEdgeRing(i, j, k, axis, nullptr));
+    add(GridEdgeRing(nb, i, j, k, axis, nullptr));
   }
   const Cube& cube = this->Cubes[c];
   if (cube.Kind == 2)
@@ -701,6 +731,12 @@ void DualContouring<T>::CountCube(
   }
   for (int axis = 0; axis < 3; ++axis)
   {
+    // The face diagonal matters only next to a decomposed cube.
+    const int64_t rc = nb.At(i - (axis == 0), -(axis == 1), -(axis == 2));
+    if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
+    {
+      continue;
+    }
     const int face = 2 * axis;
     const int diag = FaceDiagonal(this->G, i, j, k, face);
     const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
@@ -709,14 +745,7 @@ void DualContouring<T>::CountCube(
     {
       continue;
     }
-    int r[3] = { i, j, k };
-    r[axis] -= 1;
-    const int64_t rc = Find(r[0], r[1], r[2]);
-    if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
-    {
-      continue;
-    }
-    add(DiagonalRing(c, i, j, k, axis, a, b, nullptr));
+    add(DiagonalRing(c, rc, i, j, k, axis, a, b, nullptr));
   }
 }
 
@@ -896,6 +925,7 @@ int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris
     {
       const int j = static_cast<int>(r % this->CubeRowsY),
                 k = static_cast<int>(r / this->CubeRowsY);
+      Neighbours nb = RowNeighbours(j, k);
       for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
       {
         if (this->TriOffset[c + 1] == this->TriOffset[c])
@@ -904,6 +934,7 @@ int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris
         }
         const Cube& cube = this->Cubes[c];
         const int i = cube.X;
+        nb.Seek(i);
         int64_t tri = this->TriOffset[c];
         int64_t extra = this->NumCubeVerts + this->ExtraOffset[c];
         // Emit the polygon `ring` dual to the crossing edge P->Q (global index coordinates).
@@ -969,7 +1000,7 @@ int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris
         double P[3], Q[3];
         for (int axis = 0; axis < 3; ++axis)
         {
-          if (GridEdgeRing(i, j, k, axis, &ring) > 0)
+          if (GridEdgeRing(nb, i, j, k, axis, &ring) > 0)
           {
             int e[3] = { 0, 0, 0 };
             e[axis] = 1;
@@ -1007,6 +1038,11 @@ int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris
         }
         for (int axis = 0; axis < 3; ++axis)
         {
+          const int64_t rc = nb.At(i - (axis == 0), -(axis == 1), -(axis == 2));
+          if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
+          {
+            continue;
+          }
           const int face = 2 * axis;
           const int diag = FaceDiagonal(this->G, i, j, k, face);
           const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
@@ -1018,14 +1054,7 @@ int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris
           {
             continue;
           }
-          int rr[3] = { i, j, k };
-          rr[axis] -= 1;
-          const int64_t rc = Find(rr[0], rr[1], rr[2]);
-          if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
-          {
-            continue;
-          }
-          if (DiagonalRing(c, i, j, k, axis, a, b, &ring) == 0)
+          if (DiagonalRing(c, rc, i, j, k, axis, a, b, &ring) == 0)
           {
             continue;
           }
@@ -1047,6 +1076,22 @@ int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris
 
   // Drop points that no emitted triangle uses (piece mode, or no padding).
   int64_t numPts = this->NumCubeVerts + this->NumExtra;
+  bool full = true;
+  for (int a = 0; a < 3; ++a)
+  {
+    const int hi = this->G.Dims[a] - 2;
+    full = full && this->G.Owned[2 * a] <= 0 && this->G.Owned[2 * a + 1] >= hi &&
+      this->G.Valid[2 * a] <= 0 && this->G.Valid[2 * a + 1] >= hi;
+  }
+  if (full)
+  {
+    // Every active cell lies on an owned ring: nothing to compact.
+    if (progress)
+    {
+      progress->Report(1.0);
+    }
+    return numPts;
+  }
   std::vector<int64_t> map(numPts, -1);
   for (int64_t t = 0; t < 3 * this->NumTris; ++t)
   {

@@ -1,0 +1,4 @@
+# Benchmarks are built but not run by ctest; see BENCHMARKS.md for how to run them.
+add_executable(BenchmarkContouring BenchmarkContouring.cxx)
+target_link_libraries(BenchmarkContouring PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
+  VTK::CommonDataModel VTK::FiltersGeneral VTK::IOImage)
