@@ -394,11 +394,25 @@ int vtkMultiMaterialDualContouring::RequestData(
     return 0;
   }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
-  vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
   vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
   const char* requested = arrayInfo->Has(vtkDataObject::FIELD_NAME())
     ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
+  const int requestedAssociation = arrayInfo->Has(vtkDataObject::FIELD_ASSOCIATION())
+    ? arrayInfo->Get(vtkDataObject::FIELD_ASSOCIATION())
+    : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* array = nullptr;
+  if (requestedAssociation == vtkDataObject::FIELD_ASSOCIATION_POINTS ||
+    requestedAssociation == vtkDataObject::FIELD_ASSOCIATION_CELLS)
+  {
+    array = this->GetInputArrayToProcess(0, input, association);
+  }
+  else
+  {
+    // A selection an image cannot have (a table column, say, left over from a default that
+    // paraview.simple computed against the active source): use the image's scalars.
+    requested = nullptr;
+  }
   if (!array && requested && *requested)
   {
     vtkErrorMacro(<< "The input image has no point or cell array named '" << requested

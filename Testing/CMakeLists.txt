@@ -1,2 +1,3 @@
 add_subdirectory(Cxx)
 add_subdirectory(Benchmarks)
+add_subdirectory(Python)

@@ -37,7 +37,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkImageData"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="any" number_of_components="1"/>
+        <InputArrayDomain name="input_array" attribute_type="any-except-field" number_of_components="1"/>
         <Documentation>An image with a one-component label (or scalar) array.</Documentation>
       </InputProperty>
       <StringVectorProperty name="Scalars" label="Label Array"

@@ -1,0 +1,44 @@
+# pvpython / pvbatch / MPI / GUI tests. The plugin path is passed on the command line.
+set(plugin_file "$<TARGET_FILE:MultiMaterialMeshing>")
+set(data_dir "${PROJECT_SOURCE_DIR}/Testing/Data")
+set(here "${CMAKE_CURRENT_SOURCE_DIR}")
+set(xvfb_display 87)
+set(xvfb_pid "${CMAKE_CURRENT_BINARY_DIR}/xvfb.pid")
+
+find_program(MM_XVFB Xvfb)
+find_program(MM_MPIEXEC NAMES mpiexec mpirun)
+find_program(MM_PARAVIEW paraview)
+
+add_test(NAME Python.TestPvpython
+  COMMAND ParaView::pvpython --force-offscreen-rendering "${here}/TestPvpython.py" "${plugin_file}" "${data_dir}")
+set_tests_properties(Python.TestPvpython PROPERTIES TIMEOUT 300)
+
+if (MM_XVFB)
+  add_test(NAME Xvfb.Start COMMAND "${here}/xvfb_ctl.sh" start ${xvfb_display} "${xvfb_pid}")
+  add_test(NAME Xvfb.Stop COMMAND "${here}/xvfb_ctl.sh" stop ${xvfb_display} "${xvfb_pid}")
+  set_tests_properties(Xvfb.Start PROPERTIES FIXTURES_SETUP xvfb)
+  set_tests_properties(Xvfb.Stop PROPERTIES FIXTURES_CLEANUP xvfb)
+
+  # The README's main job, screenshot included.
+  add_test(NAME Python.RunSample
+    COMMAND ParaView::pvpython --force-offscreen-rendering "${here}/RunSample.py" "${plugin_file}"
+            "${data_dir}" "${CMAKE_BINARY_DIR}/sample-output")
+  set_tests_properties(Python.RunSample PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
+    ENVIRONMENT "DISPLAY=:${xvfb_display}" TIMEOUT 300)
+
+  if (MM_PARAVIEW)
+    add_test(NAME GUI.TestGUI COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUI.py")
+    set_tests_properties(GUI.TestGUI PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb TIMEOUT 180
+      ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/gui-screenshot.png")
+  endif ()
+endif ()
+
+if (MM_MPIEXEC)
+  foreach (np 2 3)
+    add_test(NAME MPI.TestMPI.np${np}
+      COMMAND "${MM_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${np}
+              $<TARGET_FILE:ParaView::pvbatch> "${here}/TestMPI.py" "${plugin_file}" "${data_dir}")
+    set_tests_properties(MPI.TestMPI.np${np} PROPERTIES PASS_REGULAR_EXPRESSION "MPI PASS"
+      FAIL_REGULAR_EXPRESSION "MPI FAIL;Traceback" TIMEOUT 300)
+  endforeach ()
+endif ()

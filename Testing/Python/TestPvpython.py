@@ -1,0 +1,68 @@
+"""pvpython test: the three filters through paraview.simple on the bundled CIT168 sample.
+
+Usage: pvpython TestPvpython.py <plugin .so> <Testing/Data>
+"""
+import os
+import sys
+
+from paraview.simple import *
+from paraview import servermanager as sm
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mmtesting import table_rows, bad_labels
+
+plugin, data = sys.argv[1], sys.argv[2]
+LoadPlugin(plugin, remote=False, ns=globals())
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+        print("FAIL:", what)
+
+
+labels = XMLImageDataReader(FileName=[os.path.join(data, "cit168_labels.vti")])
+dc = MultiMaterialDualContouring(Input=labels)
+dc.LabelArray = ["POINTS", "labels"]
+mesh = sm.Fetch(dc)
+check(mesh.GetNumberOfCells() > 50000, "triangles %d" % mesh.GetNumberOfCells())
+bl = vtk_to_numpy(mesh.GetCellData().GetArray("BoundaryLabels")).reshape(-1, 2)
+check(np.all((bl[:, 1] == 0) | (bl[:, 0] < bl[:, 1])) and np.all(bl[:, 0] != 0), "BoundaryLabels convention")
+check(mesh.GetPointData().GetArray("NodeTypes") is not None, "NodeTypes")
+b = mesh.GetBounds()
+check(-41 <= b[0] and b[1] <= 40 and -42 <= b[2] and b[3] <= 30 and -24 <= b[4] and b[5] <= 31,
+      "world bounds %s" % (b,))
+
+rows = table_rows(sm.Fetch(MaterialMeshCheck(Input=dc)))
+check(len(rows) == 32, "32 labels, got %d" % len(rows))
+check(not bad_labels(rows), "labels not closed/manifold/oriented: %s" % bad_labels(rows))
+stn = [r for r in rows if r["Label"] in (31, 32)]
+check(len(stn) == 2 and all(200 < r["Volume"] < 260 for r in stn), "STN volumes %s" % [r["Volume"] for r in stn])
+
+# Only the subthalamic nuclei and the globus pallidus interna.
+dc2 = MultiMaterialDualContouring(Input=labels, Labels=[31, 32, 11, 12])
+rows2 = table_rows(sm.Fetch(MaterialMeshCheck(Input=dc2)))
+check([int(r["Label"]) for r in rows2] == [11, 12, 31, 32], "selected labels %s" % [r["Label"] for r in rows2])
+check(not bad_labels(rows2), "selected labels not closed")
+
+ex = ExtractMaterialSurfaces(Input=dc2)
+mb = sm.Fetch(ex)
+names = [mb.GetMetaData(i).Get(mb.NAME()) for i in range(mb.GetNumberOfBlocks())]
+check(names == ["Label 11", "Label 12", "Label 31", "Label 32"], "block names %s" % names)
+
+# Iso-value mode on the T1w template, and the QEF / smoothing options.
+t1 = XMLImageDataReader(FileName=[os.path.join(data, "cit168_t1w.vti")])
+iso = MultiMaterialDualContouring(Input=t1, ContourMode="Iso-Value", IsoValue=120.0)
+iso.LabelArray = ["POINTS", "T1w"]
+rows3 = table_rows(sm.Fetch(MaterialMeshCheck(Input=iso)))
+check(len(rows3) == 1 and not bad_labels(rows3), "iso surface %s" % rows3)
+for props in ({"VertexPlacement": "QEF (clamped)"}, {"BoundarySmoothing": 1}, {"PadBoundary": 1}):
+    f = MultiMaterialDualContouring(Input=labels, **props)
+    r = table_rows(sm.Fetch(MaterialMeshCheck(Input=f)))
+    check(len(r) == 32 and not bad_labels(r), "option %s" % props)
+
+print("%d passed, %d failed" % (0 if failures else 1, len(failures)))
+sys.exit(1 if failures else 0)
