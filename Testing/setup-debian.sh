@@ -1,0 +1,23 @@
+#!/bin/bash
+# Install what a fresh Debian 12 machine lacks (skipped when present), then configure and build
+# the plugin. Sourced by run-sample.sh and run-tests.sh; BUILD_DIR defaults to ./build.
+set -euo pipefail
+SRC_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD_DIR="${BUILD_DIR:-$SRC_DIR/build}"
+packages=(paraview paraview-dev python3-paraview python3-numpy
+  libopenmpi-dev openmpi-bin libdouble-conversion-dev liblz4-dev libutfcpp-dev
+  cmake g++ make xvfb xauth x11-utils)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  echo "Installing: ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+cmake -S "$SRC_DIR" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DMM_SHARED_DATA_DIR="$SRC_DIR/../shared/data"
+cmake --build "$BUILD_DIR" -j"$(nproc)"
+PLUGIN="$BUILD_DIR/lib/paraview-5.11/plugins/MultiMaterialMeshing/MultiMaterialMeshing.so"
