@@ -413,12 +413,7 @@ int vtkMultiMaterialDualContouring::RequestData(
     // paraview.simple computed against the active source): use the image's scalars.
     requested = nullptr;
   }
-  if (!array && requested && *requested)
-  {
-    vtkErrorMacro(<< "The input image has no point or cell array named '" << requested
-                  << "'. Choose one of its arrays as the label array.");
-    return 0;
-  }
+  const bool missingNamed = !array && requested && *requested;
   if (!array)
   {
     // Nothing named: fall back to the active point scalars, then the active cell scalars.
@@ -433,9 +428,24 @@ int vtkMultiMaterialDualContouring::RequestData(
   }
   if (!array)
   {
-    vtkErrorMacro(<< "The input image has no label array to contour: select a point or cell "
-                     "array (the Scalars property), or give the image point scalars.");
+    if (missingNamed)
+    {
+      vtkErrorMacro(<< "The input image has no point or cell array named '" << requested
+                    << "' and no scalars. Choose one of its arrays as the label array.");
+    }
+    else
+    {
+      vtkErrorMacro(<< "The input image has no label array to contour: select a point or cell "
+                       "array (the Label Array property), or give the image point scalars.");
+    }
     return 0;
+  }
+  if (missingNamed)
+  {
+    // paraview.simple may pick the default array from another source than the input.
+    vtkWarningMacro(<< "The input image has no array named '" << requested << "'; contouring its "
+                    << (association == vtkDataObject::FIELD_ASSOCIATION_CELLS ? "cell" : "point")
+                    << " scalars '" << (array->GetName() ? array->GetName() : "") << "' instead.");
   }
   if (array->GetNumberOfComponents() != 1)
   {
@@ -656,6 +666,7 @@ int vtkMultiMaterialDualContouring::RequestData(
       mm::LabelGrid<B> grid;
       setup(grid, labels);
       grid.Background = static_cast<B>(bg);
+      grid.JoinDiagonals = this->JoinDiagonals;
       if (this->BoundarySmoothing)
       {
         weights.resize(labels.size());
@@ -721,4 +732,5 @@ void vtkMultiMaterialDualContouring::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "PadBoundary: " << this->PadBoundary << "\n";
   os << indent << "BoundarySmoothing: " << this->BoundarySmoothing << "\n";
+  os << indent << "JoinDiagonals: " << this->JoinDiagonals << "\n";
 }

@@ -111,6 +111,18 @@ public:
 
   ///@{
   /**
+   * Labels mode: when on (default), voxels of one label that touch only along an edge or at
+   * a corner are joined wherever the rules allow (the surface stays 2-manifold either way);
+   * when off, such contacts are kept apart wherever the other labels allow ("face contacts
+   * only", 6-connectivity-like). See Core/mmDualContouring.h for the exact rules.
+   */
+  vtkSetMacro(JoinDiagonals, bool);
+  vtkGetMacro(JoinDiagonals, bool);
+  vtkBooleanMacro(JoinDiagonals, bool);
+  ///@}
+
+  ///@{
+  /**
    * Boundary-function smoothing (Feng's Gaussian rule, method-notes 5.1): edge crossings move
    * off the voxel mid-points according to a 3x3x3-blurred per-label indicator. Only
    * positions change; topology and manifoldness do not. Off by default.
@@ -135,6 +147,7 @@ protected:
   int VertexPlacement = MASS_POINT;
   bool PadBoundary = true;
   bool BoundarySmoothing = false;
+  bool JoinDiagonals = true;
 
 private:
   vtkMultiMaterialDualContouring(const vtkMultiMaterialDualContouring&) = delete;

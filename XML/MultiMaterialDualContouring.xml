@@ -99,6 +99,19 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ContourMode" value="0"/>
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty name="JoinDiagonals" label="Join Diagonal Contacts"
+                         command="SetJoinDiagonals" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Decides the ambiguous cases, where voxels of one structure touch only
+        along a voxel edge or at a corner. On (default): they are joined into one piece (a thin
+        vessel or nucleus drawn with diagonal steps stays connected). Off: they stay separate
+        pieces wherever the neighbouring labels allow (face contacts only). Either way every
+        surface is closed and 2-manifold; only which voxels connect changes. Labels mode only;
+        in Iso-Value mode the interpolated field decides.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ContourMode" value="0"/>
+        </Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="PadBoundary" command="SetPadBoundary"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
@@ -137,6 +150,7 @@
         <Property name="IsoValue"/>
         <Property name="Labels"/>
         <Property name="BackgroundLabel"/>
+        <Property name="JoinDiagonals"/>
       </PropertyGroup>
       <PropertyGroup label="Surface">
         <Property name="PadBoundary"/>

@@ -25,14 +25,16 @@
  * closed, and their vertex links are single cycles. Which diagonal or centre label is
  * chosen only decides *which* voxels connect, never manifoldness:
  *  - Face diagonal: a face whose corners hold one foreground label on one diagonal and
- *    other labels on the other ("ambiguous") joins that label's pair. When both diagonals
+ *    other labels on the other ("ambiguous") joins that label's pair (with JoinDiagonals off:
+ *    the other pair). When both diagonals
  *    hold a foreground pair, the label occurring more often among the 8 points next to the
  *    face (4 on each side) is joined; then the smaller label. Other faces use the default
  *    diagonal from the lowest to the highest corner index. In iso-value mode the bilinear
  *    saddle value decides (asymptotic decider). The rule reads only data around the face,
  *    so both cubes agree.
  *  - Cube centre label: the most frequent corner label; ties go to a foreground label over
- *    the background, then to the smaller label. In iso-value mode the mean of the 8 values.
+ *    the background (with JoinDiagonals off: the background over a foreground label), then to
+ *    the smaller label. In iso-value mode the mean of the 8 values.
  *
  * Passes (count, prefix sum, allocate, fill, as in VTK's Flying Edges):
  *  1. per cube row: find active cubes (corners not all equal), classify them (simple or
@@ -90,6 +92,10 @@ struct LabelGrid
   const float* Weights = nullptr;
   /// Optional signed values (value - iso) for iso-value mode: decide diagonals and centres.
   const float* Signed = nullptr;
+  /// Labels mode: true joins voxels of one label that touch only along an edge or at a
+  /// corner where the rules allow (the default); false keeps such contacts apart whenever the
+  /// other labels of the face or cube allow it ("face contacts only").
+  bool JoinDiagonals = true;
   int Valid[6] = { 0, -1, 0, -1, 0, -1 }; ///< cubes allowed in output polygons
   int Owned[6] = { 0, -1, 0, -1, 0, -1 }; ///< cubes whose own crossing edges are emitted
 };

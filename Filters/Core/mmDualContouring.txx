@@ -149,7 +149,7 @@ int DualContouring<T>::FaceDiagonal(const LabelGrid<T>& g, int i, int j, int k, 
   }
   if (acAmb != bdAmb)
   {
-    return acAmb ? 0 : 1;
+    return (acAmb == g.JoinDiagonals) ? 0 : 1;
   }
   // Both diagonals hold a foreground pair: count them on the two point layers beside the face.
   int ca = 0, cb = 0;
@@ -217,7 +217,14 @@ T DualContouring<T>::CentreLabel(const LabelGrid<T>& g, int i, int j, int k)
     bool better = count > bestCount;
     if (count == bestCount && c[a] != best)
     {
-      better = (best == bg) || (c[a] != bg && c[a] < best);
+      if (best == bg || c[a] == bg)
+      {
+        better = (best == bg) == g.JoinDiagonals; // foreground first when joining
+      }
+      else
+      {
+        better = c[a] < best;
+      }
     }
     if (better)
     {

@@ -97,6 +97,28 @@ void HandBuilt()
     EXPECT(t[1].Components == 2, "label 1 components %lld", (long long)t[1].Components);
   }
   {
+    // Face contacts only: the same face checkerboard stays two pieces; four voxels touching
+    // pairwise along edges (MC case 13-like) form one piece when joined, four when not.
+    auto v = Make(2, 2, 1, 0);
+    v.At(0, 0, 0) = v.At(1, 1, 0) = 1;
+    auto padded = mmtest::Pad(v);
+    EXPECT(mmtest::CheckBlock(
+             padded, "checkerboard, face contacts", nullptr, mm::Placement::MassPoint, false) == 0,
+      "face contacts only: invariants");
+    auto s = Stats(mmtest::Contour(mmtest::Grid(padded, 0, false)));
+    EXPECT(s[1].Components == 2 && s[1].EulerCharacteristic == 4, "face contacts: components %lld",
+      (long long)s[1].Components);
+    auto t = Make(2, 2, 2, 0);
+    t.At(0, 0, 0) = t.At(1, 1, 0) = t.At(1, 0, 1) = t.At(0, 1, 1) = 1;
+    auto tp = mmtest::Pad(t);
+    auto joined = Stats(mmtest::Contour(mmtest::Grid(tp, 0, true)));
+    auto apart = Stats(mmtest::Contour(mmtest::Grid(tp, 0, false)));
+    EXPECT(joined[1].Components == 1 && joined[1].EulerCharacteristic == 2, "tetra joined %lld",
+      (long long)joined[1].Components);
+    EXPECT(apart[1].Components == 4 && apart[1].EulerCharacteristic == 8, "tetra apart %lld",
+      (long long)apart[1].Components);
+  }
+  {
     // Body diagonal (MC case 4): the centre takes the majority (background): two pieces.
     auto v = Make(2, 2, 2, 0);
     v.At(0, 0, 0) = v.At(1, 1, 1) = 1;

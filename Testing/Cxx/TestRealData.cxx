@@ -17,6 +17,8 @@
 #include <vtkSmartPointer.h>
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -113,6 +115,14 @@ void RunCase(const std::string& dir, const Case& c)
   const auto stats = mm::AnalyzeLabelSurfaces(
     pts.data(), mesh->GetNumberOfPoints(), tris.data(), nt, pairs.data(), 0);
   const int64_t dup = mm::CountDuplicateTriangles(tris.data(), nt);
+  // Distinct vertices at the same position (the output has one vertex per cell, so this
+  // checks the geometry, not the topology).
+  std::vector<std::array<float, 3>> sorted(mesh->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+    sorted[p] = { pts[3 * p], pts[3 * p + 1], pts[3 * p + 2] };
+  std::sort(sorted.begin(), sorted.end());
+  const int64_t coincident = static_cast<int64_t>(sorted.size()) -
+    static_cast<int64_t>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
   int bad = 0, checkedVolumes = 0, poor = 0;
   double worst = 0, worstSmall = 0, worstDepth = 0;
   const double h = std::cbrt(voxel);
@@ -165,6 +175,11 @@ void RunCase(const std::string& dir, const Case& c)
   if (c.Mode == 0 && stats.size() != voxels.size())
   {
     std::printf("  %zu surfaces for %zu labels\n", stats.size(), voxels.size());
+    ++bad;
+  }
+  if (coincident)
+  {
+    std::printf("  %lld coincident points\n", (long long)coincident);
     ++bad;
   }
   if (dup)

@@ -40,9 +40,10 @@ inline Volume Pad(const Volume& v, int bg = 0)
   return p;
 }
 
-inline mm::LabelGrid<int> Grid(const Volume& v, int bg = 0)
+inline mm::LabelGrid<int> Grid(const Volume& v, int bg = 0, bool joinDiagonals = true)
 {
   mm::LabelGrid<int> g;
+  g.JoinDiagonals = joinDiagonals;
   g.Labels = v.Labels.data();
   for (int a = 0; a < 3; ++a)
   {
@@ -235,9 +236,10 @@ inline int64_t PredictSurfaceEuler(const mm::LabelGrid<int>& g, int L)
 
 /// Checks every label of a padded block; returns the number of failures, printing each.
 inline int CheckBlock(const Volume& padded, const std::string& what,
-  int64_t* trianglesOut = nullptr, mm::Placement pl = mm::Placement::MassPoint)
+  int64_t* trianglesOut = nullptr, mm::Placement pl = mm::Placement::MassPoint,
+  bool joinDiagonals = true)
 {
-  const auto g = Grid(padded);
+  const auto g = Grid(padded, 0, joinDiagonals);
   const Mesh m = Contour(g, pl);
   if (trianglesOut)
     *trianglesOut += m.NumTris();

@@ -59,7 +59,8 @@ iso = MultiMaterialDualContouring(Input=t1, ContourMode="Iso-Value", IsoValue=12
 iso.LabelArray = ["POINTS", "T1w"]
 rows3 = table_rows(sm.Fetch(MaterialMeshCheck(Input=iso)))
 check(len(rows3) == 1 and not bad_labels(rows3), "iso surface %s" % rows3)
-for props in ({"VertexPlacement": "QEF (clamped)"}, {"BoundarySmoothing": 1}, {"PadBoundary": 1}):
+for props in ({"VertexPlacement": "QEF (clamped)"}, {"BoundarySmoothing": 1}, {"PadBoundary": 1},
+              {"JoinDiagonalContacts": 0}):
     f = MultiMaterialDualContouring(Input=labels, **props)
     r = table_rows(sm.Fetch(MaterialMeshCheck(Input=f)))
     check(len(r) == 32 and not bad_labels(r), "option %s" % props)
