@@ -109,6 +109,15 @@ bool FillLabelBlock(
         {
           const InT* src = in + ax * j + axy * k;
           B* dst = out.data() + L.Pad[0][0] + bx * (j + L.Pad[1][0]) + bxy * (k + L.Pad[2][0]);
+          if (all && std::is_integral<InT>::value)
+          {
+            // Every label kept: a plain (vectorisable) copy.
+            for (int64_t i = 0; i < ax; ++i)
+            {
+              dst[i] = static_cast<B>(src[i]);
+            }
+            continue;
+          }
           InT last = src[0];
           B lastOut = background;
           bool haveLast = false;
@@ -194,6 +203,44 @@ void FillIsoBlock(const InT* in, const BlockLayout& L, double iso, std::vector<u
         }
       }
     });
+}
+
+// The range the block type must hold: the type's own range for 8- and 16-bit unsigned
+// labels (no pass over the data), else a typed min/max pass (vtkDataArray::GetRange goes
+// through the generic API and costs more than the whole contouring on a large label map).
+template <typename InT>
+void ValueRange(const InT* v, vtkIdType n, double range[2])
+{
+  if (std::is_same<InT, unsigned char>::value || std::is_same<InT, unsigned short>::value)
+  {
+    range[0] = 0;
+    range[1] = static_cast<double>(std::numeric_limits<InT>::max());
+    return;
+  }
+  std::mutex lock;
+  range[0] = std::numeric_limits<double>::max();
+  range[1] = std::numeric_limits<double>::lowest();
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      if (b >= e)
+      {
+        return;
+      }
+      InT lo = v[b], hi = v[b];
+      for (vtkIdType i = b + 1; i < e; ++i)
+      {
+        lo = v[i] < lo ? v[i] : lo;
+        hi = v[i] > hi ? v[i] : hi;
+      }
+      std::lock_guard<std::mutex> guard(lock);
+      range[0] = std::min(range[0], static_cast<double>(lo));
+      range[1] = std::max(range[1], static_cast<double>(hi));
+    });
+  if (n == 0)
+  {
+    range[0] = range[1] = 0;
+  }
 }
 
 template <typename OutT, typename B>
@@ -622,8 +669,12 @@ int vtkMultiMaterialDualContouring::RequestData(
   }
   else
   {
-    double range[2];
-    array->GetRange(range, 0);
+    double range[2] = { 0, 0 };
+    switch (array->GetDataType())
+    {
+      vtkTemplateMacro(ValueRange(
+        static_cast<const VTK_TT*>(array->GetVoidPointer(0)), array->GetNumberOfValues(), range));
+    }
     const double bg = this->BackgroundLabel;
     const double lo = std::min(range[0], bg), hi = std::max(range[1], bg);
     const int outType =

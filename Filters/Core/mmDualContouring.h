@@ -169,6 +169,7 @@ private:
   int64_t Nx = 0, Ny = 0, Nz = 0, CubeRowsY = 0, NumRows = 0;
   std::vector<int64_t> RowStart;
   std::vector<uint8_t> PointRowUniform; // point row (j,k) holds a single label
+  std::vector<int32_t> RowTrim;         // first active cube of each cube row
   std::vector<Cube> Cubes;
   std::vector<int64_t> VertOffset, TriOffset, ExtraOffset;
   int64_t NumCubeVerts = 0, NumExtra = 0, NumTris = 0;

@@ -292,9 +292,35 @@ void DualContouring<T>::ClassifyRow(int64_t row, bool fill, int64_t& count)
     return;
   }
   const int64_t n = this->Nx - 1;
-  Cube* out = fill ? this->Cubes.data() + this->RowStart[row] : nullptr;
+  if (!fill)
+  {
+    // Branch-free count (vectorises), remembering the first and last active cube.
+    int64_t found = 0, first = n, last = -1;
+    for (int64_t i = 0; i < n; ++i)
+    {
+      const T v = r00[i];
+      const bool uniform = (r00[i + 1] == v) & (r10[i] == v) & (r10[i + 1] == v) & (r01[i] == v) &
+        (r01[i + 1] == v) & (r11[i] == v) & (r11[i + 1] == v);
+      found += uniform ? 0 : 1;
+    }
+    if (found)
+    {
+      for (first = 0; first < n; ++first)
+      {
+        const T v = r00[first];
+        if (!((r00[first + 1] == v) & (r10[first] == v) & (r10[first + 1] == v) &
+              (r01[first] == v) & (r01[first + 1] == v) & (r11[first] == v) &
+              (r11[first + 1] == v)))
+          break;
+      }
+    }
+    this->RowTrim[row] = static_cast<int32_t>(first);
+    count = found;
+    return;
+  }
+  Cube* out = this->Cubes.data() + this->RowStart[row];
   int64_t found = 0;
-  for (int64_t i = 0; i < n; ++i)
+  for (int64_t i = this->RowTrim[row]; i < n; ++i)
   {
     const T v = r00[i];
     const bool uniform = (r00[i + 1] == v) & (r10[i] == v) & (r10[i + 1] == v) & (r01[i] == v) &
@@ -375,6 +401,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, Pro
 
   // Pass 1: active cubes per row, then their classification.
   std::vector<int64_t> counts(this->NumRows + 1, 0);
+  this->RowTrim.assign(this->NumRows, 0);
   if (!RunChunked(this->NumRows, 0.0, 0.15, progress,
         [&](int64_t b, int64_t e)
         {
