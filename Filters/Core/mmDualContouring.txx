@@ -294,14 +294,19 @@ void DualContouring<T>::ClassifyRow(int64_t row, bool fill, int64_t& count)
   const int64_t n = this->Nx - 1;
   if (!fill)
   {
-    // Branch-free count (vectorises), remembering the first and last active cube.
-    int64_t found = 0, first = n, last = -1;
-    for (int64_t i = 0; i < n; ++i)
+    // Branch-free count (vectorises), remembering the first active cube.
+    int64_t found = 0, first = n;
     {
-      const T v = r00[i];
-      const bool uniform = (r00[i + 1] == v) & (r10[i] == v) & (r10[i + 1] == v) & (r01[i] == v) &
-        (r01[i + 1] == v) & (r11[i] == v) & (r11[i + 1] == v);
-      found += uniform ? 0 : 1;
+      unsigned local = 0;
+      for (int64_t i = 0; i < n; ++i)
+      {
+        const T v = r00[i];
+        local += ((r00[i + 1] != v) | (r10[i] != v) | (r10[i + 1] != v) | (r01[i] != v) |
+                   (r01[i + 1] != v) | (r11[i] != v) | (r11[i + 1] != v))
+          ? 1u
+          : 0u;
+      }
+      found = local;
     }
     if (found)
     {
@@ -815,7 +820,29 @@ int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris
           pos[n][1] = double(j + CornerOffset[n][1] + oy);
           pos[n][2] = double(k + CornerOffset[n][2] + oz);
         }
-        if (cube.Kind == 1)
+        if (cube.Kind == 1 && !this->G.Weights && this->Place == Placement::MassPoint)
+        {
+          // Mid-point crossings: the mass point is the mean of the crossing edges' mid-points.
+          int sum[3] = { 0, 0, 0 }, count = 0;
+          for (int e = 0; e < 12; ++e)
+          {
+            const int a = CubeEdges[e][0], b = CubeEdges[e][1];
+            if (lab[a] != lab[b])
+            {
+              for (int d = 0; d < 3; ++d)
+              {
+                sum[d] += CornerOffset[a][d] + CornerOffset[b][d];
+              }
+              ++count;
+            }
+          }
+          const double v[3] = { pos[0][0] + sum[0] / (2.0 * count),
+            pos[0][1] + sum[1] / (2.0 * count), pos[0][2] + sum[2] / (2.0 * count) };
+          const int64_t id = this->VertOffset[c];
+          dc_detail::ToWorld(m, v, points + 3 * id);
+          nodeTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(lab, 8));
+        }
+        else if (cube.Kind == 1)
         {
           double sum[3] = { 0, 0, 0 }, x[3];
           int count = 0;
