@@ -35,6 +35,7 @@
 #include <vtkSMPTools.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkTypeTraits.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
@@ -273,35 +274,51 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   coords->SetNumberOfTuples(numPts);
   vtkNew<vtkIdTypeArray> conn;
   conn->SetNumberOfValues(3 * numTris);
-  std::vector<B> pairs(2 * numTris);
+  // The label pairs go straight into the output array when its type is the block's type.
+  vtkSmartPointer<vtkDataArray> labels =
+    vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(outLabelType));
+  labels->SetName(vtkMultiMaterialDualContouring::BoundaryLabelsArrayName());
+  labels->SetNumberOfComponents(2);
+  labels->SetNumberOfTuples(numTris);
+  const bool direct = outLabelType == vtkTypeTraits<B>::VTKTypeID();
+  std::vector<B> pairs(direct ? 0 : 2 * numTris);
+  B* pairPtr = direct ? static_cast<B*>(labels->GetVoidPointer(0)) : pairs.data();
   vtkNew<vtkUnsignedCharArray> nodeTypes;
   nodeTypes->SetName(vtkMultiMaterialDualContouring::NodeTypesArrayName());
   nodeTypes->SetNumberOfValues(numPts);
   static_assert(sizeof(vtkIdType) == sizeof(int64_t), "64-bit vtkIdType expected");
   PipelineProgress fillProgress(self, 0.5, 0.95);
   const int64_t used =
-    dc.Fill(world, coords->GetPointer(0), reinterpret_cast<int64_t*>(conn->GetPointer(0)),
-      pairs.data(), nodeTypes->GetPointer(0), &fillProgress);
+    dc.Fill(world, coords->GetPointer(0), reinterpret_cast<int64_t*>(conn->GetPointer(0)), pairPtr,
+      nodeTypes->GetPointer(0), &fillProgress);
   if (used < 0)
   {
     return false;
   }
   coords->SetNumberOfTuples(used);
   nodeTypes->SetNumberOfValues(used);
-
-  vtkSmartPointer<vtkDataArray> labels =
-    vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(outLabelType));
-  labels->SetName(vtkMultiMaterialDualContouring::BoundaryLabelsArrayName());
-  labels->SetNumberOfComponents(2);
-  labels->SetNumberOfTuples(numTris);
-  switch (outLabelType)
+  if (!direct)
   {
-    vtkTemplateMacro(CopyPairs(pairs, static_cast<VTK_TT*>(labels->GetVoidPointer(0))));
+    switch (outLabelType)
+    {
+      vtkTemplateMacro(CopyPairs(pairs, static_cast<VTK_TT*>(labels->GetVoidPointer(0))));
+    }
   }
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(numTris + 1);
+  vtkIdType* off = offsets->GetPointer(0);
+  vtkSMPTools::For(0, numTris + 1,
+    [off](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        off[t] = 3 * t;
+      }
+    });
   vtkNew<vtkPoints> points;
   points->SetData(coords);
   vtkNew<vtkCellArray> polys;
-  polys->SetData(3, conn);
+  polys->SetData(offsets, conn);
   output->SetPoints(points);
   output->SetPolys(polys);
   output->GetCellData()->AddArray(labels);

@@ -59,6 +59,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace mm
@@ -170,8 +171,28 @@ private:
   std::vector<int64_t> RowStart;
   std::vector<uint8_t> PointRowUniform; // point row (j,k) holds a single label
   std::vector<int32_t> RowTrim;         // first active cube of each cube row
-  std::vector<Cube> Cubes;
-  std::vector<int64_t> VertOffset, TriOffset, ExtraOffset;
+  // Large per-cube arrays are written before they are read: no zero-initialisation pass.
+  template <typename V>
+  struct Buffer
+  {
+    std::unique_ptr<V[]> Data;
+    int64_t Size = 0;
+    void Allocate(int64_t n)
+    {
+      if (n > this->Size || !this->Data)
+      {
+        this->Data.reset(new V[std::max<int64_t>(n, 1)]);
+      }
+      this->Size = n;
+    }
+    V& operator[](int64_t i) { return this->Data[i]; }
+    const V& operator[](int64_t i) const { return this->Data[i]; }
+    V* data() { return this->Data.get(); }
+    const V* data() const { return this->Data.get(); }
+    int64_t size() const { return this->Size; }
+  };
+  Buffer<Cube> Cubes;
+  Buffer<int64_t> VertOffset, TriOffset, ExtraOffset;
   int64_t NumCubeVerts = 0, NumExtra = 0, NumTris = 0;
   ContourStats Stats;
 

@@ -376,7 +376,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, Pro
   this->Ny = grid.Dims[1];
   this->Nz = grid.Dims[2];
   this->Stats = ContourStats();
-  this->Cubes.clear();
+  this->Cubes.Allocate(0);
   this->NumCubeVerts = this->NumExtra = this->NumTris = 0;
   if (this->Nx < 2 || this->Ny < 2 || this->Nz < 2)
   {
@@ -424,7 +424,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, Pro
     this->RowStart[r + 1] = this->RowStart[r] + counts[r];
   }
   const int64_t numCubes = this->RowStart[this->NumRows];
-  this->Cubes.resize(numCubes);
+  this->Cubes.Allocate(numCubes);
   if (!RunChunked(this->NumRows, 0.15, 0.35, progress,
         [&](int64_t b, int64_t e)
         {
@@ -441,10 +441,12 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, Pro
     return false;
   }
 
-  // Pass 2: per-cube counts.
-  this->VertOffset.assign(numCubes + 1, 0);
-  this->TriOffset.assign(numCubes + 1, 0);
-  this->ExtraOffset.assign(numCubes + 1, 0);
+  // Pass 2: per-cube counts, summed per row; then a prefix sum over rows and, in parallel,
+  // within each row.
+  this->VertOffset.Allocate(numCubes + 1);
+  this->TriOffset.Allocate(numCubes + 1);
+  this->ExtraOffset.Allocate(numCubes + 1);
+  std::vector<std::array<int64_t, 5>> rowSums(this->NumRows + 1); // verts, tris, extra, dec, tets
   if (!RunChunked(this->NumRows, 0.35, 0.5, progress,
         [&](int64_t b, int64_t e)
         {
@@ -453,40 +455,66 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, Pro
             const int j = static_cast<int>(r % this->CubeRowsY),
                       k = static_cast<int>(r / this->CubeRowsY);
             Neighbours nb = RowNeighbours(j, k);
+            std::array<int64_t, 5> sum = { 0, 0, 0, 0, 0 };
             for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
             {
               const Cube& cube = this->Cubes[c];
-              this->VertOffset[c] = cube.Kind == 1 ? 1 : dc_detail::Popcount16(cube.TetMask);
+              const int64_t nv = cube.Kind == 1 ? 1 : dc_detail::Popcount16(cube.TetMask);
+              int64_t tris = 0, extra = 0;
               if (InRange(this->G.Owned, cube.X, j, k) && InRange(this->G.Valid, cube.X, j, k))
               {
-                int64_t tris = 0, extra = 0;
                 nb.Seek(cube.X);
                 CountCube(nb, c, cube.X, j, k, tris, extra);
-                this->TriOffset[c] = tris;
-                this->ExtraOffset[c] = extra;
               }
+              this->VertOffset[c] = nv;
+              this->TriOffset[c] = tris;
+              this->ExtraOffset[c] = extra;
+              sum[0] += nv;
+              sum[1] += tris;
+              sum[2] += extra;
+              sum[3] += cube.Kind == 2 ? 1 : 0;
+              sum[4] += cube.Kind == 2 ? nv : 0;
             }
+            rowSums[r] = sum;
           }
         }))
   {
     return false;
   }
-  int64_t v = 0, t = 0, x = 0;
-  for (int64_t c = 0; c <= numCubes; ++c)
+  std::array<int64_t, 5> total = { 0, 0, 0, 0, 0 };
+  for (int64_t r = 0; r < this->NumRows; ++r)
   {
-    const int64_t nv = this->VertOffset[c], nt = this->TriOffset[c], ne = this->ExtraOffset[c];
-    this->VertOffset[c] = v;
-    this->TriOffset[c] = t;
-    this->ExtraOffset[c] = x;
-    v += nv;
-    t += nt;
-    x += ne;
-    if (c < numCubes && this->Cubes[c].Kind == 2)
+    const std::array<int64_t, 5> s = rowSums[r];
+    rowSums[r] = total;
+    for (int a = 0; a < 5; ++a)
     {
-      ++this->Stats.DecomposedCubes;
-      this->Stats.ActiveTets += nv;
+      total[a] += s[a];
     }
   }
+  vtkSMPTools::For(0, this->NumRows,
+    [&](int64_t b, int64_t e)
+    {
+      for (int64_t r = b; r < e; ++r)
+      {
+        int64_t v = rowSums[r][0], t = rowSums[r][1], x = rowSums[r][2];
+        for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+        {
+          const int64_t nv = this->VertOffset[c], nt = this->TriOffset[c],
+                        ne = this->ExtraOffset[c];
+          this->VertOffset[c] = v;
+          this->TriOffset[c] = t;
+          this->ExtraOffset[c] = x;
+          v += nv;
+          t += nt;
+          x += ne;
+        }
+      }
+    });
+  this->VertOffset[numCubes] = total[0];
+  this->TriOffset[numCubes] = total[1];
+  this->ExtraOffset[numCubes] = total[2];
+  this->Stats.DecomposedCubes = total[3];
+  this->Stats.ActiveTets = total[4];
   this->NumCubeVerts = this->VertOffset[numCubes];
   this->NumTris = this->TriOffset[numCubes];
   this->NumExtra = this->ExtraOffset[numCubes];
@@ -793,7 +821,7 @@ template <typename T>
 int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris, T* labels,
   uint8_t* nodeTypes, ProgressSink* progress)
 {
-  const int64_t numCubes = static_cast<int64_t>(this->Cubes.size());
+  const int64_t numCubes = this->Cubes.size();
   const T bg = this->G.Background;
   const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
 
