@@ -34,6 +34,7 @@
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkTypeTraits.h>
 #include <vtkUnsignedCharArray.h>
@@ -257,14 +258,27 @@ void CopyPairs(const std::vector<B>& src, OutT* dst)
     });
 }
 
+template <typename I>
+void FillOffsets(I* off, vtkIdType numTris)
+{
+  vtkSMPTools::For(0, numTris + 1,
+    [off](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        off[t] = static_cast<I>(3 * t);
+      }
+    });
+}
+
 // Run the core on a block of type B and write the output polydata.
 template <typename B>
 bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::Placement placement,
   const double world[12], int outLabelType, vtkPolyData* output)
 {
   mm::DualContouring<B> dc;
-  PipelineProgress countProgress(self, 0.1, 0.5);
-  if (!dc.Build(grid, placement, &countProgress))
+  PipelineProgress buildProgress(self, 0.1, 0.9);
+  if (!dc.Build(grid, placement, world, &buildProgress))
   {
     return false;
   }
@@ -272,8 +286,6 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   vtkNew<vtkFloatArray> coords;
   coords->SetNumberOfComponents(3);
   coords->SetNumberOfTuples(numPts);
-  vtkNew<vtkIdTypeArray> conn;
-  conn->SetNumberOfValues(3 * numTris);
   // The label pairs go straight into the output array when its type is the block's type.
   vtkSmartPointer<vtkDataArray> labels =
     vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(outLabelType));
@@ -286,11 +298,35 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   vtkNew<vtkUnsignedCharArray> nodeTypes;
   nodeTypes->SetName(vtkMultiMaterialDualContouring::NodeTypesArrayName());
   nodeTypes->SetNumberOfValues(numPts);
-  static_assert(sizeof(vtkIdType) == sizeof(int64_t), "64-bit vtkIdType expected");
-  PipelineProgress fillProgress(self, 0.5, 0.95);
-  const int64_t used =
-    dc.Fill(world, coords->GetPointer(0), reinterpret_cast<int64_t*>(conn->GetPointer(0)), pairPtr,
+  // 32-bit cell storage whenever the ids fit (half the memory); 64-bit otherwise.
+  const bool small = 3 * numTris + 1 < VTK_INT_MAX && numPts < VTK_INT_MAX;
+  vtkSmartPointer<vtkDataArray> conn, offsets;
+  if (small)
+  {
+    conn = vtkSmartPointer<vtkTypeInt32Array>::New();
+    offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
+  }
+  else
+  {
+    conn = vtkSmartPointer<vtkTypeInt64Array>::New();
+    offsets = vtkSmartPointer<vtkTypeInt64Array>::New();
+  }
+  conn->SetNumberOfTuples(3 * numTris);
+  offsets->SetNumberOfTuples(numTris + 1);
+  PipelineProgress fillProgress(self, 0.9, 0.97);
+  int64_t used;
+  if (small)
+  {
+    used = dc.Fill(coords->GetPointer(0), static_cast<int32_t*>(conn->GetVoidPointer(0)), pairPtr,
       nodeTypes->GetPointer(0), &fillProgress);
+    FillOffsets(static_cast<int32_t*>(offsets->GetVoidPointer(0)), numTris);
+  }
+  else
+  {
+    used = dc.Fill(coords->GetPointer(0), static_cast<int64_t*>(conn->GetVoidPointer(0)), pairPtr,
+      nodeTypes->GetPointer(0), &fillProgress);
+    FillOffsets(static_cast<int64_t*>(offsets->GetVoidPointer(0)), numTris);
+  }
   if (used < 0)
   {
     return false;
@@ -304,21 +340,17 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
       vtkTemplateMacro(CopyPairs(pairs, static_cast<VTK_TT*>(labels->GetVoidPointer(0))));
     }
   }
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfValues(numTris + 1);
-  vtkIdType* off = offsets->GetPointer(0);
-  vtkSMPTools::For(0, numTris + 1,
-    [off](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType t = b; t < e; ++t)
-      {
-        off[t] = 3 * t;
-      }
-    });
   vtkNew<vtkPoints> points;
   points->SetData(coords);
   vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, conn);
+  if (small)
+  {
+    polys->SetData(vtkTypeInt32Array::SafeDownCast(offsets), vtkTypeInt32Array::SafeDownCast(conn));
+  }
+  else
+  {
+    polys->SetData(vtkTypeInt64Array::SafeDownCast(offsets), vtkTypeInt64Array::SafeDownCast(conn));
+  }
   output->SetPoints(points);
   output->SetPolys(polys);
   output->GetCellData()->AddArray(labels);

@@ -114,19 +114,22 @@ template <typename T>
 class DualContouring
 {
 public:
-  /// Passes 1 and 2. Returns false when aborted.
-  bool Build(const LabelGrid<T>& grid, Placement placement, ProgressSink* progress);
+  /**
+   * Classify, place the vertices (indexToWorld: row-major 3x4 matrix applied to global grid
+   * indices) and generate the triangles. Returns false when aborted.
+   */
+  bool Build(const LabelGrid<T>& grid, Placement placement, const double indexToWorld[12],
+    ProgressSink* progress);
   int64_t GetNumberOfPoints() const { return this->NumCubeVerts + this->NumExtra; }
   int64_t GetNumberOfTriangles() const { return this->NumTris; }
   /**
-   * Pass 3. indexToWorld is a row-major 3x4 matrix applied to global grid indices.
-   * points: 3 per point; tris: 3 per triangle; labels: 2 per triangle (the label pair in
-   * the BoundaryLabels convention); nodeTypes: per point, the number of labels meeting there.
-   * Points that no owned triangle uses (piece mode) are removed; returns the final number
-   * of points, or -1 when aborted.
+   * Copy the result out. points: 3 per point; tris: 3 per triangle; labels: 2 per triangle (the
+   * label pair in the BoundaryLabels convention); nodeTypes: per point, the number of labels
+   * meeting there. Points that no owned triangle uses (piece mode) are removed; returns the
+   * final number of points, or -1 when aborted. I is int32_t or int64_t (point ids).
    */
-  int64_t Fill(const double indexToWorld[12], float* points, int64_t* tris, T* labels,
-    uint8_t* nodeTypes, ProgressSink* progress);
+  template <typename I>
+  int64_t Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes, ProgressSink* progress);
   const ContourStats& GetStats() const { return this->Stats; }
 
   ///@{
@@ -192,7 +195,21 @@ private:
     int64_t size() const { return this->Size; }
   };
   Buffer<Cube> Cubes;
-  Buffer<int64_t> VertOffset, TriOffset, ExtraOffset;
+  Buffer<int64_t> VertOffset;
+  Buffer<float> Positions;   // world coordinates of the cube and tetrahedron vertices
+  Buffer<uint8_t> VertTypes; // their node types
+  // Triangles are generated per block of cube rows (a fixed partition, so the output order
+  // does not depend on the thread count) and concatenated by Fill().
+  static constexpr int64_t RowsPerBlock = 64;
+  struct EmitBlock
+  {
+    std::vector<int32_t> Tris; // VertBase + id; ids < 0: the block's own extra points, -1 first
+    int64_t VertBase = 0;
+    std::vector<T> Labels;
+    std::vector<float> ExtraPoints;
+    int64_t TriOffset = 0, ExtraOffset = 0;
+  };
+  std::vector<EmitBlock> Blocks;
   int64_t NumCubeVerts = 0, NumExtra = 0, NumTris = 0;
   ContourStats Stats;
 
@@ -242,8 +259,8 @@ private:
   bool RunChunked(int64_t n, double p0, double p1, ProgressSink* progress,
     const std::function<void(int64_t, int64_t)>& fn);
   void ClassifyRow(int64_t row, bool fill, int64_t& count);
-  void CountCube(
-    const Neighbours& nb, int64_t c, int i, int j, int k, int64_t& tris, int64_t& extra) const;
+  bool PlaceVertices(const double indexToWorld[12], ProgressSink* progress);
+  bool EmitTriangles(const double indexToWorld[12], ProgressSink* progress);
   // Rings: return the number of cells (0 if the polygon is not emitted here).
   int GridEdgeRing(const Neighbours& nb, int i, int j, int k, int axis, Ring* ring) const;
   int InteriorEdgeRing(int64_t c, int i, int j, int k, int corner, Ring* ring) const;

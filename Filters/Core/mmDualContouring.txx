@@ -262,7 +262,8 @@ template <typename T>
 bool DualContouring<T>::RunChunked(int64_t n, double p0, double p1, ProgressSink* progress,
   const std::function<void(int64_t, int64_t)>& fn)
 {
-  const int64_t chunks = std::max<int64_t>(1, std::min<int64_t>(n, 16));
+  // Chunks exist for progress and abort; small inputs get few (each costs an SMP dispatch).
+  const int64_t chunks = std::max<int64_t>(1, std::min<int64_t>(n / 2048, 16));
   for (int64_t c = 0; c < chunks; ++c)
   {
     const int64_t b = n * c / chunks, e = n * (c + 1) / chunks;
@@ -368,7 +369,8 @@ void DualContouring<T>::ClassifyRow(int64_t row, bool fill, int64_t& count)
 
 //------------------------------------------------------------------------------
 template <typename T>
-bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, ProgressSink* progress)
+bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
+  const double indexToWorld[12], ProgressSink* progress)
 {
   this->G = grid;
   this->Place = placement;
@@ -441,52 +443,34 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, Pro
     return false;
   }
 
-  // Pass 2: per-cube counts, summed per row; then a prefix sum over rows and, in parallel,
-  // within each row.
+  // Pass 2: dual vertices per cube, summed per row; a prefix sum over rows and, in parallel,
+  // within each row, numbers them.
   this->VertOffset.Allocate(numCubes + 1);
-  this->TriOffset.Allocate(numCubes + 1);
-  this->ExtraOffset.Allocate(numCubes + 1);
-  std::vector<std::array<int64_t, 5>> rowSums(this->NumRows + 1); // verts, tris, extra, dec, tets
-  if (!RunChunked(this->NumRows, 0.35, 0.5, progress,
-        [&](int64_t b, int64_t e)
+  std::vector<std::array<int64_t, 3>> rowSums(this->NumRows + 1); // verts, decomposed, tets
+  vtkSMPTools::For(0, this->NumRows,
+    [&](int64_t b, int64_t e)
+    {
+      for (int64_t r = b; r < e; ++r)
+      {
+        std::array<int64_t, 3> sum = { 0, 0, 0 };
+        for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
         {
-          for (int64_t r = b; r < e; ++r)
-          {
-            const int j = static_cast<int>(r % this->CubeRowsY),
-                      k = static_cast<int>(r / this->CubeRowsY);
-            Neighbours nb = RowNeighbours(j, k);
-            std::array<int64_t, 5> sum = { 0, 0, 0, 0, 0 };
-            for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
-            {
-              const Cube& cube = this->Cubes[c];
-              const int64_t nv = cube.Kind == 1 ? 1 : dc_detail::Popcount16(cube.TetMask);
-              int64_t tris = 0, extra = 0;
-              if (InRange(this->G.Owned, cube.X, j, k) && InRange(this->G.Valid, cube.X, j, k))
-              {
-                nb.Seek(cube.X);
-                CountCube(nb, c, cube.X, j, k, tris, extra);
-              }
-              this->VertOffset[c] = nv;
-              this->TriOffset[c] = tris;
-              this->ExtraOffset[c] = extra;
-              sum[0] += nv;
-              sum[1] += tris;
-              sum[2] += extra;
-              sum[3] += cube.Kind == 2 ? 1 : 0;
-              sum[4] += cube.Kind == 2 ? nv : 0;
-            }
-            rowSums[r] = sum;
-          }
-        }))
-  {
-    return false;
-  }
-  std::array<int64_t, 5> total = { 0, 0, 0, 0, 0 };
+          const Cube& cube = this->Cubes[c];
+          const int64_t nv = cube.Kind == 1 ? 1 : dc_detail::Popcount16(cube.TetMask);
+          this->VertOffset[c] = nv;
+          sum[0] += nv;
+          sum[1] += cube.Kind == 2 ? 1 : 0;
+          sum[2] += cube.Kind == 2 ? nv : 0;
+        }
+        rowSums[r] = sum;
+      }
+    });
+  std::array<int64_t, 3> total = { 0, 0, 0 };
   for (int64_t r = 0; r < this->NumRows; ++r)
   {
-    const std::array<int64_t, 5> s = rowSums[r];
+    const std::array<int64_t, 3> s = rowSums[r];
     rowSums[r] = total;
-    for (int a = 0; a < 5; ++a)
+    for (int a = 0; a < 3; ++a)
     {
       total[a] += s[a];
     }
@@ -496,29 +480,25 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement, Pro
     {
       for (int64_t r = b; r < e; ++r)
       {
-        int64_t v = rowSums[r][0], t = rowSums[r][1], x = rowSums[r][2];
+        int64_t v = rowSums[r][0];
         for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
         {
-          const int64_t nv = this->VertOffset[c], nt = this->TriOffset[c],
-                        ne = this->ExtraOffset[c];
+          const int64_t nv = this->VertOffset[c];
           this->VertOffset[c] = v;
-          this->TriOffset[c] = t;
-          this->ExtraOffset[c] = x;
           v += nv;
-          t += nt;
-          x += ne;
         }
       }
     });
   this->VertOffset[numCubes] = total[0];
-  this->TriOffset[numCubes] = total[1];
-  this->ExtraOffset[numCubes] = total[2];
-  this->Stats.DecomposedCubes = total[3];
-  this->Stats.ActiveTets = total[4];
-  this->NumCubeVerts = this->VertOffset[numCubes];
-  this->NumTris = this->TriOffset[numCubes];
-  this->NumExtra = this->ExtraOffset[numCubes];
+  this->NumCubeVerts = total[0];
+  this->Stats.DecomposedCubes = total[1];
+  this->Stats.ActiveTets = total[2];
   this->Stats.ActiveCubes = numCubes;
+  // Passes 3 and 4: vertex positions, then triangles.
+  if (!PlaceVertices(indexToWorld, progress) || !EmitTriangles(indexToWorld, progress))
+  {
+    return false;
+  }
   this->Stats.Points = this->NumCubeVerts + this->NumExtra;
   this->Stats.Triangles = this->NumTris;
   return true;
@@ -761,70 +741,11 @@ int DualContouring<T>::DiagonalRing(
 
 //------------------------------------------------------------------------------
 template <typename T>
-void DualContouring<T>::CountCube(
-  const Neighbours& nb, int64_t c, int i, int j, int k, int64_t& tris, int64_t& extra) const
+bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress)
 {
-  auto add = [&](int n)
-  {
-    if (n == 3)
-    {
-      tris += 1;
-    }
-    else if (n == 4)
-    {
-      tris += 2;
-    }
-    else if (n >= 5)
-    {
-      tris += n;
-      extra += 1;
-    }
-  };
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    add(GridEdgeRing(nb, i, j, k, axis, nullptr));
-  }
-  const Cube& cube = this->Cubes[c];
-  if (cube.Kind == 2)
-  {
-    const T lc = CentreLabel(this->G, i, j, k);
-    for (int u = 0; u < 8; ++u)
-    {
-      if (Label(i + CornerOffset[u][0], j + CornerOffset[u][1], k + CornerOffset[u][2]) != lc)
-      {
-        add(InteriorEdgeRing(c, i, j, k, u, nullptr));
-      }
-    }
-  }
-  for (int axis = 0; axis < 3; ++axis)
-  {
-    // The face diagonal matters only next to a decomposed cube.
-    const int64_t rc = nb.At(i - (axis == 0), -(axis == 1), -(axis == 2));
-    if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
-    {
-      continue;
-    }
-    const int face = 2 * axis;
-    const int diag = FaceDiagonal(this->G, i, j, k, face);
-    const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
-    if (Label(i + CornerOffset[a][0], j + CornerOffset[a][1], k + CornerOffset[a][2]) ==
-      Label(i + CornerOffset[b][0], j + CornerOffset[b][1], k + CornerOffset[b][2]))
-    {
-      continue;
-    }
-    add(DiagonalRing(c, rc, i, j, k, axis, a, b, nullptr));
-  }
-}
-
-//------------------------------------------------------------------------------
-template <typename T>
-int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris, T* labels,
-  uint8_t* nodeTypes, ProgressSink* progress)
-{
-  const int64_t numCubes = this->Cubes.size();
-  const T bg = this->G.Background;
   const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
-
+  this->Positions.Allocate(3 * this->NumCubeVerts);
+  this->VertTypes.Allocate(this->NumCubeVerts);
   // Pass 3a: dual vertex positions and node types.
   auto placeRows = [&](int64_t rb, int64_t re)
   {
@@ -867,8 +788,8 @@ int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris
           const double v[3] = { pos[0][0] + sum[0] / (2.0 * count),
             pos[0][1] + sum[1] / (2.0 * count), pos[0][2] + sum[2] / (2.0 * count) };
           const int64_t id = this->VertOffset[c];
-          dc_detail::ToWorld(m, v, points + 3 * id);
-          nodeTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(lab, 8));
+          dc_detail::ToWorld(m, v, this->Positions.data() + 3 * id);
+          this->VertTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(lab, 8));
         }
         else if (cube.Kind == 1)
         {
@@ -956,8 +877,8 @@ int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris
             }
           }
           const int64_t id = this->VertOffset[c];
-          dc_detail::ToWorld(m, v, points + 3 * id);
-          nodeTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(lab, 8));
+          dc_detail::ToWorld(m, v, this->Positions.data() + 3 * id);
+          this->VertTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(lab, 8));
         }
         else
         {
@@ -993,175 +914,236 @@ int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris
               }
             }
             const double v[3] = { sum[0] / count, sum[1] / count, sum[2] / count };
-            dc_detail::ToWorld(m, v, points + 3 * id);
-            nodeTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(tl, 4));
+            dc_detail::ToWorld(m, v, this->Positions.data() + 3 * id);
+            this->VertTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(tl, 4));
             ++id;
           }
         }
       }
     }
   };
-  if (!RunChunked(this->NumRows, 0.5, 0.7, progress, placeRows))
-  {
-    return -1;
-  }
+  return RunChunked(this->NumRows, 0.35, 0.6, progress, placeRows);
+}
 
+template <typename T>
+bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress)
+{
+  const T bg = this->G.Background;
+  const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
+  const float* pos = this->Positions.data();
+  const int64_t numBlocks = (this->NumRows + RowsPerBlock - 1) / RowsPerBlock;
+  this->Blocks.resize(numBlocks);
   // Pass 3b: triangles of the crossing edges each owned cube is responsible for.
-  auto emitRows = [&](int64_t rb, int64_t re)
+  auto emitBlocks = [&](int64_t bb, int64_t be)
   {
     Ring ring;
-    for (int64_t r = rb; r < re; ++r)
+    for (int64_t blk = bb; blk < be; ++blk)
     {
-      const int j = static_cast<int>(r % this->CubeRowsY),
-                k = static_cast<int>(r / this->CubeRowsY);
-      Neighbours nb = RowNeighbours(j, k);
-      for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+      EmitBlock& out = this->Blocks[blk];
+      out.Tris.clear();
+      out.Labels.clear();
+      out.ExtraPoints.clear();
+      const int64_t rowEnd = std::min(this->NumRows, (blk + 1) * RowsPerBlock);
+      // Rings reach back one row and one slice: ids are stored relative to the first vertex there.
+      const int64_t firstRow = std::max<int64_t>(0, blk * RowsPerBlock - this->CubeRowsY - 1);
+      out.VertBase = this->VertOffset[this->RowStart[firstRow]];
+      for (int64_t r = blk * RowsPerBlock; r < rowEnd; ++r)
       {
-        if (this->TriOffset[c + 1] == this->TriOffset[c])
+        const int j = static_cast<int>(r % this->CubeRowsY),
+                  k = static_cast<int>(r / this->CubeRowsY);
+        Neighbours nb = RowNeighbours(j, k);
+        for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
         {
-          continue;
-        }
-        const Cube& cube = this->Cubes[c];
-        const int i = cube.X;
-        nb.Seek(i);
-        int64_t tri = this->TriOffset[c];
-        int64_t extra = this->NumCubeVerts + this->ExtraOffset[c];
-        // Emit the polygon `ring` dual to the crossing edge P->Q (global index coordinates).
-        auto emit = [&](const double P[3], T lP, double wP, const double Q[3], T lQ, double wQ)
-        {
-          T l0, l1;
-          OrderPair(lP, lQ, bg, l0, l1);
-          const int n = ring.N;
-          if (lP != l0)
+          const Cube& cube = this->Cubes[c];
+          const int i = cube.X;
+          if (!InRange(this->G.Owned, i, j, k) || !InRange(this->G.Valid, i, j, k))
           {
-            std::reverse(ring.Ids, ring.Ids + n);
+            continue;
           }
-          auto put = [&](int64_t a, int64_t b, int64_t cc)
+          nb.Seek(i);
+          // Emit the polygon `ring` dual to the crossing edge P->Q (global index coordinates).
+          auto emit = [&](const double P[3], T lP, double wP, const double Q[3], T lQ, double wQ)
           {
-            tris[3 * tri] = a;
-            tris[3 * tri + 1] = b;
-            tris[3 * tri + 2] = cc;
-            labels[2 * tri] = l0;
-            labels[2 * tri + 1] = l1;
-            ++tri;
-          };
-          const int64_t* v = ring.Ids;
-          if (n == 3)
-          {
-            put(v[0], v[1], v[2]);
-          }
-          else if (n == 4)
-          {
-            auto d2 = [&](int64_t a, int64_t b)
+            T l0, l1;
+            OrderPair(lP, lQ, bg, l0, l1);
+            const int n = ring.N;
+            if (lP != l0)
             {
-              double s = 0;
-              for (int d = 0; d < 3; ++d)
-              {
-                const double t = double(points[3 * a + d]) - double(points[3 * b + d]);
-                s += t * t;
-              }
-              return s;
+              std::reverse(ring.Ids, ring.Ids + n);
+            }
+            auto put = [&](int64_t a, int64_t b, int64_t cc)
+            {
+              out.Tris.push_back(static_cast<int32_t>(a < 0 ? a : a - out.VertBase));
+              out.Tris.push_back(static_cast<int32_t>(b < 0 ? b : b - out.VertBase));
+              out.Tris.push_back(static_cast<int32_t>(cc < 0 ? cc : cc - out.VertBase));
+              out.Labels.push_back(l0);
+              out.Labels.push_back(l1);
             };
-            if (d2(v[0], v[2]) <= d2(v[1], v[3]))
+            const int64_t* v = ring.Ids;
+            if (n == 3)
             {
               put(v[0], v[1], v[2]);
-              put(v[0], v[2], v[3]);
+            }
+            else if (n == 4)
+            {
+              auto d2 = [&](int64_t a, int64_t b)
+              {
+                double s = 0;
+                for (int d = 0; d < 3; ++d)
+                {
+                  const double t = double(pos[3 * a + d]) - double(pos[3 * b + d]);
+                  s += t * t;
+                }
+                return s;
+              };
+              if (d2(v[0], v[2]) <= d2(v[1], v[3]))
+              {
+                put(v[0], v[1], v[2]);
+                put(v[0], v[2], v[3]);
+              }
+              else
+              {
+                put(v[1], v[2], v[3]);
+                put(v[1], v[3], v[0]);
+              }
             }
             else
             {
-              put(v[1], v[2], v[3]);
-              put(v[1], v[3], v[0]);
+              // An extra point on the crossing edge; ids < 0 are block-local until Fill.
+              double x[3];
+              Crossing(P, wP, Q, wQ, x);
+              float wx[3];
+              dc_detail::ToWorld(m, x, wx);
+              out.ExtraPoints.insert(out.ExtraPoints.end(), wx, wx + 3);
+              const int64_t extra = -static_cast<int64_t>(out.ExtraPoints.size() / 3);
+              for (int a = 0; a < n; ++a)
+              {
+                put(extra, v[a], v[(a + 1) % n]);
+              }
             }
-          }
-          else
+          };
+          double P[3], Q[3];
+          for (int axis = 0; axis < 3; ++axis)
           {
-            double x[3];
-            Crossing(P, wP, Q, wQ, x);
-            dc_detail::ToWorld(m, x, points + 3 * extra);
-            nodeTypes[extra] = 2;
-            for (int a = 0; a < n; ++a)
+            if (GridEdgeRing(nb, i, j, k, axis, &ring) > 0)
             {
-              put(extra, v[a], v[(a + 1) % n]);
+              int e[3] = { 0, 0, 0 };
+              e[axis] = 1;
+              P[0] = double(i + ox);
+              P[1] = double(j + oy);
+              P[2] = double(k + oz);
+              Q[0] = P[0] + e[0];
+              Q[1] = P[1] + e[1];
+              Q[2] = P[2] + e[2];
+              const int64_t pp = PointIndex(i, j, k), qq = PointIndex(i + e[0], j + e[1], k + e[2]);
+              emit(P, this->G.Labels[pp], Weight(pp), Q, this->G.Labels[qq], Weight(qq));
             }
-            ++extra;
           }
-        };
-        double P[3], Q[3];
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          if (GridEdgeRing(nb, i, j, k, axis, &ring) > 0)
+          if (cube.Kind == 2)
           {
-            int e[3] = { 0, 0, 0 };
-            e[axis] = 1;
-            P[0] = double(i + ox);
-            P[1] = double(j + oy);
-            P[2] = double(k + oz);
-            Q[0] = P[0] + e[0];
-            Q[1] = P[1] + e[1];
-            Q[2] = P[2] + e[2];
-            const int64_t pp = PointIndex(i, j, k), qq = PointIndex(i + e[0], j + e[1], k + e[2]);
-            emit(P, this->G.Labels[pp], Weight(pp), Q, this->G.Labels[qq], Weight(qq));
+            const T lc = CentreLabel(this->G, i, j, k);
+            const double wc = CentreWeight(i, j, k);
+            P[0] = double(i + ox) + 0.5;
+            P[1] = double(j + oy) + 0.5;
+            P[2] = double(k + oz) + 0.5;
+            for (int u = 0; u < 8; ++u)
+            {
+              const int64_t qq =
+                PointIndex(i + CornerOffset[u][0], j + CornerOffset[u][1], k + CornerOffset[u][2]);
+              if (this->G.Labels[qq] == lc)
+              {
+                continue;
+              }
+              InteriorEdgeRing(c, i, j, k, u, &ring);
+              Q[0] = double(i + CornerOffset[u][0] + ox);
+              Q[1] = double(j + CornerOffset[u][1] + oy);
+              Q[2] = double(k + CornerOffset[u][2] + oz);
+              emit(P, lc, wc, Q, this->G.Labels[qq], Weight(qq));
+            }
           }
-        }
-        if (cube.Kind == 2)
-        {
-          const T lc = CentreLabel(this->G, i, j, k);
-          const double wc = CentreWeight(i, j, k);
-          P[0] = double(i + ox) + 0.5;
-          P[1] = double(j + oy) + 0.5;
-          P[2] = double(k + oz) + 0.5;
-          for (int u = 0; u < 8; ++u)
+          for (int axis = 0; axis < 3; ++axis)
           {
-            const int64_t qq =
-              PointIndex(i + CornerOffset[u][0], j + CornerOffset[u][1], k + CornerOffset[u][2]);
-            if (this->G.Labels[qq] == lc)
+            const int64_t rc = nb.At(i - (axis == 0), -(axis == 1), -(axis == 2));
+            if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
             {
               continue;
             }
-            InteriorEdgeRing(c, i, j, k, u, &ring);
-            Q[0] = double(i + CornerOffset[u][0] + ox);
-            Q[1] = double(j + CornerOffset[u][1] + oy);
-            Q[2] = double(k + CornerOffset[u][2] + oz);
-            emit(P, lc, wc, Q, this->G.Labels[qq], Weight(qq));
+            const int face = 2 * axis;
+            const int diag = FaceDiagonal(this->G, i, j, k, face);
+            const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
+            const int64_t pa =
+              PointIndex(i + CornerOffset[a][0], j + CornerOffset[a][1], k + CornerOffset[a][2]);
+            const int64_t pb =
+              PointIndex(i + CornerOffset[b][0], j + CornerOffset[b][1], k + CornerOffset[b][2]);
+            if (this->G.Labels[pa] == this->G.Labels[pb])
+            {
+              continue;
+            }
+            if (DiagonalRing(c, rc, i, j, k, axis, a, b, &ring) == 0)
+            {
+              continue;
+            }
+            for (int d = 0; d < 3; ++d)
+            {
+              P[d] = double(CornerOffset[a][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
+              Q[d] = double(CornerOffset[b][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
+            }
+            emit(P, this->G.Labels[pa], Weight(pa), Q, this->G.Labels[pb], Weight(pb));
           }
-        }
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          const int64_t rc = nb.At(i - (axis == 0), -(axis == 1), -(axis == 2));
-          if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
-          {
-            continue;
-          }
-          const int face = 2 * axis;
-          const int diag = FaceDiagonal(this->G, i, j, k, face);
-          const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
-          const int64_t pa =
-            PointIndex(i + CornerOffset[a][0], j + CornerOffset[a][1], k + CornerOffset[a][2]);
-          const int64_t pb =
-            PointIndex(i + CornerOffset[b][0], j + CornerOffset[b][1], k + CornerOffset[b][2]);
-          if (this->G.Labels[pa] == this->G.Labels[pb])
-          {
-            continue;
-          }
-          if (DiagonalRing(c, rc, i, j, k, axis, a, b, &ring) == 0)
-          {
-            continue;
-          }
-          for (int d = 0; d < 3; ++d)
-          {
-            P[d] = double(CornerOffset[a][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
-            Q[d] = double(CornerOffset[b][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
-          }
-          emit(P, this->G.Labels[pa], Weight(pa), Q, this->G.Labels[pb], Weight(pb));
         }
       }
     }
   };
-  if (!RunChunked(this->NumRows, 0.7, 0.95, progress, emitRows))
+  if (!RunChunked(numBlocks, 0.6, 0.9, progress, emitBlocks))
+  {
+    return false;
+  }
+  this->NumTris = this->NumExtra = 0;
+  for (auto& blk : this->Blocks)
+  {
+    blk.TriOffset = this->NumTris;
+    blk.ExtraOffset = this->NumExtra;
+    this->NumTris += static_cast<int64_t>(blk.Labels.size() / 2);
+    this->NumExtra += static_cast<int64_t>(blk.ExtraPoints.size() / 3);
+  }
+  return true;
+}
+
+template <typename T>
+template <typename I>
+int64_t DualContouring<T>::Fill(
+  float* points, I* tris, T* labels, uint8_t* nodeTypes, ProgressSink* progress)
+{
+  // Copy the vertices, then every block's triangles (resolving its extra points).
+  vtkSMPTools::For(0, this->NumCubeVerts,
+    [&](int64_t b, int64_t e)
+    {
+      std::copy(this->Positions.data() + 3 * b, this->Positions.data() + 3 * e, points + 3 * b);
+      std::copy(this->VertTypes.data() + b, this->VertTypes.data() + e, nodeTypes + b);
+    });
+  const int64_t numBlocks = static_cast<int64_t>(this->Blocks.size());
+  vtkSMPTools::For(0, numBlocks,
+    [&](int64_t bb, int64_t be)
+    {
+      for (int64_t b = bb; b < be; ++b)
+      {
+        const EmitBlock& blk = this->Blocks[b];
+        const int64_t extraBase = this->NumCubeVerts + blk.ExtraOffset;
+        I* dst = tris + 3 * blk.TriOffset;
+        for (size_t t = 0; t < blk.Tris.size(); ++t)
+        {
+          const int64_t id = blk.Tris[t];
+          dst[t] = static_cast<I>(id >= 0 ? blk.VertBase + id : extraBase - id - 1);
+        }
+        std::copy(blk.Labels.begin(), blk.Labels.end(), labels + 2 * blk.TriOffset);
+        std::copy(blk.ExtraPoints.begin(), blk.ExtraPoints.end(), points + 3 * extraBase);
+        std::fill(nodeTypes + extraBase, nodeTypes + extraBase + blk.ExtraPoints.size() / 3, 2);
+      }
+    });
+  if (progress && !progress->Report(0.95))
   {
     return -1;
   }
-  (void)numCubes;
 
   // Drop points that no emitted triangle uses (piece mode, or no padding).
   int64_t numPts = this->NumCubeVerts + this->NumExtra;
@@ -1206,7 +1188,7 @@ int64_t DualContouring<T>::Fill(const double m[12], float* points, int64_t* tris
     }
     for (int64_t t = 0; t < 3 * this->NumTris; ++t)
     {
-      tris[t] = map[tris[t]];
+      tris[t] = static_cast<I>(map[tris[t]]);
     }
   }
   if (progress)

@@ -70,15 +70,15 @@ inline Mesh Contour(const mm::LabelGrid<int>& g, mm::Placement pl = mm::Placemen
 {
   Mesh m;
   mm::DualContouring<int> dc;
-  dc.Build(g, pl, nullptr);
+  const double identity[12] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0 };
+  dc.Build(g, pl, identity, nullptr);
   const int64_t np = dc.GetNumberOfPoints(), nt = dc.GetNumberOfTriangles();
   m.Points.resize(3 * np);
   m.Tris.resize(3 * nt);
   m.Pairs.resize(2 * nt);
   m.NodeTypes.resize(np);
-  const double identity[12] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0 };
   const int64_t used =
-    dc.Fill(identity, m.Points.data(), m.Tris.data(), m.Pairs.data(), m.NodeTypes.data(), nullptr);
+    dc.Fill(m.Points.data(), m.Tris.data(), m.Pairs.data(), m.NodeTypes.data(), nullptr);
   m.Points.resize(3 * used);
   m.NodeTypes.resize(used);
   m.Stats = dc.GetStats();
