@@ -43,6 +43,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <sstream>
 
@@ -92,25 +93,58 @@ struct Selection
   }
 };
 
+// Storage that is written before it is read: no serial zero-fill of a large block.
+template <typename V>
+struct RawBuffer
+{
+  std::unique_ptr<V[]> P;
+  int64_t N = 0;
+  void Allocate(int64_t n)
+  {
+    this->P.reset(new V[std::max<int64_t>(n, 1)]);
+    this->N = n;
+  }
+  V* data() { return this->P.get(); }
+  const V* data() const { return this->P.get(); }
+  size_t size() const { return static_cast<size_t>(this->N); }
+};
+
 template <typename InT, typename B>
 bool FillLabelBlock(
-  const InT* in, const BlockLayout& L, B background, const Selection& sel, std::vector<B>& out)
+  const InT* in, const BlockLayout& L, B background, const Selection& sel, RawBuffer<B>& out)
 {
-  out.assign(L.Size(), background);
+  out.Allocate(L.Size());
   std::atomic<bool> fractional(false);
   const int64_t ax = L.ArrayDims[0], axy = int64_t(L.ArrayDims[0]) * L.ArrayDims[1];
   const int64_t bx = L.Dims[0], bxy = int64_t(L.Dims[0]) * L.Dims[1];
   const bool all = sel.Sorted.empty();
-  vtkSMPTools::For(0, L.ArrayDims[2],
+  // One pass over the block's slices, in parallel: pad layers get the background, the rest is
+  // copied (or mapped) from the array.
+  vtkSMPTools::For(0, L.Dims[2],
     [&](int64_t kb, int64_t ke)
     {
       bool frac = false;
-      for (int64_t k = kb; k < ke; ++k)
+      for (int64_t bk = kb; bk < ke; ++bk)
       {
-        for (int64_t j = 0; j < L.ArrayDims[1]; ++j)
+        const int64_t k = bk - L.Pad[2][0];
+        if (k < 0 || k >= L.ArrayDims[2])
         {
+          std::fill(out.data() + bxy * bk, out.data() + bxy * (bk + 1), background);
+          continue;
+        }
+        for (int64_t bj = 0; bj < L.Dims[1]; ++bj)
+        {
+          const int64_t j = bj - L.Pad[1][0];
+          B* row = out.data() + bx * bj + bxy * bk;
+          if (j < 0 || j >= L.ArrayDims[1])
+          {
+            std::fill(row, row + bx, background);
+            continue;
+          }
+          std::fill(row, row + L.Pad[0][0], background);
+          std::fill(row + L.Pad[0][0] + ax, row + bx, background);
           const InT* src = in + ax * j + axy * k;
-          B* dst = out.data() + L.Pad[0][0] + bx * (j + L.Pad[1][0]) + bxy * (k + L.Pad[2][0]);
+          B* dst = row + L.Pad[0][0];
           if (all && std::is_integral<InT>::value)
           {
             // Every label kept: a plain (vectorisable) copy.
@@ -743,7 +777,7 @@ int vtkMultiMaterialDualContouring::RequestData(
     auto runWith = [&](auto tag) -> bool
     {
       using B = decltype(tag);
-      std::vector<B> labels;
+      RawBuffer<B> labels;
       bool integral = true;
       switch (array->GetDataType())
       {

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Benchmark (not a test): vtkMultiMaterialDualContouring against vtkDiscreteFlyingEdges3D
 // (DFE) and vtkDiscreteMarchingCubes (DMC), all labels in one call, in one process; median
-// of N runs per backend (Sequential, STDThread); time ratios against DFE; triangles; peak
-// resident memory of a forked child that runs the filter once.
+// of N runs per backend (Sequential, STDThread); time ratios against DFE; triangles; the
+// memory a filter adds (peak resident size of a forked child that runs it once, minus the
+// child's resident size at the fork).
 //
 // Usage: BenchmarkContouring <shared data dir> [runs=5] [--quick]
 #include "vtkMultiMaterialDualContouring.h"
@@ -30,6 +31,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <random>
 #include <set>
@@ -114,6 +116,21 @@ std::vector<double> PresentLabels(vtkImageData* img)
   return std::vector<double>(s.begin(), s.end());
 }
 
+long StatusKB(const char* key)
+{
+  FILE* f = std::fopen("/proc/self/status", "r");
+  char line[256];
+  long kb = 0;
+  while (f && std::fgets(line, sizeof(line), f))
+  {
+    if (std::strncmp(line, key, std::strlen(key)) == 0)
+      kb = std::atol(line + std::strlen(key));
+  }
+  if (f)
+    std::fclose(f);
+  return kb;
+}
+
 struct Timing
 {
   double Median = 0;
@@ -135,17 +152,31 @@ Timing Measure(const std::function<vtkIdType()>& run, int runs, bool memory)
   out.Median = t[t.size() / 2];
   if (memory)
   {
+    // Memory the filter adds: the child's high-water mark minus its resident size at the fork
+    // (a forked child inherits the parent's resident pages).
     std::fflush(stdout);
-    const pid_t pid = fork();
-    if (pid == 0)
+    int fds[2];
+    if (pipe(fds) == 0)
     {
-      run();
-      _exit(0);
+      const pid_t pid = fork();
+      if (pid == 0)
+      {
+        close(fds[0]);
+        const long before = StatusKB("VmRSS:");
+        run();
+        const long grown = (StatusKB("VmHWM:") - before) / 1024;
+        if (write(fds[1], &grown, sizeof(grown)) != sizeof(grown))
+          _exit(1);
+        _exit(0);
+      }
+      close(fds[1]);
+      long grown = 0;
+      if (read(fds[0], &grown, sizeof(grown)) == sizeof(grown))
+        out.PeakMB = grown;
+      close(fds[0]);
+      int status;
+      waitpid(pid, &status, 0);
     }
-    int status;
-    struct rusage ru;
-    wait4(pid, &status, 0, &ru);
-    out.PeakMB = ru.ru_maxrss / 1024;
   }
   return out;
 }
@@ -231,7 +262,7 @@ int main(int argc, char* argv[])
 
   std::printf(
     "\n| volume | voxels | backend | ours (s) | DFE (s) | DMC (s) | ours/DFE | ours/DMC | "
-    "triangles ours | triangles DFE | peak MB ours / DFE / DMC |\n");
+    "triangles ours | triangles DFE | added peak MB ours / DFE / DMC |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& v : volumes)
   {
