@@ -13,6 +13,7 @@ set(core_headers
   Core/mmDualContouring.h
   Core/mmDualContouring.txx
   Core/mmMeshCheck.h
+  mmLabelList.h
   vtkMaterialMeshInput.h)
 vtk_module_add_module(MultiMaterialMeshing::Filters
   CLASSES ${classes}

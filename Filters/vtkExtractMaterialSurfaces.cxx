@@ -29,41 +29,6 @@ vtkStandardNewMacro(vtkExtractMaterialSurfaces);
 vtkExtractMaterialSurfaces::vtkExtractMaterialSurfaces() = default;
 vtkExtractMaterialSurfaces::~vtkExtractMaterialSurfaces() = default;
 
-void vtkExtractMaterialSurfaces::SetNumberOfLabels(int n)
-{
-  if (n >= 0 && static_cast<size_t>(n) != this->Labels.size())
-  {
-    this->Labels.resize(n, 0.0);
-    this->Modified();
-  }
-}
-
-void vtkExtractMaterialSurfaces::SetLabel(int i, double value)
-{
-  if (i < 0)
-  {
-    return;
-  }
-  if (static_cast<size_t>(i) >= this->Labels.size())
-  {
-    this->Labels.resize(i + 1, 0.0);
-  }
-  this->Labels[i] = value;
-  this->Modified();
-}
-
-void vtkExtractMaterialSurfaces::AddLabel(double value)
-{
-  this->Labels.push_back(value);
-  this->Modified();
-}
-
-void vtkExtractMaterialSurfaces::RemoveAllLabels()
-{
-  this->Labels.clear();
-  this->Modified();
-}
-
 int vtkExtractMaterialSurfaces::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
@@ -110,13 +75,13 @@ int vtkExtractMaterialSurfaces::RequestData(
     }
   }
   std::vector<int64_t> labels;
-  if (this->Labels.empty())
+  if (this->Labels.Values.empty())
   {
     labels.assign(present.begin(), present.end());
   }
   else
   {
-    for (double l : this->Labels)
+    for (double l : this->Labels.Values)
     {
       if (static_cast<int64_t>(l) != bg)
       {
@@ -218,10 +183,10 @@ void vtkExtractMaterialSurfaces::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Labels:";
-  for (double l : this->Labels)
+  for (double l : this->Labels.Values)
   {
     os << " " << l;
   }
-  os << (this->Labels.empty() ? " (all)\n" : "\n");
+  os << (this->Labels.Values.empty() ? " (all)\n" : "\n");
   os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
 }

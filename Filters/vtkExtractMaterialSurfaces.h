@@ -20,6 +20,7 @@
 #define vtkExtractMaterialSurfaces_h
 
 #include "MultiMaterialMeshingFiltersModule.h"
+#include "mmLabelList.h"
 #include "vtkMultiBlockDataSetAlgorithm.h"
 
 #include <vector>
@@ -34,11 +35,24 @@ public:
 
   ///@{
   /// Labels to extract; empty (default) = every label other than the background.
-  void SetNumberOfLabels(int n);
-  void SetLabel(int i, double value);
-  void AddLabel(double value);
-  void RemoveAllLabels();
-  int GetNumberOfLabels() const { return static_cast<int>(this->Labels.size()); }
+  void SetNumberOfLabels(int n)
+  {
+    if (this->Labels.Resize(n))
+      this->Modified();
+  }
+  void SetLabel(int i, double value)
+  {
+    if (this->Labels.Set(i, value))
+      this->Modified();
+  }
+  void AddLabel(double value) { this->SetLabel(this->GetNumberOfLabels(), value); }
+  void RemoveAllLabels()
+  {
+    if (this->Labels.Clear())
+      this->Modified();
+  }
+  int GetNumberOfLabels() const { return static_cast<int>(this->Labels.Values.size()); }
+  double GetLabel(int i) const { return this->Labels.Values[i]; }
   ///@}
 
   ///@{
@@ -53,7 +67,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  std::vector<double> Labels;
+  mmvtk::LabelList Labels;
   double BackgroundLabel = 0;
 
 private:

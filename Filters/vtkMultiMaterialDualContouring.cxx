@@ -426,48 +426,6 @@ vtkMultiMaterialDualContouring::vtkMultiMaterialDualContouring()
 
 vtkMultiMaterialDualContouring::~vtkMultiMaterialDualContouring() = default;
 
-void vtkMultiMaterialDualContouring::SetNumberOfLabels(int n)
-{
-  if (n >= 0 && static_cast<size_t>(n) != this->Labels.size())
-  {
-    this->Labels.resize(n, 0.0);
-    this->Modified();
-  }
-}
-
-void vtkMultiMaterialDualContouring::SetLabel(int i, double value)
-{
-  if (i < 0)
-  {
-    return;
-  }
-  if (static_cast<size_t>(i) >= this->Labels.size())
-  {
-    this->Labels.resize(i + 1, 0.0);
-  }
-  else if (this->Labels[i] == value)
-  {
-    return;
-  }
-  this->Labels[i] = value;
-  this->Modified();
-}
-
-void vtkMultiMaterialDualContouring::AddLabel(double value)
-{
-  this->Labels.push_back(value);
-  this->Modified();
-}
-
-void vtkMultiMaterialDualContouring::RemoveAllLabels()
-{
-  if (!this->Labels.empty())
-  {
-    this->Labels.clear();
-    this->Modified();
-  }
-}
-
 //------------------------------------------------------------------------------
 int vtkMultiMaterialDualContouring::FillInputPortInformation(int, vtkInformation* info)
 {
@@ -763,7 +721,7 @@ int vtkMultiMaterialDualContouring::RequestData(
     const int outType =
       IsIntegralType(array->GetDataType()) ? array->GetDataType() : VTK_TYPE_INT64;
     Selection sel;
-    sel.Sorted = this->Labels;
+    sel.Sorted = this->Labels.Values;
     std::sort(sel.Sorted.begin(), sel.Sorted.end());
     sel.Sorted.erase(std::unique(sel.Sorted.begin(), sel.Sorted.end()), sel.Sorted.end());
     sel.Sorted.erase(std::remove(sel.Sorted.begin(), sel.Sorted.end(), bg), sel.Sorted.end());
@@ -853,11 +811,11 @@ void vtkMultiMaterialDualContouring::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Labels:";
-  for (double l : this->Labels)
+  for (double l : this->Labels.Values)
   {
     os << " " << l;
   }
-  os << (this->Labels.empty() ? " (all)\n" : "\n");
+  os << (this->Labels.Values.empty() ? " (all)\n" : "\n");
   os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
   os << indent << "ContourMode: " << (this->ContourMode == ISO_VALUE ? "IsoValue" : "Labels")
      << "\n";

@@ -37,6 +37,7 @@
 #define vtkMultiMaterialDualContouring_h
 
 #include "MultiMaterialMeshingFiltersModule.h"
+#include "mmLabelList.h"
 #include "vtkPolyDataAlgorithm.h"
 
 #include <vector>
@@ -59,12 +60,24 @@ public:
    * background. Labels not in a non-empty list are treated as background. Values are
    * exact up to 2^53.
    */
-  void SetNumberOfLabels(int n);
-  void SetLabel(int i, double value);
-  void AddLabel(double value);
-  void RemoveAllLabels();
-  int GetNumberOfLabels() const { return static_cast<int>(this->Labels.size()); }
-  double GetLabel(int i) const { return this->Labels[i]; }
+  void SetNumberOfLabels(int n)
+  {
+    if (this->Labels.Resize(n))
+      this->Modified();
+  }
+  void SetLabel(int i, double value)
+  {
+    if (this->Labels.Set(i, value))
+      this->Modified();
+  }
+  void AddLabel(double value) { this->SetLabel(this->GetNumberOfLabels(), value); }
+  void RemoveAllLabels()
+  {
+    if (this->Labels.Clear())
+      this->Modified();
+  }
+  int GetNumberOfLabels() const { return static_cast<int>(this->Labels.Values.size()); }
+  double GetLabel(int i) const { return this->Labels.Values[i]; }
   ///@}
 
   ///@{
@@ -140,7 +153,7 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  std::vector<double> Labels;
+  mmvtk::LabelList Labels;
   double BackgroundLabel = 0;
   int ContourMode = LABELS;
   double IsoValue = 0;

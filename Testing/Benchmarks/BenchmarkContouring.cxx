@@ -6,6 +6,7 @@
 // child's resident size at the fork).
 //
 // Usage: BenchmarkContouring <shared data dir> [runs=5] [--quick]
+#include "mmTestReaders.h"
 #include "vtkMultiMaterialDualContouring.h"
 
 #include <vtkDataArray.h>
@@ -23,6 +24,7 @@
 #include <vtkUnsignedShortArray.h>
 #include <vtksys/SystemTools.hxx>
 
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -42,17 +44,7 @@ namespace
 {
 vtkSmartPointer<vtkImageData> Read(const std::string& path)
 {
-  if (path.find(".nii") != std::string::npos)
-  {
-    vtkNew<vtkNIFTIImageReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
-    return r->GetOutput();
-  }
-  vtkNew<vtkMetaImageReader> r;
-  r->SetFileName(path.c_str());
-  r->Update();
-  return r->GetOutput();
+  return mmtest::ReadImage(path);
 }
 
 // Voronoi label volume of n^3 voxels with `labels` labels (1..labels) in a background ball.
@@ -162,6 +154,14 @@ Timing Measure(const std::function<vtkIdType()>& run, int runs, bool memory)
       if (pid == 0)
       {
         close(fds[0]);
+        // Give the parent's free heap back to the kernel and reset the high-water mark, so
+        // the filter's allocations show up as growth.
+        malloc_trim(0);
+        if (FILE* f = std::fopen("/proc/self/clear_refs", "w"))
+        {
+          std::fputs("5", f);
+          std::fclose(f);
+        }
         const long before = StatusKB("VmRSS:");
         run();
         const long grown = (StatusKB("VmHWM:") - before) / 1024;
@@ -189,23 +189,11 @@ vtkIdType RunOurs(vtkImageData* img)
   return f->GetOutput()->GetNumberOfCells();
 }
 
-vtkIdType RunDFE(vtkImageData* img, const std::vector<double>& labels)
+// DFE and DMC, every present label in one call, no normals or gradients.
+template <typename Filter>
+vtkIdType RunDiscrete(vtkImageData* img, const std::vector<double>& labels)
 {
-  vtkNew<vtkDiscreteFlyingEdges3D> f;
-  f->SetInputData(img);
-  f->SetNumberOfContours(static_cast<int>(labels.size()));
-  for (size_t i = 0; i < labels.size(); ++i)
-    f->SetValue(static_cast<int>(i), labels[i]);
-  f->ComputeNormalsOff();
-  f->ComputeGradientsOff();
-  f->ComputeScalarsOn();
-  f->Update();
-  return f->GetOutput()->GetNumberOfCells();
-}
-
-vtkIdType RunDMC(vtkImageData* img, const std::vector<double>& labels)
-{
-  vtkNew<vtkDiscreteMarchingCubes> f;
+  vtkNew<Filter> f;
   f->SetInputData(img);
   f->SetNumberOfContours(static_cast<int>(labels.size()));
   for (size_t i = 0; i < labels.size(); ++i)
@@ -272,8 +260,11 @@ int main(int argc, char* argv[])
       vtkSMPTools::SetBackend(backend);
       const bool mem = std::string(backend) == "Sequential";
       const Timing ours = Measure([&] { return RunOurs(v.Image); }, runs, mem);
-      const Timing dfe = Measure([&] { return RunDFE(v.Image, labels); }, runs, mem);
-      const Timing dmc = Measure([&] { return RunDMC(v.Image, labels); }, quick ? 1 : runs, mem);
+      const Timing dfe =
+        Measure([&] { return RunDiscrete<vtkDiscreteFlyingEdges3D>(v.Image, labels); }, runs, mem);
+      const Timing dmc =
+        Measure([&] { return RunDiscrete<vtkDiscreteMarchingCubes>(v.Image, labels); },
+          quick ? 1 : runs, mem);
       char memory[64] = "-";
       if (mem)
         std::snprintf(

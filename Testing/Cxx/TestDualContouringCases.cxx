@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Hand-built cases with exact expectations, seeded random volumes, thread-count invariance
 // and piece (ghost/owned) decomposition equal to the serial result.
+#include "mmTestMacros.h"
 #include "mmTestUtilities.h"
 
 #include <vtkSMPTools.h>
@@ -13,18 +14,6 @@
 
 namespace
 {
-int failures = 0;
-#define EXPECT(cond, ...)                                                                          \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(cond))                                                                                   \
-    {                                                                                              \
-      std::printf("FAIL %s:%d: %s: ", __FILE__, __LINE__, #cond);                                  \
-      std::printf(__VA_ARGS__);                                                                    \
-      std::printf("\n");                                                                           \
-      ++failures;                                                                                  \
-    }                                                                                              \
-  } while (0)
 
 mmtest::Volume Make(int nx, int ny, int nz, int value = 0)
 {
@@ -294,7 +283,7 @@ void Random()
       n % 5 == 0 ? mm::Placement::QEF : mm::Placement::MassPoint);
     EXPECT(f == 0, "random volume %d (%dx%dx%d, %d labels, kind %d)", n, nx, ny, nz, labels, kind);
     ++count;
-    if (failures > 20)
+    if (mmtest::Failures() > 20)
       break;
   }
   std::printf("random: %d volumes, %lld triangles\n", count, (long long)tris);
@@ -401,6 +390,6 @@ int main()
   Random();
   Pieces();
   Threads();
-  std::printf("%d failures\n", failures);
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  std::printf("%d failures\n", mmtest::Failures());
+  return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -3,6 +3,7 @@
 // world placement (origin, spacing, direction), cell labels, iso-value mode, padding,
 // progress and abort, Material Mesh Check and Extract Material Surfaces.
 #include "mmMeshCheck.h"
+#include "mmTestMacros.h"
 #include "vtkExtractMaterialSurfaces.h"
 #include "vtkMaterialMeshCheck.h"
 #include "vtkMultiMaterialDualContouring.h"
@@ -35,18 +36,6 @@
 
 namespace
 {
-int failures = 0;
-#define EXPECT(cond, ...)                                                                          \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(cond))                                                                                   \
-    {                                                                                              \
-      std::printf("FAIL %s:%d: %s: ", __FILE__, __LINE__, #cond);                                  \
-      std::printf(__VA_ARGS__);                                                                    \
-      std::printf("\n");                                                                           \
-      ++failures;                                                                                  \
-    }                                                                                              \
-  } while (0)
 
 // Records errors and warnings instead of printing them.
 class Messages : public vtkCommand
@@ -475,6 +464,6 @@ int main()
   IsoValue();
   PaddingProgressAbort();
   CheckAndExtract();
-  std::printf("%d failures\n", failures);
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  std::printf("%d failures\n", mmtest::Failures());
+  return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -3,15 +3,19 @@
 // 2-manifold and outward oriented, no duplicate triangles (interfaces are shared once), and
 // each label's enclosed volume close to its voxel volume. Usage: TestRealData <data dir>.
 #include "mmMeshCheck.h"
+#include "mmTestReaders.h"
 #include "vtkMultiMaterialDualContouring.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
+#include <vtkImplicitPolyDataDistance.h>
+#include <vtkMassProperties.h>
 #include <vtkMetaImageReader.h>
 #include <vtkNIFTIImageReader.h>
 #include <vtkNew.h>
+#include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -33,22 +37,7 @@ int failures = 0;
 
 vtkSmartPointer<vtkImageData> Read(const std::string& path)
 {
-  vtkSmartPointer<vtkImageData> out;
-  if (path.find(".nii") != std::string::npos)
-  {
-    vtkNew<vtkNIFTIImageReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
-    out = r->GetOutput();
-  }
-  else
-  {
-    vtkNew<vtkMetaImageReader> r;
-    r->SetFileName(path.c_str());
-    r->Update();
-    out = r->GetOutput();
-  }
-  return out;
+  return mmtest::ReadImage(path);
 }
 
 struct Case
@@ -139,30 +128,38 @@ void RunCase(const std::string& dir, const Case& c)
     poor += static_cast<int>(s.PoorTriangles);
     if (c.Mode == 0)
     {
-      const double expected = voxels[s.Label] * voxel;
+      const auto found = voxels.find(s.Label);
+      if (found == voxels.end())
+      {
+        std::printf("  label %lld has a surface but no voxels\n", (long long)s.Label);
+        ++bad;
+        continue;
+      }
+      const int64_t count = found->second;
+      const double expected = count * voxel;
       const double err = std::fabs(s.Volume - expected) / expected;
       // The mean depth by which the surface departs from the voxel boundary, in voxels:
       // volume difference per unit area. Thin structures have large relative volume errors
       // with a small depth; the depth must stay below a third of a voxel for every label of 100+
       // voxels.
       const double depth = std::fabs(s.Volume - expected) / (s.Area * h);
-      if (voxels[s.Label] >= 100)
+      if (count >= 100)
         worstDepth = std::max(worstDepth, depth);
-      if (depth > 0.34 && voxels[s.Label] >= 100)
+      if (depth > 0.34 && count >= 100)
       {
         std::printf("  label %lld: volume %.1f vs %.1f: mean depth %.2f voxel\n",
           (long long)s.Label, s.Volume, expected, depth);
         ++bad;
       }
       // Compact labels (volume / area above 2 voxels) must match within the tolerance.
-      if (voxels[s.Label] >= c.MinVoxels && s.Volume / s.Area > 2 * h)
+      if (count >= c.MinVoxels && s.Volume / s.Area > 2 * h)
       {
         ++checkedVolumes;
         worst = std::max(worst, err);
         if (err > c.Tolerance)
         {
           std::printf("  label %lld: volume %.1f vs %lld voxels (%.1f): %.1f %%\n",
-            (long long)s.Label, s.Volume, (long long)voxels[s.Label], expected, 100 * err);
+            (long long)s.Label, s.Volume, (long long)count, expected, 100 * err);
           ++bad;
         }
       }
@@ -197,6 +194,56 @@ void RunCase(const std::string& dir, const Case& c)
 }
 }
 
+// The voxelized Stanford dragon against the mesh it was voxelized from: enclosed volume and
+// the distance from our vertices to the original surface (world units = voxels here).
+void DragonComparison(const std::string& dir)
+{
+  const std::string ply = dir + "/stanford_dragon_decimated/dragon.ply";
+  const std::string mha = dir + "/stanford_dragon_decimated/dragon_binary_h1.mha";
+  if (!vtksys::SystemTools::FileExists(ply) || !vtksys::SystemTools::FileExists(mha))
+  {
+    std::printf("dragon comparison skipped\n");
+    return;
+  }
+  vtkNew<vtkPLYReader> reader;
+  reader->SetFileName(ply.c_str());
+  reader->Update();
+  vtkNew<vtkMassProperties> truth;
+  truth->SetInputData(reader->GetOutput());
+  truth->Update();
+  vtkNew<vtkMultiMaterialDualContouring> f;
+  f->SetInputData(Read(mha));
+  f->Update();
+  vtkNew<vtkMassProperties> ours;
+  ours->SetInputData(f->GetOutput());
+  ours->Update();
+  vtkNew<vtkImplicitPolyDataDistance> distance;
+  distance->SetInput(reader->GetOutput());
+  vtkPolyData* mesh = f->GetOutput();
+  std::vector<double> d(mesh->GetNumberOfPoints());
+  double sum = 0;
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    d[p] = std::fabs(distance->EvaluateFunction(mesh->GetPoint(p)));
+    sum += d[p];
+  }
+  std::sort(d.begin(), d.end());
+  const double mean = sum / std::max<size_t>(1, d.size());
+  const double p99 = d.empty() ? 0 : d[d.size() * 99 / 100];
+  const double worst = d.empty() ? 0 : d.back();
+  const double volumeError = std::fabs(ours->GetVolume() / truth->GetVolume() - 1);
+  // Thin parts of the original (claws) do not survive a 1-voxel voxelization: the maximum is
+  // reported, the mean and the 99th percentile are checked.
+  std::printf("dragon: volume %.0f vs original mesh %.0f (%.2f %%), vertex-to-original distance "
+              "mean %.3f, 99th percentile %.3f, max %.3f voxel\n",
+    ours->GetVolume(), truth->GetVolume(), 100 * volumeError, mean, p99, worst);
+  if (volumeError > 0.01 || mean > 0.5 || p99 > 1.0)
+  {
+    std::printf("  dragon comparison out of bounds\n");
+    ++failures;
+  }
+}
+
 int main(int argc, char* argv[])
 {
   const std::string dir = argc > 1 ? argv[1] : "../shared/data";
@@ -220,6 +267,7 @@ int main(int argc, char* argv[])
   };
   for (const auto& c : cases)
     RunCase(dir, c);
+  DragonComparison(dir);
   std::printf("%d failures\n", failures);
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }
