@@ -12,6 +12,7 @@ set(core_headers
   Core/mmCubeTables.h
   Core/mmDualContouring.h
   Core/mmDualContouring.txx
+  Core/mmMemory.h
   Core/mmMeshCheck.h
   mmLabelList.h
   vtkMaterialMeshInput.h)

@@ -17,6 +17,7 @@
 
 #include "Core/mmBoundaryFunction.h"
 #include "Core/mmDualContouring.h"
+#include "Core/mmMemory.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -103,6 +104,7 @@ struct RawBuffer
   {
     this->P.reset(new V[std::max<int64_t>(n, 1)]);
     this->N = n;
+    mm::AdviseHugePages(this->P.get(), sizeof(V) * static_cast<size_t>(n));
   }
   V* data() { return this->P.get(); }
   const V* data() const { return this->P.get(); }
@@ -347,6 +349,11 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   }
   conn->SetNumberOfTuples(3 * numTris);
   offsets->SetNumberOfTuples(numTris + 1);
+  for (vtkDataArray* a : { static_cast<vtkDataArray*>(coords), conn.GetPointer(),
+         offsets.GetPointer(), labels.GetPointer() })
+  {
+    mm::AdviseHugePages(a->GetVoidPointer(0), a->GetDataSize() * a->GetDataTypeSize());
+  }
   PipelineProgress fillProgress(self, 0.9, 0.97);
   int64_t used;
   if (small)

@@ -51,6 +51,7 @@
 #define mmDualContouring_h
 
 #include "mmCubeTables.h"
+#include "mmMemory.h"
 
 #include <vtkSMPTools.h>
 
@@ -185,6 +186,7 @@ private:
       if (n > this->Size || !this->Data)
       {
         this->Data.reset(new V[std::max<int64_t>(n, 1)]);
+        AdviseHugePages(this->Data.get(), sizeof(V) * static_cast<size_t>(n));
       }
       this->Size = n;
     }
