@@ -316,6 +316,12 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   PipelineProgress buildProgress(self, 0.1, 0.9);
   if (!dc.Build(grid, placement, world, &buildProgress))
   {
+    if (dc.GetTooLarge())
+    {
+      vtkErrorWithObjectMacro(self, << "One slice of the image yields more than 2^31 surface "
+                                       "vertices; split the image into pieces (e.g. run under "
+                                       "MPI) or crop it.");
+    }
     return false;
   }
   const vtkIdType numPts = dc.GetNumberOfPoints(), numTris = dc.GetNumberOfTriangles();

@@ -57,6 +57,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -132,6 +133,8 @@ public:
   template <typename I>
   int64_t Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes, ProgressSink* progress);
   const ContourStats& GetStats() const { return this->Stats; }
+  /// True when Build() failed because one z-slice holds more than 2^31 vertices.
+  bool GetTooLarge() const { return this->TooLarge; }
 
   ///@{
   /// The documented rules, exposed for tests. (i,j,k) is a block-local cube index.
@@ -214,6 +217,7 @@ private:
   std::vector<EmitBlock> Blocks;
   int64_t NumCubeVerts = 0, NumExtra = 0, NumTris = 0;
   ContourStats Stats;
+  bool TooLarge = false;
 
   int64_t PointIndex(int64_t i, int64_t j, int64_t k) const
   {

@@ -933,6 +933,19 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
   const float* pos = this->Positions.data();
   const int64_t numBlocks = (this->NumRows + RowsPerBlock - 1) / RowsPerBlock;
   this->Blocks.resize(numBlocks);
+  // Block-local ids are 32-bit offsets from the block's first reachable vertex; that span is
+  // about one z-slice of vertices, so only a slice with over 2^31 vertices could overflow.
+  for (int64_t blk = 0; blk < numBlocks; ++blk)
+  {
+    const int64_t firstRow = std::max<int64_t>(0, blk * RowsPerBlock - this->CubeRowsY - 1);
+    const int64_t rowEnd = std::min(this->NumRows, (blk + 1) * RowsPerBlock);
+    if (this->VertOffset[this->RowStart[rowEnd]] - this->VertOffset[this->RowStart[firstRow]] >=
+      int64_t(INT32_MAX))
+    {
+      this->TooLarge = true;
+      return false;
+    }
+  }
   // Pass 3b: triangles of the crossing edges each owned cube is responsible for.
   auto emitBlocks = [&](int64_t bb, int64_t be)
   {

@@ -10,7 +10,9 @@ case "$action" in
       kill "$(cat "$pidfile")" 2>/dev/null; sleep 1
     fi
     rm -f "/tmp/.X${display}-lock" "/tmp/.X11-unix/X${display}"
-    Xvfb ":${display}" -screen 0 1280x900x24 -nolisten tcp >/dev/null 2>&1 &
+    # -noreset: by default Xvfb resets when its last client leaves, and a client connecting
+    # during the reset fails ("bad X server connection").
+    Xvfb ":${display}" -screen 0 1280x900x24 -nolisten tcp -noreset >/dev/null 2>&1 &
     echo $! > "$pidfile"
     for _ in $(seq 1 100); do
       if xdpyinfo -display ":${display}" >/dev/null 2>&1; then exit 0; fi
