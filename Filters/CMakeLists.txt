@@ -6,7 +6,8 @@ set(classes
 # the same sources directly (see Testing/Cxx).
 set(core_sources
   Core/mmCubeTables.cxx
-  Core/mmMeshCheck.cxx)
+  Core/mmMeshCheck.cxx
+  Core/mmSimplexMesh.cxx)
 set(core_headers
   Core/mmBoundaryFunction.h
   Core/mmCubeTables.h
@@ -14,6 +15,7 @@ set(core_headers
   Core/mmDualContouring.txx
   Core/mmMemory.h
   Core/mmMeshCheck.h
+  Core/mmSimplexMesh.h
   mmLabelList.h
   vtkMaterialMeshInput.h)
 vtk_module_add_module(MultiMaterialMeshing::Filters

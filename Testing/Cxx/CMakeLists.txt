@@ -1,7 +1,8 @@
 # Unit tests of the pure core: the core sources are compiled into each test, so the
 # sanitizer option instruments them (ParaView's own libraries are not instrumented).
 set(core_dir "${PROJECT_SOURCE_DIR}/Filters/Core")
-set(core_sources "${core_dir}/mmCubeTables.cxx" "${core_dir}/mmMeshCheck.cxx")
+set(core_sources "${core_dir}/mmCubeTables.cxx" "${core_dir}/mmMeshCheck.cxx"
+  "${core_dir}/mmSimplexMesh.cxx")
 function (mm_add_core_test name)
   add_executable(${name} ${name}.cxx ${core_sources})
   target_include_directories(${name} PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -14,6 +15,7 @@ function (mm_add_core_test name)
 endfunction ()
 mm_add_core_test(TestDualContouringExhaustive)
 mm_add_core_test(TestDualContouringCases)
+mm_add_core_test(TestSimplexMesh)
 
 # Tests of the VTK filters (link the plugin's module).
 function (mm_add_vtk_test name)
@@ -21,7 +23,7 @@ function (mm_add_vtk_test name)
   target_include_directories(${name} PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage VTK::IOXML)
-  target_sources(${name} PRIVATE "${core_dir}/mmMeshCheck.cxx")
+  target_sources(${name} PRIVATE "${core_dir}/mmMeshCheck.cxx" "${core_dir}/mmSimplexMesh.cxx")
   add_test(NAME Filters.${name} COMMAND ${name} ${ARGN})
 endfunction ()
 mm_add_vtk_test(TestMultiMaterialFilters)

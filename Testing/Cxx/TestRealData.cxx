@@ -3,6 +3,7 @@
 // 2-manifold and outward oriented, no duplicate triangles (interfaces are shared once), and
 // each label's enclosed volume close to its voxel volume. Usage: TestRealData <data dir>.
 #include "mmMeshCheck.h"
+#include "mmSimplexMesh.h"
 #include "mmTestReaders.h"
 #include "vtkMultiMaterialDualContouring.h"
 
@@ -169,6 +170,26 @@ void RunCase(const std::string& dir, const Case& c)
       }
     }
   }
+  // The multi-material 2-simplex dual: valid, and each sub-mesh has the label surface's counts.
+  std::string dualResult = "-";
+  if (c.Mode == 0)
+  {
+    mm::SimplexMesh dual;
+    std::string error = mm::BuildSimplexMesh(pts.data(), tris.data(), nt, pairs.data(), 0, dual);
+    if (error.empty())
+      error = mm::ValidateSimplexMesh(dual);
+    const auto subs = mm::CountSubMeshes(dual);
+    bool counts = subs.size() == stats.size();
+    for (size_t i = 0; counts && i < subs.size(); ++i)
+      counts = subs[i].Vertices == stats[i].Triangles && subs[i].Faces == stats[i].Points &&
+        subs[i].Edges == stats[i].Edges;
+    if (!error.empty() || !counts)
+    {
+      std::printf("  simplex dual: %s%s\n", error.c_str(), counts ? "" : " (counts differ)");
+      ++bad;
+    }
+    dualResult = std::to_string(dual.NumberOfFaces()) + " simplex faces, valid";
+  }
   if (c.Mode == 0 && stats.size() != voxels.size())
   {
     std::printf("  %zu surfaces for %zu labels\n", stats.size(), voxels.size());
@@ -186,10 +207,10 @@ void RunCase(const std::string& dir, const Case& c)
   }
   std::printf("%-28s %3zu labels, %9lld triangles, %8lld points, %.3f s, %d not closed-manifold-"
               "oriented, duplicates %lld, poor %d, worst volume error %.2f %% (%d labels >= %lld "
-              "voxels), smaller or thin labels %.1f %%, worst depth %.3f voxel\n",
+              "voxels), smaller or thin labels %.1f %%, worst depth %.3f voxel; dual: %s\n",
     c.What, stats.size(), (long long)nt, (long long)mesh->GetNumberOfPoints(), seconds, bad,
     (long long)dup, poor, 100 * worst, checkedVolumes, (long long)c.MinVoxels, 100 * worstSmall,
-    worstDepth);
+    worstDepth, dualResult.c_str());
   failures += bad;
 }
 }

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file mmSimplexMesh.h
+ * @brief Multi-material 2-simplex mesh: the dual of a multi-material triangle mesh.
+ *
+ * Input: a triangle mesh whose triangles carry a label pair (BoundaryLabels convention: the
+ * normal points from region [0] into region [1]) in which every label's surface is closed and
+ * 2-manifold, e.g. the output of mm::DualContouring.
+ *
+ * Dual: one simplex vertex per triangle (carrying the triangle's label pair); for every
+ * triangle-mesh vertex v and every label m of the triangles around v, one simplex face: the
+ * cycle of m's triangles around v, ordered counter-clockwise seen from outside m. When every
+ * triangle around v separates the same two foreground labels, m's and n's cycles are the same
+ * triangles in opposite order; the face is stored once, for the pair (m, n). Each vertex has,
+ * in the sub-mesh of each foreground label of its pair, exactly 3 neighbours: the triangles
+ * across its 3 edges on that label's surface. So every sub-mesh is a pure 2-simplex mesh with
+ * V = F_t, F = V_t and E = E_t of that label's triangle surface (same Euler characteristic).
+ */
+#ifndef mmSimplexMesh_h
+#define mmSimplexMesh_h
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mm
+{
+struct SimplexMesh
+{
+  int64_t Background = 0;
+  std::vector<double> Points;       ///< 3 per vertex (centroid of the source triangle)
+  std::vector<int64_t> Pairs;       ///< 2 per vertex: the source triangle's label pair
+  std::vector<int64_t> Neighbors;   ///< 6 per vertex: 3 in the sub-mesh of Pairs[2v], 3 of
+                                    ///< Pairs[2v+1] (-1 when background)
+  std::vector<int64_t> FaceOffsets; ///< F+1 offsets into FaceVerts (CSR)
+  std::vector<int64_t> FaceVerts;   ///< vertex cycles
+  std::vector<int64_t> FacePairs;   ///< 2 per face: (m, n) for a shared face, else (m, background)
+  std::vector<int64_t> FaceSource;  ///< the triangle-mesh vertex each face is dual to
+
+  int64_t NumberOfVertices() const { return static_cast<int64_t>(this->Pairs.size() / 2); }
+  int64_t NumberOfFaces() const { return static_cast<int64_t>(this->FaceSource.size()); }
+  /// The 3 neighbours of vertex v in the sub-mesh of label m (nullptr if v is not in it).
+  const int64_t* NeighborsIn(int64_t v, int64_t m) const
+  {
+    if (this->Pairs[2 * v] == m)
+      return &this->Neighbors[6 * v];
+    if (this->Pairs[2 * v + 1] == m && m != this->Background)
+      return &this->Neighbors[6 * v + 3];
+    return nullptr;
+  }
+};
+
+/**
+ * Build the dual of a labelled triangle mesh. Returns an empty string on success, else what is
+ * wrong with the input (an edge of some label's surface not shared by exactly two of its
+ * triangles, a vertex whose triangles of one label do not form a single fan).
+ */
+template <typename PointT>
+std::string BuildSimplexMesh(const PointT* points, const int64_t* tris, int64_t numTris,
+  const int64_t* pairs, int64_t background, SimplexMesh& out);
+
+/// Check every invariant of a multi-material 2-simplex mesh; empty string when all hold.
+std::string ValidateSimplexMesh(const SimplexMesh& mesh);
+
+/// Per-label counts of a sub-mesh (vertices, edges, faces).
+struct SubMeshCounts
+{
+  int64_t Label = 0, Vertices = 0, Edges = 0, Faces = 0;
+  int64_t Euler() const { return Vertices - Edges + Faces; }
+};
+std::vector<SubMeshCounts> CountSubMeshes(const SimplexMesh& mesh);
+}
+
+#endif

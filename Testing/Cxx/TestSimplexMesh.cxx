@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The multi-material 2-simplex dual of contouring outputs: Validate() holds, and for every
+// label the sub-mesh has V = triangles, F = points, E = edges of that label's triangle surface
+// (so the same Euler characteristic); every vertex has exactly 3 neighbours per sub-mesh; an
+// open or non-manifold input is refused with a message.
+#include "mmSimplexMesh.h"
+#include "mmTestMacros.h"
+#include "mmTestUtilities.h"
+
+#include <cstdlib>
+#include <random>
+
+namespace
+{
+// Newell normal of face f dotted with (face centroid - centre): > 0 when the face winds
+// counter-clockwise seen from outside a convex shape around `centre`.
+double Outwardness(const mm::SimplexMesh& d, int64_t f, const double centre[3])
+{
+  double n[3] = { 0, 0, 0 }, c[3] = { 0, 0, 0 };
+  const int64_t b = d.FaceOffsets[f], e = d.FaceOffsets[f + 1];
+  for (int64_t i = b; i < e; ++i)
+  {
+    const double* p = &d.Points[3 * d.FaceVerts[i]];
+    const double* q = &d.Points[3 * d.FaceVerts[i + 1 < e ? i + 1 : b]];
+    n[0] += (p[1] - q[1]) * (p[2] + q[2]);
+    n[1] += (p[2] - q[2]) * (p[0] + q[0]);
+    n[2] += (p[0] - q[0]) * (p[1] + q[1]);
+    for (int a = 0; a < 3; ++a)
+      c[a] += p[a] / double(e - b);
+  }
+  return n[0] * (c[0] - centre[0]) + n[1] * (c[1] - centre[1]) + n[2] * (c[2] - centre[2]);
+}
+
+mm::SimplexMesh Dual(const mmtest::Volume& v)
+{
+  const auto mesh = mmtest::Contour(mmtest::Grid(mmtest::Pad(v)));
+  std::vector<int64_t> pairs(mesh.Pairs.begin(), mesh.Pairs.end());
+  mm::SimplexMesh dual;
+  mm::BuildSimplexMesh(mesh.Points.data(), mesh.Tris.data(), mesh.NumTris(), pairs.data(), 0, dual);
+  return dual;
+}
+
+void CheckDual(const mmtest::Volume& v, const std::string& what)
+{
+  const auto mesh = mmtest::Contour(mmtest::Grid(mmtest::Pad(v)));
+  std::vector<int64_t> pairs(mesh.Pairs.begin(), mesh.Pairs.end());
+  mm::SimplexMesh dual;
+  const std::string error = mm::BuildSimplexMesh(
+    mesh.Points.data(), mesh.Tris.data(), mesh.NumTris(), pairs.data(), 0, dual);
+  EXPECT(error.empty(), "%s: %s", what.c_str(), error.c_str());
+  const std::string invalid = mm::ValidateSimplexMesh(dual);
+  EXPECT(invalid.empty(), "%s: %s", what.c_str(), invalid.c_str());
+  const auto surfaces = mmtest::Analyze(mesh);
+  const auto subs = mm::CountSubMeshes(dual);
+  EXPECT(surfaces.size() == subs.size(), "%s: %zu surfaces, %zu sub-meshes", what.c_str(),
+    surfaces.size(), subs.size());
+  for (size_t i = 0; i < subs.size() && i < surfaces.size(); ++i)
+  {
+    const auto& s = surfaces[i];
+    const auto& d = subs[i];
+    EXPECT(d.Label == s.Label && d.Vertices == s.Triangles && d.Faces == s.Points &&
+        d.Edges == s.Edges && d.Euler() == s.EulerCharacteristic,
+      "%s label %lld: dual V %lld E %lld F %lld vs triangles %lld edges %lld points %lld",
+      what.c_str(), (long long)s.Label, (long long)d.Vertices, (long long)d.Edges,
+      (long long)d.Faces, (long long)s.Triangles, (long long)s.Edges, (long long)s.Points);
+  }
+}
+}
+
+int main()
+{
+  // Hand-built: one voxel (a cube of 6 faces -> 12 triangles -> 8 simplex faces), four boxes,
+  // nested labels (shared faces), a torus (chi 0).
+  {
+    mmtest::Volume v{ { 1, 1, 1 }, { 1 } };
+    CheckDual(v, "one voxel");
+  }
+  {
+    mmtest::Volume v{ { 6, 6, 3 }, std::vector<int>(108) };
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 6; ++j)
+        for (int i = 0; i < 6; ++i)
+          v.At(i, j, k) = 1 + (i >= 3) + 2 * (j >= 3);
+    CheckDual(v, "four boxes");
+  }
+  {
+    mmtest::Volume v{ { 5, 5, 5 }, std::vector<int>(125, 1) };
+    v.At(2, 2, 2) = 2;
+    CheckDual(v, "nested");
+    // Label 2's whole surface is the 1|2 interface: all its faces are shared, stored once as
+    // (1, 2), wound outward from label 1's side, i.e. pointing into label 2's voxel.
+    const auto d = Dual(v);
+    int64_t shared = 0, own2 = 0;
+    const double centre[3] = { 3, 3, 3 }; // the label-2 voxel in padded index coordinates
+    bool inward = true;
+    for (int64_t f = 0; f < d.NumberOfFaces(); ++f)
+    {
+      if (d.FacePairs[2 * f] == 1 && d.FacePairs[2 * f + 1] == 2)
+      {
+        ++shared;
+        inward = inward && Outwardness(d, f, centre) < 0;
+      }
+      own2 += d.FacePairs[2 * f] == 2 ? 1 : 0;
+    }
+    EXPECT(shared == 8 && own2 == 0, "nested: %lld shared faces (8 expected), %lld label-2 faces",
+      (long long)shared, (long long)own2);
+    EXPECT(inward, "nested: shared faces not oriented outward from label 1");
+  }
+  {
+    // One voxel: every face winds counter-clockwise seen from outside.
+    mmtest::Volume v{ { 1, 1, 1 }, { 1 } };
+    const auto d = Dual(v);
+    const double centre[3] = { 1, 1, 1 };
+    bool outward = d.NumberOfFaces() == 8;
+    for (int64_t f = 0; f < d.NumberOfFaces(); ++f)
+      outward = outward && Outwardness(d, f, centre) > 0;
+    EXPECT(outward, "one voxel: %lld faces, not all outward", (long long)d.NumberOfFaces());
+  }
+  {
+    mmtest::Volume v{ { 3, 3, 1 }, std::vector<int>(9, 1) };
+    v.At(1, 1, 0) = 0;
+    CheckDual(v, "torus");
+  }
+  // Seeded random label volumes (split cubes, junctions, shared faces everywhere).
+  std::mt19937 rng(42);
+  for (int n = 0; n < 300; ++n)
+  {
+    mmtest::Volume v;
+    for (int a = 0; a < 3; ++a)
+      v.Dims[a] = 2 + static_cast<int>(rng() % 7);
+    const int labels = 2 + static_cast<int>(rng() % 4);
+    v.Labels.resize(size_t(v.Dims[0]) * v.Dims[1] * v.Dims[2]);
+    for (auto& l : v.Labels)
+      l = (rng() % 3 == 0) ? 0 : static_cast<int>(rng() % labels);
+    CheckDual(v, "random " + std::to_string(n));
+    if (mmtest::Failures() > 10)
+      break;
+  }
+  // Bad input: an open surface and a non-manifold edge are refused with a message.
+  {
+    mmtest::Volume v{ { 2, 2, 2 }, std::vector<int>(8, 1) };
+    auto mesh = mmtest::Contour(mmtest::Grid(mmtest::Pad(v)));
+    std::vector<int64_t> pairs(mesh.Pairs.begin() + 2, mesh.Pairs.end());
+    mm::SimplexMesh dual;
+    const std::string open = mm::BuildSimplexMesh(
+      mesh.Points.data(), mesh.Tris.data() + 3, mesh.NumTris() - 1, pairs.data(), 0, dual);
+    EXPECT(open.find("not closed and 2-manifold") != std::string::npos, "open: '%s'", open.c_str());
+    std::vector<int64_t> tris(mesh.Tris.begin(), mesh.Tris.end());
+    tris.insert(tris.end(), mesh.Tris.begin(), mesh.Tris.begin() + 3); // a third use of 3 edges
+    std::vector<int64_t> pairs2(mesh.Pairs.begin(), mesh.Pairs.end());
+    pairs2.insert(pairs2.end(), { 1, 0 });
+    const std::string nm = mm::BuildSimplexMesh(
+      mesh.Points.data(), tris.data(), mesh.NumTris() + 1, pairs2.data(), 0, dual);
+    EXPECT(nm.find("used by 3") != std::string::npos, "non-manifold: '%s'", nm.c_str());
+  }
+  std::printf("%d failures\n", mmtest::Failures());
+  return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
+}
