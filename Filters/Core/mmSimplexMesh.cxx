@@ -263,6 +263,60 @@ std::string ValidateSimplexMesh(const SimplexMesh& mesh)
   return std::string();
 }
 
+std::string SimplexMeshToTriangles(const SimplexMesh& mesh, int64_t numSourcePoints,
+  std::vector<double>& points, std::vector<int64_t>& tris)
+{
+  const int64_t nv = mesh.NumberOfVertices();
+  tris.assign(3 * nv, -1);
+  points.assign(3 * numSourcePoints, 0.0);
+  std::vector<int64_t> faceCount(numSourcePoints, 0);
+  for (int64_t f = 0; f < mesh.NumberOfFaces(); ++f)
+  {
+    const int64_t b = mesh.FaceOffsets[f], e = mesh.FaceOffsets[f + 1];
+    const int64_t src = mesh.FaceSource[f];
+    double c[3] = { 0, 0, 0 };
+    for (int64_t i = b; i < e; ++i)
+    {
+      const int64_t t = mesh.FaceVerts[i], succ = mesh.FaceVerts[i + 1 < e ? i + 1 : b];
+      for (int d = 0; d < 3; ++d)
+      {
+        c[d] += mesh.Points[3 * t + d] / double(e - b);
+      }
+      if (mesh.FacePairs[2 * f] != mesh.Pairs[2 * t])
+      {
+        continue; // a face of t's second label: the first label's faces fix the triangle
+      }
+      // In the face around source vertex a of t = (a, b, c), t is followed by its neighbour
+      // across edge (c, a); around b, across (a, b); around c, across (b, c).
+      const int64_t* n = &mesh.Neighbors[6 * t];
+      const int k = n[0] == succ ? 0 : (n[1] == succ ? 1 : 2);
+      tris[3 * t + (k + 1) % 3] = src;
+    }
+    for (int d = 0; d < 3; ++d)
+    {
+      points[3 * src + d] += c[d];
+    }
+    ++faceCount[src];
+  }
+  for (int64_t p = 0; p < numSourcePoints; ++p)
+  {
+    for (int d = 0; d < 3 && faceCount[p]; ++d)
+    {
+      points[3 * p + d] /= double(faceCount[p]);
+    }
+  }
+  for (int64_t t = 0; t < nv; ++t)
+  {
+    if (tris[3 * t] < 0 || tris[3 * t + 1] < 0 || tris[3 * t + 2] < 0)
+    {
+      std::ostringstream os;
+      os << "simplex vertex " << t << " is not in three faces of its label " << mesh.Pairs[2 * t];
+      return os.str();
+    }
+  }
+  return std::string();
+}
+
 std::vector<SubMeshCounts> CountSubMeshes(const SimplexMesh& mesh)
 {
   std::vector<int64_t> labels;

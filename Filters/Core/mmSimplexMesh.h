@@ -62,6 +62,17 @@ std::string BuildSimplexMesh(const PointT* points, const int64_t* tris, int64_t 
 /// Check every invariant of a multi-material 2-simplex mesh; empty string when all hold.
 std::string ValidateSimplexMesh(const SimplexMesh& mesh);
 
+/**
+ * The inverse: one triangle per simplex vertex, whose corners are the triangle-mesh vertices
+ * (FaceSource) of the three faces around it in the sub-mesh of its first label, in the order
+ * and orientation of the source triangle; so the topology of the source mesh comes back
+ * exactly. tris holds source vertex ids; points[3 * id] is the mean centroid of the faces dual
+ * to that vertex (centroid placement; it shrinks curved shapes). Returns an empty string on
+ * success, else the first simplex vertex whose faces are missing.
+ */
+std::string SimplexMeshToTriangles(const SimplexMesh& mesh, int64_t numSourcePoints,
+  std::vector<double>& points, std::vector<int64_t>& tris);
+
 /// Per-label counts of a sub-mesh (vertices, edges, faces).
 struct SubMeshCounts
 {

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The multi-material 2-simplex dual of contouring outputs: Validate() holds, and for every
 // label the sub-mesh has V = triangles, F = points, E = edges of that label's triangle surface
-// (so the same Euler characteristic); every vertex has exactly 3 neighbours per sub-mesh; an
-// open or non-manifold input is refused with a message.
+// (so the same Euler characteristic); every vertex has exactly 3 neighbours per sub-mesh; the
+// inverse conversion gives back the source triangles exactly; an open or non-manifold input is
+// refused with a message.
 #include "mmSimplexMesh.h"
 #include "mmTestMacros.h"
 #include "mmTestUtilities.h"
@@ -50,6 +51,13 @@ void CheckDual(const mmtest::Volume& v, const std::string& what)
   EXPECT(error.empty(), "%s: %s", what.c_str(), error.c_str());
   const std::string invalid = mm::ValidateSimplexMesh(dual);
   EXPECT(invalid.empty(), "%s: %s", what.c_str(), invalid.c_str());
+  // Round trip: the dual of the dual is the source mesh, triangle for triangle, same order
+  // and winding.
+  std::vector<double> back;
+  std::vector<int64_t> backTris;
+  const std::string inverse = mm::SimplexMeshToTriangles(dual, mesh.NumPoints(), back, backTris);
+  EXPECT(
+    inverse.empty() && backTris == mesh.Tris, "%s: round trip %s", what.c_str(), inverse.c_str());
   const auto surfaces = mmtest::Analyze(mesh);
   const auto subs = mm::CountSubMeshes(dual);
   EXPECT(surfaces.size() == subs.size(), "%s: %zu surfaces, %zu sub-meshes", what.c_str(),
