@@ -36,13 +36,15 @@
  *    the background (with JoinDiagonals off: the background over a foreground label), then to
  *    the smaller label. In iso-value mode the mean of the 8 values.
  *
- * Passes (count, prefix sum, allocate, fill, as in VTK's Flying Edges):
- *  1. per cube row: find active cubes (corners not all equal), classify them (simple or
- *     decomposed, with face diagonals and active tetrahedra);
- *  2. per active cube: count its dual vertices and the triangles and extra points of the
- *     crossing edges it owns (its corner-0 edges along +x,+y,+z, its 8 interior edges, and
- *     the diagonals of its three low faces); prefix sums;
- *  3. per active cube: write vertex positions and its triangles, with no locks.
+ * Passes (each parallel over cube rows; allocations sized by prefix sums):
+ *  0. mark point rows that hold a single label (most rows of a label map);
+ *  1. per cube row: count the active cubes (corners not all equal), then classify them
+ *     (simple or decomposed, with face diagonals and active tetrahedra);
+ *  2. per active cube: count its dual vertices; prefix sums number them;
+ *  3. place every dual vertex (mass point of its crossings, or clamped QEF);
+ *  4. per fixed block of cube rows: the triangles of the crossing edges each cube owns (its
+ *     corner-0 edges along +x,+y,+z, its 8 interior edges, the diagonals of its three low
+ *     faces) go into the block's buffer; Fill() concatenates the blocks in order.
  * Polygons of 3 or 4 cells are written as 1 or 2 triangles (the shorter diagonal); larger
  * ones (next to decomposed cubes) are fanned around an extra point on the crossing edge.
  * Output order depends on the data only, never on the thread count.

@@ -11,6 +11,14 @@ namespace
 {
 // A triangle as seen from label slot s: flipped for the second label so that every label's
 // triangles are oriented outward from it.
+// Slot s (0 or 1) of pair t holds a label with a surface: not the background, and not a
+// repeat of slot 0.
+inline bool IsLabelSlot(const int64_t* pairs, int64_t t, int s, int64_t background)
+{
+  const int64_t m = pairs[2 * t + s];
+  return m != background && !(s == 1 && m == pairs[2 * t]);
+}
+
 inline std::array<int64_t, 3> Oriented(const int64_t* tris, int64_t t, int s)
 {
   const int64_t* v = tris + 3 * t;
@@ -50,11 +58,11 @@ std::string BuildSimplexMesh(const PointT* points, const int64_t* tris, int64_t 
   {
     for (int s = 0; s < 2; ++s)
     {
-      const int64_t m = pairs[2 * t + s];
-      if (m == background || (s == 1 && m == pairs[2 * t]))
+      if (!IsLabelSlot(pairs, t, s, background))
       {
         continue;
       }
+      const int64_t m = pairs[2 * t + s];
       const auto v = Oriented(tris, t, s);
       for (int k = 0; k < 3; ++k)
       {
@@ -101,11 +109,11 @@ std::string BuildSimplexMesh(const PointT* points, const int64_t* tris, int64_t 
   {
     for (int s = 0; s < 2; ++s)
     {
-      const int64_t m = pairs[2 * t + s];
-      if (m == background || (s == 1 && m == pairs[2 * t]))
+      if (!IsLabelSlot(pairs, t, s, background))
       {
         continue;
       }
+      const int64_t m = pairs[2 * t + s];
       for (int c = 0; c < 3; ++c)
       {
         corners.push_back({ m, tris[3 * t + c], t, s });
@@ -190,11 +198,11 @@ std::string ValidateSimplexMesh(const SimplexMesh& mesh)
   {
     for (int s = 0; s < 2; ++s)
     {
-      const int64_t m = mesh.Pairs[2 * v + s];
-      if (m == mesh.Background || (s == 1 && m == mesh.Pairs[2 * v]))
+      if (!IsLabelSlot(mesh.Pairs.data(), v, s, mesh.Background))
       {
         continue;
       }
+      const int64_t m = mesh.Pairs[2 * v + s];
       const int64_t* n = &mesh.Neighbors[6 * v + 3 * s];
       for (int k = 0; k < 3; ++k)
       {
@@ -342,7 +350,7 @@ std::vector<SubMeshCounts> CountSubMeshes(const SimplexMesh& mesh)
     for (int s = 0; s < 2; ++s)
     {
       const int64_t m = mesh.Pairs[2 * v + s];
-      if (m != mesh.Background && !(s == 1 && m == mesh.Pairs[2 * v]))
+      if (IsLabelSlot(mesh.Pairs.data(), v, s, mesh.Background))
       {
         out[index(m)].Vertices += 1;
         out[index(m)].Edges += 3; // halved below: each edge is seen from both ends

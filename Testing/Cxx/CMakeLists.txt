@@ -20,7 +20,8 @@ mm_add_core_test(TestSimplexMesh)
 # Tests of the VTK filters (link the plugin's module).
 function (mm_add_vtk_test name)
   add_executable(${name} ${name}.cxx)
-  target_include_directories(${name} PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}"
+    "${PROJECT_SOURCE_DIR}/Filters")
   target_link_libraries(${name} PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOImage VTK::IOXML)
   target_sources(${name} PRIVATE "${core_dir}/mmMeshCheck.cxx" "${core_dir}/mmSimplexMesh.cxx")

@@ -6,6 +6,7 @@
 #include "mmTestMacros.h"
 #include "vtkExtractMaterialSurfaces.h"
 #include "vtkMaterialMeshCheck.h"
+#include "vtkMaterialMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 
 #include <vtkCellArray.h>
@@ -125,16 +126,7 @@ Result Analyze(vtkPolyData* mesh)
   for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
     mesh->GetPoint(p, &pts[3 * p]);
   std::vector<int64_t> tris, pairs;
-  vtkDataArray* bl = mesh->GetCellData()->GetArray("BoundaryLabels");
-  vtkIdType n;
-  const vtkIdType* ids;
-  vtkIdType c = 0;
-  for (mesh->GetPolys()->InitTraversal(); mesh->GetPolys()->GetNextCell(n, ids); ++c)
-  {
-    tris.insert(tris.end(), ids, ids + 3);
-    pairs.push_back(static_cast<int64_t>(bl->GetComponent(c, 0)));
-    pairs.push_back(static_cast<int64_t>(bl->GetComponent(c, 1)));
-  }
+  mmvtk::ReadLabeledTriangles(mesh, tris, pairs);
   r.Stats = mm::AnalyzeLabelSurfaces(pts.data(), mesh->GetNumberOfPoints(), tris.data(),
     static_cast<int64_t>(pairs.size() / 2), pairs.data(), 0);
   return r;

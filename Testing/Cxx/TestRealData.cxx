@@ -5,6 +5,7 @@
 #include "mmMeshCheck.h"
 #include "mmSimplexMesh.h"
 #include "mmTestReaders.h"
+#include "vtkMaterialMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 
 #include <vtkCellArray.h>
@@ -91,15 +92,12 @@ void RunCase(const std::string& dir, const Case& c)
       pts[3 * p + a] = static_cast<float>(x[a]);
   }
   std::vector<int64_t> tris, pairs;
-  vtkDataArray* bl = mesh->GetCellData()->GetArray("BoundaryLabels");
-  vtkIdType n;
-  const vtkIdType* ids;
-  vtkIdType cell = 0;
-  for (mesh->GetPolys()->InitTraversal(); mesh->GetPolys()->GetNextCell(n, ids); ++cell)
+  const std::string readError = mmvtk::ReadLabeledTriangles(mesh, tris, pairs);
+  if (!readError.empty())
   {
-    tris.insert(tris.end(), ids, ids + 3);
-    pairs.push_back(static_cast<int64_t>(bl->GetComponent(cell, 0)));
-    pairs.push_back(static_cast<int64_t>(bl->GetComponent(cell, 1)));
+    std::printf("  %s\n", readError.c_str());
+    ++failures;
+    return;
   }
   const int64_t nt = static_cast<int64_t>(pairs.size() / 2);
   const auto stats = mm::AnalyzeLabelSurfaces(
