@@ -4,6 +4,7 @@ set(classes
   vtkMaterialMeshCheck
   vtkMultiMaterialDualContouring
   vtkMultiMaterialSimplexDeformation
+  vtkMultiMaterialSurfaceSmoothing
   vtkSimplexMeshToTriangles
   vtkSimplexResolutionControl
   vtkSimplexTopologyOperator
@@ -15,7 +16,8 @@ set(core_sources
   Core/mmMeshCheck.cxx
   Core/mmSimplexMesh.cxx
   Core/mmSimplexTopology.cxx
-  Core/mmSimplexDeformation.cxx)
+  Core/mmSimplexDeformation.cxx
+  Core/mmSurfaceSmoothing.cxx)
 set(core_headers
   Core/mmBoundaryFunction.h
   Core/mmCubeTables.h
@@ -26,6 +28,7 @@ set(core_headers
   Core/mmSimplexMesh.h
   Core/mmSimplexTopology.h
   Core/mmSimplexDeformation.h
+  Core/mmSurfaceSmoothing.h
   mmLabelList.h
   vtkMaterialMeshInput.h
   vtkSimplexMeshIO.h)

@@ -7,6 +7,8 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
@@ -66,6 +68,32 @@ inline std::string ReadLabeledTriangles(
     pairs[2 * cell + 1] = static_cast<int64_t>(labels->GetComponent(cell, 1));
   }
   return std::string();
+}
+
+/**
+ * ReadLabeledTriangles, or, when `mesh` has no "BoundaryLabels", the mesh as one material:
+ * label bg + 1 inside (the winding's normal side is outside), bg outside.
+ */
+inline std::string ReadLabeledTrianglesOrOne(
+  vtkPolyData* mesh, int64_t bg, std::vector<int64_t>& tris, std::vector<int64_t>& pairs)
+{
+  if (mesh->GetCellData()->GetArray("BoundaryLabels"))
+  {
+    return ReadLabeledTriangles(mesh, tris, pairs);
+  }
+  vtkNew<vtkIntArray> one;
+  one->SetName("BoundaryLabels");
+  one->SetNumberOfComponents(2);
+  one->SetNumberOfTuples(mesh->GetNumberOfCells());
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    one->SetTypedComponent(c, 0, static_cast<int>(bg + 1));
+    one->SetTypedComponent(c, 1, static_cast<int>(bg));
+  }
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(mesh);
+  copy->GetCellData()->AddArray(one);
+  return ReadLabeledTriangles(copy, tris, pairs);
 }
 
 /// Label names from the field arrays "LabelValues" (numeric) and "LabelNames" (strings).

@@ -23,6 +23,8 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDataSetAttributes.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkFloatArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkImageData.h>
@@ -44,6 +46,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -405,6 +408,49 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   vtkDebugWithObjectMacro(self, << "active cubes " << dc.GetStats().ActiveCubes << ", decomposed "
                                 << dc.GetStats().DecomposedCubes << ", triangles " << numTris);
   return true;
+}
+
+// Voxel counts per output label (value -> count), ghost samples skipped; labels outside a
+// non-empty selection count as background and are not reported. Iso mode: value >= iso is 1.
+template <typename T>
+void CountVoxels(const T* v, vtkIdType n, const unsigned char* ghosts, bool iso, double isoValue,
+  double bg, const std::vector<double>& selected, std::map<double, int64_t>& counts)
+{
+  std::map<double, int64_t> raw;
+  T last = T();
+  int64_t* slot = nullptr;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (ghosts && (ghosts[i] & vtkDataSetAttributes::DUPLICATEPOINT))
+    {
+      continue;
+    }
+    if (iso)
+    {
+      raw[static_cast<double>(v[i]) >= isoValue ? 1.0 : 0.0]++;
+      continue;
+    }
+    if (!slot || v[i] != last)
+    {
+      last = v[i];
+      slot = &raw[static_cast<double>(v[i])];
+    }
+    ++*slot;
+  }
+  counts.clear();
+  for (const auto& kv : raw)
+  {
+    const double value = kv.first;
+    if ((iso && value == 0.0) || (!iso && value == bg))
+    {
+      continue;
+    }
+    if (!iso && !selected.empty() && !std::binary_search(selected.begin(), selected.end(), value))
+    {
+      continue;
+    }
+    counts[value] += kv.second;
+  }
 }
 
 bool IsIntegralType(int t)
@@ -814,6 +860,41 @@ int vtkMultiMaterialDualContouring::RequestData(
   {
     output->Initialize();
     return this->CheckAbort() ? 1 : 0;
+  }
+  // The label-sample grid (index -> world, 3 rows of 4): its cubes are the dual cells that
+  // Multi-Material Surface Smoothing keeps each vertex in.
+  vtkNew<vtkDoubleArray> dualCells;
+  dualCells->SetName("DualCellGrid");
+  dualCells->SetNumberOfValues(12);
+  for (int i = 0; i < 12; ++i)
+  {
+    dualCells->SetValue(i, world[i]);
+  }
+  output->GetFieldData()->AddArray(dualCells);
+  // Voxel counts per label (Multi-Material Surface Smoothing's Label Voxels volume target).
+  {
+    std::vector<double> selected = this->Labels.Values;
+    std::sort(selected.begin(), selected.end());
+    std::map<double, int64_t> counts;
+    vtkUnsignedCharArray* ghosts =
+      cellLabels ? input->GetCellGhostArray() : input->GetPointGhostArray();
+    switch (array->GetDataType())
+    {
+      vtkTemplateMacro(CountVoxels(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
+        array->GetNumberOfTuples(), ghosts ? ghosts->GetPointer(0) : nullptr, isoMode,
+        this->IsoValue, this->BackgroundLabel, selected, counts));
+    }
+    vtkNew<vtkDoubleArray> values;
+    values->SetName("LabelVoxelValues");
+    vtkNew<vtkTypeInt64Array> numbers;
+    numbers->SetName("LabelVoxelCounts");
+    for (const auto& kv : counts)
+    {
+      values->InsertNextValue(kv.first);
+      numbers->InsertNextValue(kv.second);
+    }
+    output->GetFieldData()->AddArray(values);
+    output->GetFieldData()->AddArray(numbers);
   }
   this->UpdateProgress(1.0);
   return 1;

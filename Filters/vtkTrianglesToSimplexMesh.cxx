@@ -33,28 +33,7 @@ int vtkTrianglesToSimplexMesh::RequestData(
   const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
   vtkDataArray* labelArray = input->GetCellData()->GetArray("BoundaryLabels");
   std::vector<int64_t> tris, pairs;
-  std::string error;
-  if (labelArray)
-  {
-    error = mmvtk::ReadLabeledTriangles(input, tris, pairs);
-  }
-  else
-  {
-    // One material: label background + 1 inside, background outside.
-    vtkNew<vtkIntArray> one;
-    one->SetName("BoundaryLabels");
-    one->SetNumberOfComponents(2);
-    one->SetNumberOfTuples(input->GetNumberOfCells());
-    for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-    {
-      one->SetTypedComponent(c, 0, static_cast<int>(bg + 1));
-      one->SetTypedComponent(c, 1, static_cast<int>(bg));
-    }
-    vtkNew<vtkPolyData> copy;
-    copy->ShallowCopy(input);
-    copy->GetCellData()->AddArray(one);
-    error = mmvtk::ReadLabeledTriangles(copy, tris, pairs);
-  }
+  std::string error = mmvtk::ReadLabeledTrianglesOrOne(input, bg, tris, pairs);
   if (!error.empty())
   {
     vtkErrorMacro(<< error);

@@ -7,7 +7,8 @@ set(xmls
   ../XML/SimplexTopologyOperator.xml
   ../XML/SimplexResolutionControl.xml
   ../XML/ImageEdgeMap.xml
-  ../XML/MultiMaterialSimplexDeformation.xml)
+  ../XML/MultiMaterialSimplexDeformation.xml
+  ../XML/MultiMaterialSurfaceSmoothing.xml)
 paraview_add_plugin(MultiMaterialMeshing
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"

@@ -3,7 +3,7 @@
 set(core_dir "${PROJECT_SOURCE_DIR}/Filters/Core")
 set(core_sources "${core_dir}/mmCubeTables.cxx" "${core_dir}/mmMeshCheck.cxx"
   "${core_dir}/mmSimplexMesh.cxx" "${core_dir}/mmSimplexTopology.cxx"
-  "${core_dir}/mmSimplexDeformation.cxx")
+  "${core_dir}/mmSimplexDeformation.cxx" "${core_dir}/mmSurfaceSmoothing.cxx")
 function (mm_add_core_test name)
   add_executable(${name} ${name}.cxx ${core_sources})
   target_include_directories(${name} PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -19,6 +19,7 @@ mm_add_core_test(TestDualContouringCases)
 mm_add_core_test(TestSimplexMesh)
 mm_add_core_test(TestSimplexTopology)
 mm_add_core_test(TestSimplexDeformation)
+mm_add_core_test(TestSurfaceSmoothing)
 
 # Tests of the VTK filters (link the plugin's module).
 function (mm_add_vtk_test name)
@@ -39,3 +40,5 @@ mm_add_vtk_test(TestSimplexDeformationFilter)
 mm_add_vtk_test(TestRealData "${MM_SHARED_DATA_DIR}")
 target_link_libraries(TestRealData PRIVATE VTK::IOPLY VTK::FiltersCore)
 set_tests_properties(Filters.TestRealData PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+mm_add_vtk_test(TestSurfaceSmoothingFilter "${PROJECT_SOURCE_DIR}/Testing/Data")
+target_link_libraries(TestSurfaceSmoothingFilter PRIVATE VTK::FiltersCore VTK::FiltersGeneral VTK::CommonSystem)

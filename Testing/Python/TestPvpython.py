@@ -75,5 +75,27 @@ mag = vtk_to_numpy(emd.GetPointData().GetArray("EdgeMagnitude"))
 check(mag.max() > 0 and np.all(np.isfinite(mag)), "EdgeMagnitude finite, not all zero")
 check(emd.GetPointData().GetArray("Diffused") is not None, "Diffused kept")
 
+# Multi-Material Surface Smoothing on the atlas contour: same triangles, every label still
+# closed, volumes kept (Input Mesh) or set to the voxel volumes (Label Voxels), vertices in
+# their dual cells (1 mm voxels: no vertex moves more than a cube diagonal).
+smooth = MultiMaterialSurfaceSmoothing(Input=dc)
+sm_mesh = sm.Fetch(smooth)
+check(sm_mesh.GetNumberOfCells() == mesh.GetNumberOfCells(), "smoothing keeps the triangles")
+rows_s = table_rows(sm.Fetch(MaterialMeshCheck(Input=smooth)))
+check(len(rows_s) == 32 and not bad_labels(rows_s), "smoothed labels closed: %s" % bad_labels(rows_s))
+vol_before = {r["Label"]: r["Volume"] for r in rows}
+worst = max(abs(r["Volume"] / vol_before[r["Label"]] - 1) for r in rows_s)
+check(worst < 1e-5, "smoothing keeps volumes (worst %g)" % worst)
+move = vtk_to_numpy(sm_mesh.GetPointData().GetArray("SmoothingDisplacement"))
+check(0.1 < move.max() <= 3 ** 0.5 + 1e-6, "displacement %g" % move.max())
+smooth_vox = MultiMaterialSurfaceSmoothing(Input=dc, VolumeTarget="Label Voxels")
+fd = sm.Fetch(dc).GetFieldData()
+counts = dict(zip(vtk_to_numpy(fd.GetArray("LabelVoxelValues")), vtk_to_numpy(fd.GetArray("LabelVoxelCounts"))))
+rows_v = table_rows(sm.Fetch(MaterialMeshCheck(Input=smooth_vox)))
+worst_v = max(abs(r["Volume"] / counts[r["Label"]] - 1) for r in rows_v)  # 1 mm voxels
+check(len(counts) == 32 and worst_v < 1e-5, "Label Voxels volumes (worst %g)" % worst_v)
+print("smoothing: worst volume change %.1e, max displacement %.3f mm, Label Voxels worst %.1e"
+      % (worst, move.max(), worst_v))
+
 print("%d passed, %d failed" % (0 if failures else 1, len(failures)))
 sys.exit(1 if failures else 0)

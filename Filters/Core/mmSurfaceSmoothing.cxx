@@ -1,0 +1,716 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "mmSurfaceSmoothing.h"
+
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+namespace mm
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+double Response(const std::vector<double>& w, double theta, double sigma, std::vector<double>& c)
+{
+  const int n = static_cast<int>(w.size()) - 1;
+  c.resize(n + 1);
+  double r = 0;
+  for (int k = 0; k <= n; ++k)
+  {
+    c[k] = w[k] * (k == 0 ? (theta + sigma) / Pi : 2 * std::sin(k * (theta + sigma)) / (k * Pi));
+    r += c[k] * std::cos(k * theta);
+  }
+  return r;
+}
+
+struct Stencils
+{
+  std::vector<int64_t> Offsets, Ids;     // the vertices each vertex averages (empty: fixed)
+  std::vector<int64_t> TriOffsets, Tris; // triangles around each vertex
+  std::vector<char> Kind;                // 0 fixed, 1 interface, 2 curve
+};
+
+// Neighbours, edge multiplicities, vertex classes, and which materials are closed.
+std::string BuildStencils(int64_t numPts, int64_t numTris, const int64_t* tris, const int32_t* mats,
+  int numMaterials, bool curves, Stencils& s, std::vector<char>& closed)
+{
+  // Triangles per vertex (counting sort).
+  s.TriOffsets.assign(numPts + 1, 0);
+  for (int64_t i = 0; i < 3 * numTris; ++i)
+  {
+    if (tris[i] < 0 || tris[i] >= numPts)
+    {
+      std::ostringstream os;
+      os << "Triangle " << i / 3 << " refers to point " << tris[i] << "; the mesh has " << numPts
+         << " points.";
+      return os.str();
+    }
+    ++s.TriOffsets[tris[i] + 1];
+  }
+  for (int64_t t = 0; t < numTris; ++t)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      if (mats[2 * t + k] < -1 || mats[2 * t + k] >= numMaterials)
+      {
+        return "A triangle's material index is out of range.";
+      }
+    }
+    if (mats[2 * t] == mats[2 * t + 1])
+    {
+      std::ostringstream os;
+      os << "Triangle " << t << " has the same label on both sides; every triangle must separate "
+         << "two different labels.";
+      return os.str();
+    }
+  }
+  for (int64_t v = 0; v < numPts; ++v)
+  {
+    s.TriOffsets[v + 1] += s.TriOffsets[v];
+  }
+  s.Tris.resize(3 * numTris);
+  {
+    std::vector<int64_t> fill(s.TriOffsets.begin(), s.TriOffsets.end() - 1);
+    for (int64_t t = 0; t < numTris; ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        s.Tris[fill[tris[3 * t + k]]++] = t;
+      }
+    }
+  }
+  s.Kind.assign(numPts, 0);
+  s.Offsets.assign(numPts + 1, 0);
+  std::vector<std::vector<int64_t>> chunkIds;
+  const int64_t chunk = 4096;
+  const int64_t numChunks = (numPts + chunk - 1) / chunk;
+  chunkIds.resize(numChunks);
+  std::vector<std::vector<char>> chunkOpen(numChunks, std::vector<char>(numMaterials, 0));
+  vtkSMPTools::For(0, numChunks, 1,
+    [&](int64_t cb, int64_t ce)
+    {
+      std::vector<std::pair<int64_t, int64_t>> half; // (neighbour, triangle)
+      std::vector<int64_t> junction, all;
+      std::vector<int> count(numMaterials + 1, 0);
+      for (int64_t c = cb; c < ce; ++c)
+      {
+        auto& ids = chunkIds[c];
+        for (int64_t v = c * chunk; v < std::min(numPts, (c + 1) * chunk); ++v)
+        {
+          half.clear();
+          junction.clear();
+          all.clear();
+          int32_t labels[3] = { -2, -2, -2 };
+          int numLabels = 0;
+          for (int64_t i = s.TriOffsets[v]; i < s.TriOffsets[v + 1]; ++i)
+          {
+            const int64_t t = s.Tris[i];
+            for (int k = 0; k < 3; ++k)
+            {
+              if (tris[3 * t + k] != v)
+              {
+                half.emplace_back(tris[3 * t + k], t);
+              }
+            }
+            for (int k = 0; k < 2; ++k)
+            {
+              const int32_t m = mats[2 * t + k];
+              int j = 0;
+              while (j < std::min(numLabels, 3) && labels[j] != m)
+                ++j;
+              if (j == std::min(numLabels, 3))
+              {
+                if (numLabels < 3)
+                  labels[numLabels] = m;
+                ++numLabels;
+              }
+            }
+          }
+          std::sort(half.begin(), half.end());
+          bool boundary = false;
+          for (size_t a = 0; a < half.size();)
+          {
+            size_t b = a;
+            while (b < half.size() && half[b].first == half[a].first)
+              ++b;
+            const size_t mult = b - a;
+            all.push_back(half[a].first);
+            if (mult == 1)
+              boundary = true;
+            else if (mult >= 3)
+              junction.push_back(half[a].first);
+            if (half[a].first > v) // each edge once: which materials see it an odd number of times
+            {
+              for (size_t e = a; e < b; ++e)
+              {
+                for (int k = 0; k < 2; ++k)
+                  ++count[mats[2 * half[e].second + k] + 1];
+              }
+              for (size_t e = a; e < b; ++e)
+              {
+                for (int k = 0; k < 2; ++k)
+                {
+                  int& n = count[mats[2 * half[e].second + k] + 1];
+                  if (n % 2 && mats[2 * half[e].second + k] >= 0)
+                    chunkOpen[c][mats[2 * half[e].second + k]] = 1;
+                  n = 0;
+                }
+              }
+            }
+            a = b;
+          }
+          char kind = 0;
+          const std::vector<int64_t>* stencil = nullptr;
+          if (!boundary && junction.empty() && numLabels == 2 && !all.empty())
+          {
+            kind = 1;
+            stencil = &all;
+          }
+          else if (!boundary && junction.size() == 2 && numLabels == 3 && curves)
+          {
+            kind = 2;
+            stencil = &junction;
+          }
+          s.Kind[v] = kind;
+          s.Offsets[v + 1] = stencil ? static_cast<int64_t>(stencil->size()) : 0;
+          if (stencil)
+            ids.insert(ids.end(), stencil->begin(), stencil->end());
+        }
+      }
+    });
+  for (int64_t v = 0; v < numPts; ++v)
+  {
+    s.Offsets[v + 1] += s.Offsets[v];
+  }
+  s.Ids.resize(s.Offsets[numPts]);
+  for (int64_t c = 0; c < numChunks; ++c)
+  {
+    std::copy(chunkIds[c].begin(), chunkIds[c].end(), s.Ids.begin() + s.Offsets[c * chunk]);
+  }
+  closed.assign(numMaterials, 1);
+  for (const auto& o : chunkOpen)
+  {
+    for (int m = 0; m < numMaterials; ++m)
+    {
+      if (o[m])
+        closed[m] = 0;
+    }
+  }
+  return std::string();
+}
+
+void Volumes(const double* x, int64_t numTris, const int64_t* tris, const int32_t* mats,
+  int numMaterials, std::vector<double>& vol)
+{
+  vol.assign(numMaterials, 0.0);
+  for (int64_t t = 0; t < numTris; ++t)
+  {
+    const double* a = x + 3 * tris[3 * t];
+    const double* b = x + 3 * tris[3 * t + 1];
+    const double* c = x + 3 * tris[3 * t + 2];
+    const double det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+      a[2] * (b[0] * c[1] - b[1] * c[0]);
+    if (mats[2 * t] >= 0)
+      vol[mats[2 * t]] += det / 6;
+    if (mats[2 * t + 1] >= 0)
+      vol[mats[2 * t + 1]] -= det / 6;
+  }
+}
+
+// Solve the SPD system G p = r in place (Cholesky); rows with a zero diagonal give p = 0.
+void SolveSPD(std::vector<double>& G, std::vector<double>& r, int n)
+{
+  double maxDiag = 0;
+  for (int i = 0; i < n; ++i)
+    maxDiag = std::max(maxDiag, G[i * n + i]);
+  for (int i = 0; i < n; ++i)
+  {
+    if (G[i * n + i] <= 0)
+    {
+      for (int j = 0; j < n; ++j)
+        G[i * n + j] = G[j * n + i] = 0;
+      G[i * n + i] = 1;
+      r[i] = 0;
+    }
+    G[i * n + i] += 1e-12 * maxDiag;
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    double d = G[j * n + j];
+    for (int k = 0; k < j; ++k)
+      d -= G[j * n + k] * G[j * n + k];
+    d = std::sqrt(std::max(d, 1e-300));
+    G[j * n + j] = d;
+    for (int i = j + 1; i < n; ++i)
+    {
+      double s = G[i * n + j];
+      for (int k = 0; k < j; ++k)
+        s -= G[i * n + k] * G[j * n + k];
+      G[i * n + j] = s / d;
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    double s = r[i];
+    for (int k = 0; k < i; ++k)
+      s -= G[i * n + k] * r[k];
+    r[i] = s / G[i * n + i];
+  }
+  for (int i = n - 1; i >= 0; --i)
+  {
+    double s = r[i];
+    for (int k = i + 1; k < n; ++k)
+      s -= G[k * n + i] * r[k];
+    r[i] = s / G[i * n + i];
+  }
+}
+
+struct Clamp
+{
+  const SmoothingParameters& P;
+  const double* Origin; // input positions (shifted)
+  double M[9], Minv[9], T[3];
+  std::vector<double> Cube; // index-space range per axis (lo, hi), per vertex
+
+  Clamp(const SmoothingParameters& p, const double* x0, int64_t n, const double shift[3])
+    : P(p)
+    , Origin(x0)
+  {
+    if (p.Constraint != SmoothingParameters::DualCell)
+      return;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+        M[3 * r + c] = p.IndexToWorld[4 * r + c];
+      T[r] = p.IndexToWorld[4 * r + 3] - shift[r];
+    }
+    const double det = M[0] * (M[4] * M[8] - M[5] * M[7]) - M[1] * (M[3] * M[8] - M[5] * M[6]) +
+      M[2] * (M[3] * M[7] - M[4] * M[6]);
+    Minv[0] = (M[4] * M[8] - M[5] * M[7]) / det;
+    Minv[1] = (M[2] * M[7] - M[1] * M[8]) / det;
+    Minv[2] = (M[1] * M[5] - M[2] * M[4]) / det;
+    Minv[3] = (M[5] * M[6] - M[3] * M[8]) / det;
+    Minv[4] = (M[0] * M[8] - M[2] * M[6]) / det;
+    Minv[5] = (M[2] * M[3] - M[0] * M[5]) / det;
+    Minv[6] = (M[3] * M[7] - M[4] * M[6]) / det;
+    Minv[7] = (M[1] * M[6] - M[0] * M[7]) / det;
+    Minv[8] = (M[0] * M[4] - M[1] * M[3]) / det;
+    Cube.resize(6 * n);
+    for (int64_t v = 0; v < n; ++v)
+    {
+      double u[3];
+      this->ToIndex(x0 + 3 * v, u);
+      for (int a = 0; a < 3; ++a)
+      {
+        // A vertex on a cube face (thin structures) belongs to both cubes: allow either.
+        const double k = std::round(u[a]);
+        const bool onFace = std::fabs(u[a] - k) <= 1e-6;
+        Cube[6 * v + 2 * a] = onFace ? k - 1 : std::floor(u[a]);
+        Cube[6 * v + 2 * a + 1] = onFace ? k + 1 : std::floor(u[a]) + 1;
+      }
+    }
+  }
+  void ToIndex(const double* x, double u[3]) const
+  {
+    const double d[3] = { x[0] - T[0], x[1] - T[1], x[2] - T[2] };
+    for (int r = 0; r < 3; ++r)
+      u[r] = Minv[3 * r] * d[0] + Minv[3 * r + 1] * d[1] + Minv[3 * r + 2] * d[2];
+  }
+  /// Clamp x (vertex v) in place; returns whether it moved.
+  bool Apply(int64_t v, double* x) const
+  {
+    if (P.Constraint == SmoothingParameters::DualCell)
+    {
+      double u[3];
+      this->ToIndex(x, u);
+      bool moved = false;
+      for (int a = 0; a < 3; ++a)
+      {
+        const double lo = Cube[6 * v + 2 * a], hi = Cube[6 * v + 2 * a + 1];
+        if (u[a] < lo || u[a] > hi)
+        {
+          u[a] = std::min(std::max(u[a], lo), hi);
+          moved = true;
+        }
+      }
+      if (moved)
+      {
+        for (int r = 0; r < 3; ++r)
+          x[r] = M[3 * r] * u[0] + M[3 * r + 1] * u[1] + M[3 * r + 2] * u[2] + T[r];
+      }
+      return moved;
+    }
+    if (P.Constraint == SmoothingParameters::Distance)
+    {
+      const double* o = Origin + 3 * v;
+      const double d[3] = { x[0] - o[0], x[1] - o[1], x[2] - o[2] };
+      const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if (len > P.MaxDistance)
+      {
+        const double f = P.MaxDistance / len;
+        for (int a = 0; a < 3; ++a)
+          x[a] = o[a] + f * d[a];
+        return true;
+      }
+    }
+    return false;
+  }
+};
+}
+
+double WindowedSincCoefficients(int n, double passBand, std::vector<double>& c)
+{
+  n = std::max(n, 1);
+  const double theta = std::acos(1 - 0.5 * passBand);
+  std::vector<double> w(n + 1);
+  for (int k = 0; k <= n; ++k)
+  {
+    w[k] = 0.54 + 0.46 * std::cos(k * Pi / (n + 1));
+  }
+  // The smallest sigma >= 0 with response(k_pb) = 1: scan, then bisect.
+  const double step = 0.002;
+  double lo = 0;
+  if (Response(w, theta, 0, c) >= 1)
+  {
+    return 0;
+  }
+  while (lo + step < Pi / 2 && Response(w, theta, lo + step, c) < 1)
+  {
+    lo += step;
+  }
+  if (lo + step >= Pi / 2)
+  {
+    Response(w, theta, 0, c);
+    return 0; // no offset reaches 1 (very low degree): plain windowed sinc
+  }
+  double hi = lo + step;
+  for (int i = 0; i < 60; ++i)
+  {
+    const double mid = 0.5 * (lo + hi);
+    (Response(w, theta, mid, c) < 1 ? lo : hi) = mid;
+  }
+  Response(w, theta, 0.5 * (lo + hi), c);
+  return 0.5 * (lo + hi);
+}
+
+std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numTris,
+  const int64_t* tris, const int32_t* mats, int numMaterials, const SmoothingParameters& p,
+  double* out, SmoothingResult* result, const std::function<bool(double)>& progress)
+{
+  SmoothingResult local;
+  SmoothingResult& r = result ? *result : local;
+  r = SmoothingResult();
+  if (p.Iterations < 1)
+    return "The number of iterations must be at least 1.";
+  if (!(p.PassBand > 0 && p.PassBand < 2))
+    return "The pass band must lie in (0, 2); 0.01 to 0.1 are typical (smaller is smoother).";
+  if (p.Constraint == SmoothingParameters::Distance && !(p.MaxDistance >= 0))
+    return "The maximum distance must be a non-negative number of world units.";
+  if (p.Constraint < 0 || p.Constraint > 2)
+    return "Unknown constraint.";
+  if (numPts < 0 || numTris < 0 || numMaterials < 0)
+    return "Negative sizes.";
+  auto report = [&](double f) { return !progress || progress(f); };
+
+  // Work relative to the bounding-box centre (the filter is translation invariant; this keeps
+  // the differences of large world coordinates exact).
+  double shift[3] = { 0, 0, 0 };
+  if (numPts)
+  {
+    double lo[3] = { in[0], in[1], in[2] }, hi[3] = { in[0], in[1], in[2] };
+    for (int64_t v = 0; v < numPts; ++v)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        if (!std::isfinite(in[3 * v + a]))
+          return "The input has a NaN or infinite point coordinate.";
+        lo[a] = std::min(lo[a], in[3 * v + a]);
+        hi[a] = std::max(hi[a], in[3 * v + a]);
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+      shift[a] = 0.5 * (lo[a] + hi[a]);
+  }
+  std::vector<double> x0(3 * numPts);
+  for (int64_t i = 0; i < 3 * numPts; ++i)
+    x0[i] = in[i] - shift[i % 3];
+
+  Stencils s;
+  std::vector<char> closed;
+  std::string error =
+    BuildStencils(numPts, numTris, tris, mats, numMaterials, p.SmoothJunctionCurves, s, closed);
+  if (!error.empty())
+    return error;
+  for (int64_t v = 0; v < numPts; ++v)
+  {
+    (s.Kind[v] == 1 ? r.InterfaceVertices : s.Kind[v] == 2 ? r.CurveVertices : r.FixedVertices)++;
+  }
+  r.Closed = closed;
+  Volumes(x0.data(), numTris, tris, mats, numMaterials, r.VolumeBefore);
+  if (p.Constraint == SmoothingParameters::DualCell)
+  {
+    double det = 0;
+    const double* m = p.IndexToWorld;
+    det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+      m[2] * (m[4] * m[9] - m[5] * m[8]);
+    if (!(std::fabs(det) > 0) || !std::isfinite(det))
+      return "The dual-cell grid is degenerate (zero spacing).";
+  }
+  if (!report(0.05))
+    return "aborted";
+
+  // 1. The Chebyshev low-pass filter.
+  std::vector<double> c;
+  r.Sigma = WindowedSincCoefficients(p.Iterations, p.PassBand, c);
+  const int n = p.Iterations;
+  std::vector<double> tPrev(x0), tCur(3 * numPts), tNext(3 * numPts), x(3 * numPts);
+  auto applyY =
+    [&](const std::vector<double>& src, const std::vector<double>* prev, std::vector<double>& dst)
+  {
+    // dst = Y src (prev == nullptr) or 2 Y src - prev.
+    vtkSMPTools::For(0, numPts, 2048,
+      [&](int64_t b, int64_t e)
+      {
+        for (int64_t v = b; v < e; ++v)
+        {
+          double y[3] = { src[3 * v], src[3 * v + 1], src[3 * v + 2] };
+          const int64_t nb = s.Offsets[v], ne = s.Offsets[v + 1];
+          if (ne > nb)
+          {
+            double acc[3] = { 0, 0, 0 };
+            for (int64_t i = nb; i < ne; ++i)
+            {
+              const double* q = src.data() + 3 * s.Ids[i];
+              acc[0] += q[0];
+              acc[1] += q[1];
+              acc[2] += q[2];
+            }
+            const double inv = 1.0 / static_cast<double>(ne - nb);
+            for (int a = 0; a < 3; ++a)
+              y[a] = 0.5 * (y[a] + acc[a] * inv);
+          }
+          for (int a = 0; a < 3; ++a)
+            dst[3 * v + a] = prev ? 2 * y[a] - (*prev)[3 * v + a] : y[a];
+        }
+      });
+  };
+  applyY(tPrev, nullptr, tCur);
+  for (int64_t i = 0; i < 3 * numPts; ++i)
+    x[i] = c[0] * tPrev[i] + c[1] * tCur[i];
+  for (int k = 2; k <= n; ++k)
+  {
+    applyY(tCur, &tPrev, tNext);
+    const double ck = c[k];
+    vtkSMPTools::For(0, 3 * numPts, 8192,
+      [&](int64_t b, int64_t e)
+      {
+        for (int64_t i = b; i < e; ++i)
+          x[i] += ck * tNext[i];
+      });
+    std::swap(tPrev, tCur);
+    std::swap(tCur, tNext);
+    if (!report(0.05 + 0.75 * k / n))
+      return "aborted";
+  }
+  // Fixed vertices stay exactly where they were.
+  for (int64_t v = 0; v < numPts; ++v)
+  {
+    if (s.Kind[v] == 0)
+      std::copy(x0.begin() + 3 * v, x0.begin() + 3 * v + 3, x.begin() + 3 * v);
+  }
+  Clamp clamp(p, x0.data(), numPts, shift);
+  auto applyClamp = [&]()
+  {
+    vtkSMPTools::For(0, numPts, 4096,
+      [&](int64_t b, int64_t e)
+      {
+        for (int64_t v = b; v < e; ++v)
+          clamp.Apply(v, x.data() + 3 * v);
+      });
+  };
+  applyClamp();
+
+  // 2. Volume restoration, one pressure per closed non-background material.
+  std::vector<int> slot(numMaterials, -1);
+  int numSlots = 0;
+  for (int m = 0; m < numMaterials; ++m)
+  {
+    if (closed[m])
+      slot[m] = numSlots++;
+  }
+  std::vector<double> target(r.VolumeBefore);
+  if (!p.TargetVolumes.empty())
+  {
+    if (static_cast<int>(p.TargetVolumes.size()) != numMaterials)
+      return "One target volume per material is needed.";
+    for (int m = 0; m < numMaterials; ++m)
+    {
+      if (!std::isnan(p.TargetVolumes[m]))
+      {
+        if (!(p.TargetVolumes[m] > 0) || !std::isfinite(p.TargetVolumes[m]))
+          return "Target volumes must be positive.";
+        target[m] = p.TargetVolumes[m];
+      }
+    }
+  }
+  if (p.PreserveVolume && numSlots > 0)
+  {
+    // Per vertex: the materials it lies on (at most a few), in a CSR layout.
+    std::vector<int64_t> gOff(numPts + 1, 0);
+    std::vector<int> gSlot;
+    std::vector<double> gVec, mass(numPts);
+    std::vector<double> vol, G, rhs;
+    for (int it = 0; it < p.VolumeIterations; ++it)
+    {
+      Volumes(x.data(), numTris, tris, mats, numMaterials, vol);
+      double worst = 0;
+      rhs.assign(numSlots, 0);
+      for (int m = 0; m < numMaterials; ++m)
+      {
+        if (slot[m] >= 0)
+        {
+          rhs[slot[m]] = target[m] - vol[m];
+          worst = std::max(
+            worst, std::fabs(rhs[slot[m]]) / std::max(std::fabs(r.VolumeBefore[m]), 1e-300));
+        }
+      }
+      if (worst < 1e-12)
+        break;
+      // Gradients.
+      gSlot.clear();
+      gVec.clear();
+      for (int64_t v = 0; v < numPts; ++v)
+      {
+        std::array<int, 8> sl;
+        std::array<double, 24> g;
+        int count = 0;
+        double area = 0;
+        for (int64_t i = s.TriOffsets[v]; i < s.TriOffsets[v + 1]; ++i)
+        {
+          const int64_t t = s.Tris[i];
+          const double* a = x.data() + 3 * tris[3 * t];
+          const double* b = x.data() + 3 * tris[3 * t + 1];
+          const double* cc = x.data() + 3 * tris[3 * t + 2];
+          const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+          const double e2[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
+          const double A[3] = { 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]),
+            0.5 * (e1[2] * e2[0] - e1[0] * e2[2]), 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]) };
+          area += std::sqrt(A[0] * A[0] + A[1] * A[1] + A[2] * A[2]) / 3;
+          for (int k = 0; k < 2; ++k)
+          {
+            const int32_t m = mats[2 * t + k];
+            if (m < 0 || slot[m] < 0 || s.Kind[v] == 0)
+              continue;
+            int j = 0;
+            while (j < count && sl[j] != slot[m])
+              ++j;
+            if (j == count)
+            {
+              if (count == 8)
+                continue; // more than 8 closed materials at one vertex: ignore the rest
+              sl[count] = slot[m];
+              g[3 * j] = g[3 * j + 1] = g[3 * j + 2] = 0;
+              ++count;
+            }
+            const double sign = k == 0 ? 1.0 / 3 : -1.0 / 3;
+            for (int a2 = 0; a2 < 3; ++a2)
+              g[3 * j + a2] += sign * A[a2];
+          }
+        }
+        mass[v] = area;
+        if (!(area > 0))
+          count = 0;
+        for (int j = 0; j < count; ++j)
+        {
+          gSlot.push_back(sl[j]);
+          gVec.insert(gVec.end(), g.begin() + 3 * j, g.begin() + 3 * j + 3);
+        }
+        gOff[v + 1] = static_cast<int64_t>(gSlot.size());
+      }
+      G.assign(size_t(numSlots) * numSlots, 0);
+      for (int64_t v = 0; v < numPts; ++v)
+      {
+        for (int64_t i = gOff[v]; i < gOff[v + 1]; ++i)
+        {
+          for (int64_t j = gOff[v]; j < gOff[v + 1]; ++j)
+          {
+            const double* gi = gVec.data() + 3 * i;
+            const double* gj = gVec.data() + 3 * j;
+            G[size_t(gSlot[i]) * numSlots + gSlot[j]] +=
+              (gi[0] * gj[0] + gi[1] * gj[1] + gi[2] * gj[2]) / mass[v];
+          }
+        }
+      }
+      SolveSPD(G, rhs, numSlots);
+      vtkSMPTools::For(0, numPts, 4096,
+        [&](int64_t b, int64_t e)
+        {
+          for (int64_t v = b; v < e; ++v)
+          {
+            for (int64_t i = gOff[v]; i < gOff[v + 1]; ++i)
+            {
+              const double f = rhs[gSlot[i]] / mass[v];
+              for (int a = 0; a < 3; ++a)
+                x[3 * v + a] += f * gVec[3 * i + a];
+            }
+            clamp.Apply(v, x.data() + 3 * v);
+          }
+        });
+      if (!report(0.8 + 0.2 * (it + 1) / p.VolumeIterations))
+        return "aborted";
+    }
+  }
+
+  // Results.
+  Volumes(x.data(), numTris, tris, mats, numMaterials, r.VolumeAfter);
+  double sum2 = 0;
+  for (int64_t v = 0; v < numPts; ++v)
+  {
+    double d2 = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double d = x[3 * v + a] - x0[3 * v + a];
+      d2 += d * d;
+      out[3 * v + a] = in[3 * v + a] + d; // exact for vertices that did not move
+    }
+    sum2 += d2;
+    r.MaxDisplacement = std::max(r.MaxDisplacement, std::sqrt(d2));
+    double probe[3] = { x[3 * v], x[3 * v + 1], x[3 * v + 2] };
+    // A vertex on its constraint's boundary: nudging it outward would be clamped.
+    if (p.Constraint != SmoothingParameters::NoConstraint && s.Kind[v] != 0)
+    {
+      double moved[3];
+      for (int a = 0; a < 3; ++a)
+        moved[a] = probe[a] + 1e-9 * (probe[a] - x0[3 * v + a]);
+      if (clamp.Apply(v, moved))
+        ++r.ConstrainedVertices;
+    }
+  }
+  r.RmsDisplacement = numPts ? std::sqrt(sum2 / numPts) : 0;
+  for (int64_t t = 0; t < numTris; ++t)
+  {
+    double n0[3], n1[3];
+    for (int w = 0; w < 2; ++w)
+    {
+      const double* X = w ? x.data() : x0.data();
+      const double* a = X + 3 * tris[3 * t];
+      const double* b = X + 3 * tris[3 * t + 1];
+      const double* cc = X + 3 * tris[3 * t + 2];
+      const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double e2[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
+      double* nn = w ? n1 : n0;
+      nn[0] = e1[1] * e2[2] - e1[2] * e2[1];
+      nn[1] = e1[2] * e2[0] - e1[0] * e2[2];
+      nn[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    }
+    if (n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2] <= 0)
+      ++r.FlippedTriangles;
+  }
+  report(1.0);
+  return std::string();
+}
+}

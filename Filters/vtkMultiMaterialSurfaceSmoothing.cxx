@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkMultiMaterialSurfaceSmoothing: validates the labelled triangles, maps labels to dense
+// material indices, runs mm::SmoothMaterialSurface (Core/mmSurfaceSmoothing.h) and writes
+// the new positions into a shallow copy of the input.
+#include "vtkMultiMaterialSurfaceSmoothing.h"
+
+#include "Core/mmSurfaceSmoothing.h"
+#include "vtkMaterialMeshInput.h"
+#include "vtkSimplexMeshIO.h"
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+vtkStandardNewMacro(vtkMultiMaterialSurfaceSmoothing);
+
+vtkMultiMaterialSurfaceSmoothing::vtkMultiMaterialSurfaceSmoothing() = default;
+vtkMultiMaterialSurfaceSmoothing::~vtkMultiMaterialSurfaceSmoothing() = default;
+
+int vtkMultiMaterialSurfaceSmoothing::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+  if (!input || input->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro(<< "The input has no triangles. Give it the output of Multi-Material Dual "
+                     "Contouring (or any closed triangle mesh).");
+    return 0;
+  }
+  if (mmvtk::IsSimplexMesh(input))
+  {
+    vtkErrorMacro(<< "The input is a 2-simplex mesh; this filter smooths triangle meshes. "
+                     "Apply Simplex Mesh To Triangles first, or deform the simplex mesh with "
+                     "Multi-Material Simplex Deformation.");
+    return 0;
+  }
+  std::vector<int64_t> tris, pairs;
+  const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
+  std::string error = mmvtk::ReadLabeledTrianglesOrOne(input, bg, tris, pairs);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  // Dense material indices; the background is -1.
+  std::vector<int64_t> values(pairs);
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  values.erase(std::remove(values.begin(), values.end(), bg), values.end());
+  std::vector<int32_t> mats(pairs.size());
+  for (size_t i = 0; i < pairs.size(); ++i)
+  {
+    mats[i] = pairs[i] == bg
+      ? -1
+      : static_cast<int32_t>(
+          std::lower_bound(values.begin(), values.end(), pairs[i]) - values.begin());
+  }
+
+  mm::SmoothingParameters p;
+  p.Iterations = this->NumberOfIterations;
+  p.PassBand = this->PassBand;
+  p.PreserveVolume = this->PreserveVolume;
+  p.Constraint = this->Constraint;
+  p.MaxDistance = this->MaxDistance;
+  p.SmoothJunctionCurves = this->SmoothJunctionCurves;
+  if (this->Constraint == DUAL_CELL)
+  {
+    vtkDataArray* grid = input->GetFieldData()->GetArray("DualCellGrid");
+    if (!grid || grid->GetNumberOfValues() != 12)
+    {
+      vtkErrorMacro(<< "Constraint is Dual Cell but the input has no field array 'DualCellGrid' "
+                       "(12 values, written by Multi-Material Dual Contouring). Smooth the "
+                       "contouring's output directly, or set Constraint to Distance (with "
+                       "MaxDistance in world units) or None.");
+      return 0;
+    }
+    for (int i = 0; i < 12; ++i)
+    {
+      p.IndexToWorld[i] =
+        grid->GetComponent(i / grid->GetNumberOfComponents(), i % grid->GetNumberOfComponents());
+    }
+  }
+  if (this->PreserveVolume && this->VolumeTarget == LABEL_VOXELS)
+  {
+    vtkDataArray* grid = input->GetFieldData()->GetArray("DualCellGrid");
+    vtkDataArray* lv = input->GetFieldData()->GetArray("LabelVoxelValues");
+    vtkDataArray* lc = input->GetFieldData()->GetArray("LabelVoxelCounts");
+    if (!grid || grid->GetNumberOfValues() != 12 || !lv || !lc ||
+      lv->GetNumberOfTuples() != lc->GetNumberOfTuples())
+    {
+      vtkErrorMacro(<< "Volume Target is Label Voxels but the input lacks the field arrays "
+                       "DualCellGrid, LabelVoxelValues and LabelVoxelCounts (written by "
+                       "Multi-Material Dual Contouring). Smooth the contouring's output "
+                       "directly, or set Volume Target to Input Mesh.");
+      return 0;
+    }
+    double g[12];
+    for (int i = 0; i < 12; ++i)
+    {
+      g[i] =
+        grid->GetComponent(i / grid->GetNumberOfComponents(), i % grid->GetNumberOfComponents());
+    }
+    const double voxel = std::fabs(g[0] * (g[5] * g[10] - g[6] * g[9]) -
+      g[1] * (g[4] * g[10] - g[6] * g[8]) + g[2] * (g[4] * g[9] - g[5] * g[8]));
+    std::map<int64_t, double> volumes;
+    for (vtkIdType i = 0; i < lv->GetNumberOfTuples(); ++i)
+    {
+      volumes[static_cast<int64_t>(lv->GetTuple1(i))] = voxel * lc->GetTuple1(i);
+    }
+    p.TargetVolumes.resize(values.size());
+    for (size_t m = 0; m < values.size(); ++m)
+    {
+      auto it = volumes.find(values[m]);
+      if (it == volumes.end() || !(it->second > 0))
+      {
+        vtkErrorMacro(<< "Label " << values[m] << " has no voxel count in LabelVoxelCounts; "
+                      << "set Volume Target to Input Mesh.");
+        return 0;
+      }
+      p.TargetVolumes[m] = it->second;
+    }
+  }
+  std::vector<double> in, out;
+  mmvtk::ReadPoints(input, in);
+  out.resize(in.size());
+  mm::SmoothingResult result;
+  error = mm::SmoothMaterialSurface(input->GetNumberOfPoints(), in.data(),
+    static_cast<int64_t>(tris.size() / 3), tris.data(), mats.data(),
+    static_cast<int>(values.size()), p, out.data(), &result,
+    [this](double f)
+    {
+      this->UpdateProgress(f);
+      return !this->CheckAbort();
+    });
+  if (error == "aborted")
+  {
+    return 1;
+  }
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+
+  output->ShallowCopy(input);
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(input->GetNumberOfPoints());
+  vtkNew<vtkFloatArray> moved;
+  moved->SetName("SmoothingDisplacement");
+  moved->SetNumberOfValues(input->GetNumberOfPoints());
+  for (vtkIdType v = 0; v < input->GetNumberOfPoints(); ++v)
+  {
+    points->SetPoint(v, out.data() + 3 * v);
+    const double d[3] = { out[3 * v] - in[3 * v], out[3 * v + 1] - in[3 * v + 1],
+      out[3 * v + 2] - in[3 * v + 2] };
+    moved->SetValue(v, static_cast<float>(std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])));
+  }
+  output->SetPoints(points);
+  output->GetPointData()->AddArray(moved);
+  vtkNew<vtkDoubleArray> labels, before, after;
+  labels->SetName("SmoothingLabels");
+  before->SetName("SmoothingVolumeBefore");
+  after->SetName("SmoothingVolumeAfter");
+  for (size_t m = 0; m < values.size(); ++m)
+  {
+    labels->InsertNextValue(static_cast<double>(values[m]));
+    before->InsertNextValue(result.VolumeBefore[m]);
+    after->InsertNextValue(result.VolumeAfter[m]);
+  }
+  output->GetFieldData()->AddArray(labels);
+  output->GetFieldData()->AddArray(before);
+  output->GetFieldData()->AddArray(after);
+  vtkDebugMacro(<< "interface " << result.InterfaceVertices << ", curve " << result.CurveVertices
+                << ", fixed " << result.FixedVertices << ", constrained "
+                << result.ConstrainedVertices << ", flipped " << result.FlippedTriangles);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkMultiMaterialSurfaceSmoothing::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "PassBand: " << this->PassBand << "\n";
+  os << indent << "PreserveVolume: " << this->PreserveVolume << "\n";
+  os << indent << "VolumeTarget: " << this->VolumeTarget << "\n";
+  os << indent << "Constraint: " << this->Constraint << "\n";
+  os << indent << "MaxDistance: " << this->MaxDistance << "\n";
+  os << indent << "SmoothJunctionCurves: " << this->SmoothJunctionCurves << "\n";
+  os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
+}

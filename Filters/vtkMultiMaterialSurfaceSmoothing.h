@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkMultiMaterialSurfaceSmoothing
+ * @brief removes the staircase of a multi-material contour while keeping interfaces,
+ * junction curves, every material's volume and every vertex inside its dual cell
+ *
+ * Input: a labelled triangle mesh (cell array "BoundaryLabels", e.g. the output of
+ * vtkMultiMaterialDualContouring) or a single-material triangle mesh (no BoundaryLabels).
+ * Output: the same triangles and arrays with new point positions, plus the point array
+ * "SmoothingDisplacement" (distance moved) and the field arrays "SmoothingLabels",
+ * "SmoothingVolumeBefore", "SmoothingVolumeAfter" (per label).
+ *
+ * Only positions change, so every material's surface stays closed, 2-manifold and
+ * oriented as it was, and interfaces stay shared (one vertex serves every material). The
+ * method (Filters/Core/mmSurfaceSmoothing.h): a windowed-sinc low-pass filter of degree
+ * NumberOfIterations and pass band PassBand (Taubin, Zhang and Golub 1996; Slicer's
+ * settings are 20 and 0.01) whose stencils respect the label structure (interface vertices
+ * average their neighbours, junction-curve vertices their two curve neighbours, junction
+ * points stay fixed); then, with PreserveVolume on, every material's enclosed volume
+ * restored exactly by a pressure per material; and after each step every vertex clamped to
+ * its dual cell (Constraint DUAL_CELL: the grid cube between 8 label samples that holds its
+ * input position, read from the field array "DualCellGrid" that
+ * vtkMultiMaterialDualContouring writes) or to a ball of MaxDistance around its input
+ * position (DISTANCE).
+ *
+ * @sa vtkMultiMaterialDualContouring vtkWindowedSincPolyDataFilter
+ */
+#ifndef vtkMultiMaterialSurfaceSmoothing_h
+#define vtkMultiMaterialSurfaceSmoothing_h
+
+#include "MultiMaterialMeshingFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class MULTIMATERIALMESHINGFILTERS_EXPORT vtkMultiMaterialSurfaceSmoothing
+  : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMultiMaterialSurfaceSmoothing* New();
+  vtkTypeMacro(vtkMultiMaterialSurfaceSmoothing, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Constraints
+  {
+    NONE = 0,
+    DUAL_CELL = 1,
+    DISTANCE = 2
+  };
+
+  ///@{
+  /// Degree of the low-pass filter (default 40, at least 1).
+  vtkSetMacro(NumberOfIterations, int);
+  vtkGetMacro(NumberOfIterations, int);
+  ///@}
+  ///@{
+  /// Pass band k_pb in (0, 2) (default 0.01; larger keeps more detail).
+  vtkSetMacro(PassBand, double);
+  vtkGetMacro(PassBand, double);
+  ///@}
+  ///@{
+  /// Restore every closed material's volume exactly (default on).
+  vtkSetMacro(PreserveVolume, bool);
+  vtkGetMacro(PreserveVolume, bool);
+  vtkBooleanMacro(PreserveVolume, bool);
+  ///@}
+  enum VolumeTargets
+  {
+    INPUT_MESH = 0,
+    LABEL_VOXELS = 1
+  };
+  ///@{
+  /**
+   * The volume each material is restored to (with PreserveVolume): INPUT_MESH (default, the
+   * input surface's own volume: smoothing neither shrinks nor grows anything) or LABEL_VOXELS
+   * (voxel count x voxel volume, from the field arrays LabelVoxelValues / LabelVoxelCounts /
+   * DualCellGrid of vtkMultiMaterialDualContouring: corrects the contour's corner cutting, an
+   * unbiased estimate for large smooth structures, but grows thin ones).
+   */
+  vtkSetClampMacro(VolumeTarget, int, INPUT_MESH, LABEL_VOXELS);
+  vtkGetMacro(VolumeTarget, int);
+  ///@}
+  ///@{
+  /// Where a vertex may go (default DUAL_CELL).
+  vtkSetClampMacro(Constraint, int, NONE, DISTANCE);
+  vtkGetMacro(Constraint, int);
+  ///@}
+  ///@{
+  /// Radius of the DISTANCE constraint in world units (default 0.5).
+  vtkSetMacro(MaxDistance, double);
+  vtkGetMacro(MaxDistance, double);
+  ///@}
+  ///@{
+  /// Smooth junction curves along themselves (default on); off keeps them fixed.
+  vtkSetMacro(SmoothJunctionCurves, bool);
+  vtkGetMacro(SmoothJunctionCurves, bool);
+  vtkBooleanMacro(SmoothJunctionCurves, bool);
+  ///@}
+  ///@{
+  /// The background label (default 0): its volume is not constrained.
+  vtkSetMacro(BackgroundLabel, double);
+  vtkGetMacro(BackgroundLabel, double);
+  ///@}
+
+protected:
+  vtkMultiMaterialSurfaceSmoothing();
+  ~vtkMultiMaterialSurfaceSmoothing() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int NumberOfIterations = 40;
+  double PassBand = 0.01;
+  bool PreserveVolume = true;
+  int VolumeTarget = INPUT_MESH;
+  int Constraint = DUAL_CELL;
+  double MaxDistance = 0.5;
+  bool SmoothJunctionCurves = true;
+  double BackgroundLabel = 0;
+
+private:
+  vtkMultiMaterialSurfaceSmoothing(const vtkMultiMaterialSurfaceSmoothing&) = delete;
+  void operator=(const vtkMultiMaterialSurfaceSmoothing&) = delete;
+};
+
+#endif

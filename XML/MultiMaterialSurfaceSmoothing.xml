@@ -1,0 +1,134 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <!-- ==================================================================== -->
+    <SourceProxy name="MultiMaterialSurfaceSmoothing" class="vtkMultiMaterialSurfaceSmoothing"
+                 label="Multi-Material Surface Smoothing">
+      <Documentation
+        long_help="Removes the staircase of a multi-material contour: interfaces stay shared, junction curves stay curves, every material keeps its volume and every vertex stays in its dual cell."
+        short_help="Staircase smoothing that keeps interfaces, junctions and volumes.">
+        Input: the output of Multi-Material Dual Contouring (or any closed triangle mesh,
+        with or without the cell array BoundaryLabels). Output: the same triangles and
+        arrays with new point positions. Only positions change, so every material's surface
+        stays closed, 2-manifold and oriented, and the interface between two materials stays
+        one set of shared triangles. Three steps. (1) A windowed-sinc low-pass filter
+        (Taubin, Zhang and Golub 1996) of degree Number Of Iterations and pass band Pass
+        Band (defaults 40 and 0.01; 3D Slicer uses 20 and 0.01). On a voxelized sphere of
+        radius 17.3 mm (voxels 1 x 0.9 x 1.4 mm, 16 positions) the worst vertex ends 0.41 mm
+        off the sphere with 40, 0.45 mm with 30; Slicer's smoothing leaves 0.51 mm. An interface vertex
+        averages its neighbours; a vertex on a junction curve (where three or more materials
+        meet) averages only its two neighbours along the curve, so the curve is smoothed as a
+        curve; junction points stay fixed. (2) Preserve Volume: each material's enclosed
+        volume is restored exactly by moving its surface along the normals (one pressure per
+        material, shared vertices feel the difference of their two materials). Thin
+        structures therefore keep their volume: a voxelized cylinder of radius 1.2 voxels
+        keeps it exactly, where Slicer's smoothing removes 97 %. (3) Constraint: every
+        vertex is clamped to its dual cell (the cube between the 8 label samples that held
+        it, read from the field array DualCellGrid the contouring writes), so the surface
+        never leaves the voxels it came from, or to a ball of Max Distance around its input
+        position. Added arrays: point SmoothingDisplacement (distance moved); field
+        SmoothingLabels, SmoothingVolumeBefore, SmoothingVolumeAfter (per label).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A closed triangle mesh, typically Multi-Material Dual Contouring's
+        output (cell array BoundaryLabels, field array DualCellGrid).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfIterations" command="SetNumberOfIterations"
+                         number_of_elements="1" default_values="40">
+        <IntRangeDomain name="range" min="1" max="200"/>
+        <Documentation>Degree of the low-pass filter (default 40): each iteration costs one
+        pass over the vertices; more iterations give a sharper cut-off.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="PassBand" command="SetPassBand" number_of_elements="1"
+                            default_values="0.01">
+        <DoubleRangeDomain name="range" min="0.001" max="1.0"/>
+        <Documentation>Pass band of the filter, in (0, 2) (default 0.01, as in 3D Slicer):
+        smaller removes longer stair steps, larger keeps more detail. 0.01 to 0.1 are
+        typical.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PreserveVolume" command="SetPreserveVolume"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Restore every closed material's volume exactly after filtering
+        (default on). Off: the low-pass filter alone, which shrinks thin and curved
+        structures.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VolumeTarget" command="SetVolumeTarget" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Input Mesh"/>
+          <Entry value="1" text="Label Voxels"/>
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="PreserveVolume" value="1"/>
+        </Hints>
+        <Documentation>The volume each material keeps. Input Mesh (default): the input
+        surface's own volume, so smoothing neither shrinks nor grows any structure. Label
+        Voxels: the label's voxel count times the voxel volume (field arrays written by
+        Multi-Material Dual Contouring). Mass-point dual contouring cuts the corners of the
+        voxel staircase, so its surfaces enclose slightly less than their voxels (0.2 to 0.55
+        % for a ball of radius 17 voxels, a third for a cylinder of radius 1.2 voxels); Label
+        Voxels removes that bias for large smooth structures (within 0.2 % of a true sphere)
+        but grows thin ones to their voxel volume.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Constraint" command="SetConstraint" number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None"/>
+          <Entry value="1" text="Dual Cell"/>
+          <Entry value="2" text="Distance"/>
+        </EnumerationDomain>
+        <Documentation>Where a vertex may move. Dual Cell (default): within the grid cube
+        that held it (needs the field array DualCellGrid of Multi-Material Dual Contouring;
+        exact for any origin, spacing and direction). Distance: within Max Distance of its
+        input position. None: anywhere.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaxDistance" command="SetMaxDistance" number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Constraint" value="2"/>
+        </Hints>
+        <Documentation>Radius of the Distance constraint, in world units (default
+        0.5).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SmoothJunctionCurves" command="SetSmoothJunctionCurves"
+                         number_of_elements="1" default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Smooth the curves where three or more materials meet along
+        themselves (default on). Off keeps every junction vertex where it is.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="BackgroundLabel" command="SetBackgroundLabel"
+                            number_of_elements="1" default_values="0"
+                            panel_visibility="advanced">
+        <Documentation>The background label (default 0): its volume is not
+        constrained.</Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Filter">
+        <Property name="NumberOfIterations"/>
+        <Property name="PassBand"/>
+      </PropertyGroup>
+      <PropertyGroup label="Constraints">
+        <Property name="PreserveVolume"/>
+        <Property name="VolumeTarget"/>
+        <Property name="Constraint"/>
+        <Property name="MaxDistance"/>
+        <Property name="SmoothJunctionCurves"/>
+        <Property name="BackgroundLabel"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Multi-Material Meshing"/>
+      </Hints>
+    </SourceProxy>
+    <!-- End MultiMaterialSurfaceSmoothing -->
+  </ProxyGroup>
+</ServerManagerConfiguration>
