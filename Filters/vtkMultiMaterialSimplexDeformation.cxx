@@ -28,8 +28,8 @@ struct vtkMultiMaterialSimplexDeformation::Cache
   vtkMTimeType Key[3] = { 0, 0, 0 };
   bool Valid = false;
   mm::SimplexMesh Mesh;
-  std::vector<double> Edges;
-  mm::WorldImage Image;
+  std::vector<double> Edges, Diffused;
+  mm::WorldImage Image, Intensity;
   std::unique_ptr<mm::SimplexDeformer> Deformer;
   int Current = 0;    // iteration the deformer holds
   int Converged = -1; // first iteration below the tolerance
@@ -150,6 +150,7 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
         }
       vtkNew<vtkImageEdgeMap> edges;
       edges->SetInputData(image);
+      edges->SetKeepDiffused(this->EdgePolarity);
       edges->Update();
       edgeImage = edges->GetOutput();
       mag = edgeImage->GetPointData()->GetArray("EdgeMagnitude");
@@ -171,6 +172,14 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
         return 0;
       }
     }
+    vtkDataArray* diffused =
+      this->EdgePolarity ? edgeImage->GetPointData()->GetArray("Diffused") : nullptr;
+    if (diffused)
+    {
+      c.Diffused.resize(np);
+      for (vtkIdType p = 0; p < np; ++p)
+        c.Diffused[p] = diffused->GetComponent(p, 0);
+    }
     int dims[3];
     edgeImage->GetDimensions(dims);
     for (int a = 0; a < 3; ++a)
@@ -188,6 +197,8 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     edgeImage->TransformIndexToPhysicalPoint(ext[0], ext[2], ext[4], first);
     std::copy(first, first + 3, c.Image.Origin);
     c.Image.Values = c.Edges.data();
+    c.Intensity = c.Image;
+    c.Intensity.Values = c.Diffused.data();
     // Overlap.
     double mb[6], ib[6];
     input->GetBounds(mb);
@@ -210,7 +221,10 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     prm.SearchDistance = this->SearchDistance > 0
       ? this->SearchDistance
       : 2.0 * (c.Image.Spacing[0] + c.Image.Spacing[1] + c.Image.Spacing[2]) / 3.0;
-    c.Deformer.reset(new mm::SimplexDeformer(c.Mesh, &c.Image, prm));
+    prm.EdgePolarity = this->EdgePolarity && !c.Diffused.empty();
+    prm.CaptureRange = this->CaptureRange;
+    c.Deformer.reset(
+      new mm::SimplexDeformer(c.Mesh, &c.Image, prm, c.Diffused.empty() ? nullptr : &c.Intensity));
     c.Checkpoints[0] = { c.Mesh.Points, c.Mesh.Points };
     for (int64_t l : c.Mesh.Pairs)
       if (l != c.Mesh.Background)
@@ -345,6 +359,8 @@ void vtkMultiMaterialSimplexDeformation::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "Iterations: " << this->Iterations << "\n";
   os << indent << "Alpha: " << this->Alpha << " Beta: " << this->Beta << " Gamma: " << this->Gamma
      << "\n";
+  os << indent << "EdgePolarity: " << this->EdgePolarity << "\n";
+  os << indent << "CaptureRange: " << this->CaptureRange << "\n";
   os << indent << "SearchDistance: " << this->SearchDistance << " (" << this->SearchSamples
      << " samples each way)\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";

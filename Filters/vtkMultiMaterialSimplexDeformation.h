@@ -57,6 +57,30 @@ public:
   vtkGetMacro(SearchDistance, double);
   vtkSetMacro(SearchSamples, int);
   vtkGetMacro(SearchSamples, int);
+  ///@}
+  ///@{
+  /**
+   * Gradient-direction test (default on): a vertex is pulled only to edges across which the
+   * intensity changes as it does across its material's surface overall (a bright organ: the
+   * intensity falls outward), so that a bone's inner cortex or a neighbour's edge of the
+   * opposite contrast does not capture it. Uses the diffused image: a raw Image, or an Image
+   * Edge Map output with Keep Diffused on (without its Diffused array the test is off).
+   */
+  vtkSetMacro(EdgePolarity, bool);
+  vtkGetMacro(EdgePolarity, bool);
+  vtkBooleanMacro(EdgePolarity, bool);
+  ///@}
+  ///@{
+  /**
+   * Capture range in world units (default 0: unlimited): edges are looked for only within
+   * this distance of each vertex's initial position along its normal, so a surface that
+   * starts near its structure cannot walk on to a neighbour's edge.
+   */
+  vtkSetMacro(CaptureRange, double);
+  vtkGetMacro(CaptureRange, double);
+  ///@}
+  ///@{
+
   vtkSetMacro(Tolerance, double);
   vtkGetMacro(Tolerance, double);
   vtkSetMacro(CheckpointInterval, int);
@@ -82,6 +106,8 @@ protected:
   double Gamma = 0.5;
   double SearchDistance = 0;
   int SearchSamples = 20;
+  bool EdgePolarity = true;
+  double CaptureRange = 0;
   double Tolerance = 0;
   int CheckpointInterval = 10;
   double BackgroundLabel = 0;

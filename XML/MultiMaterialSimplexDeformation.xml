@@ -83,6 +83,25 @@
         <Documentation>Samples each way along the normal (default 20); the peak is refined
         between samples by a parabola.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="EdgePolarity" label="Gradient Direction Test"
+                         command="SetEdgePolarity" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Pull a vertex only to edges across which the intensity changes the way
+        it does across its material's surface overall (default on): for a bright organ the
+        intensity must fall outward, so a bone's inner cortex, or a neighbour's edge of the
+        opposite contrast, does not capture the surface. The direction is measured on the
+        initial mesh, per material. Needs the intensity: a raw Image, or an Image Edge Map
+        output with Keep Diffused on; otherwise the test is off.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CaptureRange" command="SetCaptureRange"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>How far from its initial position (along the normal, world units) a
+        vertex may be pulled; 0 (default) means no limit. With a model that starts near its
+        structure (an atlas registered to the patient, a slightly eroded segmentation) a
+        range of one or two voxels keeps the surface from walking on to a neighbour's
+        edge.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
                             default_values="0">
         <DoubleRangeDomain name="range" min="0"/>

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace mm
 {
@@ -108,10 +109,11 @@ inline Frame FrameOf(const double* p, const double* a, const double* b, const do
 }
 }
 
-SimplexDeformer::SimplexDeformer(
-  const SimplexMesh& mesh, const WorldImage* edges, const DeformationParameters& p)
+SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edges,
+  const DeformationParameters& p, const WorldImage* intensity)
   : Mesh(mesh)
   , Edges(edges)
+  , Intensity(p.EdgePolarity ? intensity : nullptr)
   , Params(p)
   , P(mesh.Points)
   , Prev(mesh.Points)
@@ -127,6 +129,42 @@ SimplexDeformer::SimplexDeformer(
           if (vf[6 * v + 3 * s] >= 0)
             OrderNeighbours(mesh, vf, v, s, &this->Ordered[6 * v + 3 * s]);
     });
+  // Polarity per material: the sign of (inside - outside) intensity across the initial
+  // surface, summed over the material's vertices and the search window.
+  this->Polarity.assign(2 * nv, 0);
+  if (this->Intensity && p.SearchSamples > 0 && p.SearchDistance > 0)
+  {
+    std::map<int64_t, double> contrast;
+    for (int64_t v = 0; v < nv; ++v)
+      for (int s = 0; s < 2; ++s)
+      {
+        const int64_t* nb = &this->Ordered[6 * v + 3 * s];
+        if (nb[0] < 0)
+          continue;
+        const Frame fr =
+          FrameOf(&this->P[3 * v], &this->P[3 * nb[0]], &this->P[3 * nb[1]], &this->P[3 * nb[2]]);
+        double sum = 0;
+        for (int k = 1; k <= 4; ++k)
+        {
+          const double d = 0.25 * k * p.SearchDistance;
+          const double in[3] = { this->P[3 * v] - d * fr.N[0], this->P[3 * v + 1] - d * fr.N[1],
+            this->P[3 * v + 2] - d * fr.N[2] };
+          const double out[3] = { this->P[3 * v] + d * fr.N[0], this->P[3 * v + 1] + d * fr.N[1],
+            this->P[3 * v + 2] + d * fr.N[2] };
+          sum += this->Intensity->Sample(in) - this->Intensity->Sample(out);
+        }
+        contrast[mesh.Pairs[2 * v + s]] += sum;
+      }
+
+    for (int64_t v = 0; v < nv; ++v)
+      for (int s = 0; s < 2; ++s)
+      {
+        if (this->Ordered[6 * v + 3 * s] < 0)
+          continue;
+        const double c = contrast[mesh.Pairs[2 * v + s]];
+        this->Polarity[2 * v + s] = c > 0 ? 1 : (c < 0 ? -1 : 0);
+      }
+  }
 }
 
 void SimplexDeformer::SetState(
@@ -192,24 +230,59 @@ IterationStatistics SimplexDeformer::Step()
           }
           target /= 4.0;
           double f[3], g[3] = { 0, 0, 0 };
+          // The height that continues the neighbours' curvature, bounded by the local edge
+          // length: with nearly collinear neighbours R is huge and target * R meaningless.
+          double edge = 0;
+          for (int k = 0; k < 3; ++k)
+          {
+            const double* q = &P[3 * nb[k]];
+            edge += std::sqrt((q[0] - P[3 * v]) * (q[0] - P[3 * v]) +
+                      (q[1] - P[3 * v + 1]) * (q[1] - P[3 * v + 1]) +
+                      (q[2] - P[3 * v + 2]) * (q[2] - P[3 * v + 2])) /
+              3.0;
+          }
+          const double height = std::max(-edge, std::min(edge, target * fr.R));
           for (int d = 0; d < 3; ++d)
-            f[d] = fr.C[d] + target * fr.R * fr.N[d] - P[3 * v + d];
+            f[d] = fr.C[d] + height * fr.N[d] - P[3 * v + d];
           if (this->Edges && prm.Beta != 0 && prm.SearchSamples > 0)
           {
             const int ns = prm.SearchSamples;
             const double h = prm.SearchDistance / ns;
-            vals.resize(2 * ns + 1);
-            int bestK = -ns;
+            const int pol = this->Polarity[2 * v + s];
+            vals.resize(pol ? 2 * (2 * ns + 1) : 2 * ns + 1);
+            double* ivals = pol ? vals.data() + 2 * ns + 1 : nullptr;
             for (int k = -ns; k <= ns; ++k)
             {
               const double sd = h * k;
               const double x[3] = { P[3 * v] + sd * fr.N[0], P[3 * v + 1] + sd * fr.N[1],
                 P[3 * v + 2] + sd * fr.N[2] };
               vals[k + ns] = this->Edges->Sample(x);
-              if (vals[k + ns] > vals[bestK + ns] ||
+              if (pol)
+                ivals[k + ns] = this->Intensity->Sample(x);
+            }
+            // The current offset from the initial position along the normal (capture range).
+            const double* p0 = &this->Mesh.Points[3 * v];
+            const double offset = (P[3 * v] - p0[0]) * fr.N[0] + (P[3 * v + 1] - p0[1]) * fr.N[1] +
+              (P[3 * v + 2] - p0[2]) * fr.N[2];
+            // The strongest edge (nearest on ties) whose intensity changes the material's way.
+            int bestK = ns + 1;
+            for (int k = -ns; k <= ns; ++k)
+            {
+              if (prm.CaptureRange > 0 && std::fabs(offset + h * k) > prm.CaptureRange)
+                continue;
+              if (pol)
+              {
+                const double fall =
+                  ivals[std::max(k - 1, -ns) + ns] - ivals[std::min(k + 1, ns) + ns];
+                if (fall * pol <= 0)
+                  continue;
+              }
+              if (bestK > ns || vals[k + ns] > vals[bestK + ns] ||
                 (vals[k + ns] == vals[bestK + ns] && std::abs(k) < std::abs(bestK)))
                 bestK = k;
             }
+            if (bestK > ns)
+              bestK = 0; // no edge of the right direction: no image force (weight 0 below)
             // Sub-sample peak: the vertex of the parabola through the best sample and its
             // neighbours.
             double bestS = h * bestK;
@@ -217,13 +290,23 @@ IterationStatistics SimplexDeformer::Step()
             {
               const double a = vals[bestK + ns - 1], b = vals[bestK + ns], c = vals[bestK + ns + 1];
               const double den = a - 2 * b + c;
-              if (den < 0)
+              if (den < 0 && b >= a && b >= c) // a local maximum: offset within half a step
                 bestS += h * 0.5 * (a - c) / den;
             }
             // Weighted by the edge's contrast over the value here, so that a vertex already on
             // the strongest edge, or in a region without a clear edge, is not pushed around.
-            const double here = vals[ns], top = vals[bestK + ns];
-            const double weight = top > 0 ? (top - here) / top : 0.0;
+            // Where the value here belongs to an edge of the wrong direction, the contrast is
+            // taken over the profile's mean instead.
+            const double top = vals[bestK + ns];
+            double here = vals[ns];
+            if (pol && (ivals[ns - 1] - ivals[ns + 1]) * pol <= 0)
+            {
+              here = 0;
+              for (int k = 0; k <= 2 * ns; ++k)
+                here += vals[k] / (2 * ns + 1);
+            }
+            const double weight =
+              top > 0 && bestK != 0 ? std::max(0.0, std::min(1.0, (top - here) / top)) : 0.0;
             for (int d = 0; d < 3; ++d)
               g[d] = weight * bestS * fr.N[d];
           }

@@ -46,6 +46,12 @@ struct DeformationParameters
   double Gamma = 0.5;          ///< damping: 1 = no inertia
   double SearchDistance = 2.0; ///< world units along the normal, each way
   int SearchSamples = 20;      ///< samples each way
+  /// Gradient-direction test: accept only edges whose intensity falls (or rises) outward as it
+  /// does for the material overall (needs the intensity image).
+  bool EdgePolarity = true;
+  /// If > 0: edges are looked for only within this distance (world units, along the normal)
+  /// of the vertex's initial position, so the surface cannot walk from edge to edge.
+  double CaptureRange = 0;
 };
 
 struct IterationStatistics
@@ -56,7 +62,12 @@ struct IterationStatistics
 class SimplexDeformer
 {
 public:
-  SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edges, const DeformationParameters& p);
+  /// `intensity` (optional): the (diffused) image whose gradient direction the edge test uses.
+  SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edges, const DeformationParameters& p,
+    const WorldImage* intensity = nullptr);
+  /// Per label slot of each vertex: +1 if its material is brighter than its outside, -1 if
+  /// darker, 0 if the test is off (2 per vertex).
+  const std::vector<signed char>& Polarities() const { return this->Polarity; }
   /// One iteration; returns its statistics.
   IterationStatistics Step();
   const std::vector<double>& Points() const { return this->P; }
@@ -69,7 +80,9 @@ public:
 private:
   const SimplexMesh& Mesh;
   const WorldImage* Edges;
+  const WorldImage* Intensity;
   DeformationParameters Params;
+  std::vector<signed char> Polarity;
   std::vector<double> P, Prev;
   std::vector<int64_t> Ordered; ///< 6 per vertex: neighbours per slot, counter-clockwise outside
 };

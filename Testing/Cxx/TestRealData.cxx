@@ -4,6 +4,7 @@
 // each label's enclosed volume close to its voxel volume. Usage: TestRealData <data dir>.
 #include "mmMeshCheck.h"
 #include "mmSimplexMesh.h"
+#include "mmTestErosion.h"
 #include "mmTestRandomOps.h"
 #include "mmTestReaders.h"
 #include "vtkMaterialMeshInput.h"
@@ -273,6 +274,71 @@ void DragonComparison(const std::string& dir)
   }
 }
 
+// Deformation on real CT: TotalSegmentator organs and bones eroded by one voxel (3 mm),
+// contoured, converted and deformed toward the CT (raw: the filter builds the edge map; its
+// default search distance is two voxels, 6 mm; capture range 1.5 voxels). Per structure: the
+// mean distance of the simplex vertices to the original labels' surface before and after.
+void ErosionCT(const std::string& dir)
+{
+  const std::string base = dir + "/ct_abdomen_totalsegmentator/";
+  if (!vtksys::SystemTools::FileExists(base + "example_ct.nii.gz"))
+    return;
+  auto labels = Read(base + "example_seg_fast_force_split.nii.gz");
+  auto ct = Read(base + "example_ct.nii.gz");
+  struct Structure
+  {
+    int Label;
+    const char* Name;
+    double Required; // reduction asserted
+  };
+  // Femur left: its label holds a 676 HU mean interior (an implant or very dense bone), so
+  // the strongest edges of the right direction lie inside it; reported, not asserted.
+  const Structure list[] = { { 1, "spleen", 0.5 }, { 2, "kidney right", 0.5 },
+    { 3, "kidney left", 0.5 }, { 5, "liver", 0.35 }, { 21, "urinary bladder", 0.5 },
+    { 75, "femur left", -1.0 }, { 76, "femur right", 0.5 } };
+  std::vector<int> chosen;
+  for (const auto& s : list)
+    chosen.push_back(s.Label);
+  double seconds = 0;
+  const auto result = mmtest::ErosionExperiment(
+    labels, ct, chosen, 1,
+    [](vtkMultiMaterialSimplexDeformation* d)
+    {
+      d->SetIterations(50);
+      d->SetCaptureRange(4.5);
+    },
+    &seconds);
+  std::printf("\nTotalSegmentator CT, labels eroded by 1 voxel (3 mm), 50 iterations (%.1f s):\n"
+              "| structure | simplex vertices | mean distance before (mm) | after (mm) | "
+              "reduction |\n|---|---|---|---|---|\n",
+    seconds);
+  double sumBefore = 0, sumAfter = 0, total = 0;
+  for (const auto& r : result)
+  {
+    total += r.Vertices;
+    const Structure* s = nullptr;
+    for (const auto& t : list)
+      if (t.Label == r.Label)
+        s = &t;
+    std::printf("| %d %s | %lld | %.2f | %.2f | %.0f %% |\n", r.Label, s->Name,
+      (long long)r.Vertices, r.Before, r.After, 100 * r.Reduction());
+    sumBefore += r.Vertices * r.Before;
+    sumAfter += r.Vertices * r.After;
+    if (r.Reduction() < s->Required)
+    {
+      std::printf("FAIL: %s: reduction %.2f < %.2f\n", s->Name, r.Reduction(), s->Required);
+      ++failures;
+    }
+  }
+  std::printf("| all (vertex-weighted) | | %.2f | %.2f | %.0f %% |\n", sumBefore / total,
+    sumAfter / total, 100 * (1 - sumAfter / sumBefore));
+  if (result.size() != 7)
+  {
+    std::printf("FAIL: %zu structures survived the erosion\n", result.size());
+    ++failures;
+  }
+}
+
 int main(int argc, char* argv[])
 {
   const std::string dir = argc > 1 ? argv[1] : "../shared/data";
@@ -297,6 +363,7 @@ int main(int argc, char* argv[])
   for (const auto& c : cases)
     RunCase(dir, c);
   DragonComparison(dir);
+  ErosionCT(dir);
   std::printf("%d failures\n", failures);
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

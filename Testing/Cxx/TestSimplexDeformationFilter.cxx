@@ -5,6 +5,7 @@
 // steps requested in random order equal straight runs, bit for bit, and restart from the
 // nearest checkpoint; the convergence table has one row per iteration; a two-material mesh
 // stays a valid multi-material simplex mesh; bad inputs are refused with clear errors.
+#include "mmTestErosion.h"
 #include "mmTestMacros.h"
 #include "mmTestShapes.h"
 #include "mmTestVTK.h"
@@ -26,6 +27,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTable.h>
+#include <vtkXMLImageDataReader.h>
 
 #include <cmath>
 #include <string>
@@ -82,8 +84,56 @@ std::vector<double> PointsOf(vtkPolyData* pd)
 }
 }
 
-int main()
+// The bundled CIT168 atlas eroded by 2 voxels (2 mm), deformed toward its T1w template
+// (search and capture range 3 mm): per nucleus, the mean distance of the vertices to the
+// original atlas surface. The atlas is a probabilistic one (max-probability at 25 %), not
+// drawn on this image, so not every boundary has an edge; asserted: every nucleus that
+// survives the erosion gets closer by 25 %, all of them together by 50 %.
+void ErosionT1w(const std::string& data)
 {
+  vtkNew<vtkXMLImageDataReader> lr, ir;
+  lr->SetFileName((data + "/cit168_labels.vti").c_str());
+  lr->Update();
+  ir->SetFileName((data + "/cit168_t1w.vti").c_str());
+  ir->Update();
+  std::vector<int> chosen;
+  for (int L = 1; L <= 32; ++L)
+    chosen.push_back(L);
+  double seconds = 0;
+  const auto result = mmtest::ErosionExperiment(
+    lr->GetOutput(), ir->GetOutput(), chosen, 2,
+    [](vtkMultiMaterialSimplexDeformation* d)
+    {
+      d->SetIterations(50);
+      d->SetSearchDistance(3.0);
+      d->SetCaptureRange(3.0);
+    },
+    &seconds);
+  std::printf("\nCIT168 on its T1w template, nuclei eroded by 2 voxels (2 mm), 50 iterations "
+              "(%.1f s):\n| label | simplex vertices | mean distance before (mm) | after (mm) | "
+              "reduction |\n|---|---|---|---|---|\n",
+    seconds);
+  double sumBefore = 0, sumAfter = 0, total = 0;
+  for (const auto& r : result)
+  {
+    std::printf("| %d | %lld | %.2f | %.2f | %.0f %% |\n", r.Label, (long long)r.Vertices, r.Before,
+      r.After, 100 * r.Reduction());
+    EXPECT(r.Reduction() >= 0.25, "label %d: reduction %.2f", r.Label, r.Reduction());
+    sumBefore += r.Vertices * r.Before;
+    sumAfter += r.Vertices * r.After;
+    total += r.Vertices;
+  }
+  const double all = 1 - sumAfter / sumBefore;
+  std::printf("| all (vertex-weighted) | %.0f | %.2f | %.2f | %.0f %% |\n", total,
+    sumBefore / total, sumAfter / total, 100 * all);
+  EXPECT(
+    result.size() >= 20 && all >= 0.5, "%zu nuclei, overall reduction %.2f", result.size(), all);
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc > 1)
+    ErosionT1w(argv[1]);
   auto image = Ball();
   auto mesh = Sphere(14);
   {
