@@ -223,6 +223,8 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
       : 2.0 * (c.Image.Spacing[0] + c.Image.Spacing[1] + c.Image.Spacing[2]) / 3.0;
     prm.EdgePolarity = this->EdgePolarity && !c.Diffused.empty();
     prm.CaptureRange = this->CaptureRange;
+    prm.Rigidity = this->Rigidity;
+    prm.ShapeMemory = this->ShapeMemory;
     c.Deformer.reset(
       new mm::SimplexDeformer(c.Mesh, &c.Image, prm, c.Diffused.empty() ? nullptr : &c.Intensity));
     c.Checkpoints[0] = { c.Mesh.Points, c.Mesh.Points };
@@ -361,6 +363,8 @@ void vtkMultiMaterialSimplexDeformation::PrintSelf(ostream& os, vtkIndent indent
      << "\n";
   os << indent << "EdgePolarity: " << this->EdgePolarity << "\n";
   os << indent << "CaptureRange: " << this->CaptureRange << "\n";
+  os << indent << "Rigidity: " << this->Rigidity << "\n";
+  os << indent << "ShapeMemory: " << this->ShapeMemory << "\n";
   os << indent << "SearchDistance: " << this->SearchDistance << " (" << this->SearchSamples
      << " samples each way)\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";

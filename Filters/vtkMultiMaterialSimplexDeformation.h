@@ -80,6 +80,24 @@ public:
   vtkGetMacro(CaptureRange, double);
   ///@}
   ///@{
+  /**
+   * Rigidity (default 1, at least 1): the normal internal force continues the mean simplex
+   * angle over this many rings of neighbours; larger is stiffer (smoother at a larger scale).
+   */
+  vtkSetClampMacro(Rigidity, int, 1, 100);
+  vtkGetMacro(Rigidity, int);
+  ///@}
+  ///@{
+  /**
+   * Shape memory (default off): the internal force pulls each vertex back to its initial
+   * metric parameters and height relative to its neighbours (Delingette; Gilles), so the model
+   * keeps the input's shape (an atlas's) while it moves, instead of only being smoothed.
+   */
+  vtkSetMacro(ShapeMemory, bool);
+  vtkGetMacro(ShapeMemory, bool);
+  vtkBooleanMacro(ShapeMemory, bool);
+  ///@}
+  ///@{
 
   vtkSetMacro(Tolerance, double);
   vtkGetMacro(Tolerance, double);
@@ -108,6 +126,8 @@ protected:
   int SearchSamples = 20;
   bool EdgePolarity = true;
   double CaptureRange = 0;
+  int Rigidity = 1;
+  bool ShapeMemory = false;
   double Tolerance = 0;
   int CheckpointInterval = 10;
   double BackgroundLabel = 0;

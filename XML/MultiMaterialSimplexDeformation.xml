@@ -64,6 +64,22 @@
         <Documentation>Weight of the external (image) force, 0 to 1 (default 0.5: each
         iteration moves half-way to the strongest edge found).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Rigidity" command="SetRigidity" number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="1" max="100"/>
+        <Documentation>How many rings of neighbours the normal internal force averages the
+        simplex angle over (default 1: the three neighbours). Larger is stiffer: the surface
+        bends only at larger scales.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ShapeMemory" command="SetShapeMemory" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Shape memory (default off): the internal force pulls each vertex back to
+        its initial position relative to its three neighbours (metric parameters and height,
+        Delingette; Gilles), so the model keeps the input's shape, for example an atlas
+        nucleus's, while the image moves it. Off: the internal force smooths (metric 1/3,
+        continuous curvature), which rounds shapes over many iterations.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Gamma" command="SetGamma" number_of_elements="1"
                             default_values="0.5">
         <DoubleRangeDomain name="range" min="0" max="1"/>

@@ -80,6 +80,52 @@ void OrderNeighbours(
   }
 }
 
+// Trilinear samples of an interleaved float field (C components, 1 or 2) at a continuous
+// index; 0 outside the grid. Strides are 0 along axes of size 1.
+template <int C>
+struct FieldSampler
+{
+  const float* F;
+  double Max[3];
+  int Last[3];
+  int64_t Step[3], Stride[3];
+  FieldSampler(const float* f, const int dims[3])
+    : F(f)
+  {
+    const int64_t step[3] = { C, int64_t(C) * dims[0], int64_t(C) * dims[0] * dims[1] };
+    for (int a = 0; a < 3; ++a)
+    {
+      Max[a] = dims[a] - 1;
+      Last[a] = std::max(0, dims[a] - 2);
+      Step[a] = step[a];
+      Stride[a] = dims[a] > 1 ? step[a] : 0;
+    }
+  }
+  inline void operator()(const double c[3], double out[2]) const
+  {
+    out[0] = out[1] = 0.0;
+    if (!(c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] <= Max[0] && c[1] <= Max[1] &&
+          c[2] <= Max[2]))
+      return;
+    const int i = std::min(static_cast<int>(c[0]), Last[0]);
+    const int j = std::min(static_cast<int>(c[1]), Last[1]);
+    const int k = std::min(static_cast<int>(c[2]), Last[2]);
+    const double fx = c[0] - i, fy = c[1] - j, fz = c[2] - k;
+    const float* p = F + i * Step[0] + j * Step[1] + k * Step[2];
+    const int64_t sx = Stride[0], sy = Stride[1], sz = Stride[2];
+    const double w00 = (1 - fy) * (1 - fz), w10 = fy * (1 - fz), w01 = (1 - fy) * fz, w11 = fy * fz;
+    for (int m = 0; m < C; ++m)
+    {
+      const float* q = p + m;
+      const double a = q[0] + fx * (q[sx] - q[0]);
+      const double b = q[sy] + fx * (q[sy + sx] - q[sy]);
+      const double c2 = q[sz] + fx * (q[sz + sx] - q[sz]);
+      const double d = q[sz + sy] + fx * (q[sz + sy + sx] - q[sz + sy]);
+      out[m] = w00 * a + w10 * b + w01 * c2 + w11 * d;
+    }
+  }
+};
+
 struct Frame
 {
   double C[3], N[3], R, Psi;
@@ -107,6 +153,31 @@ inline Frame FrameOf(const double* p, const double* a, const double* b, const do
   fr.Psi = fr.R > 0 ? h / fr.R : 0.0;
   return fr;
 }
+
+// Barycentric coordinates of the projection of x on the plane of (a, b, c); the centroid's
+// (1/3 each) when the triangle is degenerate.
+inline void BarycentricOf(
+  const double* x, const double* a, const double* b, const double* c, double eps[3])
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double w[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double r[3] = { x[0] - a[0], x[1] - a[1], x[2] - a[2] };
+  const double uu = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  const double uw = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
+  const double ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+  const double ru = r[0] * u[0] + r[1] * u[1] + r[2] * u[2];
+  const double rw = r[0] * w[0] + r[1] * w[1] + r[2] * w[2];
+  const double det = uu * ww - uw * uw;
+  if (!(det > 1e-12 * uu * ww))
+  {
+    eps[0] = eps[1] = eps[2] = 1.0 / 3.0;
+    return;
+  }
+  const double e2 = (ru * ww - rw * uw) / det, e3 = (rw * uu - ru * uw) / det;
+  eps[0] = 1 - e2 - e3;
+  eps[1] = e2;
+  eps[2] = e3;
+}
 }
 
 SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edges,
@@ -129,6 +200,73 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
           if (vf[6 * v + 3 * s] >= 0)
             OrderNeighbours(mesh, vf, v, s, &this->Ordered[6 * v + 3 * s]);
     });
+  // Shape memory: the initial metric parameters (barycentric coordinates of the vertex's
+  // projection on its neighbours' plane) and normalised height.
+  if (p.ShapeMemory)
+  {
+    this->Memory.assign(8 * nv, 0.0);
+    vtkSMPTools::For(0, nv, 2048,
+      [&](int64_t b, int64_t e)
+      {
+        for (int64_t v = b; v < e; ++v)
+          for (int s = 0; s < 2; ++s)
+          {
+            const int64_t* nb = &this->Ordered[6 * v + 3 * s];
+            if (nb[0] < 0)
+              continue;
+            const double* x = &this->P[3 * v];
+            const double* a = &this->P[3 * nb[0]];
+            const double* b2 = &this->P[3 * nb[1]];
+            const double* c = &this->P[3 * nb[2]];
+            const Frame fr = FrameOf(x, a, b2, c);
+            double* mem = &this->Memory[8 * v + 4 * s];
+            BarycentricOf(x, a, b2, c, mem);
+            mem[3] = fr.Psi;
+          }
+      });
+  }
+  // The sampled field: the edge map, interleaved with the intensity when the test is on (the
+  // two must share their grid).
+  if (edges)
+  {
+    bool same = this->Intensity != nullptr;
+    for (int a = 0; same && a < 3; ++a)
+    {
+      same = this->Intensity->Dims[a] == edges->Dims[a] &&
+        this->Intensity->Origin[a] == edges->Origin[a] &&
+        this->Intensity->Spacing[a] == edges->Spacing[a];
+    }
+    for (int a = 0; same && a < 9; ++a)
+      same = this->Intensity->Direction[a] == edges->Direction[a];
+    if (!same)
+      this->Intensity = nullptr;
+    this->FieldComponents = this->Intensity ? 2 : 1;
+    const int64_t n = int64_t(edges->Dims[0]) * edges->Dims[1] * edges->Dims[2];
+    this->Field.resize(n * this->FieldComponents);
+    const int comps = this->FieldComponents;
+    vtkSMPTools::For(0, n, 65536,
+      [&](int64_t b, int64_t e)
+      {
+        for (int64_t i = b; i < e; ++i)
+        {
+          this->Field[comps * i] = static_cast<float>(edges->Values[i]);
+          if (comps == 2)
+            this->Field[comps * i + 1] = static_cast<float>(this->Intensity->Values[i]);
+        }
+      });
+    // Coarse search stride: at most 0.4 of the smallest voxel size.
+    if (p.SearchSamples > 0 && p.SearchDistance > 0)
+    {
+      const double h = p.SearchDistance / p.SearchSamples;
+      const double voxel =
+        std::min(edges->Spacing[0], std::min(edges->Spacing[1], edges->Spacing[2]));
+      this->Stride = std::max(1, std::min(p.SearchSamples, static_cast<int>(0.4 * voxel / h)));
+    }
+    // Index of world x: D^T (x - origin) / spacing.
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        this->ToIndex[3 * a + b] = edges->Direction[3 * b + a] / edges->Spacing[a];
+  }
   // Polarity per material: the sign of (inside - outside) intensity across the initial
   // surface, summed over the material's vertices and the search window.
   this->Polarity.assign(2 * nv, 0);
@@ -200,14 +338,58 @@ IterationStatistics SimplexDeformer::Step()
           frames[2 * v + s] = FrameOf(&P[3 * v], &P[3 * nb[0]], &P[3 * nb[1]], &P[3 * nb[2]]);
         }
     });
+  // Reference heights: the mean psi over Rigidity rings (each ring one averaging pass over
+  // v and its three neighbours in the same label), or the initial psi (shape memory).
+  std::vector<double> psiRef;
+  if (!this->Params.ShapeMemory)
+  {
+    std::vector<double> cur(2 * nv, 0.0);
+    psiRef.assign(2 * nv, 0.0);
+    for (int64_t i = 0; i < 2 * nv; ++i)
+      psiRef[i] = frames[i].Psi;
+    for (int ring = 0; ring < std::max(1, this->Params.Rigidity); ++ring)
+    {
+      cur.swap(psiRef);
+      vtkSMPTools::For(0, nv, 2048,
+        [&](int64_t b, int64_t e)
+        {
+          for (int64_t v = b; v < e; ++v)
+            for (int s = 0; s < 2; ++s)
+            {
+              const int64_t* nb = &this->Ordered[6 * v + 3 * s];
+              if (nb[0] < 0)
+                continue;
+              const int64_t m = this->Mesh.Pairs[2 * v + s];
+              double sum = cur[2 * v + s];
+              for (int k = 0; k < 3; ++k)
+              {
+                const int64_t w = nb[k];
+                sum += cur[2 * w + (this->Mesh.Pairs[2 * w] == m ? 0 : 1)];
+              }
+              psiRef[2 * v + s] = sum / 4.0;
+            }
+        });
+    }
+  }
   std::vector<double> next(3 * nv);
-  vtkSMPThreadLocal<std::vector<double>> samples;
+  struct Scratch
+  {
+    std::vector<double> Values;   // edge, then intensity samples
+    std::vector<uint32_t> Stamps; // sample k is taken in this search if Stamps[k] == Stamp
+    uint32_t Stamp = 0;
+  };
+  vtkSMPThreadLocal<Scratch> samples;
+  const int noDims[3] = { 1, 1, 1 };
+  const int* dims = this->Edges ? this->Edges->Dims : noDims;
+  const FieldSampler<1> sample1(this->Field.data(), dims);
+  const FieldSampler<2> sample2(this->Field.data(), dims);
   std::vector<double> fint(nv, 0.0), fext(nv, 0.0);
   const auto& prm = this->Params;
   vtkSMPTools::For(0, nv, 2048,
     [&](int64_t b, int64_t e)
     {
-      std::vector<double>& vals = samples.Local();
+      Scratch& scratch = samples.Local();
+      std::vector<double>& vals = scratch.Values;
       for (int64_t v = b; v < e; ++v)
       {
         double sum[3] = { 0, 0, 0 };
@@ -220,15 +402,15 @@ IterationStatistics SimplexDeformer::Step()
             continue;
           const int64_t m = this->Mesh.Pairs[2 * v + s];
           const Frame& fr = frames[2 * v + s];
-          // Reference height: mean psi over v and its neighbours in this label.
-          double target = frames[2 * v + s].Psi;
-          for (int k = 0; k < 3; ++k)
-          {
-            const int64_t w = nb[k];
-            const int sw = this->Mesh.Pairs[2 * w] == m ? 0 : 1;
-            target += frames[2 * w + sw].Psi;
-          }
-          target /= 4.0;
+          // Reference height and tangential target: the neighbourhood's mean psi and the
+          // centroid, or the initial psi and metric parameters (shape memory).
+          const double* mem = prm.ShapeMemory ? &this->Memory[8 * v + 4 * s] : nullptr;
+          const double target = mem ? mem[3] : psiRef[2 * v + s];
+          double tangent[3] = { fr.C[0], fr.C[1], fr.C[2] };
+          if (mem)
+            for (int d = 0; d < 3; ++d)
+              tangent[d] =
+                mem[0] * P[3 * nb[0] + d] + mem[1] * P[3 * nb[1] + d] + mem[2] * P[3 * nb[2] + d];
           double f[3], g[3] = { 0, 0, 0 };
           // The height that continues the neighbours' curvature, bounded by the local edge
           // length: with nearly collinear neighbours R is huge and target * R meaningless.
@@ -243,51 +425,102 @@ IterationStatistics SimplexDeformer::Step()
           }
           const double height = std::max(-edge, std::min(edge, target * fr.R));
           for (int d = 0; d < 3; ++d)
-            f[d] = fr.C[d] + height * fr.N[d] - P[3 * v + d];
+            f[d] = tangent[d] + height * fr.N[d] - P[3 * v + d];
           if (this->Edges && prm.Beta != 0 && prm.SearchSamples > 0)
           {
             const int ns = prm.SearchSamples;
             const double h = prm.SearchDistance / ns;
             const int pol = this->Polarity[2 * v + s];
-            vals.resize(pol ? 2 * (2 * ns + 1) : 2 * ns + 1);
-            double* ivals = pol ? vals.data() + 2 * ns + 1 : nullptr;
-            for (int k = -ns; k <= ns; ++k)
+            vals.resize(2 * (2 * ns + 1));
+            double* ivals = vals.data() + 2 * ns + 1;
+            if (scratch.Stamps.size() != size_t(2 * ns + 1) || ++scratch.Stamp == 0)
             {
-              const double sd = h * k;
-              const double x[3] = { P[3 * v] + sd * fr.N[0], P[3 * v + 1] + sd * fr.N[1],
-                P[3 * v + 2] + sd * fr.N[2] };
-              vals[k + ns] = this->Edges->Sample(x);
-              if (pol)
-                ivals[k + ns] = this->Intensity->Sample(x);
+              scratch.Stamps.assign(2 * ns + 1, 0);
+              scratch.Stamp = 1;
             }
+            uint32_t* stamps = scratch.Stamps.data();
+            const uint32_t stamp = scratch.Stamp;
+            // The search line in index space: c(k) = c0 + k dc.
+            const double* O = this->Edges->Origin;
+            const double rel[3] = { P[3 * v] - O[0], P[3 * v + 1] - O[1], P[3 * v + 2] - O[2] };
+            double c0[3], dc[3];
+            for (int a = 0; a < 3; ++a)
+            {
+              const double* M = this->ToIndex + 3 * a;
+              c0[a] = M[0] * rel[0] + M[1] * rel[1] + M[2] * rel[2];
+              dc[a] = h * (M[0] * fr.N[0] + M[1] * fr.N[1] + M[2] * fr.N[2]);
+            }
+            auto take = [&](int k)
+            {
+              if (stamps[k + ns] == stamp)
+                return;
+              const double c[3] = { c0[0] + k * dc[0], c0[1] + k * dc[1], c0[2] + k * dc[2] };
+              double out[2];
+              if (this->FieldComponents == 2)
+                sample2(c, out);
+              else
+                sample1(c, out);
+              vals[k + ns] = out[0];
+              ivals[k + ns] = out[1];
+              stamps[k + ns] = stamp;
+            };
             // The current offset from the initial position along the normal (capture range).
             const double* p0 = &this->Mesh.Points[3 * v];
             const double offset = (P[3 * v] - p0[0]) * fr.N[0] + (P[3 * v + 1] - p0[1]) * fr.N[1] +
               (P[3 * v + 2] - p0[2]) * fr.N[2];
-            // The strongest edge (nearest on ties) whose intensity changes the material's way.
-            int bestK = ns + 1;
-            for (int k = -ns; k <= ns; ++k)
+            // Does the intensity fall outward (pol = +1) or rise (-1) between samples a < b?
+            auto rightWay = [&](int a, int b)
+            { return !pol || (ivals[a + ns] - ivals[b + ns]) * pol > 0; };
+            auto better = [&](int k, int best)
             {
-              if (prm.CaptureRange > 0 && std::fabs(offset + h * k) > prm.CaptureRange)
-                continue;
-              if (pol)
+              return best > ns || vals[k + ns] > vals[best + ns] ||
+                (vals[k + ns] == vals[best + ns] && std::abs(k) < std::abs(best));
+            };
+            auto inRange = [&](int k)
+            { return prm.CaptureRange <= 0 || std::fabs(offset + h * k) <= prm.CaptureRange; };
+            // Coarse to fine: every stride-th sample (stride * h at most 0.4 voxel, so no edge
+            // of the edge map, at least a voxel wide, falls between them), then every sample
+            // around the best coarse one. The strongest edge of the right direction wins,
+            // the nearest on ties.
+            const int stride = this->Stride;
+            const int first = -(ns / stride) * stride;
+            for (int k = first; k <= ns; k += stride)
+              take(k);
+            take(-ns);
+            take(ns);
+            int coarse = ns + 1;
+            for (int k = first; k <= ns; k += stride)
+            {
+              // The direction from the neighbouring coarse samples.
+              if (inRange(k) && rightWay(std::max(k - stride, -ns), std::min(k + stride, ns)) &&
+                better(k, coarse))
+                coarse = k;
+            }
+            int bestK = ns + 1;
+            if (coarse <= ns)
+            {
+              const int lo = std::max(-ns, coarse - stride), hi = std::min(ns, coarse + stride);
+              for (int k = lo; k <= hi; ++k)
+                take(k);
+              for (int k = lo; k <= hi; ++k)
               {
-                const double fall =
-                  ivals[std::max(k - 1, -ns) + ns] - ivals[std::min(k + 1, ns) + ns];
-                if (fall * pol <= 0)
-                  continue;
+                if (inRange(k) && rightWay(std::max(k - 1, lo), std::min(k + 1, hi)) &&
+                  better(k, bestK))
+                  bestK = k;
               }
-              if (bestK > ns || vals[k + ns] > vals[bestK + ns] ||
-                (vals[k + ns] == vals[bestK + ns] && std::abs(k) < std::abs(bestK)))
-                bestK = k;
             }
             if (bestK > ns)
               bestK = 0; // no edge of the right direction: no image force (weight 0 below)
+            take(0);
+            take(std::max(-1, -ns));
+            take(std::min(1, ns));
             // Sub-sample peak: the vertex of the parabola through the best sample and its
             // neighbours.
             double bestS = h * bestK;
             if (bestK > -ns && bestK < ns)
             {
+              take(bestK - 1);
+              take(bestK + 1);
               const double a = vals[bestK + ns - 1], b = vals[bestK + ns], c = vals[bestK + ns + 1];
               const double den = a - 2 * b + c;
               if (den < 0 && b >= a && b >= c) // a local maximum: offset within half a step
@@ -296,14 +529,21 @@ IterationStatistics SimplexDeformer::Step()
             // Weighted by the edge's contrast over the value here, so that a vertex already on
             // the strongest edge, or in a region without a clear edge, is not pushed around.
             // Where the value here belongs to an edge of the wrong direction, the contrast is
-            // taken over the profile's mean instead.
+            // taken over the mean of the samples taken instead.
             const double top = vals[bestK + ns];
             double here = vals[ns];
-            if (pol && (ivals[ns - 1] - ivals[ns + 1]) * pol <= 0)
+            if (!rightWay(std::max(-1, -ns), std::min(1, ns)))
             {
-              here = 0;
+              double sumv = 0, count = 0;
               for (int k = 0; k <= 2 * ns; ++k)
-                here += vals[k] / (2 * ns + 1);
+              {
+                if (stamps[k] == stamp)
+                {
+                  sumv += vals[k];
+                  count += 1;
+                }
+              }
+              here = sumv / count;
             }
             const double weight =
               top > 0 && bestK != 0 ? std::max(0.0, std::min(1.0, (top - here) / top)) : 0.0;

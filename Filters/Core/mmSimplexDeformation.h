@@ -52,6 +52,13 @@ struct DeformationParameters
   /// If > 0: edges are looked for only within this distance (world units, along the normal)
   /// of the vertex's initial position, so the surface cannot walk from edge to edge.
   double CaptureRange = 0;
+  /// Size of the neighbourhood (rings) whose mean simplex angle the normal force continues:
+  /// 1 (default) the three neighbours; larger is stiffer.
+  int Rigidity = 1;
+  /// Shape memory (Delingette; Gilles' height-based memory): the internal force pulls each
+  /// vertex to its initial metric parameters and normalised height relative to its
+  /// neighbours, so the model keeps its initial shape (an atlas's) instead of only smoothing.
+  bool ShapeMemory = false;
 };
 
 struct IterationStatistics
@@ -83,6 +90,13 @@ private:
   const WorldImage* Intensity;
   DeformationParameters Params;
   std::vector<signed char> Polarity;
+  /// Shape memory per (vertex, slot): initial metric parameters eps1..3 and height psi.
+  std::vector<double> Memory;
+  /// The edge map (and intensity) as floats, interleaved, sampled along lines in index space.
+  std::vector<float> Field;
+  int FieldComponents = 0;
+  int Stride = 1; ///< coarse search stride (samples)
+  double ToIndex[9];
   std::vector<double> P, Prev;
   std::vector<int64_t> Ordered; ///< 6 per vertex: neighbours per slot, counter-clockwise outside
 };

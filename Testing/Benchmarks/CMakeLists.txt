@@ -4,6 +4,12 @@ target_include_directories(BenchmarkContouring PRIVATE "${PROJECT_SOURCE_DIR}/Te
 target_link_libraries(BenchmarkContouring PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
   VTK::CommonDataModel VTK::FiltersGeneral VTK::IOImage)
 
+# Surface smoothing against VTK's windowed sinc (Slicer's settings).
+add_executable(BenchmarkSmoothing BenchmarkSmoothing.cxx)
+target_include_directories(BenchmarkSmoothing PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_link_libraries(BenchmarkSmoothing PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
+  VTK::CommonDataModel VTK::FiltersCore VTK::IOImage VTK::IOXML)
+
 # Simplex conversion against ITK (optional: Debian's libinsighttoolkit5-dev).
 find_package(ITK QUIET COMPONENTS ITKCommon ITKMesh)
 if (ITK_FOUND)
@@ -15,4 +21,19 @@ if (ITK_FOUND)
     VTK::CommonDataModel VTK::IOXML ${ITK_LIBRARIES})
 else ()
   message(STATUS "ITK not found: BenchmarkSimplex is not built (apt-get install libinsighttoolkit5-dev)")
+endif ()
+
+# Deformation against ITK's DeformableSimplexMesh3DFilter (optional, as above).
+find_package(ITK QUIET COMPONENTS ITKCommon ITKMesh ITKDeformableMesh ITKAnisotropicSmoothing
+  ITKImageGradient ITKImageIntensity)
+if (ITK_FOUND)
+  add_executable(BenchmarkDeformation BenchmarkDeformation.cxx
+    "${PROJECT_SOURCE_DIR}/Filters/Core/mmSimplexMesh.cxx"
+    "${PROJECT_SOURCE_DIR}/Filters/Core/mmSimplexDeformation.cxx")
+  target_include_directories(BenchmarkDeformation PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core"
+    "${PROJECT_SOURCE_DIR}/Filters" ${ITK_INCLUDE_DIRS})
+  target_link_libraries(BenchmarkDeformation PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
+    VTK::CommonDataModel ${ITK_LIBRARIES})
+else ()
+  message(STATUS "ITK not found: BenchmarkDeformation is not built")
 endif ()

@@ -276,7 +276,8 @@ void DragonComparison(const std::string& dir)
 
 // Deformation on real CT: TotalSegmentator organs and bones eroded by one voxel (3 mm),
 // contoured, converted and deformed toward the CT (raw: the filter builds the edge map; its
-// default search distance is two voxels, 6 mm; capture range 1.5 voxels). Per structure: the
+// default search distance is two voxels, 6 mm; capture range 1.5 voxels; shape memory, so
+// the organs keep their shape while they grow back). Per structure: the
 // mean distance of the simplex vertices to the original labels' surface before and after.
 void ErosionCT(const std::string& dir)
 {
@@ -294,7 +295,7 @@ void ErosionCT(const std::string& dir)
   // Femur left: its label holds a 676 HU mean interior (an implant or very dense bone), so
   // the strongest edges of the right direction lie inside it; reported, not asserted.
   const Structure list[] = { { 1, "spleen", 0.5 }, { 2, "kidney right", 0.5 },
-    { 3, "kidney left", 0.5 }, { 5, "liver", 0.35 }, { 21, "urinary bladder", 0.5 },
+    { 3, "kidney left", 0.5 }, { 5, "liver", 0.5 }, { 21, "urinary bladder", 0.5 },
     { 75, "femur left", -1.0 }, { 76, "femur right", 0.5 } };
   std::vector<int> chosen;
   for (const auto& s : list)
@@ -306,9 +307,11 @@ void ErosionCT(const std::string& dir)
     {
       d->SetIterations(50);
       d->SetCaptureRange(4.5);
+      d->SetShapeMemory(true);
     },
     &seconds);
-  std::printf("\nTotalSegmentator CT, labels eroded by 1 voxel (3 mm), 50 iterations (%.1f s):\n"
+  std::printf("\nTotalSegmentator CT, labels eroded by 1 voxel (3 mm), 50 iterations, shape memory "
+              "(%.1f s):\n"
               "| structure | simplex vertices | mean distance before (mm) | after (mm) | "
               "reduction |\n|---|---|---|---|---|\n",
     seconds);

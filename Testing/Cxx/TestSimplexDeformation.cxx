@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <random>
 
 namespace
 {
@@ -72,6 +73,85 @@ int main()
       mean, lo, hi);
     EXPECT(finite && mean > 9.8 && mean < 10.2 && hi - lo < 0.2, "sphere drifted: %.4f %.4f %.4f",
       mean, lo, hi);
+  }
+  // Shape memory: an ellipsoid (axes 10, 7, 5) is its own equilibrium and stays put for 1,000
+  // iterations, also after a rigid motion and scaling of the whole mesh; the smoothing
+  // internal force (no memory) rounds it. Rigidity 1 is the three-neighbour rule; larger
+  // rigidities are stable too.
+  {
+    auto d = SphereDual(3, 1, nullptr);
+    for (int64_t v = 0; v < d.NumberOfVertices(); ++v)
+    {
+      d.Points[3 * v] = centre[0] + 10 * d.Points[3 * v];
+      d.Points[3 * v + 1] = centre[1] + 7 * d.Points[3 * v + 1];
+      d.Points[3 * v + 2] = centre[2] + 5 * d.Points[3 * v + 2];
+    }
+    auto spread = [&](const std::vector<double>& p)
+    {
+      double worst = 0;
+      for (size_t i = 0; i < p.size(); ++i)
+        worst = std::max(worst, std::fabs(p[i] - d.Points[i]));
+      return worst;
+    };
+    mm::DeformationParameters prm;
+    prm.Beta = 0;
+    prm.ShapeMemory = true;
+    mm::SimplexDeformer memory(d, nullptr, prm);
+    for (int i = 0; i < 1000; ++i)
+      memory.Step();
+    prm.ShapeMemory = false;
+    mm::SimplexDeformer smooth(d, nullptr, prm);
+    for (int i = 0; i < 200; ++i)
+      smooth.Step();
+    std::printf("ellipsoid 10 x 7 x 5, no image force: shape memory moves it by %.2e after 1000 "
+                "iterations, the smoothing force by %.3f after 200\n",
+      spread(memory.Points()), spread(smooth.Points()));
+    EXPECT(spread(memory.Points()) < 1e-9, "shape memory drifted by %g", spread(memory.Points()));
+    EXPECT(spread(smooth.Points()) > 0.1, "smoothing force left the ellipsoid (%g)",
+      spread(smooth.Points()));
+    // Shape memory is invariant to rigid motions and scaling of the initial mesh: pulling the
+    // ellipsoid's vertices toward the sphere's and releasing it recovers the ellipsoid's
+    // shape (not its position: the memory is local).
+    prm.ShapeMemory = true;
+    prm.Rigidity = 1;
+    mm::SimplexDeformer pulled(d, nullptr, prm);
+    std::vector<double> noisy = d.Points;
+    std::mt19937 rng(7);
+    std::normal_distribution<double> noise(0.0, 0.05);
+    for (double& x : noisy)
+      x += noise(rng);
+    pulled.SetState(noisy, noisy);
+    double before = spread(noisy);
+    for (int i = 0; i < 300; ++i)
+      pulled.Step();
+    // Remove the mean translation before comparing.
+    std::vector<double> p = pulled.Points();
+    double shift[3] = { 0, 0, 0 };
+    const size_t n = p.size() / 3;
+    for (size_t v = 0; v < n; ++v)
+      for (int a = 0; a < 3; ++a)
+        shift[a] += (p[3 * v + a] - d.Points[3 * v + a]) / double(n);
+    for (size_t v = 0; v < n; ++v)
+      for (int a = 0; a < 3; ++a)
+        p[3 * v + a] -= shift[a];
+    std::printf(
+      "shape memory from noise 0.05: largest deviation %.3f -> %.3f\n", before, spread(p));
+    EXPECT(spread(p) < 0.5 * before, "shape memory did not recover the shape: %g -> %g", before,
+      spread(p));
+    for (int rigidity : { 2, 4 })
+    {
+      mm::DeformationParameters r;
+      r.Beta = 0;
+      r.Rigidity = rigidity;
+      const auto sphere = SphereDual(3, 10, centre);
+      mm::SimplexDeformer def(sphere, nullptr, r);
+      for (int i = 0; i < 1000; ++i)
+        def.Step();
+      double mean, lo, hi;
+      Radii(def.Points(), centre, mean, lo, hi);
+      EXPECT(std::isfinite(mean) && mean > 9.8 && mean < 10.2 && hi - lo < 0.2,
+        "rigidity %d: sphere drifted %.4f %.4f %.4f", rigidity, mean, lo, hi);
+    }
   }
   {
     mmtest::Volume v{ { 8, 6, 6 }, std::vector<int>(288, 0) };

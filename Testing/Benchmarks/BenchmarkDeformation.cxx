@@ -1,0 +1,337 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Simplex deformation against ITK's DeformableSimplexMesh3DFilter on ITK's kind of problem: a
+// 100^3 image (spacing 1, origin 0) holding a bright ball of radius 20, a simplex sphere of
+// radius 14 from itk::RegularSphereMeshSource at 512 to 131,072 vertices.
+//
+// ITK: gradient-anisotropic diffusion, gradient magnitude (sigma 1) rescaled to [0, 1] (ITK's
+// own test applies a sigmoid whose parameters zero a 0..1 image, so it is replaced by the
+// rescale), gradient (sigma 1); Alpha 0.2, Beta 0.1, Gamma 0.05, Rigidity 1.
+// Ours: the same ball through vtkImageEdgeMap (defaults, diffused image kept for the
+// gradient-direction test) and mm::SimplexDeformer with its defaults.
+// Prints: cost per vertex-iteration (median of 5 runs of 10 iterations after a warm-up run),
+// ours on 1 and 2 threads; the mean |r - 20| after 25..400 iterations at 8,192 vertices.
+// Usage: BenchmarkDeformation [max resolution, default 7]
+#include "mmSimplexDeformation.h"
+#include "mmSimplexMesh.h"
+#include "vtkImageEdgeMap.h"
+
+#include <itkDefaultDynamicMeshTraits.h>
+#include <itkDeformableSimplexMesh3DFilter.h>
+#include <itkGradientAnisotropicDiffusionImageFilter.h>
+#include <itkGradientMagnitudeRecursiveGaussianImageFilter.h>
+#include <itkGradientRecursiveGaussianImageFilter.h>
+#include <itkImage.h>
+#include <itkMesh.h>
+#include <itkRegularSphereMeshSource.h>
+#include <itkRescaleIntensityImageFilter.h>
+#include <itkSimplexMesh.h>
+#include <itkTriangleMeshToSimplexMeshFilter.h>
+
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkSMPTools.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Traits = itk::DefaultDynamicMeshTraits<double, 3, 3, double, double>;
+using TriangleMesh = itk::Mesh<double, 3, Traits>;
+using SimplexMeshT = itk::SimplexMesh<double, 3, Traits>;
+using Image = itk::Image<float, 3>;
+using Deform = itk::DeformableSimplexMesh3DFilter<SimplexMeshT, SimplexMeshT>;
+
+constexpr int N = 100;
+constexpr double C = 50.0, R = 20.0, R0 = 14.0;
+// Gaussian scale of ITK's edge and gradient images: 1 (its test) cannot reach the ball from r = 14.
+double kSigma = 3.0;
+
+bool Inside(int i, int j, int k)
+{
+  return (i - C) * (i - C) + (j - C) * (j - C) + (k - C) * (k - C) <= R * R;
+}
+
+double Seconds(const std::function<void()>& fn)
+{
+  const auto a = std::chrono::steady_clock::now();
+  fn();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+}
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+TriangleMesh::Pointer Sphere(unsigned resolution)
+{
+  using Source = itk::RegularSphereMeshSource<TriangleMesh>;
+  auto source = Source::New();
+  TriangleMesh::PointType centre;
+  centre.Fill(C);
+  Source::VectorType scale;
+  scale.Fill(R0);
+  source->SetCenter(centre);
+  source->SetScale(scale);
+  source->SetResolution(resolution);
+  source->Update();
+  TriangleMesh::Pointer m = source->GetOutput();
+  m->DisconnectPipeline();
+  return m;
+}
+
+Deform::GradientImageType::Pointer ITKGradient()
+{
+  auto img = Image::New();
+  Image::SizeType size;
+  size.Fill(N);
+  img->SetRegions(size);
+  img->Allocate();
+  for (int k = 0; k < N; ++k)
+    for (int j = 0; j < N; ++j)
+      for (int i = 0; i < N; ++i)
+      {
+        Image::IndexType idx = { { i, j, k } };
+        img->SetPixel(idx, Inside(i, j, k) ? 1.0f : 0.0f);
+      }
+  auto diffusion = itk::GradientAnisotropicDiffusionImageFilter<Image, Image>::New();
+  diffusion->SetInput(img);
+  diffusion->SetNumberOfIterations(5);
+  diffusion->SetTimeStep(0.0625);
+  diffusion->SetConductanceParameter(3);
+  auto magnitude = itk::GradientMagnitudeRecursiveGaussianImageFilter<Image, Image>::New();
+  magnitude->SetInput(diffusion->GetOutput());
+  magnitude->SetSigma(kSigma);
+  auto rescale = itk::RescaleIntensityImageFilter<Image, Image>::New();
+  rescale->SetInput(magnitude->GetOutput());
+  rescale->SetOutputMinimum(0);
+  rescale->SetOutputMaximum(1);
+  auto gradient =
+    itk::GradientRecursiveGaussianImageFilter<Image, Deform::GradientImageType>::New();
+  gradient->SetInput(rescale->GetOutput());
+  gradient->SetSigma(kSigma);
+  gradient->Update();
+  Deform::GradientImageType::Pointer g = gradient->GetOutput();
+  g->DisconnectPipeline();
+  return g;
+}
+
+SimplexMeshT::Pointer ITKSimplex(TriangleMesh::Pointer tri)
+{
+  auto f = itk::TriangleMeshToSimplexMeshFilter<TriangleMesh, SimplexMeshT>::New();
+  f->SetInput(tri);
+  f->Update();
+  SimplexMeshT::Pointer s = f->GetOutput();
+  s->DisconnectPipeline();
+  return s;
+}
+
+SimplexMeshT::Pointer ITKRun(SimplexMeshT::Pointer input, Deform::GradientImageType* gradient,
+  unsigned iterations, double beta = 0.1)
+{
+  auto d = Deform::New();
+  d->SetInput(input);
+  d->SetGradient(gradient);
+  d->SetAlpha(0.2);
+  d->SetBeta(beta);
+  d->SetGamma(0.05);
+  d->SetRigidity(1);
+  d->SetIterations(iterations);
+  d->Update();
+  SimplexMeshT::Pointer out = d->GetOutput();
+  out->DisconnectPipeline();
+  return out;
+}
+
+double ITKDeviation(SimplexMeshT* m)
+{
+  double dev = 0;
+  const auto n = m->GetNumberOfPoints();
+  for (auto it = m->GetPoints()->Begin(); it != m->GetPoints()->End(); ++it)
+  {
+    const auto& p = it.Value();
+    dev += std::fabs(
+      std::sqrt((p[0] - C) * (p[0] - C) + (p[1] - C) * (p[1] - C) + (p[2] - C) * (p[2] - C)) - R);
+  }
+  return dev / n;
+}
+
+// Our inputs: the ball as a VTK image through Image Edge Map.
+struct OurImage
+{
+  std::vector<double> Edges, Diffused;
+  mm::WorldImage E, I;
+};
+
+void OurEdges(OurImage& o)
+{
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(N, N, N);
+  vtkNew<vtkFloatArray> v;
+  v->SetName("ball");
+  v->SetNumberOfValues(vtkIdType(N) * N * N);
+  for (int k = 0; k < N; ++k)
+    for (int j = 0; j < N; ++j)
+      for (int i = 0; i < N; ++i)
+        v->SetValue(i + N * (j + vtkIdType(N) * k), Inside(i, j, k) ? 1.0f : 0.0f);
+  img->GetPointData()->SetScalars(v);
+  vtkNew<vtkImageEdgeMap> edges;
+  edges->SetInputData(img);
+  edges->SetKeepDiffused(true);
+  edges->Update();
+  vtkDataArray* mag = edges->GetOutput()->GetPointData()->GetArray("EdgeMagnitude");
+  vtkDataArray* dif = edges->GetOutput()->GetPointData()->GetArray("Diffused");
+  o.Edges.resize(mag->GetNumberOfTuples());
+  o.Diffused.resize(mag->GetNumberOfTuples());
+  for (vtkIdType p = 0; p < mag->GetNumberOfTuples(); ++p)
+  {
+    o.Edges[p] = mag->GetComponent(p, 0);
+    o.Diffused[p] = dif->GetComponent(p, 0);
+  }
+  for (int a = 0; a < 3; ++a)
+    o.E.Dims[a] = N;
+  o.E.Values = o.Edges.data();
+  o.I = o.E;
+  o.I.Values = o.Diffused.data();
+}
+
+mm::SimplexMesh OurSimplex(TriangleMesh::Pointer tri)
+{
+  std::vector<double> pts;
+  for (auto it = tri->GetPoints()->Begin(); it != tri->GetPoints()->End(); ++it)
+    for (int a = 0; a < 3; ++a)
+      pts.push_back(it.Value()[a]);
+  std::vector<int64_t> tris, pairs;
+  for (auto it = tri->GetCells()->Begin(); it != tri->GetCells()->End(); ++it)
+  {
+    if (it.Value()->GetNumberOfPoints() != 3)
+      continue; // the source also stores the edges as line cells
+    for (auto p = it.Value()->PointIdsBegin(); p != it.Value()->PointIdsEnd(); ++p)
+      tris.push_back(static_cast<int64_t>(*p));
+    pairs.push_back(1);
+    pairs.push_back(0);
+  }
+  mm::SimplexMesh m;
+  const std::string e = mm::BuildSimplexMesh(
+    pts.data(), tris.data(), static_cast<int64_t>(pairs.size() / 2), pairs.data(), 0, m);
+  if (!e.empty())
+  {
+    std::printf("conversion failed: %s\n", e.c_str());
+    std::exit(1);
+  }
+  return m;
+}
+
+double OurDeviation(const std::vector<double>& p)
+{
+  double dev = 0;
+  const size_t n = p.size() / 3;
+  for (size_t v = 0; v < n; ++v)
+    dev += std::fabs(
+      std::sqrt((p[3 * v] - C) * (p[3 * v] - C) + (p[3 * v + 1] - C) * (p[3 * v + 1] - C) +
+        (p[3 * v + 2] - C) * (p[3 * v + 2] - C)) -
+      R);
+  return dev / n;
+}
+
+double OurPerVertexIteration(const mm::SimplexMesh& mesh, const OurImage& img, int iterations,
+  const mm::DeformationParameters& prm = mm::DeformationParameters())
+{
+  std::vector<double> t;
+  for (int run = 0; run < 6; ++run)
+  {
+    mm::SimplexDeformer d(mesh, &img.E, prm, &img.I);
+    const double s = Seconds(
+      [&]()
+      {
+        for (int i = 0; i < iterations; ++i)
+          d.Step();
+      });
+    if (run) // the first run is a warm-up
+      t.push_back(s);
+  }
+  return Median(t) / (double(iterations) * mesh.NumberOfVertices());
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc > 2 && std::string(argv[1]) == "--ours")
+  {
+    // Ours alone at one resolution, for profiling: internal forces only, then everything.
+    OurImage img;
+    OurEdges(img);
+    const auto mesh = OurSimplex(Sphere(static_cast<unsigned>(std::atoi(argv[2]))));
+    mm::DeformationParameters internal;
+    internal.Beta = 0;
+    std::printf("%lld vertices: internal only %.3f us, all %.3f us per vertex-iteration\n",
+      (long long)mesh.NumberOfVertices(), 1e6 * OurPerVertexIteration(mesh, img, 10, internal),
+      1e6 * OurPerVertexIteration(mesh, img, 10));
+    return 0;
+  }
+  const unsigned maxRes = argc > 1 ? static_cast<unsigned>(std::atoi(argv[1])) : 7;
+  const double tItk = Seconds([]() { ITKGradient(); });
+  auto gradient = ITKGradient();
+  OurImage ours;
+  const double tOurs = Seconds([&]() { OurEdges(ours); });
+  std::printf(
+    "image preparation (once): ITK gradient pipeline %.2f s, ours Image Edge Map %.2f s\n", tItk,
+    tOurs);
+  std::printf("cost per vertex-iteration, median of 5 x 10 iterations (after a warm-up)\n");
+  std::printf("| vertices | ITK us | ours 1 thread us | x ITK | ours 2 threads us | x ITK |\n"
+              "|---|---|---|---|---|---|\n");
+  for (unsigned res = 3; res <= maxRes; ++res)
+  {
+    auto tri = Sphere(res);
+    auto itkMesh = ITKSimplex(tri);
+    const auto ourMesh = OurSimplex(tri);
+    const double nv = static_cast<double>(itkMesh->GetNumberOfPoints());
+    std::vector<double> ti;
+    for (int run = 0; run < 6; ++run)
+    {
+      // The filters keep state in their inputs (geometry data, cells): fresh meshes per run.
+      auto input = ITKSimplex(Sphere(res));
+      const double s = Seconds([&]() { ITKRun(input, gradient, 10); });
+      if (run)
+        ti.push_back(s);
+    }
+    const double itk = Median(ti) / (10 * nv);
+    vtkSMPTools::SetBackend("Sequential");
+    const double one = OurPerVertexIteration(ourMesh, ours, 10);
+    vtkSMPTools::SetBackend("STDThread");
+    vtkSMPTools::Initialize(2);
+    const double two = OurPerVertexIteration(ourMesh, ours, 10);
+    vtkSMPTools::SetBackend("Sequential");
+    std::printf("| %.0f | %.3f | %.3f | %.2f | %.3f | %.2f |\n", nv, 1e6 * itk, 1e6 * one,
+      itk / one, 1e6 * two, itk / two);
+  }
+  // Convergence at 8,192 vertices.
+  auto tri = Sphere(5);
+  const auto ourMesh = OurSimplex(tri);
+  std::printf("\nmean |r - 20| (voxels) from r = 14, %lld vertices\n| iterations | ITK Beta 0.1 | "
+              "ITK Beta 0.5 | ours (defaults) |\n|---|---|---|---|\n",
+    (long long)ourMesh.NumberOfVertices());
+  mm::SimplexDeformer d(ourMesh, &ours.E, mm::DeformationParameters(), &ours.I);
+  int done = 0;
+  for (int its : { 25, 50, 100, 200, 400 })
+  {
+    for (; done < its; ++done)
+      d.Step();
+    auto out = ITKRun(ITKSimplex(Sphere(5)), gradient, its);
+    auto out5 = ITKRun(ITKSimplex(Sphere(5)), gradient, its, 0.5);
+    std::printf("| %d | %.3f | %.3f | %.3f |\n", its, ITKDeviation(out), ITKDeviation(out5),
+      OurDeviation(d.Points()));
+  }
+  return 0;
+}

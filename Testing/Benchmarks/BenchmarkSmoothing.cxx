@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Multi-Material Surface Smoothing against vtkWindowedSincPolyDataFilter (Slicer's settings:
+// 20 iterations, pass band 0.01, non-manifold smoothing, normalized coordinates) on the same
+// dual-contouring meshes, in the same process: median of 5 runs after a warm-up.
+// Ours runs with its defaults (40 iterations, volume restoration, dual-cell constraint).
+// Usage: BenchmarkSmoothing <Testing/Data> [<../shared/data>]
+#include "mmTestReaders.h"
+#include "vtkMultiMaterialDualContouring.h"
+#include "vtkMultiMaterialSurfaceSmoothing.h"
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkSmartPointer.h>
+#include <vtkWindowedSincPolyDataFilter.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace
+{
+double Median(const std::function<void()>& fn)
+{
+  fn(); // warm-up
+  std::vector<double> t;
+  for (int r = 0; r < 5; ++r)
+  {
+    const auto a = std::chrono::steady_clock::now();
+    fn();
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[2];
+}
+
+void Run(const char* name, vtkImageData* labels)
+{
+  vtkNew<vtkMultiMaterialDualContouring> dc;
+  dc->SetInputData(labels);
+  dc->Update();
+  vtkNew<vtkPolyData> mesh;
+  mesh->ShallowCopy(dc->GetOutput());
+  vtkNew<vtkMultiMaterialSurfaceSmoothing> ours;
+  ours->SetInputData(mesh);
+  vtkNew<vtkWindowedSincPolyDataFilter> ws;
+  ws->SetInputData(mesh);
+  ws->SetNumberOfIterations(20);
+  ws->SetPassBand(0.01);
+  ws->NonManifoldSmoothingOn();
+  ws->NormalizeCoordinatesOn();
+  ws->FeatureEdgeSmoothingOff();
+  ws->BoundarySmoothingOff();
+  const double to = Median(
+    [&]()
+    {
+      ours->Modified();
+      ours->Update();
+    });
+  const double tw = Median(
+    [&]()
+    {
+      ws->Modified();
+      ws->Update();
+    });
+  std::printf("| %s | %lld | %.3f | %.3f | %.2f |\n", name, (long long)mesh->GetNumberOfCells(), to,
+    tw, tw / to);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::printf("usage: BenchmarkSmoothing <Testing/Data> [<shared data>]\n");
+    return 1;
+  }
+  std::printf("SMP backend %s, %d threads; median of 5 runs\n", vtkSMPTools::GetBackend(),
+    vtkSMPTools::GetEstimatedNumberOfThreads());
+  std::printf("| labels | triangles | ours s | windowed sinc s | windowed sinc / ours |\n"
+              "|---|---|---|---|---|\n");
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName((std::string(argv[1]) + "/cit168_labels.vti").c_str());
+  reader->Update();
+  Run("CIT168 (32)", reader->GetOutput());
+  if (argc > 2)
+  {
+    const std::string dir = argv[2];
+    const char* files[][2] = {
+      { "ct_abdomen_totalsegmentator/example_seg_fast_force_split.nii.gz",
+        "TotalSegmentator (61)" },
+      { "brain_colin27_aal/aal.nii.gz", "AAL (116)" },
+      { "frog_tissue_labels/frogtissue.mhd", "frog (25)" },
+    };
+    for (const auto& f : files)
+    {
+      const std::string path = dir + "/" + f[0];
+      if (vtksys::SystemTools::FileExists(path))
+        Run(f[1], mmtest::ReadImage(path));
+    }
+  }
+  return 0;
+}
