@@ -203,22 +203,38 @@ std::string BuildStencils(int64_t numPts, int64_t numTris, const int64_t* tris, 
   return std::string();
 }
 
+// Per-material enclosed volumes; partial sums over fixed chunks added in chunk order, so the
+// result does not depend on the thread count.
 void Volumes(const double* x, int64_t numTris, const int64_t* tris, const int32_t* mats,
   int numMaterials, std::vector<double>& vol)
 {
+  const int64_t chunk = 32768;
+  const int64_t numChunks = (numTris + chunk - 1) / chunk;
+  std::vector<double> partial(size_t(numChunks) * numMaterials, 0.0);
+  vtkSMPTools::For(0, numChunks, 1,
+    [&](int64_t cb, int64_t ce)
+    {
+      for (int64_t c = cb; c < ce; ++c)
+      {
+        double* out = partial.data() + c * numMaterials;
+        for (int64_t t = c * chunk; t < std::min(numTris, (c + 1) * chunk); ++t)
+        {
+          const double* a = x + 3 * tris[3 * t];
+          const double* b = x + 3 * tris[3 * t + 1];
+          const double* cc = x + 3 * tris[3 * t + 2];
+          const double det = a[0] * (b[1] * cc[2] - b[2] * cc[1]) -
+            a[1] * (b[0] * cc[2] - b[2] * cc[0]) + a[2] * (b[0] * cc[1] - b[1] * cc[0]);
+          if (mats[2 * t] >= 0)
+            out[mats[2 * t]] += det / 6;
+          if (mats[2 * t + 1] >= 0)
+            out[mats[2 * t + 1]] -= det / 6;
+        }
+      }
+    });
   vol.assign(numMaterials, 0.0);
-  for (int64_t t = 0; t < numTris; ++t)
-  {
-    const double* a = x + 3 * tris[3 * t];
-    const double* b = x + 3 * tris[3 * t + 1];
-    const double* c = x + 3 * tris[3 * t + 2];
-    const double det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-      a[2] * (b[0] * c[1] - b[1] * c[0]);
-    if (mats[2 * t] >= 0)
-      vol[mats[2 * t]] += det / 6;
-    if (mats[2 * t + 1] >= 0)
-      vol[mats[2 * t + 1]] -= det / 6;
-  }
+  for (int64_t c = 0; c < numChunks; ++c)
+    for (int m = 0; m < numMaterials; ++m)
+      vol[m] += partial[c * numMaterials + m];
 }
 
 // Solve the SPD system G p = r in place (Cholesky); rows with a zero diagonal give p = 0.
@@ -559,11 +575,30 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
   }
   if (p.PreserveVolume && numSlots > 0)
   {
-    // Per vertex: the materials it lies on (at most a few), in a CSR layout.
+    // Per movable vertex: the closed materials it lies on, in a CSR layout (fixed for the
+    // whole restoration); gradients and areas are refilled every iteration in parallel.
     std::vector<int64_t> gOff(numPts + 1, 0);
     std::vector<int> gSlot;
-    std::vector<double> gVec, mass(numPts);
-    std::vector<double> vol, G, rhs;
+    for (int64_t v = 0; v < numPts; ++v)
+    {
+      const size_t start = gSlot.size();
+      if (s.Kind[v] != 0)
+      {
+        for (int64_t i = s.TriOffsets[v]; i < s.TriOffsets[v + 1]; ++i)
+          for (int k = 0; k < 2; ++k)
+          {
+            const int32_t m = mats[2 * s.Tris[i] + k];
+            if (m >= 0 && slot[m] >= 0 &&
+              std::find(gSlot.begin() + start, gSlot.end(), slot[m]) == gSlot.end())
+              gSlot.push_back(slot[m]);
+          }
+      }
+      gOff[v + 1] = static_cast<int64_t>(gSlot.size());
+    }
+    std::vector<double> gVec(3 * gSlot.size()), mass(numPts);
+    const int64_t chunk = 16384;
+    const int64_t numChunks = (numPts + chunk - 1) / chunk;
+    std::vector<double> vol, G, rhs, partial(size_t(numChunks) * numSlots * numSlots);
     for (int it = 0; it < p.VolumeIterations; ++it)
     {
       Volumes(x.data(), numTris, tris, mats, numMaterials, vol);
@@ -574,89 +609,82 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
         if (slot[m] >= 0)
         {
           rhs[slot[m]] = target[m] - vol[m];
-          worst = std::max(
-            worst, std::fabs(rhs[slot[m]]) / std::max(std::fabs(r.VolumeBefore[m]), 1e-300));
+          worst = std::max(worst, std::fabs(rhs[slot[m]]) / std::max(std::fabs(target[m]), 1e-300));
         }
       }
       if (worst < 1e-12)
         break;
-      // Gradients.
-      gSlot.clear();
-      gVec.clear();
-      for (int64_t v = 0; v < numPts; ++v)
-      {
-        std::array<int, 8> sl;
-        std::array<double, 24> g;
-        int count = 0;
-        double area = 0;
-        for (int64_t i = s.TriOffsets[v]; i < s.TriOffsets[v + 1]; ++i)
+      // Gradients dV_m/dx_v = (1/3) sum of m's outward area vectors at v, areas, and the
+      // chunks' partial Gram matrices.
+      std::fill(partial.begin(), partial.end(), 0.0);
+      vtkSMPTools::For(0, numChunks, 1,
+        [&](int64_t cb, int64_t ce)
         {
-          const int64_t t = s.Tris[i];
-          const double* a = x.data() + 3 * tris[3 * t];
-          const double* b = x.data() + 3 * tris[3 * t + 1];
-          const double* cc = x.data() + 3 * tris[3 * t + 2];
-          const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-          const double e2[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
-          const double A[3] = { 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]),
-            0.5 * (e1[2] * e2[0] - e1[0] * e2[2]), 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]) };
-          area += std::sqrt(A[0] * A[0] + A[1] * A[1] + A[2] * A[2]) / 3;
-          for (int k = 0; k < 2; ++k)
+          for (int64_t c = cb; c < ce; ++c)
           {
-            const int32_t m = mats[2 * t + k];
-            if (m < 0 || slot[m] < 0 || s.Kind[v] == 0)
-              continue;
-            int j = 0;
-            while (j < count && sl[j] != slot[m])
-              ++j;
-            if (j == count)
+            double* Gc = partial.data() + size_t(c) * numSlots * numSlots;
+            for (int64_t v = c * chunk; v < std::min(numPts, (c + 1) * chunk); ++v)
             {
-              if (count == 8)
-                continue; // more than 8 closed materials at one vertex: ignore the rest
-              sl[count] = slot[m];
-              g[3 * j] = g[3 * j + 1] = g[3 * j + 2] = 0;
-              ++count;
+              const int64_t g0 = gOff[v], g1 = gOff[v + 1];
+              if (g0 == g1)
+                continue;
+              std::fill(gVec.begin() + 3 * g0, gVec.begin() + 3 * g1, 0.0);
+              double area = 0;
+              for (int64_t i = s.TriOffsets[v]; i < s.TriOffsets[v + 1]; ++i)
+              {
+                const int64_t t = s.Tris[i];
+                const double* a = x.data() + 3 * tris[3 * t];
+                const double* b = x.data() + 3 * tris[3 * t + 1];
+                const double* cc = x.data() + 3 * tris[3 * t + 2];
+                const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+                const double e2[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
+                const double A[3] = { 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]),
+                  0.5 * (e1[2] * e2[0] - e1[0] * e2[2]), 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]) };
+                area += std::sqrt(A[0] * A[0] + A[1] * A[1] + A[2] * A[2]) / 3;
+                for (int k = 0; k < 2; ++k)
+                {
+                  const int32_t m = mats[2 * t + k];
+                  if (m < 0 || slot[m] < 0)
+                    continue;
+                  int64_t j = g0;
+                  while (gSlot[j] != slot[m])
+                    ++j;
+                  const double sign = k == 0 ? 1.0 / 3 : -1.0 / 3;
+                  for (int a2 = 0; a2 < 3; ++a2)
+                    gVec[3 * j + a2] += sign * A[a2];
+                }
+              }
+              mass[v] = area;
+              if (!(area > 0))
+                continue;
+              for (int64_t i = g0; i < g1; ++i)
+                for (int64_t j = g0; j < g1; ++j)
+                {
+                  const double* gi = gVec.data() + 3 * i;
+                  const double* gj = gVec.data() + 3 * j;
+                  Gc[size_t(gSlot[i]) * numSlots + gSlot[j]] +=
+                    (gi[0] * gj[0] + gi[1] * gj[1] + gi[2] * gj[2]) / area;
+                }
             }
-            const double sign = k == 0 ? 1.0 / 3 : -1.0 / 3;
-            for (int a2 = 0; a2 < 3; ++a2)
-              g[3 * j + a2] += sign * A[a2];
           }
-        }
-        mass[v] = area;
-        if (!(area > 0))
-          count = 0;
-        for (int j = 0; j < count; ++j)
-        {
-          gSlot.push_back(sl[j]);
-          gVec.insert(gVec.end(), g.begin() + 3 * j, g.begin() + 3 * j + 3);
-        }
-        gOff[v + 1] = static_cast<int64_t>(gSlot.size());
-      }
+        });
       G.assign(size_t(numSlots) * numSlots, 0);
-      for (int64_t v = 0; v < numPts; ++v)
-      {
-        for (int64_t i = gOff[v]; i < gOff[v + 1]; ++i)
-        {
-          for (int64_t j = gOff[v]; j < gOff[v + 1]; ++j)
-          {
-            const double* gi = gVec.data() + 3 * i;
-            const double* gj = gVec.data() + 3 * j;
-            G[size_t(gSlot[i]) * numSlots + gSlot[j]] +=
-              (gi[0] * gj[0] + gi[1] * gj[1] + gi[2] * gj[2]) / mass[v];
-          }
-        }
-      }
+      for (int64_t c = 0; c < numChunks; ++c)
+        for (size_t k = 0; k < G.size(); ++k)
+          G[k] += partial[size_t(c) * G.size() + k];
       SolveSPD(G, rhs, numSlots);
       vtkSMPTools::For(0, numPts, 4096,
         [&](int64_t b, int64_t e)
         {
           for (int64_t v = b; v < e; ++v)
           {
-            for (int64_t i = gOff[v]; i < gOff[v + 1]; ++i)
-            {
-              const double f = rhs[gSlot[i]] / mass[v];
-              for (int a = 0; a < 3; ++a)
-                x[3 * v + a] += f * gVec[3 * i + a];
-            }
+            if (mass[v] > 0)
+              for (int64_t i = gOff[v]; i < gOff[v + 1]; ++i)
+              {
+                const double f = rhs[gSlot[i]] / mass[v];
+                for (int a = 0; a < 3; ++a)
+                  x[3 * v + a] += f * gVec[3 * i + a];
+              }
             clamp.Apply(v, x.data() + 3 * v);
           }
         });
