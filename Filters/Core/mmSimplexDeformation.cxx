@@ -385,7 +385,7 @@ IterationStatistics SimplexDeformer::Step()
   const FieldSampler<2> sample2(this->Field.data(), dims);
   std::vector<double> fint(nv, 0.0), fext(nv, 0.0);
   const auto& prm = this->Params;
-  vtkSMPTools::For(0, nv, 256, // about 0.1 ms of work per chunk
+  vtkSMPTools::For(0, nv, 1024, // at least ~0.3 ms of work per chunk
     [&](int64_t b, int64_t e)
     {
       Scratch& scratch = samples.Local();
