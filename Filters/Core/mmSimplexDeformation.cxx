@@ -101,6 +101,16 @@ struct FieldSampler
       Stride[a] = dims[a] > 1 ? step[a] : 0;
     }
   }
+  /// Whether every point of the segment a..b lies in the cells below Last (no checks needed).
+  bool Interior(const double a[3], const double b[3]) const
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      if (!(a[d] >= 0 && b[d] >= 0 && a[d] < Last[d] + 1 && b[d] < Last[d] + 1) || Stride[d] == 0)
+        return false;
+    }
+    return true;
+  }
   inline void operator()(const double c[3], double out[2]) const
   {
     out[0] = out[1] = 0.0;
@@ -110,17 +120,28 @@ struct FieldSampler
     const int i = std::min(static_cast<int>(c[0]), Last[0]);
     const int j = std::min(static_cast<int>(c[1]), Last[1]);
     const int k = std::min(static_cast<int>(c[2]), Last[2]);
-    const double fx = c[0] - i, fy = c[1] - j, fz = c[2] - k;
+    this->Corners(c, i, j, k, out);
+  }
+  /// The sample at c inside a cell known to be in the grid (Interior).
+  inline void Unchecked(const double c[3], double out[2]) const
+  {
+    this->Corners(c, static_cast<int>(c[0]), static_cast<int>(c[1]), static_cast<int>(c[2]), out);
+  }
+  inline void Corners(const double c[3], int i, int j, int k, double out[2]) const
+  {
+    // Single precision: the field is stored as floats, and the weights need no more.
+    const float fx = static_cast<float>(c[0] - i), fy = static_cast<float>(c[1] - j),
+                fz = static_cast<float>(c[2] - k);
     const float* p = F + i * Step[0] + j * Step[1] + k * Step[2];
     const int64_t sx = Stride[0], sy = Stride[1], sz = Stride[2];
-    const double w00 = (1 - fy) * (1 - fz), w10 = fy * (1 - fz), w01 = (1 - fy) * fz, w11 = fy * fz;
+    const float w00 = (1 - fy) * (1 - fz), w10 = fy * (1 - fz), w01 = (1 - fy) * fz, w11 = fy * fz;
     for (int m = 0; m < C; ++m)
     {
       const float* q = p + m;
-      const double a = q[0] + fx * (q[sx] - q[0]);
-      const double b = q[sy] + fx * (q[sy + sx] - q[sy]);
-      const double c2 = q[sz] + fx * (q[sz + sx] - q[sz]);
-      const double d = q[sz + sy] + fx * (q[sz + sy + sx] - q[sz + sy]);
+      const float a = q[0] + fx * (q[sx] - q[0]);
+      const float b = q[sy] + fx * (q[sy + sx] - q[sy]);
+      const float c2 = q[sz] + fx * (q[sz + sx] - q[sz]);
+      const float d = q[sz + sy] + fx * (q[sz + sy + sx] - q[sz + sy]);
       out[m] = w00 * a + w10 * b + w01 * c2 + w11 * d;
     }
   }
@@ -450,16 +471,20 @@ IterationStatistics SimplexDeformer::Step()
               c0[a] = M[0] * rel[0] + M[1] * rel[1] + M[2] * rel[2];
               dc[a] = h * (M[0] * fr.N[0] + M[1] * fr.N[1] + M[2] * fr.N[2]);
             }
-            auto take = [&](int k)
+            // A line wholly inside the grid needs no bounds checks per sample.
+            const double lineA[3] = { c0[0] - ns * dc[0], c0[1] - ns * dc[1], c0[2] - ns * dc[2] };
+            const double lineB[3] = { c0[0] + ns * dc[0], c0[1] + ns * dc[1], c0[2] + ns * dc[2] };
+            const bool interior = sample2.Interior(lineA, lineB);
+            auto take = [&](int k) __attribute__((always_inline))
             {
               if (stamps[k + ns] == stamp)
                 return;
               const double c[3] = { c0[0] + k * dc[0], c0[1] + k * dc[1], c0[2] + k * dc[2] };
               double out[2];
               if (this->FieldComponents == 2)
-                sample2(c, out);
+                interior ? sample2.Unchecked(c, out) : sample2(c, out);
               else
-                sample1(c, out);
+                interior ? sample1.Unchecked(c, out) : sample1(c, out);
               vals[k + ns] = out[0];
               ivals[k + ns] = out[1];
               stamps[k + ns] = stamp;

@@ -1,11 +1,18 @@
-# Unit tests of the pure core: the core sources are compiled into each test, so the
-# sanitizer option instruments them (ParaView's own libraries are not instrumented).
+# Unit tests of the pure core: the core sources are compiled once, into an object library that
+# every test links, so the sanitizer option instruments them (ParaView's own libraries are not
+# instrumented).
 set(core_dir "${PROJECT_SOURCE_DIR}/Filters/Core")
 set(core_sources "${core_dir}/mmCubeTables.cxx" "${core_dir}/mmMeshCheck.cxx"
   "${core_dir}/mmSimplexMesh.cxx" "${core_dir}/mmSimplexTopology.cxx"
   "${core_dir}/mmSimplexDeformation.cxx" "${core_dir}/mmSurfaceSmoothing.cxx")
+add_library(mm_core_objects OBJECT ${core_sources})
+target_include_directories(mm_core_objects PRIVATE "${core_dir}")
+target_link_libraries(mm_core_objects PRIVATE VTK::CommonCore)
+if (MM_ENABLE_SANITIZERS)
+  target_compile_options(mm_core_objects PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+endif ()
 function (mm_add_core_test name)
-  add_executable(${name} ${name}.cxx ${core_sources})
+  add_executable(${name} ${name}.cxx $<TARGET_OBJECTS:mm_core_objects>)
   target_include_directories(${name} PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE VTK::CommonCore)
   if (MM_ENABLE_SANITIZERS)
@@ -28,8 +35,7 @@ function (mm_add_vtk_test name)
     "${PROJECT_SOURCE_DIR}/Filters")
   target_link_libraries(${name} PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem VTK::IOImage VTK::IOXML)
-  target_sources(${name} PRIVATE "${core_dir}/mmMeshCheck.cxx" "${core_dir}/mmSimplexMesh.cxx"
-    "${core_dir}/mmSimplexTopology.cxx" "${core_dir}/mmSimplexDeformation.cxx")
+  target_sources(${name} PRIVATE $<TARGET_OBJECTS:mm_core_objects>)
   add_test(NAME Filters.${name} COMMAND ${name} ${ARGN})
 endfunction ()
 mm_add_vtk_test(TestMultiMaterialFilters)
