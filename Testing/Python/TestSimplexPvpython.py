@@ -193,6 +193,16 @@ print("deformation over the T1w template: 12 iterations, mean move %.3f mm, max 
 # Each iteration moves a vertex at most Beta x SearchDistance (1 mm here) by the image force
 # plus the internal force and the inertia (at most doubling it with Gamma 0.5).
 check(np.all(np.isfinite(frames[12])) and moved.max() < 12 * 2.5, "deformation finite and bounded")
+# The options reach the filter and change the result: shape memory, rigidity, the direction
+# test off, a capture range; each run stays finite and the options give distinct meshes.
+variants = {}
+for name, props in (("memory", {"ShapeMemory": 1}), ("rigidity", {"Rigidity": 3}),
+                    ("no direction test", {"GradientDirectionTest": 0}), ("capture", {"CaptureRange": 0.5})):
+    d = MultiMaterialSimplexDeformation(Input=simplex, Image=t1, Iterations=12, **props)
+    d.UpdatePipeline(time=12)
+    variants[name] = vtk_to_numpy(sm.Fetch(d).GetPoints().GetData()).copy()
+    check(np.all(np.isfinite(variants[name])), "%s: finite" % name)
+    check(not np.array_equal(variants[name], frames[12]), "%s: same as the defaults" % name)
 
 # Bad input: an open mesh, a one-component BoundaryLabels; the output is empty.
 sphere = Sphere()
