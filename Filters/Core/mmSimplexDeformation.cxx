@@ -201,12 +201,21 @@ inline void BarycentricOf(
 }
 }
 
+struct SimplexDeformer::Buffers
+{
+  std::vector<Frame> Frames;
+  std::vector<double> PsiRef, Cur, Next, Fint, Fext;
+};
+
+SimplexDeformer::~SimplexDeformer() = default;
+
 SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edges,
   const DeformationParameters& p, const WorldImage* intensity)
   : Mesh(mesh)
   , Edges(edges)
   , Intensity(p.EdgePolarity ? intensity : nullptr)
   , Params(p)
+  , Work(new Buffers)
   , P(mesh.Points)
   , Prev(mesh.Points)
 {
@@ -346,7 +355,8 @@ IterationStatistics SimplexDeformer::Step()
   const int64_t nv = this->Mesh.NumberOfVertices();
   const auto& P = this->P;
   // Local frames (and normalised heights) per (vertex, slot), used by both passes.
-  std::vector<Frame> frames(2 * nv);
+  std::vector<Frame>& frames = this->Work->Frames;
+  frames.resize(2 * nv);
   vtkSMPTools::For(0, nv, 2048,
     [&](int64_t b, int64_t e)
     {
@@ -361,11 +371,12 @@ IterationStatistics SimplexDeformer::Step()
     });
   // Reference heights: the mean psi over Rigidity rings (each ring one averaging pass over
   // v and its three neighbours in the same label), or the initial psi (shape memory).
-  std::vector<double> psiRef;
+  std::vector<double>& psiRef = this->Work->PsiRef;
   if (!this->Params.ShapeMemory)
   {
-    std::vector<double> cur(2 * nv, 0.0);
-    psiRef.assign(2 * nv, 0.0);
+    std::vector<double>& cur = this->Work->Cur;
+    cur.assign(2 * nv, 0.0);
+    psiRef.resize(2 * nv);
     for (int64_t i = 0; i < 2 * nv; ++i)
       psiRef[i] = frames[i].Psi;
     for (int ring = 0; ring < std::max(1, this->Params.Rigidity); ++ring)
@@ -392,7 +403,8 @@ IterationStatistics SimplexDeformer::Step()
         });
     }
   }
-  std::vector<double> next(3 * nv);
+  std::vector<double>& next = this->Work->Next;
+  next.resize(3 * nv);
   struct Scratch
   {
     std::vector<double> Values;   // edge, then intensity samples
@@ -404,7 +416,10 @@ IterationStatistics SimplexDeformer::Step()
   const int* dims = this->Edges ? this->Edges->Dims : noDims;
   const FieldSampler<1> sample1(this->Field.data(), dims);
   const FieldSampler<2> sample2(this->Field.data(), dims);
-  std::vector<double> fint(nv, 0.0), fext(nv, 0.0);
+  std::vector<double>& fint = this->Work->Fint;
+  std::vector<double>& fext = this->Work->Fext;
+  fint.assign(nv, 0.0);
+  fext.assign(nv, 0.0);
   const auto& prm = this->Params;
   vtkSMPTools::For(0, nv, 1024, // at least ~0.3 ms of work per chunk
     [&](int64_t b, int64_t e)

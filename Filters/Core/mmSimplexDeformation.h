@@ -23,6 +23,7 @@
 #include "mmSimplexMesh.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace mm
@@ -72,6 +73,7 @@ public:
   /// `intensity` (optional): the (diffused) image whose gradient direction the edge test uses.
   SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edges, const DeformationParameters& p,
     const WorldImage* intensity = nullptr);
+  ~SimplexDeformer();
   /// Per label slot of each vertex: +1 if its material is brighter than its outside, -1 if
   /// darker, 0 if the test is off (2 per vertex).
   const std::vector<signed char>& Polarities() const { return this->Polarity; }
@@ -92,6 +94,9 @@ private:
   std::vector<signed char> Polarity;
   /// Shape memory per (vertex, slot): initial metric parameters eps1..3 and height psi.
   std::vector<double> Memory;
+  /// Per-iteration buffers, kept between iterations (fresh pages cost a fault each).
+  struct Buffers;
+  std::unique_ptr<Buffers> Work;
   /// The edge map (and intensity) as floats, interleaved, sampled along lines in index space.
   std::vector<float> Field;
   int FieldComponents = 0;
