@@ -78,30 +78,28 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   p.Constraint = this->Constraint;
   p.MaxDistance = this->MaxDistance;
   p.SmoothJunctionCurves = this->SmoothJunctionCurves;
-  if (this->Constraint == DUAL_CELL)
+  // The label-sample grid (index -> world), needed by the Dual Cell constraint and by the
+  // Label Voxels volume target.
+  vtkDataArray* grid = input->GetFieldData()->GetArray("DualCellGrid");
+  const bool haveGrid = grid && grid->GetNumberOfValues() == 12;
+  for (int i = 0; haveGrid && i < 12; ++i)
   {
-    vtkDataArray* grid = input->GetFieldData()->GetArray("DualCellGrid");
-    if (!grid || grid->GetNumberOfValues() != 12)
-    {
-      vtkErrorMacro(<< "Constraint is Dual Cell but the input has no field array 'DualCellGrid' "
-                       "(12 values, written by Multi-Material Dual Contouring). Smooth the "
-                       "contouring's output directly, or set Constraint to Distance (with "
-                       "MaxDistance in world units) or None.");
-      return 0;
-    }
-    for (int i = 0; i < 12; ++i)
-    {
-      p.IndexToWorld[i] =
-        grid->GetComponent(i / grid->GetNumberOfComponents(), i % grid->GetNumberOfComponents());
-    }
+    p.IndexToWorld[i] =
+      grid->GetComponent(i / grid->GetNumberOfComponents(), i % grid->GetNumberOfComponents());
+  }
+  if (this->Constraint == DUAL_CELL && !haveGrid)
+  {
+    vtkErrorMacro(<< "Constraint is Dual Cell but the input has no field array 'DualCellGrid' "
+                     "(12 values, written by Multi-Material Dual Contouring). Smooth the "
+                     "contouring's output directly, or set Constraint to Distance (with "
+                     "MaxDistance in world units) or None.");
+    return 0;
   }
   if (this->PreserveVolume && this->VolumeTarget == LABEL_VOXELS)
   {
-    vtkDataArray* grid = input->GetFieldData()->GetArray("DualCellGrid");
     vtkDataArray* lv = input->GetFieldData()->GetArray("LabelVoxelValues");
     vtkDataArray* lc = input->GetFieldData()->GetArray("LabelVoxelCounts");
-    if (!grid || grid->GetNumberOfValues() != 12 || !lv || !lc ||
-      lv->GetNumberOfTuples() != lc->GetNumberOfTuples())
+    if (!haveGrid || !lv || !lc || lv->GetNumberOfTuples() != lc->GetNumberOfTuples())
     {
       vtkErrorMacro(<< "Volume Target is Label Voxels but the input lacks the field arrays "
                        "DualCellGrid, LabelVoxelValues and LabelVoxelCounts (written by "
@@ -109,12 +107,7 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
                        "directly, or set Volume Target to Input Mesh.");
       return 0;
     }
-    double g[12];
-    for (int i = 0; i < 12; ++i)
-    {
-      g[i] =
-        grid->GetComponent(i / grid->GetNumberOfComponents(), i % grid->GetNumberOfComponents());
-    }
+    const double* g = p.IndexToWorld;
     const double voxel = std::fabs(g[0] * (g[5] * g[10] - g[6] * g[9]) -
       g[1] * (g[4] * g[10] - g[6] * g[8]) + g[2] * (g[4] * g[9] - g[5] * g[8]));
     std::map<int64_t, double> volumes;

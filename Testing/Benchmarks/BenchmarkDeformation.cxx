@@ -11,6 +11,7 @@
 // Prints: cost per vertex-iteration (median of 5 runs of 10 iterations after a warm-up run),
 // ours on 1 and 2 threads; the mean |r - 20| after 25..400 iterations at 8,192 vertices.
 // Usage: BenchmarkDeformation [max resolution, default 7]
+#include "mmBenchmarkTiming.h"
 #include "mmSimplexDeformation.h"
 #include "mmSimplexMesh.h"
 #include "vtkImageEdgeMap.h"
@@ -40,6 +41,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -61,18 +63,8 @@ bool Inside(int i, int j, int k)
   return (i - C) * (i - C) + (j - C) * (j - C) + (k - C) * (k - C) <= R * R;
 }
 
-double Seconds(const std::function<void()>& fn)
-{
-  const auto a = std::chrono::steady_clock::now();
-  fn();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-}
-
-double Median(std::vector<double> v)
-{
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using mmbench::Median;
+using mmbench::Seconds;
 
 TriangleMesh::Pointer Sphere(unsigned resolution)
 {
@@ -248,20 +240,15 @@ double OurDeviation(const std::vector<double>& p)
 double OurPerVertexIteration(const mm::SimplexMesh& mesh, const OurImage& img, int iterations,
   const mm::DeformationParameters& prm = mm::DeformationParameters())
 {
-  std::vector<double> t;
-  for (int run = 0; run < 6; ++run)
-  {
-    mm::SimplexDeformer d(mesh, &img.E, prm, &img.I);
-    const double s = Seconds(
-      [&]()
-      {
-        for (int i = 0; i < iterations; ++i)
-          d.Step();
-      });
-    if (run) // the first run is a warm-up
-      t.push_back(s);
-  }
-  return Median(t) / (double(iterations) * mesh.NumberOfVertices());
+  std::unique_ptr<mm::SimplexDeformer> d;
+  const double t = Median(
+    5, [&]() { d.reset(new mm::SimplexDeformer(mesh, &img.E, prm, &img.I)); },
+    [&]()
+    {
+      for (int i = 0; i < iterations; ++i)
+        d->Step();
+    });
+  return t / (double(iterations) * mesh.NumberOfVertices());
 }
 }
 
@@ -297,16 +284,12 @@ int main(int argc, char* argv[])
     auto itkMesh = ITKSimplex(tri);
     const auto ourMesh = OurSimplex(tri);
     const double nv = static_cast<double>(itkMesh->GetNumberOfPoints());
-    std::vector<double> ti;
-    for (int run = 0; run < 6; ++run)
-    {
-      // The filters keep state in their inputs (geometry data, cells): fresh meshes per run.
-      auto input = ITKSimplex(Sphere(res));
-      const double s = Seconds([&]() { ITKRun(input, gradient, 10); });
-      if (run)
-        ti.push_back(s);
-    }
-    const double itk = Median(ti) / (10 * nv);
+    // The filters keep state in their inputs (geometry data, cells): fresh meshes per run.
+    SimplexMeshT::Pointer input;
+    const double itk =
+      Median(
+        5, [&]() { input = ITKSimplex(Sphere(res)); }, [&]() { ITKRun(input, gradient, 10); }) /
+      (10 * nv);
     vtkSMPTools::SetBackend("Sequential");
     const double one = OurPerVertexIteration(ourMesh, ours, 10);
     vtkSMPTools::SetBackend("STDThread");

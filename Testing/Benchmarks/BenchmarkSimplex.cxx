@@ -13,6 +13,7 @@
 // Then the same for the bundled CIT168 contour (64,497 triangles, 32 labels; ours only).
 //
 // Usage: BenchmarkSimplex [runs=7] [Testing/Data]
+#include "mmBenchmarkTiming.h"
 #include "mmSimplexMesh.h"
 #include "mmSimplexTopology.h"
 #include "vtkMultiMaterialDualContouring.h"
@@ -42,8 +43,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
-#include <string>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace
@@ -52,23 +53,7 @@ using Traits = itk::DefaultDynamicMeshTraits<double, 3, 3, double, double>;
 using TriangleMesh = itk::Mesh<double, 3, Traits>;
 using SimplexMeshT = itk::SimplexMesh<double, 3, Traits>;
 
-double Median(int runs, const std::function<void()>& setup, const std::function<void()>& fn)
-{
-  std::vector<double> t;
-  if (setup)
-    setup();
-  fn(); // warm-up (first-touch page faults of fresh allocations), not timed
-  for (int r = 0; r < runs; ++r)
-  {
-    if (setup)
-      setup();
-    const auto a = std::chrono::steady_clock::now();
-    fn();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+using mmbench::Median;
 
 TriangleMesh::Pointer Sphere(unsigned resolution)
 {

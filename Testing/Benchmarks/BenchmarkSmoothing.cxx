@@ -4,7 +4,9 @@
 // dual-contouring meshes, in the same process: median of 5 runs after a warm-up.
 // Ours runs with its defaults (40 iterations, volume restoration, dual-cell constraint).
 // Usage: BenchmarkSmoothing <Testing/Data> [<../shared/data>]
+#include "mmBenchmarkTiming.h"
 #include "mmTestReaders.h"
+#include "mmTestSlicer.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSurfaceSmoothing.h"
 
@@ -13,7 +15,6 @@
 #include <vtkPolyData.h>
 #include <vtkSMPTools.h>
 #include <vtkSmartPointer.h>
-#include <vtkWindowedSincPolyDataFilter.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtksys/SystemTools.hxx>
 
@@ -26,20 +27,6 @@
 
 namespace
 {
-double Median(const std::function<void()>& fn)
-{
-  fn(); // warm-up
-  std::vector<double> t;
-  for (int r = 0; r < 5; ++r)
-  {
-    const auto a = std::chrono::steady_clock::now();
-    fn();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[2];
-}
-
 void Run(const char* name, vtkImageData* labels)
 {
   vtkNew<vtkMultiMaterialDualContouring> dc;
@@ -51,19 +38,14 @@ void Run(const char* name, vtkImageData* labels)
   ours->SetInputData(mesh);
   vtkNew<vtkWindowedSincPolyDataFilter> ws;
   ws->SetInputData(mesh);
-  ws->SetNumberOfIterations(20);
-  ws->SetPassBand(0.01);
-  ws->NonManifoldSmoothingOn();
-  ws->NormalizeCoordinatesOn();
-  ws->FeatureEdgeSmoothingOff();
-  ws->BoundarySmoothingOff();
-  const double to = Median(
+  mmtest::SlicerSmoothing(ws);
+  const double to = mmbench::Median(5, nullptr,
     [&]()
     {
       ours->Modified();
       ours->Update();
     });
-  const double tw = Median(
+  const double tw = mmbench::Median(5, nullptr,
     [&]()
     {
       ws->Modified();

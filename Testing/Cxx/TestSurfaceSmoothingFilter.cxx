@@ -6,6 +6,7 @@
 // 5, 5 % of the unsmoothed mesh); the bundled CIT168 atlas (32 labels closed, manifold,
 // oriented, topology unchanged, volumes kept); bad input; the input left untouched.
 #include "mmTestMacros.h"
+#include "mmTestSlicer.h"
 #include "mmTestVTK.h"
 #include "vtkMaterialMeshCheck.h"
 #include "vtkMultiMaterialDualContouring.h"
@@ -28,7 +29,6 @@
 #include <vtkTable.h>
 #include <vtkTimerLog.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkWindowedSincPolyDataFilter.h>
 #include <vtkXMLImageDataReader.h>
 
 #include <algorithm>
@@ -131,12 +131,7 @@ Pair Run(vtkImageData* image, const Distance& d, bool slicer = true,
     fe->Update();
     vtkNew<vtkWindowedSincPolyDataFilter> ws;
     ws->SetInputConnection(fe->GetOutputPort());
-    ws->SetNumberOfIterations(20);
-    ws->SetPassBand(0.01);
-    ws->NonManifoldSmoothingOn();
-    ws->NormalizeCoordinatesOn();
-    ws->FeatureEdgeSmoothingOff();
-    ws->BoundarySmoothingOff();
+    mmtest::SlicerSmoothing(ws);
     timer->StartTimer();
     ws->Update();
     timer->StopTimer();

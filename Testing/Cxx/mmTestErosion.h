@@ -35,7 +35,7 @@ namespace mmtest
 /// The chosen labels of `labels` (others background 0) as an int image, each eroded by `n`
 /// voxels (a voxel keeps its label only if its 6 neighbours share it), on the same grid.
 inline vtkSmartPointer<vtkImageData> ErodedLabels(
-  vtkImageData* labels, const std::vector<int>& chosen, int n, bool erode = true)
+  vtkImageData* labels, const std::vector<int>& chosen, int n)
 {
   int d[3];
   labels->GetDimensions(d);
@@ -48,7 +48,7 @@ inline vtkSmartPointer<vtkImageData> ErodedLabels(
     const int v = static_cast<int>(in->GetComponent(i, 0));
     cur[i] = keep.count(v) ? v : 0;
   }
-  for (int pass = 0; erode && pass < n; ++pass)
+  for (int pass = 0; pass < n; ++pass)
   {
     next = cur;
     for (int k = 0; k < d[2]; ++k)
@@ -148,7 +148,7 @@ inline std::vector<StructureDistance> ErosionExperiment(vtkImageData* labels, vt
   const std::function<void(vtkMultiMaterialSimplexDeformation*)>& configure, double* seconds)
 {
   vtkNew<vtkMultiMaterialDualContouring> original, eroded;
-  original->SetInputData(ErodedLabels(labels, chosen, 0, false));
+  original->SetInputData(ErodedLabels(labels, chosen, 0));
   original->Update();
   eroded->SetInputData(ErodedLabels(labels, chosen, erosion));
   vtkNew<vtkTrianglesToSimplexMesh> simplex;
