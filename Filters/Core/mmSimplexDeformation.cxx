@@ -201,6 +201,11 @@ inline void BarycentricOf(
 }
 }
 
+// Grain of the light per-step passes (frames, reference heights; ~30 ns per vertex). VTK 9.2's
+// STDThread backend builds a new thread pool for every parallel For, about 110 us on a 2-core
+// machine, so these passes run in one chunk unless the mesh is large.
+constexpr int64_t LightGrain = 16384;
+
 struct SimplexDeformer::Buffers
 {
   std::vector<Frame> Frames;
@@ -357,7 +362,7 @@ IterationStatistics SimplexDeformer::Step()
   // Local frames (and normalised heights) per (vertex, slot), used by both passes.
   std::vector<Frame>& frames = this->Work->Frames;
   frames.resize(2 * nv);
-  vtkSMPTools::For(0, nv, 2048,
+  vtkSMPTools::For(0, nv, LightGrain,
     [&](int64_t b, int64_t e)
     {
       for (int64_t v = b; v < e; ++v)
@@ -382,7 +387,7 @@ IterationStatistics SimplexDeformer::Step()
     for (int ring = 0; ring < std::max(1, this->Params.Rigidity); ++ring)
     {
       cur.swap(psiRef);
-      vtkSMPTools::For(0, nv, 2048,
+      vtkSMPTools::For(0, nv, LightGrain,
         [&](int64_t b, int64_t e)
         {
           for (int64_t v = b; v < e; ++v)
