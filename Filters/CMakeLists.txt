@@ -5,6 +5,7 @@ set(classes
   vtkMultiMaterialDualContouring
   vtkMultiMaterialSimplexDeformation
   vtkMultiMaterialSurfaceSmoothing
+  vtkNIfTIWorldReader
   vtkSimplexMeshToTriangles
   vtkSimplexResolutionControl
   vtkSimplexTopologyOperator
@@ -13,6 +14,7 @@ set(classes
 # the same sources directly (see Testing/Cxx).
 set(core_sources
   Core/mmCubeTables.cxx
+  Core/mmLabelTable.cxx
   Core/mmMeshCheck.cxx
   Core/mmSimplexMesh.cxx
   Core/mmSimplexTopology.cxx
@@ -23,6 +25,7 @@ set(core_headers
   Core/mmCubeTables.h
   Core/mmDualContouring.h
   Core/mmDualContouring.txx
+  Core/mmLabelTable.h
   Core/mmMemory.h
   Core/mmMeshCheck.h
   Core/mmSimplexMesh.h
@@ -30,6 +33,7 @@ set(core_headers
   Core/mmSimplexDeformation.h
   Core/mmSurfaceSmoothing.h
   mmLabelList.h
+  vtkLabelTableIO.h
   vtkMaterialMeshInput.h
   vtkSimplexMeshIO.h)
 vtk_module_add_module(MultiMaterialMeshing::Filters

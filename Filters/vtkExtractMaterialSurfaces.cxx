@@ -4,12 +4,14 @@
 // result as block "L" (or the label's name) of a multiblock.
 #include "vtkExtractMaterialSurfaces.h"
 
+#include "vtkLabelTableIO.h"
 #include "vtkMaterialMeshInput.h"
 #include "vtkSimplexMeshIO.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCompositeDataSet.h>
+#include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -130,6 +132,8 @@ int vtkExtractMaterialSurfaces::RequestData(
     }
   }
   const auto names = mmvtk::LabelNames(input);
+  const auto colors = mmvtk::LabelColors(input);
+  mmvtk::PassLabelTable(input->GetFieldData(), output->GetFieldData());
 
   output->SetNumberOfBlocks(static_cast<unsigned int>(labels.size()));
   std::vector<vtkIdType> map(input->GetNumberOfPoints(), -1);
@@ -196,6 +200,14 @@ int vtkExtractMaterialSurfaces::RequestData(
     labelField->SetName("Label");
     labelField->InsertNextValue(L);
     block->GetFieldData()->AddArray(labelField);
+    mmvtk::PassLabelTable(input->GetFieldData(), block->GetFieldData());
+    const auto color = colors.find(L);
+    vtkNew<vtkDoubleArray> colorField;
+    colorField->SetName("LabelColor");
+    colorField->SetNumberOfComponents(3);
+    const auto fallback = mmvtk::DefaultLabelColor(b);
+    colorField->InsertNextTuple(color != colors.end() ? color->second.data() : fallback.data());
+    block->GetFieldData()->AddArray(colorField);
     output->SetBlock(static_cast<unsigned int>(b), block);
     const auto it = names.find(L);
     const std::string blockName =

@@ -18,6 +18,7 @@
 #include "Core/mmBoundaryFunction.h"
 #include "Core/mmDualContouring.h"
 #include "Core/mmMemory.h"
+#include "vtkLabelTableIO.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -526,6 +527,19 @@ int vtkMultiMaterialDualContouring::RequestData(
                      "Resample the data to an image first (e.g. Resample To Image).");
     return 0;
   }
+  std::vector<mm::LabelEntry> labelTable;
+  if (!this->LabelNamesFile.empty())
+  {
+    const std::string e = mm::ReadLabelTable(this->LabelNamesFile, labelTable);
+    if (!e.empty())
+    {
+      vtkErrorMacro(<< "Label names: " << e
+                    << ". Give a TSV (value, name[, r, g, b]), an "
+                       "ITK-SNAP label description, a 3D Slicer colour table or a FreeSurfer LUT, "
+                       "or clear Label Names File.");
+      return 0;
+    }
+  }
   int ext[6];
   input->GetExtent(ext);
   if (ext[1] < ext[0] || ext[3] < ext[2] || ext[5] < ext[4])
@@ -895,6 +909,15 @@ int vtkMultiMaterialDualContouring::RequestData(
     }
     output->GetFieldData()->AddArray(values);
     output->GetFieldData()->AddArray(numbers);
+  }
+  // Label names and colours: from the file, else from the input.
+  if (!this->LabelNamesFile.empty())
+  {
+    mmvtk::SetLabelTable(labelTable, output->GetFieldData());
+  }
+  else
+  {
+    mmvtk::PassLabelTable(input->GetFieldData(), output->GetFieldData());
   }
   this->UpdateProgress(1.0);
   return 1;

@@ -40,6 +40,8 @@
 #include "mmLabelList.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <string>
+
 #include <vector>
 
 class MULTIMATERIALMESHINGFILTERS_EXPORT vtkMultiMaterialDualContouring
@@ -145,6 +147,19 @@ public:
   vtkBooleanMacro(BoundarySmoothing, bool);
   ///@}
 
+  ///@{
+  /**
+   * Optional label names file: a TSV (value, name[, r, g, b]), an ITK-SNAP label description,
+   * a 3D Slicer colour table or a FreeSurfer LUT (see Core/mmLabelTable.h). Its names and
+   * colours become the output's field arrays LabelValues / LabelNames / LabelColors, which
+   * every filter of the plugin passes on. Empty (the default): the input's own label arrays
+   * (e.g. from the NIfTI World Reader) are passed on, if any. A file that cannot be read or
+   * parsed is an error naming the line.
+   */
+  vtkSetStdStringFromCharMacro(LabelNamesFile);
+  vtkGetCharFromStdStringMacro(LabelNamesFile);
+  ///@}
+
 protected:
   vtkMultiMaterialDualContouring();
   ~vtkMultiMaterialDualContouring() override;
@@ -161,6 +176,7 @@ protected:
   bool PadBoundary = true;
   bool BoundarySmoothing = false;
   bool JoinDiagonals = true;
+  std::string LabelNamesFile;
 
 private:
   vtkMultiMaterialDualContouring(const vtkMultiMaterialDualContouring&) = delete;

@@ -8,7 +8,8 @@ set(xmls
   ../XML/SimplexResolutionControl.xml
   ../XML/ImageEdgeMap.xml
   ../XML/MultiMaterialSimplexDeformation.xml
-  ../XML/MultiMaterialSurfaceSmoothing.xml)
+  ../XML/MultiMaterialSurfaceSmoothing.xml
+  ../XML/NIfTIWorldReader.xml)
 paraview_add_plugin(MultiMaterialMeshing
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"

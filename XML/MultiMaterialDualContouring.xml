@@ -144,6 +144,21 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ContourMode" value="0"/>
         </Hints>
       </IntVectorProperty>
+      <StringVectorProperty name="LabelNamesFile" command="SetLabelNamesFile"
+                            number_of_elements="1" default_values="" animateable="0">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser extensions="tsv txt ctbl lut" file_description="Label names (TSV, ITK-SNAP, Slicer colour table, FreeSurfer LUT)"/>
+        </Hints>
+        <Documentation>Optional label names and colours for the output (empty = pass on those
+        of the input, e.g. from the NIfTI World Reader). Formats, recognised from the text: a
+        TSV (value, name[, r, g, b]; an optional header row naming the columns), an ITK-SNAP
+        label description, a 3D Slicer colour table or a FreeSurfer LUT. They become the field
+        arrays LabelValues, LabelNames and LabelColors, passed on by every filter of this
+        plugin: Extract Material Surfaces names its blocks by them, Material Mesh Check fills
+        its Name column. A file that cannot be parsed is an error naming the
+        line.</Documentation>
+      </StringVectorProperty>
       <PropertyGroup label="Labels">
         <Property name="Scalars"/>
         <Property name="ContourMode"/>
@@ -151,6 +166,7 @@
         <Property name="Labels"/>
         <Property name="BackgroundLabel"/>
         <Property name="JoinDiagonals"/>
+        <Property name="LabelNamesFile"/>
       </PropertyGroup>
       <PropertyGroup label="Surface">
         <Property name="PadBoundary"/>

@@ -4,7 +4,8 @@
 set(core_dir "${PROJECT_SOURCE_DIR}/Filters/Core")
 set(core_sources "${core_dir}/mmCubeTables.cxx" "${core_dir}/mmMeshCheck.cxx"
   "${core_dir}/mmSimplexMesh.cxx" "${core_dir}/mmSimplexTopology.cxx"
-  "${core_dir}/mmSimplexDeformation.cxx" "${core_dir}/mmSurfaceSmoothing.cxx")
+  "${core_dir}/mmSimplexDeformation.cxx" "${core_dir}/mmSurfaceSmoothing.cxx"
+  "${core_dir}/mmLabelTable.cxx")
 add_library(mm_core_objects OBJECT ${core_sources})
 target_include_directories(mm_core_objects PRIVATE "${core_dir}")
 target_link_libraries(mm_core_objects PRIVATE VTK::CommonCore)
@@ -27,6 +28,7 @@ mm_add_core_test(TestSimplexMesh)
 mm_add_core_test(TestSimplexTopology)
 mm_add_core_test(TestSimplexDeformation)
 mm_add_core_test(TestSurfaceSmoothing)
+mm_add_core_test(TestLabelTable "${PROJECT_SOURCE_DIR}/Testing/Data")
 
 # Tests of the VTK filters (link the plugin's module).
 function (mm_add_vtk_test name)
@@ -46,5 +48,6 @@ mm_add_vtk_test(TestSimplexDeformationFilter "${PROJECT_SOURCE_DIR}/Testing/Data
 mm_add_vtk_test(TestRealData "${MM_SHARED_DATA_DIR}")
 target_link_libraries(TestRealData PRIVATE VTK::IOPLY VTK::FiltersCore)
 set_tests_properties(Filters.TestRealData PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+mm_add_vtk_test(TestNIfTIWorldReader "${PROJECT_SOURCE_DIR}/Testing/Data" "${MM_SHARED_DATA_DIR}")
 mm_add_vtk_test(TestSurfaceSmoothingFilter "${PROJECT_SOURCE_DIR}/Testing/Data")
 target_link_libraries(TestSurfaceSmoothingFilter PRIVATE VTK::FiltersCore VTK::FiltersGeneral)

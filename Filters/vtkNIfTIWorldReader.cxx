@@ -1,0 +1,321 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkNIfTIWorldReader: vtkNIFTIImageReader for the voxels, its sform/qform for the placement.
+#include "vtkNIfTIWorldReader.h"
+
+#include "vtkLabelTableIO.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNIFTIImageReader.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkSMPTools.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkNIfTIWorldReader);
+
+vtkNIfTIWorldReader::vtkNIfTIWorldReader()
+  : Reader(vtkNIFTIImageReader::New())
+{
+  this->SetNumberOfInputPorts(0);
+  // The inner reader's progress, as ours.
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(this);
+  progress->SetCallback(
+    [](vtkObject* caller, unsigned long, void* self, void*)
+    {
+      static_cast<vtkNIfTIWorldReader*>(self)->UpdateProgress(
+        0.95 * static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+  this->Reader->AddObserver(vtkCommand::ProgressEvent, progress);
+}
+
+vtkNIfTIWorldReader::~vtkNIfTIWorldReader()
+{
+  this->Reader->Delete();
+}
+
+int vtkNIfTIWorldReader::CanReadFile(const char* fname)
+{
+  if (!fname || !*fname)
+  {
+    return 0;
+  }
+  vtkNew<vtkNIFTIImageReader> r;
+  return r->CanReadFile(fname) ? 1 : 0;
+}
+
+bool vtkNIfTIWorldReader::Placed(double origin[3], double spacing[3], double direction[9])
+{
+  // The VTK reader's grid: index * spacing + origin (origin 0), before the placement matrix.
+  vtkInformation* rinfo = this->Reader->GetOutputInformation(0);
+  double s0[3] = { 1, 1, 1 }, o0[3] = { 0, 0, 0 };
+  if (rinfo->Has(vtkDataObject::SPACING()))
+  {
+    rinfo->Get(vtkDataObject::SPACING(), s0);
+  }
+  if (rinfo->Has(vtkDataObject::ORIGIN()))
+  {
+    rinfo->Get(vtkDataObject::ORIGIN(), o0);
+  }
+  vtkMatrix4x4* m = this->Reader->GetSFormMatrix();
+  this->Placement = "sform";
+  if (!m)
+  {
+    m = this->Reader->GetQFormMatrix();
+    this->Placement = "qform";
+  }
+  if (!m)
+  {
+    this->Placement = "pixdim";
+    std::copy(o0, o0 + 3, origin);
+    std::copy(s0, s0 + 3, spacing);
+    const double id[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+    std::copy(id, id + 9, direction);
+    return true;
+  }
+  // World of index ijk: M (o0 + s0 * ijk). Axis a of the grid is column a of M times s0[a].
+  for (int r = 0; r < 3; ++r)
+  {
+    origin[r] = m->GetElement(r, 3);
+    for (int c = 0; c < 3; ++c)
+    {
+      origin[r] += m->GetElement(r, c) * o0[c];
+    }
+  }
+  double axis[3][3];
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      axis[a][r] = m->GetElement(r, a) * s0[a];
+    }
+    spacing[a] =
+      std::sqrt(axis[a][0] * axis[a][0] + axis[a][1] * axis[a][1] + axis[a][2] * axis[a][2]);
+    if (!(spacing[a] > 0) || !std::isfinite(spacing[a]))
+    {
+      vtkErrorMacro(<< "The " << this->Placement << " of '" << this->FileName << "' gives axis "
+                    << a
+                    << " zero or invalid length: the header is corrupt (check it with fslhd or "
+                       "nibabel).");
+      return false;
+    }
+  }
+  // Orthonormal axes (Gram-Schmidt); shear is reported with the largest position error it
+  // causes over the image.
+  double u[3][3];
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      u[a][r] = axis[a][r] / spacing[a];
+    }
+  }
+  double shear = 0;
+  for (int a = 1; a < 3; ++a)
+  {
+    for (int b = 0; b < a; ++b)
+    {
+      const double d = u[a][0] * u[b][0] + u[a][1] * u[b][1] + u[a][2] * u[b][2];
+      shear = std::max(shear, std::fabs(d));
+      for (int r = 0; r < 3; ++r)
+      {
+        u[a][r] -= d * u[b][r];
+      }
+    }
+    const double n = std::sqrt(u[a][0] * u[a][0] + u[a][1] * u[a][1] + u[a][2] * u[a][2]);
+    for (int r = 0; r < 3; ++r)
+    {
+      u[a][r] /= n;
+    }
+  }
+  if (shear > 1e-4)
+  {
+    int ext[6];
+    rinfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), ext);
+    double extent = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      extent = std::max(extent, (ext[2 * a + 1] - ext[2 * a]) * spacing[a]);
+    }
+    vtkWarningMacro(<< "The " << this->Placement << " of '" << this->FileName
+                    << "' has shear (axis cosine " << shear
+                    << "); an image grid cannot represent it, so its axes were made orthogonal. "
+                       "World positions may be off by up to about "
+                    << shear * extent
+                    << " units; resample the image in a tool that applies "
+                       "the full affine if that matters.");
+  }
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      direction[3 * r + a] = u[a][r];
+    }
+  }
+  return true;
+}
+
+int vtkNIfTIWorldReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (this->FileName.empty())
+  {
+    vtkErrorMacro(<< "No file name: set FileName to a .nii or .nii.gz file.");
+    return 0;
+  }
+  if (!vtkNIfTIWorldReader::CanReadFile(this->FileName.c_str()))
+  {
+    vtkErrorMacro(<< "'" << this->FileName
+                  << "' is not a readable NIfTI file (missing, or no NIfTI-1/NIfTI-2 header). "
+                     "Give a .nii or .nii.gz file.");
+    return 0;
+  }
+  this->Reader->SetFileName(this->FileName.c_str());
+  this->Reader->UpdateInformation();
+  if (this->Reader->GetErrorCode())
+  {
+    vtkErrorMacro(<< "Reading the header of '" << this->FileName << "' failed.");
+    return 0;
+  }
+  if (!this->Placed(this->Origin, this->Spacing, this->Direction))
+  {
+    return 0;
+  }
+  vtkInformation* rinfo = this->Reader->GetOutputInformation(0);
+  int ext[6];
+  rinfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), ext);
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), ext, 6);
+  outInfo->Set(vtkDataObject::ORIGIN(), this->Origin, 3);
+  outInfo->Set(vtkDataObject::SPACING(), this->Spacing, 3);
+  outInfo->Set(vtkDataObject::DIRECTION(), this->Direction, 9);
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  vtkInformation* scalarInfo = vtkDataObject::GetActiveFieldInformation(
+    rinfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  int type = VTK_UNSIGNED_CHAR, comps = 1;
+  if (scalarInfo)
+  {
+    type = scalarInfo->Get(vtkDataObject::FIELD_ARRAY_TYPE());
+    comps = scalarInfo->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS());
+  }
+  const double slope = this->Reader->GetRescaleSlope(), inter = this->Reader->GetRescaleIntercept();
+  if (this->ApplyRescale && slope != 0 && (slope != 1 || inter != 0) && type != VTK_DOUBLE)
+  {
+    type = VTK_FLOAT;
+  }
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, type, comps);
+  return 1;
+}
+
+int vtkNIfTIWorldReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outInfo);
+  output->Initialize();
+  int ext[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
+  this->UpdateProgress(0.0);
+  this->Reader->UpdateExtent(ext);
+  vtkImageData* image = this->Reader->GetOutput();
+  vtkDataArray* stored = image->GetPointData()->GetScalars();
+  if (this->Reader->GetErrorCode() || !stored)
+  {
+    vtkErrorMacro(<< "Reading the voxels of '" << this->FileName
+                  << "' failed (truncated or corrupt file?).");
+    return 0;
+  }
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+  int got[6];
+  image->GetExtent(got);
+  if (std::equal(got, got + 6, ext))
+  {
+    output->ShallowCopy(image);
+  }
+  else
+  {
+    // The reader gave more than was asked for: keep the requested sub-extent.
+    output->SetExtent(ext);
+    vtkSmartPointer<vtkDataArray> part = vtk::TakeSmartPointer(stored->NewInstance());
+    part->SetNumberOfComponents(stored->GetNumberOfComponents());
+    part->SetNumberOfTuples(output->GetNumberOfPoints());
+    vtkIdType n = 0;
+    for (int k = ext[4]; k <= ext[5]; ++k)
+    {
+      for (int j = ext[2]; j <= ext[3]; ++j)
+      {
+        for (int i = ext[0]; i <= ext[1]; ++i)
+        {
+          int ijk[3] = { i, j, k };
+          part->SetTuple(n++, image->ComputePointId(ijk), stored);
+        }
+      }
+    }
+    output->GetPointData()->SetScalars(part);
+  }
+  output->SetOrigin(this->Origin);
+  output->SetSpacing(this->Spacing);
+  output->SetDirectionMatrix(this->Direction);
+  vtkDataArray* values = output->GetPointData()->GetScalars();
+  const double slope = this->Reader->GetRescaleSlope(), inter = this->Reader->GetRescaleIntercept();
+  if (this->ApplyRescale && slope != 0 && (slope != 1 || inter != 0))
+  {
+    vtkSmartPointer<vtkDataArray> scaled = values->GetDataType() == VTK_DOUBLE
+      ? vtk::TakeSmartPointer(values->NewInstance())
+      : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkFloatArray>::New());
+    const int comps = values->GetNumberOfComponents();
+    scaled->SetNumberOfComponents(comps);
+    scaled->SetNumberOfTuples(values->GetNumberOfTuples());
+    vtkSMPTools::For(0, values->GetNumberOfTuples(), 65536,
+      [&](vtkIdType b, vtkIdType e)
+      {
+        for (vtkIdType i = b; i < e; ++i)
+        {
+          for (int c = 0; c < comps; ++c)
+          {
+            scaled->SetComponent(i, c, slope * values->GetComponent(i, c) + inter);
+          }
+        }
+      });
+    output->GetPointData()->SetScalars(scaled);
+    values = scaled;
+  }
+  values->SetName(this->ArrayName.c_str());
+  if (!this->LabelNamesFile.empty())
+  {
+    const std::string e = mmvtk::AttachLabelTable(this->LabelNamesFile, output->GetFieldData());
+    if (!e.empty())
+    {
+      vtkErrorMacro(<< "Label names: " << e
+                    << ". Give a TSV (value, name[, r, g, b]), an ITK-SNAP "
+                       "label description, a 3D Slicer colour table or a FreeSurfer LUT.");
+      output->Initialize();
+      return 0;
+    }
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkNIfTIWorldReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "LabelNamesFile: " << this->LabelNamesFile << "\n";
+  os << indent << "ApplyRescale: " << this->ApplyRescale << "\n";
+  os << indent << "ArrayName: " << this->ArrayName << "\n";
+  os << indent << "Placement: " << this->Placement << "\n";
+}
