@@ -10,9 +10,19 @@ endif ()
 
 # Naming the components keeps the third-party packages ParaView's config looks for to the
 # four -dev packages listed in README.md.
+# pqComponents (Qt) gives the GUI parts: the label picker widget and the Help (.qch); without
+# the Qt -dev packages the plugin is built without them.
 find_package(ParaView 5.11 REQUIRED
   COMPONENTS RemotingCore RemotingServerManager RemotingClientServerStream
-             WrapClientServer ProcessXML VTKExtensionsCore)
+             WrapClientServer ProcessXML VTKExtensionsCore
+  OPTIONAL_COMPONENTS pqComponents pqApplicationComponents pqCore)
+if (TARGET ParaView::pqComponents)
+  # pqComponents links these VTK modules; naming them makes VTK look for their third-party
+  # packages (Qt5 OpenGL, X11, GLEW, HDF5, NetCDF, libxml2, Boost).
+  find_package(VTK REQUIRED
+    COMPONENTS GUISupportQt RenderingOpenGL2 RenderingUI glew hdf5 libxml2 netcdf xdmf2)
+  find_package(Boost REQUIRED) # for VTK::vtkxdmfcore
+endif ()
 find_package(VTK REQUIRED
   COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonSystem
              FiltersCore FiltersExtraction FiltersGeneral ImagingCore ImagingGeneral ParallelCore IOImage IOXML IOLegacy IOPLY)

@@ -19,6 +19,7 @@
 #include "Core/mmDualContouring.h"
 #include "Core/mmMemory.h"
 #include "vtkLabelTableIO.h"
+#include "vtkMaterialMeshInput.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -44,6 +45,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
@@ -921,6 +923,74 @@ int vtkMultiMaterialDualContouring::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkMultiMaterialDualContouring::GetLabelInventory()
+{
+  this->Inventory.clear();
+  vtkImageData* input = this->GetNumberOfInputConnections(0) > 0
+    ? vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0))
+    : nullptr;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return this->Inventory.c_str();
+  }
+  int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  vtkDataArray* array = this->GetInputArrayToProcess(0, input, association);
+  if (!array)
+  {
+    array = input->GetPointData()->GetScalars() ? input->GetPointData()->GetScalars()
+                                                : input->GetCellData()->GetScalars();
+    association = input->GetPointData()->GetScalars() ? vtkDataObject::FIELD_ASSOCIATION_POINTS
+                                                      : vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  }
+  if (!array || array->GetNumberOfComponents() != 1)
+  {
+    return this->Inventory.c_str();
+  }
+  vtkUnsignedCharArray* ghosts = association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+    ? input->GetCellGhostArray()
+    : input->GetPointGhostArray();
+  std::map<double, int64_t> counts;
+  switch (array->GetDataType())
+  {
+    vtkTemplateMacro(CountVoxels(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
+      array->GetNumberOfTuples(), ghosts ? ghosts->GetPointer(0) : nullptr, false, 0.0,
+      this->BackgroundLabel, std::vector<double>(), counts));
+  }
+  std::map<int64_t, std::string> names;
+  std::map<int64_t, std::array<double, 3>> colors;
+  std::vector<mm::LabelEntry> table;
+  if (!this->LabelNamesFile.empty() && mm::ReadLabelTable(this->LabelNamesFile, table).empty())
+  {
+    vtkNew<vtkFieldData> fd;
+    mmvtk::SetLabelTable(table, fd);
+    vtkNew<vtkImageData> holder;
+    holder->SetFieldData(fd);
+    names = mmvtk::LabelNames(holder);
+    colors = mmvtk::LabelColors(holder);
+  }
+  else
+  {
+    names = mmvtk::LabelNames(input);
+    colors = mmvtk::LabelColors(input);
+  }
+  std::ostringstream out;
+  size_t index = 0;
+  for (const auto& kv : counts)
+  {
+    const int64_t v = static_cast<int64_t>(kv.first);
+    const auto n = names.find(v);
+    const auto c = colors.find(v);
+    const auto fallback = mmvtk::DefaultLabelColor(index++);
+    const std::array<double, 3> rgb = c != colors.end() ? c->second : fallback;
+    out << kv.first << "\t" << kv.second << "\t"
+        << (n != names.end() ? n->second : "Label " + std::to_string(v)) << "\t" << rgb[0] << " "
+        << rgb[1] << " " << rgb[2] << "\n";
+  }
+  this->Inventory = out.str();
+  return this->Inventory.c_str();
 }
 
 //------------------------------------------------------------------------------

@@ -160,6 +160,17 @@ public:
   vtkGetCharFromStdStringMacro(LabelNamesFile);
   ///@}
 
+  /**
+   * The labels of the current input, one line each: "value<TAB>voxels<TAB>name<TAB>r g b"
+   * (colour 0..1; name and colour from LabelNamesFile, else the input's label arrays, else
+   * "Label <value>" and a default colour). Background excluded; ghost samples not counted.
+   * Computed from the input data already present (the upstream pipeline is not updated), so
+   * it is empty before the input has been computed. For the label picker of the Labels
+   * property (information property LabelInventory). In a parallel run it describes this
+   * process's piece only.
+   */
+  const char* GetLabelInventory();
+
 protected:
   vtkMultiMaterialDualContouring();
   ~vtkMultiMaterialDualContouring() override;
@@ -177,6 +188,7 @@ protected:
   bool BoundarySmoothing = false;
   bool JoinDiagonals = true;
   std::string LabelNamesFile;
+  std::string Inventory;
 
 private:
   vtkMultiMaterialDualContouring(const vtkMultiMaterialDualContouring&) = delete;

@@ -10,10 +10,30 @@ set(xmls
   ../XML/MultiMaterialSimplexDeformation.xml
   ../XML/MultiMaterialSurfaceSmoothing.xml
   ../XML/NIfTIWorldReader.xml)
+set(interfaces)
+set(sources)
+set(documentation OFF)
+if (TARGET ParaView::pqComponents)
+  # The label picker for the "Labels" properties (panel_widget="mm_label_picker").
+  paraview_plugin_add_property_widget(
+    KIND WIDGET
+    TYPE "mm_label_picker"
+    CLASS_NAME pqLabelPickerWidget
+    INTERFACES picker_interfaces
+    SOURCES picker_sources)
+  list(APPEND interfaces ${picker_interfaces})
+  list(APPEND sources ${picker_sources} pqLabelPickerWidget.cxx pqLabelPickerWidget.h)
+  # Every <Documentation> of the XML becomes the plugin's Help (.qch) in the GUI.
+  set(documentation ON)
+else ()
+  message(STATUS "ParaView's Qt components not found: no label picker widget, no Help (.qch)")
+endif ()
 paraview_add_plugin(MultiMaterialMeshing
   REQUIRED_ON_SERVER
   VERSION "${PROJECT_VERSION}"
-  XML_DOCUMENTATION OFF
+  XML_DOCUMENTATION ${documentation}
+  UI_INTERFACES ${interfaces}
+  SOURCES ${sources}
   MODULES MultiMaterialMeshing::Filters
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML ${xmls})

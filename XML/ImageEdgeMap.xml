@@ -38,7 +38,7 @@
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>The intensity array (point data).</Documentation>
+        <Documentation>The intensity array to process: a one-component point array of the input image (a T1w MR, a CT in HU).</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="DiffusionFactor" command="SetDiffusionFactor"
                             number_of_elements="1" default_values="0.2">

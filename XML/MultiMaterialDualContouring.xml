@@ -81,9 +81,11 @@
       <DoubleVectorProperty name="Labels" command="SetLabel"
                             set_number_command="SetNumberOfLabels"
                             number_of_elements="0" number_of_elements_per_command="1"
-                            repeatable="1" use_index="1">
-        <Documentation>The labels to extract. Leave empty (the default) to extract every
-        label except the background. Labels not in a non-empty list are treated as
+                            repeatable="1" use_index="1" panel_widget="mm_label_picker">
+        <Documentation>The labels to extract, picked from the list of the input's labels
+        (value, name and colour from the label names, voxel count; a search box filters by
+        name or value; All / None; Refresh lists the labels again after the input changed).
+        Leave empty (the default) to extract every label except the background. Labels not in a non-empty list are treated as
         background, so their neighbours' surfaces still close. Labels that do not occur in
         the image give a warning.</Documentation>
         <Hints>
@@ -144,6 +146,12 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ContourMode" value="0"/>
         </Hints>
       </IntVectorProperty>
+      <StringVectorProperty name="LabelInventory" command="GetLabelInventory"
+                            information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>The input's labels for the label picker: one line per label, value,
+        voxel count, name and colour.</Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="LabelNamesFile" command="SetLabelNamesFile"
                             number_of_elements="1" default_values="" animateable="0">
         <FileListDomain name="files"/>

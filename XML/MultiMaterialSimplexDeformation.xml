@@ -134,18 +134,37 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="BackgroundLabel" command="SetBackgroundLabel"
                             number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <Documentation>The background label (default 0).</Documentation>
+        <Documentation>The background label (default 0): the value of the space around the structures in BoundaryLabels; it has no sub-mesh of its own.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
         <TimeStepsInformationHelper/>
-        <Documentation>The time steps: 0 .. Iterations.</Documentation>
+        <Documentation>The time steps the filter offers: 0, 1, ..., Iterations (time step k is the mesh after k iterations).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TimeRange" information_only="1">
         <TimeRangeInformationHelper/>
-        <Documentation>The time range: 0 to Iterations.</Documentation>
+        <Documentation>The time range the filter offers: from 0 (the input mesh) to Iterations.</Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Convergence" index="1"/>
+      <PropertyGroup label="Iterations">
+        <Property name="Iterations"/>
+        <Property name="Tolerance"/>
+        <Property name="CheckpointInterval"/>
+      </PropertyGroup>
+      <PropertyGroup label="Internal force">
+        <Property name="Alpha"/>
+        <Property name="Rigidity"/>
+        <Property name="ShapeMemory"/>
+        <Property name="Gamma"/>
+      </PropertyGroup>
+      <PropertyGroup label="Image force">
+        <Property name="Beta"/>
+        <Property name="SearchDistance"/>
+        <Property name="SearchSamples"/>
+        <Property name="EdgePolarity"/>
+        <Property name="CaptureRange"/>
+        <Property name="BackgroundLabel"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Multi-Material Meshing"/>
       </Hints>

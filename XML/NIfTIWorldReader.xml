@@ -24,7 +24,7 @@
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
                             animateable="0" panel_visibility="never">
         <FileListDomain name="files"/>
-        <Documentation>The .nii or .nii.gz file to read.</Documentation>
+        <Documentation>The .nii or .nii.gz file to read (NIfTI-1 or NIfTI-2; a .hdr/.img pair also works).</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="LabelNamesFile" command="SetLabelNamesFile"
                             number_of_elements="1" default_values="" animateable="0">

@@ -44,7 +44,7 @@
       <DoubleVectorProperty name="BackgroundLabel" command="SetBackgroundLabel"
                             number_of_elements="1" default_values="0"
                             panel_visibility="advanced">
-        <Documentation>The background label (default 0).</Documentation>
+        <Documentation>The background label (default 0): the value of the space around the structures in BoundaryLabels; it has no sub-mesh of its own.</Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Multi-Material Meshing"/>

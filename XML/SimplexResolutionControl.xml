@@ -60,12 +60,12 @@
       <IntVectorProperty name="MaximumPasses" command="SetMaximumPasses" number_of_elements="1"
                          default_values="10">
         <IntRangeDomain name="range" min="1" max="1000"/>
-        <Documentation>At most this many passes (default 10).</Documentation>
+        <Documentation>At most this many refinement or decimation passes (default 10); each pass changes every face that is out of range once.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="BackgroundLabel" command="SetBackgroundLabel"
                             number_of_elements="1" default_values="0"
                             panel_visibility="advanced">
-        <Documentation>The background label (default 0).</Documentation>
+        <Documentation>The background label (default 0): the value of the space around the structures in BoundaryLabels; it has no sub-mesh of its own.</Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Statistics" index="1"/>

@@ -68,6 +68,7 @@
       </IdTypeVectorProperty>
       <IntVectorProperty name="EdgeIndices" command="SetEdgeIndices" number_of_elements="2"
                          default_values="-1 -1">
+        <IntRangeDomain name="range" min="-1 -1"/>
         <Documentation>TO2 only: the two edges of the cell to cut, edge i joining the cell's
         points i and i+1; -1 -1 (default) picks the cut that halves the cell most evenly
         (equal numbers of vertices, then the shortest cut).</Documentation>
@@ -79,7 +80,7 @@
       <DoubleVectorProperty name="BackgroundLabel" command="SetBackgroundLabel"
                             number_of_elements="1" default_values="0"
                             panel_visibility="advanced">
-        <Documentation>The background label (default 0).</Documentation>
+        <Documentation>The background label (default 0): the value of the space around the structures in BoundaryLabels; it has no sub-mesh of its own.</Documentation>
       </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Multi-Material Meshing"/>

@@ -51,3 +51,20 @@ set_tests_properties(Filters.TestRealData PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT
 mm_add_vtk_test(TestNIfTIWorldReader "${PROJECT_SOURCE_DIR}/Testing/Data" "${MM_SHARED_DATA_DIR}")
 mm_add_vtk_test(TestSurfaceSmoothingFilter "${PROJECT_SOURCE_DIR}/Testing/Data")
 target_link_libraries(TestSurfaceSmoothingFilter PRIVATE VTK::FiltersCore VTK::FiltersGeneral)
+
+# The Qt label picker on a builtin ParaView session (no render view, so Qt's offscreen platform
+# is enough).
+if (TARGET ParaView::pqApplicationComponents AND TARGET MultiMaterialMeshing)
+  add_executable(TestLabelPicker TestLabelPicker.cxx
+    "${PROJECT_SOURCE_DIR}/Plugin/pqLabelPickerWidget.cxx"
+    "${PROJECT_SOURCE_DIR}/Plugin/pqLabelPickerWidget.h" "${core_dir}/mmLabelTable.cxx")
+  set_target_properties(TestLabelPicker PROPERTIES AUTOMOC ON)
+  target_include_directories(TestLabelPicker PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}"
+    "${PROJECT_SOURCE_DIR}/Plugin")
+  target_link_libraries(TestLabelPicker PRIVATE ParaView::pqApplicationComponents
+    ParaView::pqComponents ParaView::pqCore ParaView::RemotingServerManager VTK::CommonCore)
+  add_test(NAME GUI.TestLabelPicker
+    COMMAND TestLabelPicker "$<TARGET_FILE:MultiMaterialMeshing>" "${PROJECT_SOURCE_DIR}/Testing/Data")
+  set_tests_properties(GUI.TestLabelPicker PROPERTIES TIMEOUT 120
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif ()

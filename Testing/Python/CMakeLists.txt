@@ -16,6 +16,14 @@ add_test(NAME Python.TestSimplexPvpython
   COMMAND ParaView::pvpython --force-offscreen-rendering "${here}/TestSimplexPvpython.py" "${plugin_file}" "${data_dir}")
 set_tests_properties(Python.TestSimplexPvpython PROPERTIES TIMEOUT 300)
 
+# Every proxy and property documented (and, with the Qt parts, present in the built Help).
+set(help_dir)
+if (TARGET ParaView::pqComponents)
+  set(help_dir "${CMAKE_BINARY_DIR}/Plugin/paraview_help")
+endif ()
+add_test(NAME Python.TestXMLDocumentation
+  COMMAND ParaView::pvpython "${here}/TestXMLDocumentation.py" "${PROJECT_SOURCE_DIR}/XML" ${help_dir})
+
 if (MM_XVFB)
   add_test(NAME Xvfb.Start COMMAND "${here}/xvfb_ctl.sh" start ${xvfb_display} "${xvfb_pid}")
   add_test(NAME Xvfb.Stop COMMAND "${here}/xvfb_ctl.sh" stop ${xvfb_display} "${xvfb_pid}")

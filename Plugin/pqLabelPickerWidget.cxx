@@ -1,0 +1,310 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "pqLabelPickerWidget.h"
+
+#include "pqCoreUtilities.h"
+
+#include <vtkCommand.h>
+#include <vtkSMProperty.h>
+#include <vtkSMPropertyHelper.h>
+#include <vtkSMProxy.h>
+
+#include <QColor>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QIcon>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPixmap>
+#include <QPushButton>
+#include <QSet>
+#include <QShowEvent>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+namespace
+{
+enum Column
+{
+  ValueColumn = 0,
+  NameColumn = 1,
+  VoxelsColumn = 2
+};
+
+QIcon Swatch(double r, double g, double b)
+{
+  QPixmap pm(14, 14);
+  pm.fill(QColor::fromRgbF(qBound(0.0, r, 1.0), qBound(0.0, g, 1.0), qBound(0.0, b, 1.0)));
+  return QIcon(pm);
+}
+
+// Sorts the value and voxel columns numerically.
+class Item : public QTreeWidgetItem
+{
+public:
+  using QTreeWidgetItem::QTreeWidgetItem;
+  bool operator<(const QTreeWidgetItem& other) const override
+  {
+    const int c = this->treeWidget() ? this->treeWidget()->sortColumn() : 0;
+    if (c == NameColumn)
+    {
+      return this->text(c) < other.text(c);
+    }
+    return this->data(c, Qt::UserRole).toDouble() < other.data(c, Qt::UserRole).toDouble();
+  }
+};
+}
+
+pqLabelPickerWidget::pqLabelPickerWidget(
+  vtkSMProxy* proxy, vtkSMProperty* property, QWidget* parent)
+  : Superclass(proxy, parent)
+{
+  this->setProperty(property);
+  this->setShowLabel(true);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  this->Search = new QLineEdit(this);
+  this->Search->setObjectName("Search");
+  this->Search->setPlaceholderText("Search name or value");
+  this->Search->setClearButtonEnabled(true);
+  auto* all = new QPushButton("All", this);
+  all->setObjectName("SelectAll");
+  all->setToolTip("Check every listed label (those the search shows)");
+  auto* none = new QPushButton("None", this);
+  none->setObjectName("SelectNone");
+  none->setToolTip("Uncheck every label (an empty list extracts every label)");
+  auto* refresh = new QPushButton("Refresh", this);
+  refresh->setObjectName("Refresh");
+  refresh->setToolTip("List the labels of the input again (after the input changed)");
+  layout->addWidget(this->Search);
+  auto* row = new QHBoxLayout();
+  row->addWidget(all);
+  row->addWidget(none);
+  row->addWidget(refresh);
+  row->addStretch(1);
+  layout->addLayout(row);
+  this->Tree = new QTreeWidget(this);
+  this->Tree->setObjectName("LabelTree");
+  this->Tree->setRootIsDecorated(false);
+  this->Tree->setUniformRowHeights(true);
+  this->Tree->setHeaderLabels({ "Value", "Name", "Voxels" });
+  this->Tree->header()->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
+  this->Tree->header()->setStretchLastSection(false);
+  this->Tree->setSortingEnabled(true);
+  this->Tree->sortByColumn(ValueColumn, Qt::AscendingOrder);
+  this->Tree->setMinimumHeight(160);
+  layout->addWidget(this->Tree);
+  this->Summary = new QLabel(this);
+  this->Summary->setObjectName("Summary");
+  this->Summary->setWordWrap(true);
+  layout->addWidget(this->Summary);
+
+  QObject::connect(this->Search, &QLineEdit::textChanged, this, &pqLabelPickerWidget::filter);
+  QObject::connect(all, &QPushButton::clicked, this, &pqLabelPickerWidget::selectAll);
+  QObject::connect(none, &QPushButton::clicked, this, &pqLabelPickerWidget::selectNone);
+  QObject::connect(refresh, &QPushButton::clicked, this, &pqLabelPickerWidget::refresh);
+  QObject::connect(this->Tree, &QTreeWidget::itemChanged, this, &pqLabelPickerWidget::itemChanged);
+
+  this->refresh();
+  this->addPropertyLink(this, "labels", SIGNAL(labelsChanged()), property);
+  // After every update of the filter (its input, or the label names file, may have changed).
+  if (proxy)
+  {
+    pqCoreUtilities::connect(proxy, vtkCommand::UpdateDataEvent, this, SLOT(refresh()));
+  }
+}
+
+pqLabelPickerWidget::~pqLabelPickerWidget() = default;
+
+QList<QVariant> pqLabelPickerWidget::labels() const
+{
+  QList<QVariant> out;
+  for (int i = 0; i < this->Tree->topLevelItemCount(); ++i)
+  {
+    const QTreeWidgetItem* it = this->Tree->topLevelItem(i);
+    if (it->checkState(ValueColumn) == Qt::Checked)
+    {
+      out.push_back(it->data(ValueColumn, Qt::UserRole).toDouble());
+    }
+  }
+  return out;
+}
+
+void pqLabelPickerWidget::setLabels(const QList<QVariant>& values)
+{
+  QSet<double> wanted;
+  for (const QVariant& v : values)
+  {
+    wanted.insert(v.toDouble());
+  }
+  this->Updating = true;
+  this->Tree->setSortingEnabled(false);
+  QSet<double> listed;
+  for (int i = 0; i < this->Tree->topLevelItemCount(); ++i)
+  {
+    QTreeWidgetItem* it = this->Tree->topLevelItem(i);
+    const double v = it->data(ValueColumn, Qt::UserRole).toDouble();
+    listed.insert(v);
+    it->setCheckState(ValueColumn, wanted.contains(v) ? Qt::Checked : Qt::Unchecked);
+  }
+  // Values the input does not have (yet): keep them, visibly.
+  for (double v : wanted)
+  {
+    if (!listed.contains(v))
+    {
+      auto* it = new Item(this->Tree);
+      it->setText(ValueColumn, QString::number(v));
+      it->setData(ValueColumn, Qt::UserRole, v);
+      it->setText(NameColumn, "(not in the input)");
+      it->setText(VoxelsColumn, "0");
+      it->setData(VoxelsColumn, Qt::UserRole, 0.0);
+      it->setFlags(it->flags() | Qt::ItemIsUserCheckable);
+      it->setCheckState(ValueColumn, Qt::Checked);
+    }
+  }
+  this->Tree->setSortingEnabled(true);
+  this->Updating = false;
+  this->updateSummary();
+}
+
+QString pqLabelPickerWidget::listing() const
+{
+  QStringList lines;
+  for (int i = 0; i < this->Tree->topLevelItemCount(); ++i)
+  {
+    const QTreeWidgetItem* it = this->Tree->topLevelItem(i);
+    lines << QString("%1|%2|%3|%4")
+               .arg(it->text(ValueColumn), it->text(NameColumn), it->text(VoxelsColumn))
+               .arg(it->checkState(ValueColumn) == Qt::Checked ? 1 : 0);
+  }
+  return lines.join("\n");
+}
+
+void pqLabelPickerWidget::refresh()
+{
+  vtkSMProxy* proxy = this->proxy();
+  vtkSMProperty* info = proxy ? proxy->GetProperty("LabelInventory") : nullptr;
+  const QList<QVariant> checked = this->labels();
+  this->Updating = true;
+  this->Tree->setSortingEnabled(false);
+  this->Tree->clear();
+  if (info)
+  {
+    proxy->UpdatePropertyInformation(info);
+    const char* text = vtkSMPropertyHelper(info).GetAsString();
+    const QStringList lines = QString(text ? text : "").split('\n', Qt::SkipEmptyParts);
+    for (const QString& line : lines)
+    {
+      const QStringList f = line.split('\t');
+      if (f.size() < 4)
+      {
+        continue;
+      }
+      const QStringList rgb = f[3].split(' ', Qt::SkipEmptyParts);
+      auto* it = new Item(this->Tree);
+      it->setText(ValueColumn, f[0]);
+      it->setData(ValueColumn, Qt::UserRole, f[0].toDouble());
+      it->setText(NameColumn, f[2]);
+      it->setText(VoxelsColumn, f[1]);
+      it->setData(VoxelsColumn, Qt::UserRole, f[1].toDouble());
+      it->setTextAlignment(VoxelsColumn, Qt::AlignRight | Qt::AlignVCenter);
+      if (rgb.size() == 3)
+      {
+        it->setIcon(NameColumn, Swatch(rgb[0].toDouble(), rgb[1].toDouble(), rgb[2].toDouble()));
+      }
+      it->setFlags(it->flags() | Qt::ItemIsUserCheckable);
+      it->setCheckState(ValueColumn, Qt::Unchecked);
+    }
+  }
+  this->Tree->setSortingEnabled(true);
+  this->Updating = false;
+  this->setLabels(checked);
+  for (int c = 0; c < 3; ++c)
+  {
+    if (c != NameColumn)
+    {
+      this->Tree->resizeColumnToContents(c);
+    }
+  }
+  this->filter(this->Search->text());
+}
+
+void pqLabelPickerWidget::selectAll()
+{
+  this->Updating = true;
+  for (int i = 0; i < this->Tree->topLevelItemCount(); ++i)
+  {
+    QTreeWidgetItem* it = this->Tree->topLevelItem(i);
+    if (!it->isHidden())
+    {
+      it->setCheckState(ValueColumn, Qt::Checked);
+    }
+  }
+  this->Updating = false;
+  this->updateSummary();
+  Q_EMIT this->labelsChanged();
+}
+
+void pqLabelPickerWidget::selectNone()
+{
+  this->Updating = true;
+  for (int i = 0; i < this->Tree->topLevelItemCount(); ++i)
+  {
+    this->Tree->topLevelItem(i)->setCheckState(ValueColumn, Qt::Unchecked);
+  }
+  this->Updating = false;
+  this->updateSummary();
+  Q_EMIT this->labelsChanged();
+}
+
+void pqLabelPickerWidget::showEvent(QShowEvent* event)
+{
+  // The input may have been computed since the widget was built.
+  if (this->Tree->topLevelItemCount() == 0)
+  {
+    this->refresh();
+  }
+  this->Superclass::showEvent(event);
+}
+
+void pqLabelPickerWidget::filter(const QString& text)
+{
+  const QString t = text.trimmed();
+  for (int i = 0; i < this->Tree->topLevelItemCount(); ++i)
+  {
+    QTreeWidgetItem* it = this->Tree->topLevelItem(i);
+    const bool match = t.isEmpty() || it->text(NameColumn).contains(t, Qt::CaseInsensitive) ||
+      it->text(ValueColumn) == t;
+    it->setHidden(!match);
+  }
+}
+
+void pqLabelPickerWidget::itemChanged(QTreeWidgetItem*, int column)
+{
+  if (this->Updating || column != ValueColumn)
+  {
+    return;
+  }
+  this->updateSummary();
+  Q_EMIT this->labelsChanged();
+}
+
+void pqLabelPickerWidget::updateSummary()
+{
+  const int n = this->Tree->topLevelItemCount();
+  const int k = this->labels().size();
+  if (n == 0)
+  {
+    this->Summary->setText("No labels listed: apply the input first, then press Refresh.");
+  }
+  else if (k == 0)
+  {
+    this->Summary->setText(QString("%1 labels in the input; none checked: every label is "
+                                   "extracted.")
+                             .arg(n));
+  }
+  else
+  {
+    this->Summary->setText(QString("%1 of %2 labels checked.").arg(k).arg(n));
+  }
+}

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class pqLabelPickerWidget
+ * @brief property widget for a "Labels" list: the labels of the input with name, colour swatch
+ * and voxel count, check boxes, select all / none and a search box.
+ *
+ * Used through `panel_widget="mm_label_picker"` on a repeatable double property. The list of
+ * labels comes from the proxy's information property `LabelInventory` (one line per label:
+ * "value<TAB>voxels<TAB>name<TAB>r g b"), pulled when the widget is built, shown, or its
+ * Refresh button is pressed. Checked values become the property's elements; none checked is an
+ * empty list, which the filters read as "every label". Values in the property that the input
+ * does not have stay listed (count 0) so that nothing is lost silently.
+ *
+ * The Qt property `listing` ("value|name|voxels|checked" per line, in display order) lets GUI
+ * tests check what is shown.
+ */
+#ifndef pqLabelPickerWidget_h
+#define pqLabelPickerWidget_h
+
+#include "pqPropertyWidget.h"
+
+#include <QList>
+#include <QString>
+#include <QVariant>
+
+class QLabel;
+class QLineEdit;
+class QTreeWidget;
+class QTreeWidgetItem;
+
+class pqLabelPickerWidget : public pqPropertyWidget
+{
+  Q_OBJECT
+  Q_PROPERTY(QList<QVariant> labels READ labels WRITE setLabels NOTIFY labelsChanged)
+  Q_PROPERTY(QString listing READ listing)
+  typedef pqPropertyWidget Superclass;
+
+public:
+  pqLabelPickerWidget(vtkSMProxy* proxy, vtkSMProperty* property, QWidget* parent = nullptr);
+  ~pqLabelPickerWidget() override;
+
+  /// The checked label values.
+  QList<QVariant> labels() const;
+  void setLabels(const QList<QVariant>& values);
+  /// What is listed: "value|name|voxels|checked" lines.
+  QString listing() const;
+
+Q_SIGNALS:
+  void labelsChanged();
+
+public Q_SLOTS:
+  /// Pull the input's labels again.
+  void refresh();
+  void selectAll();
+  void selectNone();
+
+protected:
+  void showEvent(QShowEvent* event) override;
+
+private Q_SLOTS:
+  void filter(const QString& text);
+  void itemChanged(QTreeWidgetItem* item, int column);
+
+private:
+  void updateSummary();
+
+  QTreeWidget* Tree;
+  QLineEdit* Search;
+  QLabel* Summary;
+  bool Updating = false;
+};
+
+#endif

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The Qt label picker on a real ParaView session (builtin server, the plugin loaded): it lists
+// the 32 CIT168 labels of the bundled crop with the names and colours of the label names file
+// and the voxel counts of the atlas description (cit168_labels.tsv), the search box filters,
+// All / None check what is shown, Apply writes the checked values into the Labels property and
+// the contouring then extracts exactly those labels; values the input lacks stay listed.
+// Arguments: <plugin .so> <Testing/Data>.
+#include "pqLabelPickerWidget.h"
+
+#include "mmLabelTable.h"
+#include "mmTestMacros.h"
+
+#include <pqObjectBuilder.h>
+#include <pqPVApplicationCore.h>
+#include <pqPipelineSource.h>
+#include <pqServer.h>
+#include <pqServerResource.h>
+#include <vtkDataArray.h>
+#include <vtkPVArrayInformation.h>
+#include <vtkPVDataInformation.h>
+#include <vtkPVDataSetAttributesInformation.h>
+#include <vtkSMPluginManager.h>
+#include <vtkSMPropertyHelper.h>
+#include <vtkSMProxyManager.h>
+#include <vtkSMSourceProxy.h>
+
+#include <QApplication>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QStringList>
+#include <QTreeWidget>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+int main(int argc, char* argv[])
+{
+  if (argc < 3)
+  {
+    std::printf("usage: TestLabelPicker <plugin> <Testing/Data>\n");
+    return 2;
+  }
+  const std::string plugin = argv[1], data = argv[2];
+  QApplication app(argc, argv);
+  int coreArgc = 1;
+  char* coreArgv[] = { argv[0], nullptr }; // ParaView's own options: none
+  pqPVApplicationCore core(coreArgc, coreArgv);
+  pqObjectBuilder* builder = core.getObjectBuilder();
+  pqServer* server = builder->createServer(pqServerResource("builtin:"));
+  EXPECT(server, "no builtin server");
+  if (!vtkSMProxyManager::GetProxyManager()->GetPluginManager()->LoadLocalPlugin(plugin.c_str()))
+  {
+    std::printf("cannot load %s\n", plugin.c_str());
+    return 1;
+  }
+  pqPipelineSource* reader = builder->createReader("sources", "XMLImageDataReader",
+    QStringList(QString::fromStdString(data + "/cit168_labels.vti")), server);
+  vtkSMSourceProxy::SafeDownCast(reader->getProxy())->UpdatePipeline();
+  pqPipelineSource* dc = builder->createFilter("filters", "MultiMaterialDualContouring", reader);
+  vtkSMProxy* proxy = dc->getProxy();
+  vtkSMPropertyHelper(proxy, "LabelNamesFile").Set((data + "/cit168_labels_colors.tsv").c_str());
+  proxy->UpdateVTKObjects();
+
+  pqLabelPickerWidget widget(proxy, proxy->GetProperty("Labels"));
+  auto* tree = widget.findChild<QTreeWidget*>("LabelTree");
+  auto* search = widget.findChild<QLineEdit*>("Search");
+  EXPECT(tree && search, "widget parts");
+  if (!tree || !search)
+    return 1;
+
+  // Expected: names from the colour TSV, voxel counts from the atlas description (the crop
+  // holds every labelled voxel).
+  std::map<int, std::pair<std::string, long long>> expected;
+  {
+    std::vector<mm::LabelEntry> names;
+    mm::ReadLabelTable(data + "/cit168_labels_colors.tsv", names);
+    std::ifstream in(data + "/cit168_labels.tsv");
+    std::string line;
+    std::getline(in, line); // header
+    while (std::getline(in, line))
+    {
+      std::istringstream f(line);
+      std::string value, name, count;
+      std::getline(f, value, '\t');
+      std::getline(f, name, '\t');
+      std::getline(f, count, '\t');
+      expected[std::stoi(value)] = { name, std::stoll(count) };
+    }
+    for (const auto& e : names)
+      EXPECT(expected.count(static_cast<int>(e.Value)) && expected[e.Value].first == e.Name,
+        "names of the two files differ at %lld", (long long)e.Value);
+  }
+  const QStringList lines = widget.listing().split('\n', Qt::SkipEmptyParts);
+  EXPECT(lines.size() == 32, "%d labels listed", int(lines.size()));
+  int right = 0;
+  for (const QString& l : lines)
+  {
+    const QStringList f = l.split('|');
+    const int v = f[0].toInt();
+    if (f.size() == 4 && expected.count(v) && f[1].toStdString() == expected[v].first &&
+      f[2].toLongLong() == expected[v].second && f[3] == "0")
+      ++right;
+    else
+      std::printf("wrong row: %s\n", l.toStdString().c_str());
+  }
+  EXPECT(right == 32, "%d rows right", right);
+  EXPECT(!tree->topLevelItem(0)->icon(1).isNull(), "colour swatch");
+
+  // Search, then All: only the two subthalamic nuclei.
+  search->setText("subthalamic");
+  int shown = 0;
+  for (int i = 0; i < tree->topLevelItemCount(); ++i)
+    shown += tree->topLevelItem(i)->isHidden() ? 0 : 1;
+  EXPECT(shown == 2, "%d rows match 'subthalamic'", shown);
+  widget.findChild<QPushButton*>("SelectAll")->click();
+  QList<QVariant> picked = widget.labels();
+  EXPECT(picked.size() == 2 && picked[0].toDouble() == 31 && picked[1].toDouble() == 32,
+    "picked %d labels", int(picked.size()));
+  widget.apply();
+  vtkSMPropertyHelper labels(proxy, "Labels");
+  EXPECT(
+    labels.GetNumberOfElements() == 2 && labels.GetAsDouble(0) == 31 && labels.GetAsDouble(1) == 32,
+    "Labels property has %u elements", labels.GetNumberOfElements());
+  proxy->UpdateVTKObjects();
+  vtkSMSourceProxy::SafeDownCast(proxy)->UpdatePipeline();
+  vtkPVArrayInformation* range = dc->getProxy() ? vtkSMSourceProxy::SafeDownCast(proxy)
+                                                    ->GetDataInformation()
+                                                    ->GetCellDataInformation()
+                                                    ->GetArrayInformation("BoundaryLabels")
+                                                : nullptr;
+  EXPECT(range && range->GetComponentRange(0)[0] >= 31 && range->GetComponentRange(0)[1] <= 32,
+    "contouring extracted other labels than 31 and 32");
+
+  // The search cleared shows everything again, the two checked; None clears the list.
+  search->clear();
+  shown = 0;
+  for (int i = 0; i < tree->topLevelItemCount(); ++i)
+    shown += tree->topLevelItem(i)->isHidden() ? 0 : 1;
+  EXPECT(shown == 32, "%d rows after clearing the search", shown);
+  int checked = 0;
+  for (const QString& l : widget.listing().split('\n'))
+    checked += l.endsWith("|1") ? 1 : 0;
+  EXPECT(checked == 2, "%d checked after clearing the search", checked);
+  widget.findChild<QPushButton*>("SelectNone")->click();
+  EXPECT(widget.labels().isEmpty(), "None leaves labels checked");
+  // A value the input does not have stays listed, checked.
+  widget.setLabels({ 31.0, 99.0 });
+  EXPECT(widget.listing().contains("99|(not in the input)|0|1"), "value 99 not kept");
+  EXPECT(widget.labels().size() == 2, "two labels after setLabels");
+
+  if (mmtest::Failures())
+  {
+    std::printf("%d failure(s)\n", mmtest::Failures());
+    return 1;
+  }
+  std::printf("label picker: 32 labels listed with names and counts; search, All, None and "
+              "Apply work\n");
+  return 0;
+}
