@@ -36,6 +36,15 @@ int vtkImageEdgeMap::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->Initialize();
   vtkDataArray* values = this->GetInputArrayToProcess(0, inputVector);
+  vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
+  const char* requested = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
+    ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  if (!values && input && (!requested || !*requested))
+  {
+    // Nothing chosen (a proxy created before its input was computed): the point scalars.
+    values = input->GetPointData()->GetScalars();
+  }
   if (!input || !values || input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro(<< "The input image has no point array to process. Give it an image with "

@@ -213,7 +213,11 @@ int vtkNIfTIWorldReader::RequestInformation(
   {
     type = VTK_FLOAT;
   }
-  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, type, comps);
+  // With the array's name, so that array domains downstream see it before the first update.
+  const vtkIdType points =
+    vtkIdType(ext[1] - ext[0] + 1) * (ext[3] - ext[2] + 1) * (ext[5] - ext[4] + 1);
+  vtkDataObject::SetActiveAttributeInfo(outInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+    vtkDataSetAttributes::SCALARS, this->ArrayName.c_str(), type, comps, points);
   return 1;
 }
 
@@ -235,6 +239,7 @@ int vtkNIfTIWorldReader::RequestData(
                   << "' failed (truncated or corrupt file?).");
     return 0;
   }
+  this->UpdateProgress(0.95); // read (the inner reader's events cover the reading itself)
   if (this->CheckAbort())
   {
     return 1;

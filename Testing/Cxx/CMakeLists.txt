@@ -49,6 +49,7 @@ mm_add_vtk_test(TestRealData "${MM_SHARED_DATA_DIR}")
 target_link_libraries(TestRealData PRIVATE VTK::IOPLY VTK::FiltersCore)
 set_tests_properties(Filters.TestRealData PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 mm_add_vtk_test(TestNIfTIWorldReader "${PROJECT_SOURCE_DIR}/Testing/Data" "${MM_SHARED_DATA_DIR}")
+mm_add_vtk_test(TestProgressAbort "${PROJECT_SOURCE_DIR}/Testing/Data")
 mm_add_vtk_test(TestSurfaceSmoothingFilter "${PROJECT_SOURCE_DIR}/Testing/Data")
 target_link_libraries(TestSurfaceSmoothingFilter PRIVATE VTK::FiltersCore VTK::FiltersGeneral)
 

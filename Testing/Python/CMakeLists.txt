@@ -37,6 +37,21 @@ if (MM_XVFB)
   set_tests_properties(Python.RunSample PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
     ENVIRONMENT "DISPLAY=:${xvfb_display}" TIMEOUT 300)
 
+  # The examples: the whole pipeline (pictures under Xvfb), then its outputs and the state.
+  set(examples_out "${CMAKE_BINARY_DIR}/examples-output")
+  add_test(NAME Examples.AtlasToDeformation
+    COMMAND ParaView::pvpython --force-offscreen-rendering
+            "${PROJECT_SOURCE_DIR}/Examples/atlas_to_deformation.py" "${plugin_file}" "${data_dir}"
+            "${examples_out}" --iterations 10)
+  set_tests_properties(Examples.AtlasToDeformation PROPERTIES FIXTURES_REQUIRED xvfb
+    FIXTURES_SETUP examples RESOURCE_LOCK xvfb ENVIRONMENT "DISPLAY=:${xvfb_display}" TIMEOUT 300)
+  add_test(NAME Examples.Check
+    COMMAND ParaView::pvpython --force-offscreen-rendering "${here}/TestExamples.py"
+            "${plugin_file}" "${data_dir}" "${examples_out}" 10
+            "${PROJECT_SOURCE_DIR}/Examples/atlas_pipeline.pvsm")
+  set_tests_properties(Examples.Check PROPERTIES FIXTURES_REQUIRED "examples;xvfb"
+    RESOURCE_LOCK xvfb ENVIRONMENT "DISPLAY=:${xvfb_display}" TIMEOUT 300)
+
   if (MM_PARAVIEW)
     add_test(NAME GUI.TestGUI COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUI.py")
     set_tests_properties(GUI.TestGUI PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb TIMEOUT 180

@@ -1,11 +1,12 @@
 """The main job on the bundled sample (README command a).
 
-Contours the CIT168 deep-brain nuclei (32 labels, including the subthalamic nucleus and the globus
-pallidus interna/externa), checks every structure, and writes:
+Reads the CIT168 deep-brain nuclei (32 labels, including the subthalamic nucleus and the globus
+pallidus interna/externa) with the NIfTI World Reader at their world position, with their names
+and colours, contours them, checks every structure, and writes:
   <out>/cit168_surfaces.vtp    the multi-material mesh (BoundaryLabels, NodeTypes)
   <out>/cit168_structures.vtm  one closed outward surface per structure (blocks named by label)
   <out>/cit168_check.csv       the Material Mesh Check table
-  <out>/cit168.png             a screenshot (needs an X server, e.g. Xvfb)
+  <out>/cit168.png             a screenshot in the atlas colours (needs an X server, e.g. Xvfb)
 Usage: pvpython RunSample.py <plugin .so> <Testing/Data> <output dir> [--no-screenshot]
 """
 import csv
@@ -15,35 +16,32 @@ import sys
 from paraview.simple import *
 from paraview import servermanager as sm
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, here)
+sys.path.insert(0, os.path.join(here, "..", "..", "Examples"))
 from mmtesting import table_rows, bad_labels
+from mmcolors import ApplyLabelColors
 
 plugin, data, out = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(out, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
-names = {}
-with open(os.path.join(data, "cit168_labels.tsv")) as f:
-    for row in csv.reader(f, delimiter="\t"):
-        if row and row[0].isdigit():
-            names[int(row[0])] = row[1]
-
-labels = XMLImageDataReader(FileName=[os.path.join(data, "cit168_labels.vti")])
+labels = NIfTIWorldReader(FileName=os.path.join(data, "cit168_labels.nii.gz"),
+                          LabelNamesFile=os.path.join(data, "cit168_labels_colors.tsv"))
 dc = MultiMaterialDualContouring(Input=labels)
-dc.LabelArray = ["POINTS", "labels"]
 SaveData(os.path.join(out, "cit168_surfaces.vtp"), proxy=dc)
 SaveData(os.path.join(out, "cit168_structures.vtm"), proxy=ExtractMaterialSurfaces(Input=dc))
 rows = table_rows(sm.Fetch(MaterialMeshCheck(Input=dc)))
 with open(os.path.join(out, "cit168_check.csv"), "w", newline="") as f:
     w = csv.writer(f)
-    keys = [k for k in rows[0] if k != "Name"]
-    w.writerow(["Label", "Name"] + keys[1:])
+    keys = list(rows[0])
+    w.writerow(keys)
     for r in rows:
-        w.writerow([int(r["Label"]), names.get(int(r["Label"]), "")] + [r[k] for k in keys[1:]])
+        w.writerow([int(r["Label"]) if k == "Label" else r[k] for k in keys])
 info = dc.GetDataInformation()
 print("%d structures, %d triangles, %d points" % (len(rows), info.GetNumberOfCells(), info.GetNumberOfPoints()))
 print("%-4s %-36s %8s %8s %6s %6s %9s" % ("", "structure", "tris", "volume", "holes", "nonman", "oriented"))
 for r in rows:
-    print("%-4d %-36s %8d %8.1f %6d %6d %9s" % (r["Label"], names.get(int(r["Label"]), ""), r["Triangles"],
+    print("%-4d %-36s %8d %8.1f %6d %6d %9s" % (r["Label"], r["Name"], r["Triangles"],
           r["Volume"], r["BoundaryEdges"], r["NonManifoldEdges"] + r["NonManifoldVertices"], "yes" if r["Oriented"] == 1 else "NO"))
 
 if "--no-screenshot" not in sys.argv:
@@ -54,12 +52,9 @@ if "--no-screenshot" not in sys.argv:
     view.OrientationAxesVisibility = 0
     d = Show(dc, view)
     d.SetRepresentationType("Surface")
-    ColorBy(d, ("CELLS", "BoundaryLabels", "0"))
-    lut = GetColorTransferFunction("BoundaryLabels")
-    lut.ApplyPreset("Rainbow Uniform", True)
-    lut.RescaleTransferFunction(1.0, 32.0)
+    ApplyLabelColors(dc, d)
     d.SetScalarBarVisibility(view, False)
-    t1 = XMLImageDataReader(FileName=[os.path.join(data, "cit168_t1w.vti")])
+    t1 = NIfTIWorldReader(FileName=os.path.join(data, "cit168_t1w.nii.gz"), ArrayName="T1w")
     s = Show(t1, view)
     s.SetRepresentationType("Slice")
     s.Slice = 16

@@ -1,0 +1,82 @@
+"""Checks what Examples/atlas_to_deformation.py wrote, then opens Examples/atlas_pipeline.pvsm.
+
+Usage: pvpython TestExamples.py <plugin .so> <Testing/Data> <example output dir> <iterations> <state>
+
+- deform_0.vtp .. deform_<N>.vtp: N + 1 simplex meshes with the same points and cells, the
+  per-vertex BoundaryLabels and the label names; the shape changes from step to step;
+- convergence.csv: N rows, the mean displacement finite and smaller at the end than at the start;
+- frames/deform.<k>.png: N + 1 frames, the first and the last different; convergence.png;
+- the state loads with its data looked up in Testing/Data, and its deformation has time steps
+  0..30 and a non-empty mesh with label names at the last one.
+"""
+import csv
+import glob
+import math
+import os
+import sys
+
+from paraview.simple import *
+from paraview import servermanager as sm
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+plugin, data, out, n, state = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5]
+failures = []
+
+
+def check(cond, msg):
+    if not cond:
+        failures.append(msg)
+        print("FAIL", msg)
+
+
+meshes = []
+for k in range(n + 1):
+    r = vtkXMLPolyDataReader()
+    r.SetFileName(os.path.join(out, "deform_%d.vtp" % k))
+    r.Update()
+    meshes.append(r.GetOutput())
+counts = {(m.GetNumberOfPoints(), m.GetNumberOfCells()) for m in meshes}
+check(len(counts) == 1 and meshes[0].GetNumberOfPoints() > 1000, "meshes differ in size: %s" % counts)
+check(all(m.GetPointData().GetArray("BoundaryLabels") is not None for m in meshes), "BoundaryLabels missing")
+check(all(m.GetFieldData().GetAbstractArray("LabelNames") is not None for m in meshes), "LabelNames missing")
+moved = [float(abs(vtk_to_numpy(meshes[k].GetPoints().GetData()) - vtk_to_numpy(meshes[k - 1].GetPoints().GetData())).max())
+         for k in range(1, n + 1)]
+check(min(moved) > 0, "a step did not move the mesh: %s" % moved)
+check(len(glob.glob(os.path.join(out, "deform_*.vtp"))) == n + 1, "not %d mesh files" % (n + 1))
+
+with open(os.path.join(out, "convergence.csv")) as f:
+    rows = list(csv.DictReader(f))
+check(len(rows) == n, "%d convergence rows" % len(rows))
+mean = [float(r["MeanDisplacement"]) for r in rows]
+check(all(math.isfinite(x) for x in mean) and mean[-1] < mean[0], "mean displacement %s" % mean)
+
+frames = sorted(glob.glob(os.path.join(out, "frames", "deform.*.png")))
+check(len(frames) == n + 1, "%d frames" % len(frames))
+
+
+def pixels(path):
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())
+
+
+if len(frames) == n + 1:
+    check((pixels(frames[0]) != pixels(frames[-1])).any(), "first and last frames are equal")
+check(os.path.exists(os.path.join(out, "convergence.png")), "no convergence chart")
+
+LoadPlugin(plugin, remote=False, ns=globals())
+LoadState(state, data_directory=data)
+deform = FindSource("Deform")
+check(deform is not None, "no Deform in the state")
+if deform is not None:
+    deform.UpdatePipelineInformation()
+    check(list(deform.TimestepValues) == list(range(31)), "state time steps %s" % list(deform.TimestepValues))
+    deform.UpdatePipeline(30)
+    mesh = sm.Fetch(deform)
+    check(mesh.GetNumberOfCells() > 100, "state mesh has %d cells" % mesh.GetNumberOfCells())
+    check(mesh.GetFieldData().GetAbstractArray("LabelNames") is not None, "state mesh without names")
+print("examples: %d meshes, %d frames, state loaded; %d failure(s)" % (len(meshes), len(frames), len(failures)))
+sys.exit(1 if failures else 0)
