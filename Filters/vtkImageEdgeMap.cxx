@@ -40,10 +40,17 @@ int vtkImageEdgeMap::RequestData(
   const char* requested = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
     ? arrayInfo->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
-  if (!values && input && (!requested || !*requested))
+  if (!values && input && input->GetPointData()->GetScalars())
   {
-    // Nothing chosen (a proxy created before its input was computed): the point scalars.
+    // Nothing chosen (a proxy created before its input was computed), or a name the input
+    // lacks (a default computed against another source): the point scalars.
     values = input->GetPointData()->GetScalars();
+    if (requested && *requested)
+    {
+      vtkWarningMacro(<< "The input image has no point array named '" << requested
+                      << "'; using its point scalars '"
+                      << (values->GetName() ? values->GetName() : "") << "' instead.");
+    }
   }
   if (!input || !values || input->GetNumberOfPoints() == 0)
   {

@@ -56,6 +56,10 @@ if (MM_XVFB)
     add_test(NAME GUI.TestGUI COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUI.py")
     set_tests_properties(GUI.TestGUI PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb TIMEOUT 180
       ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/gui-screenshot.png")
+    add_test(NAME GUI.TestGUIAtlas COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUIAtlas.py")
+    set_tests_properties(GUI.TestGUIAtlas PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb TIMEOUT 180
+      PASS_REGULAR_EXPRESSION "GUI atlas: .* 0 failure"
+      ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/gui-atlas.png")
     add_test(NAME GUI.TestGUIDeformation COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUIDeformation.py")
     set_tests_properties(GUI.TestGUIDeformation PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
       TIMEOUT 180
