@@ -25,7 +25,10 @@
 #include <vtkTypeInt64Array.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <set>
+#include <sstream>
 
 vtkStandardNewMacro(vtkExtractMaterialSurfaces);
 
@@ -222,6 +225,55 @@ int vtkExtractMaterialSurfaces::RequestData(
     }
   }
   return 1;
+}
+
+const char* vtkExtractMaterialSurfaces::GetLabelInventory()
+{
+  this->Inventory.clear();
+  vtkPolyData* input = this->GetNumberOfInputConnections(0) > 0
+    ? vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0))
+    : nullptr;
+  if (!input)
+  {
+    return this->Inventory.c_str();
+  }
+  const bool simplex = mmvtk::IsSimplexMesh(input);
+  vtkDataArray* labels = simplex ? input->GetPointData()->GetArray("BoundaryLabels")
+                                 : input->GetCellData()->GetArray("BoundaryLabels");
+  if (!labels || labels->GetNumberOfComponents() != 2)
+  {
+    return this->Inventory.c_str();
+  }
+  const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
+  std::map<int64_t, int64_t> counts;
+  for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      const int64_t l = static_cast<int64_t>(labels->GetComponent(i, c));
+      if (l != bg)
+      {
+        ++counts[l];
+      }
+    }
+  }
+  const auto names = mmvtk::LabelNames(input);
+  const auto colors = mmvtk::LabelColors(input);
+  std::ostringstream out;
+  out << (simplex ? "#Vertices\n" : "#Triangles\n");
+  size_t index = 0;
+  for (const auto& kv : counts)
+  {
+    const auto n = names.find(kv.first);
+    const auto c = colors.find(kv.first);
+    const auto fallback = mmvtk::DefaultLabelColor(index++);
+    const std::array<double, 3> rgb = c != colors.end() ? c->second : fallback;
+    out << kv.first << "\t" << kv.second << "\t"
+        << (n != names.end() ? n->second : "Label " + std::to_string(kv.first)) << "\t" << rgb[0]
+        << " " << rgb[1] << " " << rgb[2] << "\n";
+  }
+  this->Inventory = out.str();
+  return this->Inventory.c_str();
 }
 
 void vtkExtractMaterialSurfaces::PrintSelf(ostream& os, vtkIndent indent)

@@ -23,6 +23,8 @@
 #include "mmLabelList.h"
 #include "vtkMultiBlockDataSetAlgorithm.h"
 
+#include <string>
+
 #include <vector>
 
 class MULTIMATERIALMESHINGFILTERS_EXPORT vtkExtractMaterialSurfaces
@@ -61,6 +63,15 @@ public:
   vtkGetMacro(BackgroundLabel, double);
   ///@}
 
+  /**
+   * The labels of the current input for the label picker, one line each:
+   * "value<TAB>count<TAB>name<TAB>r g b" after a first line "#Triangles" (a triangle mesh: the
+   * triangles of each label's surface) or "#Vertices" (a simplex mesh). Names and colours from
+   * the input's label arrays, else "Label <value>" and a default colour. Computed from the input
+   * already present; empty before it has been computed; this process's piece only.
+   */
+  const char* GetLabelInventory();
+
 protected:
   vtkExtractMaterialSurfaces();
   ~vtkExtractMaterialSurfaces() override;
@@ -68,6 +79,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   mmvtk::LabelList Labels;
+  std::string Inventory;
   double BackgroundLabel = 0;
 
 private:

@@ -193,8 +193,15 @@ void pqLabelPickerWidget::refresh()
     proxy->UpdatePropertyInformation(info);
     const char* text = vtkSMPropertyHelper(info).GetAsString();
     const QStringList lines = QString(text ? text : "").split('\n', Qt::SkipEmptyParts);
+    this->Tree->headerItem()->setText(VoxelsColumn, "Voxels");
     for (const QString& line : lines)
     {
+      if (line.startsWith('#'))
+      {
+        // What the count column counts (e.g. "#Triangles" for a mesh input).
+        this->Tree->headerItem()->setText(VoxelsColumn, line.mid(1).trimmed());
+        continue;
+      }
       const QStringList f = line.split('\t');
       if (f.size() < 4)
       {

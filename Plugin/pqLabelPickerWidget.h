@@ -6,7 +6,8 @@
  *
  * Used through `panel_widget="mm_label_picker"` on a repeatable double property. The list of
  * labels comes from the proxy's information property `LabelInventory` (one line per label:
- * "value<TAB>voxels<TAB>name<TAB>r g b"), pulled when the widget is built, shown, or its
+ * "value<TAB>count<TAB>name<TAB>r g b", after an optional "#<what is counted>" line; voxels by
+ * default), pulled when the widget is built, shown, or its
  * Refresh button is pressed. Checked values become the property's elements; none checked is an
  * empty list, which the filters read as "every label". Values in the property that the input
  * does not have stay listed (count 0) so that nothing is lost silently.

@@ -33,10 +33,18 @@
       <DoubleVectorProperty name="Labels" command="SetLabel"
                             set_number_command="SetNumberOfLabels"
                             number_of_elements="0" number_of_elements_per_command="1"
-                            repeatable="1" use_index="1">
-        <Documentation>The labels to extract, one block each. Leave empty (the default) for
-        every label present except the background.</Documentation>
+                            repeatable="1" use_index="1" panel_widget="mm_label_picker">
+        <Documentation>The labels to extract, one block each, picked from the list of the
+        input's labels (value, name and colour from the label names, the triangles or vertices
+        of each label; search box, All / None, Refresh). Leave empty (the default) for every
+        label present except the background.</Documentation>
       </DoubleVectorProperty>
+      <StringVectorProperty name="LabelInventory" command="GetLabelInventory"
+                            information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>The input's labels for the label picker: one line per label, value,
+        triangle (or vertex) count, name and colour.</Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="BackgroundLabel" command="SetBackgroundLabel"
                             number_of_elements="1" default_values="0">
         <Documentation>The background label (default 0); it gets no block.</Documentation>

@@ -15,6 +15,7 @@
 #include <pqPipelineSource.h>
 #include <pqServer.h>
 #include <pqServerResource.h>
+#include <vtkAlgorithm.h>
 #include <vtkDataArray.h>
 #include <vtkPVArrayInformation.h>
 #include <vtkPVDataInformation.h>
@@ -23,6 +24,7 @@
 #include <vtkSMPropertyHelper.h>
 #include <vtkSMProxyManager.h>
 #include <vtkSMSourceProxy.h>
+#include <vtkTable.h>
 
 #include <QApplication>
 #include <QLineEdit>
@@ -148,6 +150,40 @@ int main(int argc, char* argv[])
   widget.setLabels({ 31.0, 99.0 });
   EXPECT(widget.listing().contains("99|(not in the input)|0|1"), "value 99 not kept");
   EXPECT(widget.labels().size() == 2, "two labels after setLabels");
+
+  // Extract Material Surfaces: the same picker lists the labels of a mesh with triangle counts
+  // equal to Material Mesh Check's.
+  {
+    pqPipelineSource* all = builder->createFilter("filters", "MultiMaterialDualContouring", reader);
+    vtkSMPropertyHelper(all->getProxy(), "LabelNamesFile")
+      .Set((data + "/cit168_labels_itksnap.txt").c_str());
+    all->getProxy()->UpdateVTKObjects();
+    pqPipelineSource* extract = builder->createFilter("filters", "ExtractMaterialSurfaces", all);
+    pqPipelineSource* check = builder->createFilter("filters", "MaterialMeshCheck", all);
+    vtkSMSourceProxy::SafeDownCast(check->getProxy())->UpdatePipeline();
+    vtkSMSourceProxy::SafeDownCast(extract->getProxy())->UpdatePipeline();
+    auto* table = vtkTable::SafeDownCast(
+      vtkAlgorithm::SafeDownCast(check->getProxy()->GetClientSideObject())->GetOutputDataObject(0));
+    std::map<int, long long> triangles;
+    for (vtkIdType r = 0; table && r < table->GetNumberOfRows(); ++r)
+      triangles[table->GetValueByName(r, "Label").ToInt()] =
+        table->GetValueByName(r, "Triangles").ToLongLong();
+    vtkSMProxy* ep = extract->getProxy();
+    pqLabelPickerWidget picker(ep, ep->GetProperty("Labels"));
+    auto* t = picker.findChild<QTreeWidget*>("LabelTree");
+    const QStringList rows = picker.listing().split('\n', Qt::SkipEmptyParts);
+    int same = 0;
+    for (const QString& l : rows)
+    {
+      const QStringList f = l.split('|');
+      same += f.size() == 4 && triangles.count(f[0].toInt()) &&
+        triangles[f[0].toInt()] == f[2].toLongLong() &&
+        f[1].toStdString() == expected[f[0].toInt()].first;
+    }
+    EXPECT(rows.size() == 32 && same == 32, "Extract Material Surfaces picker: %d rows, %d right",
+      int(rows.size()), same);
+    EXPECT(t && t->headerItem()->text(2) == "Triangles", "count column header");
+  }
 
   if (mmtest::Failures())
   {
