@@ -6,6 +6,7 @@
 
 #include "vtkLabelTableIO.h"
 #include "vtkMaterialMeshInput.h"
+#include "vtkMaterialMeshMPI.h"
 #include "vtkSimplexMeshIO.h"
 
 #include <vtkCellArray.h>
@@ -47,6 +48,11 @@ int vtkExtractMaterialSurfaces::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
   output->Initialize();
+  // Distributed: the whole mesh on every rank (collective, before any early return); each
+  // block is then cut to this rank's share, so that a simplex mesh (not valid in pieces) works
+  // too and every rank has every block.
+  const mmvtk::DistributedMesh distributed(input);
+  input = distributed.Input(input);
   const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
   // Cells (triangles, or the faces of a simplex mesh) with their label pairs, as CSR.
   std::vector<int64_t> offsets, conn, pairs;
@@ -87,27 +93,13 @@ int vtkExtractMaterialSurfaces::RequestData(
   }
   const vtkIdType numTris = static_cast<vtkIdType>(pairs.size() / 2);
 
-  // The labels: chosen ones, or all present; gathered from every rank under MPI.
+  // The labels: chosen ones, or all present.
   std::set<int64_t> present;
   for (int64_t l : pairs)
   {
     if (l != bg)
     {
       present.insert(l);
-    }
-  }
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  if (controller && controller->GetNumberOfProcesses() > 1)
-  {
-    vtkNew<vtkTypeInt64Array> mine, all;
-    for (int64_t l : present)
-    {
-      mine->InsertNextValue(l);
-    }
-    controller->AllGatherV(mine, all);
-    for (vtkIdType i = 0; i < all->GetNumberOfValues(); ++i)
-    {
-      present.insert(all->GetValue(i));
     }
   }
   std::vector<int64_t> labels;
@@ -211,6 +203,7 @@ int vtkExtractMaterialSurfaces::RequestData(
     const auto fallback = mmvtk::DefaultLabelColor(b);
     colorField->InsertNextTuple(color != colors.end() ? color->second.data() : fallback.data());
     block->GetFieldData()->AddArray(colorField);
+    distributed.Share(block);
     output->SetBlock(static_cast<unsigned int>(b), block);
     const auto it = names.find(L);
     const std::string blockName =

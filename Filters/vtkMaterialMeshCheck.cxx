@@ -5,6 +5,7 @@
 
 #include "Core/mmMeshCheck.h"
 #include "vtkMaterialMeshInput.h"
+#include "vtkMaterialMeshMPI.h"
 #include "vtkSimplexMeshIO.h"
 
 #include <vtkFieldData.h>
@@ -25,70 +26,6 @@
 #include <array>
 
 vtkStandardNewMacro(vtkMaterialMeshCheck);
-
-namespace
-{
-// Under MPI: gather every rank's triangles to rank 0 and merge the points that pieces share
-// (the contouring computes them bit-identically on both sides of a seam). Returns false on
-// ranks other than 0, which then report no rows.
-bool GatherPieces(vtkMultiProcessController* ctrl, std::vector<double>& coords,
-  std::vector<int64_t>& tris, std::vector<int64_t>& pairs)
-{
-  vtkNew<vtkDoubleArray> sendPts, recvPts;
-  sendPts->SetArray(coords.data(), static_cast<vtkIdType>(coords.size()), 1);
-  vtkNew<vtkTypeInt64Array> sendTris, recvTris, sendPairs, recvPairs, sendCounts, recvCounts;
-  sendTris->SetArray(
-    reinterpret_cast<vtkTypeInt64*>(tris.data()), static_cast<vtkIdType>(tris.size()), 1);
-  sendPairs->SetArray(
-    reinterpret_cast<vtkTypeInt64*>(pairs.data()), static_cast<vtkIdType>(pairs.size()), 1);
-  sendCounts->InsertNextValue(static_cast<vtkTypeInt64>(coords.size() / 3));
-  sendCounts->InsertNextValue(static_cast<vtkTypeInt64>(tris.size() / 3));
-  ctrl->GatherV(sendPts, recvPts, 0);
-  ctrl->GatherV(sendTris, recvTris, 0);
-  ctrl->GatherV(sendPairs, recvPairs, 0);
-  ctrl->GatherV(sendCounts, recvCounts, 0);
-  if (ctrl->GetLocalProcessId() != 0)
-  {
-    return false;
-  }
-  const vtkIdType numPts = recvPts->GetNumberOfTuples() / 3;
-  // Merge equal coordinates: sort point ids by coordinates.
-  std::vector<vtkIdType> order(numPts);
-  for (vtkIdType p = 0; p < numPts; ++p)
-  {
-    order[p] = p;
-  }
-  const double* x = recvPts->GetPointer(0);
-  auto less = [x](vtkIdType a, vtkIdType b)
-  { return std::lexicographical_compare(x + 3 * a, x + 3 * a + 3, x + 3 * b, x + 3 * b + 3); };
-  std::sort(order.begin(), order.end(), less);
-  std::vector<int64_t> merged(numPts);
-  coords.clear();
-  for (vtkIdType n = 0; n < numPts; ++n)
-  {
-    const vtkIdType p = order[n];
-    if (n == 0 || less(order[n - 1], p))
-    {
-      coords.insert(coords.end(), x + 3 * p, x + 3 * p + 3);
-    }
-    merged[p] = static_cast<int64_t>(coords.size() / 3) - 1;
-  }
-  tris.clear();
-  int64_t pointBase = 0, triBase = 0;
-  for (int r = 0; r < ctrl->GetNumberOfProcesses(); ++r)
-  {
-    const int64_t np = recvCounts->GetValue(2 * r), nt = recvCounts->GetValue(2 * r + 1);
-    for (int64_t t = 0; t < 3 * nt; ++t)
-    {
-      tris.push_back(merged[pointBase + recvTris->GetValue(3 * triBase + t)]);
-    }
-    pointBase += np;
-    triBase += nt;
-  }
-  pairs.assign(recvPairs->GetPointer(0), recvPairs->GetPointer(0) + recvPairs->GetNumberOfValues());
-  return true;
-}
-}
 
 // Append a column of n values to the table.
 template <typename ArrayT>
@@ -116,9 +53,18 @@ int vtkMaterialMeshCheck::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkTable* output = vtkTable::GetData(outputVector, 0);
   output->Initialize();
+  // A piece of a distributed mesh is open along its seams: the whole mesh is judged, and
+  // reported once, on rank 0.
+  const mmvtk::DistributedMesh distributed(input);
+  input = distributed.Input(input);
   if (mmvtk::IsSimplexMesh(input))
   {
-    return this->CheckSimplexMesh(input, output);
+    const int ok = this->CheckSimplexMesh(input, output);
+    if (distributed.Rank() != 0)
+    {
+      output->Initialize();
+    }
+    return ok;
   }
   std::vector<int64_t> tris, pairs;
   const std::string error = mmvtk::ReadLabeledTriangles(input, tris, pairs);
@@ -132,13 +78,7 @@ int vtkMaterialMeshCheck::RequestData(
   {
     input->GetPoint(p, coords.data() + 3 * p);
   }
-  bool report = true;
-  vtkMultiProcessController* ctrl = vtkMultiProcessController::GetGlobalController();
-  if (ctrl && ctrl->GetNumberOfProcesses() > 1)
-  {
-    // A piece of a distributed mesh is open along its seams: judge the whole mesh on rank 0.
-    report = GatherPieces(ctrl, coords, tris, pairs);
-  }
+  const bool report = distributed.Rank() == 0;
   const int64_t numTris = static_cast<int64_t>(tris.size() / 3);
   this->UpdateProgress(0.2);
   std::vector<mm::LabelSurfaceStats> stats;

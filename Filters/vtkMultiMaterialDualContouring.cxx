@@ -33,6 +33,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkMatrix4x4.h>
+#include <vtkMultiProcessController.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
@@ -316,7 +317,7 @@ void FillOffsets(I* off, vtkIdType numTris)
 // Run the core on a block of type B and write the output polydata.
 template <typename B>
 bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::Placement placement,
-  const double world[12], int outLabelType, vtkPolyData* output)
+  const double world[12], int outLabelType, const mm::GlobalIdSpace& space, vtkPolyData* output)
 {
   mm::DualContouring<B> dc;
   PipelineProgress buildProgress(self, 0.1, 0.9);
@@ -346,6 +347,11 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   vtkNew<vtkUnsignedCharArray> nodeTypes;
   nodeTypes->SetName(vtkMultiMaterialDualContouring::NodeTypesArrayName());
   nodeTypes->SetNumberOfValues(numPts);
+  // Global point ids: the same vertex has the same id in every piece (merging pieces exactly).
+  vtkNew<vtkIdTypeArray> globalIds;
+  globalIds->SetName("GlobalPointIds");
+  globalIds->SetNumberOfValues(numPts);
+  std::vector<int64_t> gids(numPts);
   // 32-bit cell storage whenever the ids fit (half the memory); 64-bit otherwise.
   const bool small = 3 * numTris + 1 < VTK_INT_MAX && numPts < VTK_INT_MAX;
   vtkSmartPointer<vtkDataArray> conn, offsets;
@@ -371,13 +377,13 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   if (small)
   {
     used = dc.Fill(coords->GetPointer(0), static_cast<int32_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &fillProgress);
+      nodeTypes->GetPointer(0), &fillProgress, gids.data(), &space);
     FillOffsets(static_cast<int32_t*>(offsets->GetVoidPointer(0)), numTris);
   }
   else
   {
     used = dc.Fill(coords->GetPointer(0), static_cast<int64_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &fillProgress);
+      nodeTypes->GetPointer(0), &fillProgress, gids.data(), &space);
     FillOffsets(static_cast<int64_t*>(offsets->GetVoidPointer(0)), numTris);
   }
   if (used < 0)
@@ -386,6 +392,8 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   }
   coords->SetNumberOfTuples(used);
   nodeTypes->SetNumberOfValues(used);
+  globalIds->SetNumberOfValues(used);
+  std::copy(gids.begin(), gids.begin() + used, globalIds->GetPointer(0));
   if (!direct)
   {
     switch (outLabelType)
@@ -408,6 +416,7 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   output->SetPolys(polys);
   output->GetCellData()->AddArray(labels);
   output->GetPointData()->AddArray(nodeTypes);
+  output->GetPointData()->SetGlobalIds(globalIds);
   vtkDebugWithObjectMacro(self, << "active cubes " << dc.GetStats().ActiveCubes << ", decomposed "
                                 << dc.GetStats().DecomposedCubes << ", triangles " << numTris);
   return true;
@@ -749,6 +758,27 @@ int vtkMultiMaterialDualContouring::RequestData(
   }
   const mm::Placement placement =
     this->VertexPlacement == QEF ? mm::Placement::QEF : mm::Placement::MassPoint;
+  // Global point ids: cube indices from -1 (the pad below) to the whole extent's top.
+  mm::GlobalIdSpace space;
+  {
+    int64_t cubes = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      space.Lo[a] = wholeLo[a] - 1;
+      space.Dims[a] = int64_t(wholeHi[a]) - wholeLo[a] + 3;
+      cubes *= space.Dims[a];
+    }
+    // Extra points exist only in the piece that owns their edge: unique per process (and per
+    // piece, for streamed pieces).
+    vtkInformation* outInfo = outputVector->GetInformationObject(0);
+    const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+      : 0;
+    vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+    const int rank = controller ? controller->GetLocalProcessId() : 0;
+    space.ExtraBase =
+      16 * cubes + (int64_t(std::max(rank, 0)) << 36) + (int64_t(std::max(piece, 0)) << 46);
+  }
   this->UpdateProgress(0.0);
 
   // 4. Build the block and run.
@@ -781,7 +811,7 @@ int vtkMultiMaterialDualContouring::RequestData(
     grid.Background = 0;
     grid.Weights = weights.data();
     grid.Signed = signedValues.data();
-    ok = RunCore(this, grid, placement, world, VTK_UNSIGNED_CHAR, output);
+    ok = RunCore(this, grid, placement, world, VTK_UNSIGNED_CHAR, space, output);
   }
   else
   {
@@ -841,7 +871,7 @@ int vtkMultiMaterialDualContouring::RequestData(
         grid.Weights = weights.data();
       }
       this->UpdateProgress(0.1);
-      return RunCore(this, grid, placement, world, outType, output);
+      return RunCore(this, grid, placement, world, outType, space, output);
     };
     if (lo >= 0 && hi <= 255)
       ok = runWith(uint8_t());

@@ -6,6 +6,7 @@
 
 #include "Core/mmSimplexDeformation.h"
 #include "vtkImageEdgeMap.h"
+#include "vtkMaterialMeshMPI.h"
 #include "vtkSimplexMeshIO.h"
 
 #include <vtkDoubleArray.h>
@@ -28,6 +29,7 @@ struct vtkMultiMaterialSimplexDeformation::Cache
   vtkMTimeType Key[3] = { 0, 0, 0 };
   bool Valid = false;
   mm::SimplexMesh Mesh;
+  vtkSmartPointer<vtkPolyData> Whole; // distributed runs: the gathered input mesh
   std::vector<double> Edges, Diffused;
   mm::WorldImage Image, Intensity;
   std::unique_ptr<mm::SimplexDeformer> Deformer;
@@ -84,6 +86,20 @@ int vtkMultiMaterialSimplexDeformation::RequestUpdateExtent(
   for (int port = 0; port < 2; ++port)
     if (vtkInformation* inInfo = inputVector[port]->GetInformationObject(0))
       inInfo->Remove(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  // Every rank samples the image anywhere along its surfaces: ask for the whole image.
+  if (vtkInformation* imageInfo = inputVector[1]->GetInformationObject(0))
+  {
+    if (mmvtk::DistributedController() &&
+      imageInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      int whole[6];
+      imageInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+      imageInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), whole, 6);
+      imageInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+      imageInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+      imageInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    }
+  }
   return 1;
 }
 
@@ -124,9 +140,28 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
   }
   Cache& c = *this->State;
   const vtkMTimeType key[3] = { input->GetMTime(), image->GetMTime(), this->GetMTime() };
-  if (!c.Valid || key[0] != c.Key[0] || key[1] != c.Key[1] || key[2] != c.Key[2])
+  bool stale = !c.Valid || key[0] != c.Key[0] || key[1] != c.Key[1] || key[2] != c.Key[2];
+  // Distributed: the ranks agree on recomputing (MTimes are per process), then the whole
+  // input mesh is gathered on every rank (collective) and the serial algorithm runs on it.
+  vtkMultiProcessController* controller = mmvtk::DistributedController();
+  if (controller)
   {
+    int mine = stale ? 1 : 0, any = 0;
+    controller->AllReduce(&mine, &any, 1, vtkCommunicator::MAX_OP);
+    stale = any != 0;
+    if (stale)
+    {
+      vtkSmartPointer<vtkPolyData> whole = mmvtk::GatherMesh(input, controller);
+      c = Cache();
+      c.Whole = whole;
+    }
+    input = c.Whole ? c.Whole.Get() : input;
+  }
+  if (stale)
+  {
+    vtkSmartPointer<vtkPolyData> whole = c.Whole;
     c = Cache();
+    c.Whole = whole;
     std::copy(key, key + 3, c.Key);
     this->IterationsComputed = 0;
     const std::string error =
@@ -351,6 +386,20 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
       perLabel[i]->SetValue(r, c.LabelMeans[r][i]);
   }
   table->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
+  if (controller)
+  {
+    // This rank's share of the mesh; the table (of the whole mesh) once, on rank 0.
+    vtkNew<vtkPolyData> all;
+    all->ShallowCopy(output);
+    mmvtk::ShareOf(
+      all, controller->GetLocalProcessId(), controller->GetNumberOfProcesses(), output);
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
+    if (controller->GetLocalProcessId() != 0)
+    {
+      table->Initialize();
+      table->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
+    }
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

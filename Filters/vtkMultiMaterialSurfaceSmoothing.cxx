@@ -6,6 +6,7 @@
 
 #include "Core/mmSurfaceSmoothing.h"
 #include "vtkMaterialMeshInput.h"
+#include "vtkMaterialMeshMPI.h"
 #include "vtkSimplexMeshIO.h"
 
 #include <vtkCellData.h>
@@ -34,6 +35,9 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  // Distributed: the whole mesh on every rank (collective, so before any early return).
+  const mmvtk::DistributedMesh distributed(input);
+  input = distributed.Input(input);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
   if (!input || input->GetNumberOfPolys() == 0)
@@ -182,6 +186,7 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   vtkDebugMacro(<< "interface " << result.InterfaceVertices << ", curve " << result.CurveVertices
                 << ", fixed " << result.FixedVertices << ", constrained "
                 << result.ConstrainedVertices << ", flipped " << result.FlippedTriangles);
+  distributed.Share(output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -5,6 +5,8 @@
 
 #include "vtkSimplexMeshIO.h"
 
+#include "vtkMaterialMeshMPI.h"
+
 #include <vtkCellData.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -21,6 +23,9 @@ int vtkSimplexMeshToTriangles::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  // Distributed: the whole mesh on every rank (collective, so before any early return).
+  const mmvtk::DistributedMesh distributed(input);
+  input = distributed.Input(input);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
   mm::SimplexMesh mesh;
@@ -83,6 +88,7 @@ int vtkSimplexMeshToTriangles::RequestData(
   }
   output->GetCellData()->AddArray(labels);
   output->GetFieldData()->PassData(input->GetFieldData());
+  distributed.Share(output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -6,6 +6,8 @@
 #include "Core/mmSimplexTopology.h"
 #include "vtkSimplexMeshIO.h"
 
+#include "vtkMaterialMeshMPI.h"
+
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -34,6 +36,9 @@ int vtkSimplexResolutionControl::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  // Distributed: the whole mesh on every rank (collective, so before any early return).
+  const mmvtk::DistributedMesh distributed(input);
+  input = distributed.Input(input);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
   output->Initialize();
@@ -107,6 +112,11 @@ int vtkSimplexResolutionControl::RequestData(
   column("Refused", 0, double(r.Refused));
   column("Passes", 0, double(r.Passes));
   column("TargetCellArea", r.TargetArea, r.TargetArea);
+  distributed.Share(output);
+  if (distributed.Rank() != 0)
+  {
+    table->Initialize(); // the statistics of the whole mesh, once
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -4,6 +4,7 @@
 #include "vtkTrianglesToSimplexMesh.h"
 
 #include "vtkMaterialMeshInput.h"
+#include "vtkMaterialMeshMPI.h"
 #include "vtkSimplexMeshIO.h"
 
 #include <vtkCellData.h>
@@ -22,6 +23,9 @@ int vtkTrianglesToSimplexMesh::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  // Distributed: the whole mesh on every rank (collective, so before any early return).
+  const mmvtk::DistributedMesh distributed(input);
+  input = distributed.Input(input);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
   if (!input || input->GetNumberOfPolys() == 0)
@@ -73,6 +77,7 @@ int vtkTrianglesToSimplexMesh::RequestData(
   }
   mmvtk::WriteSimplexMesh(mesh, labelArray, output);
   output->GetFieldData()->PassData(input->GetFieldData());
+  distributed.Share(output);
   this->UpdateProgress(1.0);
   return 1;
 }

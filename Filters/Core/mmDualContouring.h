@@ -105,6 +105,19 @@ struct LabelGrid
   int Owned[6] = { 0, -1, 0, -1, 0, -1 }; ///< cubes whose own crossing edges are emitted
 };
 
+/**
+ * Global point ids (Fill): a vertex of cube (i, j, k) (global grid indices) in slot s of that
+ * cube gets 16 * cube + s, cube = (i - Lo0) + D0 ((j - Lo1) + D1 (k - Lo2)); the same vertex
+ * has the same id in every piece that holds it. Extra points (fan centres, made only by the
+ * piece that owns their crossing edge) get ExtraBase + their index in the piece.
+ */
+struct GlobalIdSpace
+{
+  int64_t Lo[3] = { 0, 0, 0 };   ///< lowest global cube index (-1 with padding)
+  int64_t Dims[3] = { 0, 0, 0 }; ///< number of cube indices per axis
+  int64_t ExtraBase = 0;
+};
+
 struct ContourStats
 {
   int64_t ActiveCubes = 0;
@@ -133,7 +146,8 @@ public:
    * final number of points, or -1 when aborted. I is int32_t or int64_t (point ids).
    */
   template <typename I>
-  int64_t Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes, ProgressSink* progress);
+  int64_t Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes, ProgressSink* progress,
+    int64_t* globalIds = nullptr, const GlobalIdSpace* space = nullptr);
   const ContourStats& GetStats() const { return this->Stats; }
   /// True when Build() failed because one z-slice holds more than 2^31 vertices.
   bool GetTooLarge() const { return this->TooLarge; }

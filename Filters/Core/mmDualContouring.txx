@@ -1124,9 +1124,36 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
 
 template <typename T>
 template <typename I>
-int64_t DualContouring<T>::Fill(
-  float* points, I* tris, T* labels, uint8_t* nodeTypes, ProgressSink* progress)
+int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes,
+  ProgressSink* progress, int64_t* globalIds, const GlobalIdSpace* space)
 {
+  if (globalIds && space)
+  {
+    const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
+    vtkSMPTools::For(0, this->NumRows,
+      [&](int64_t b, int64_t e)
+      {
+        for (int64_t r = b; r < e; ++r)
+        {
+          const int64_t j = r % this->CubeRowsY + oy - space->Lo[1];
+          const int64_t k = r / this->CubeRowsY + oz - space->Lo[2];
+          for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+          {
+            const int64_t i = this->Cubes[c].X + ox - space->Lo[0];
+            const int64_t cube = i + space->Dims[0] * (j + space->Dims[1] * k);
+            for (int64_t v = this->VertOffset[c]; v < this->VertOffset[c + 1]; ++v)
+            {
+              globalIds[v] = 16 * cube + (v - this->VertOffset[c]);
+            }
+          }
+        }
+      });
+    for (int64_t x = 0; x < this->NumExtra; ++x)
+    {
+      globalIds[this->NumCubeVerts + x] = space->ExtraBase + x;
+    }
+  }
+
   // Copy the vertices, then every block's triangles (resolving its extra points).
   vtkSMPTools::For(0, this->NumCubeVerts,
     [&](int64_t b, int64_t e)
@@ -1197,6 +1224,10 @@ int64_t DualContouring<T>::Fill(
       {
         std::copy(points + 3 * p, points + 3 * p + 3, points + 3 * map[p]);
         nodeTypes[map[p]] = nodeTypes[p];
+        if (globalIds && space)
+        {
+          globalIds[map[p]] = globalIds[p];
+        }
       }
     }
     for (int64_t t = 0; t < 3 * this->NumTris; ++t)

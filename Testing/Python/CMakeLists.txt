@@ -71,12 +71,30 @@ if (MM_XVFB)
   endif ()
 endif ()
 
+# The serial reference of every filter, for the MPI comparisons.
+set(mpi_ref "${CMAKE_BINARY_DIR}/mpi-reference")
+add_test(NAME Python.MPIReference
+  COMMAND ParaView::pvpython "${here}/MPIReference.py" "${plugin_file}" "${data_dir}" "${mpi_ref}")
+set_tests_properties(Python.MPIReference PROPERTIES FIXTURES_SETUP mpiref TIMEOUT 300)
+
+if (MM_MPIEXEC)
+  foreach (np 2 3)
+    add_test(NAME MPI.TestMPIFilters.np${np}
+      COMMAND "${MM_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${np}
+              $<TARGET_FILE:ParaView::pvbatch> "${here}/TestMPIFilters.py" "${plugin_file}" "${data_dir}"
+              "${mpi_ref}" "${CMAKE_BINARY_DIR}/mpi-work-np${np}")
+    set_tests_properties(MPI.TestMPIFilters.np${np} PROPERTIES FIXTURES_REQUIRED mpiref
+      PASS_REGULAR_EXPRESSION "MPI FILTERS PASS" FAIL_REGULAR_EXPRESSION "MPI FILTERS FAIL;Traceback"
+      TIMEOUT 600 RESOURCE_LOCK mpi)
+  endforeach ()
+endif ()
+
 if (MM_MPIEXEC)
   foreach (np 2 3)
     add_test(NAME MPI.TestMPI.np${np}
       COMMAND "${MM_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${np}
               $<TARGET_FILE:ParaView::pvbatch> "${here}/TestMPI.py" "${plugin_file}" "${data_dir}")
     set_tests_properties(MPI.TestMPI.np${np} PROPERTIES PASS_REGULAR_EXPRESSION "MPI PASS"
-      FAIL_REGULAR_EXPRESSION "MPI FAIL;Traceback" TIMEOUT 300)
+      FAIL_REGULAR_EXPRESSION "MPI FAIL;Traceback" TIMEOUT 300 RESOURCE_LOCK mpi)
   endforeach ()
 endif ()

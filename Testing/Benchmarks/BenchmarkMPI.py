@@ -1,0 +1,80 @@
+"""Strong and weak scaling of the distributed filters under mpirun pvbatch.
+
+    mpirun --allow-run-as-root -np N pvbatch Testing/Benchmarks/BenchmarkMPI.py <plugin .so> <work dir> [shared data dir]
+
+Prints, for the contouring, the median wall time of 3 runs (reader output already in memory,
+so only the filter is timed) on: the VTK frog (500 x 470 x 136, 15 tissues; converted once to
+.vti so that the XML reader splits it), AAL (181 x 217 x 181, 116 regions, read with the NIfTI
+World Reader, which reads sub-extents) and a 256^3 synthetic label volume (the Wavelet source,
+which every rank computes its own piece of, cut into 12 labels). Then the deformation of the
+bundled CIT168 simplex mesh: time per iteration and the bytes each rank receives per gather.
+Run once with -np 1 and once with -np 2 (3, 4 with --oversubscribe) and compare the lines.
+"""
+import os
+import statistics
+import sys
+import time
+
+from paraview.simple import *
+from paraview import servermanager as sm
+
+plugin, work = sys.argv[1], sys.argv[2]
+shared = sys.argv[3] if len(sys.argv) > 3 else os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data")
+data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data")
+LoadPlugin(plugin, remote=False, ns=globals())
+ranks = sm.vtkProcessModule.GetProcessModule().GetGlobalController().GetNumberOfProcesses()
+os.makedirs(work, exist_ok=True)
+
+
+def timed(filter_proxy, repeats=3):
+    """Median wall time of re-executing filter_proxy (its input already computed)."""
+    filter_proxy.UpdatePipeline()
+    times = []
+    for r in range(repeats):
+        filter_proxy.IsoValue = 0.5 + 0.25 * (r % 2)  # unused in label mode: forces a re-run
+        t = time.perf_counter()
+        filter_proxy.UpdatePipeline()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+rows = []
+frog_mhd = os.path.join(shared, "frog_tissue_labels", "frog_tissue_labels.mhd")
+frog_vti = os.path.join(work, "frog.vti")
+if os.path.exists(frog_mhd) and not os.path.exists(frog_vti) and ranks == 1:
+    SaveData(frog_vti, proxy=OpenDataFile(frog_mhd))
+inputs = []
+if os.path.exists(frog_vti):
+    inputs.append(("frog 500x470x136", XMLImageDataReader(FileName=[frog_vti])))
+aal = os.path.join(shared, "brain_colin27_aal", "aal.nii.gz")
+if os.path.exists(aal):
+    inputs.append(("AAL 181x217x181", NIfTIWorldReader(FileName=aal)))
+wave = Wavelet(WholeExtent=[0, 255, 0, 255, 0, 255])
+inputs.append(("synthetic 256^3", Calculator(Input=wave, ResultArrayName="labels",
+                                            Function="floor(RTData/25)", ResultArrayType="Int")))
+for name, src in inputs:
+    src.UpdatePipeline()
+    dc = MultiMaterialDualContouring(Input=src)
+    t = timed(dc)
+    rows.append((name, t, dc.GetDataInformation().GetNumberOfCells()))
+    Delete(dc)
+print("ranks %d" % ranks)
+print("| input | contouring s (median of 3) | triangles |")
+for name, t, n in rows:
+    print("| %s | %.3f | %d |" % (name, t, n))
+
+# Deformation: per-iteration time (the mesh is gathered once; every rank iterates the whole
+# mesh) and the data each rank receives in that gather.
+labels = XMLImageDataReader(FileName=[os.path.join(data, "cit168_labels.vti")])
+t1 = XMLImageDataReader(FileName=[os.path.join(data, "cit168_t1w.vti")])
+simplex = TrianglesToSimplexMesh(Input=MultiMaterialDualContouring(Input=labels))
+edges = ImageEdgeMap(Input=t1)
+simplex.UpdatePipeline()
+edges.UpdatePipeline()
+deform = MultiMaterialSimplexDeformation(Input=simplex, Image=edges, Iterations=20)
+t = time.perf_counter()
+deform.UpdatePipeline(20)
+total = time.perf_counter() - t
+nv = simplex.GetDataInformation().GetNumberOfPoints()
+print("| deformation, %d vertices | %.4f s per iteration (20 iterations, gather included) | whole mesh per rank: %.1f MB |"
+      % (nv, total / 20, simplex.GetDataInformation().GetMemorySize() / 1024.0))

@@ -1,0 +1,32 @@
+"""The serial reference for TestMPIFilters: every filter's output on the bundled CIT168.
+
+Usage: pvpython MPIReference.py <plugin .so> <Testing/Data> <output dir>
+Writes <name>.vtp (meshes), blocks.vtm, check.csv / simplexcheck.csv (tables), deform.vtp
+(iteration DEFORM_STEPS) and convergence.csv (the deformation's table at that step).
+"""
+import os
+import sys
+
+from paraview.simple import *
+from paraview import servermanager as sm
+
+plugin, data, out = sys.argv[1], sys.argv[2], sys.argv[3]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mpifilters import pipeline, DEFORM_STEPS
+
+os.makedirs(out, exist_ok=True)
+LoadPlugin(plugin, remote=False, ns=globals())
+labels = XMLImageDataReader(FileName=[os.path.join(data, "cit168_labels.vti")])
+t1 = XMLImageDataReader(FileName=[os.path.join(data, "cit168_t1w.vti")])
+p = pipeline(globals(), labels, t1)
+for name in ("contour", "smooth", "simplex", "back", "coarse"):
+    SaveData(os.path.join(out, name + ".vtp"), proxy=p[name])
+SaveData(os.path.join(out, "blocks.vtm"), proxy=p["blocks"])
+SaveData(os.path.join(out, "check.csv"), proxy=p["check"], Precision=17)
+w = CreateWriter(os.path.join(out, "deform.vtp"), p["deform"])
+w.UpdatePipeline(DEFORM_STEPS)
+for name, src in (("convergence", OutputPort(p["deform"], 1)), ("simplexcheck", p["simplexcheck"])):
+    c = CreateWriter(os.path.join(out, name + ".csv"), src)
+    c.Precision = 17
+    c.UpdatePipeline(DEFORM_STEPS)
+print("serial reference written to", out)
