@@ -262,6 +262,28 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     prm.ShapeMemory = this->ShapeMemory;
     c.Deformer.reset(
       new mm::SimplexDeformer(c.Mesh, &c.Image, prm, c.Diffused.empty() ? nullptr : &c.Intensity));
+    if (controller)
+    {
+      // Each rank updates an equal range of vertices per iteration; an all-gather gives every
+      // rank all the new positions (5 doubles per vertex: position and force norms).
+      const int ranks = controller->GetNumberOfProcesses(), me = controller->GetLocalProcessId();
+      const int64_t nv = c.Mesh.NumberOfVertices();
+      auto lo = [nv, ranks](int r) { return nv * r / ranks; };
+      c.Deformer->SetPartition(lo(me), lo(me + 1),
+        [controller, ranks, me, lo](std::vector<double>& values)
+        {
+          std::vector<vtkIdType> lengths(ranks), offsets(ranks);
+          for (int r = 0; r < ranks; ++r)
+          {
+            offsets[r] = 5 * lo(r);
+            lengths[r] = 5 * (lo(r + 1) - lo(r));
+          }
+          std::vector<double> mine(
+            values.begin() + offsets[me], values.begin() + offsets[me] + lengths[me]);
+          controller->AllGatherV(
+            mine.data(), values.data(), lengths[me], lengths.data(), offsets.data());
+        });
+    }
     c.Checkpoints[0] = { c.Mesh.Points, c.Mesh.Points };
     for (int64_t l : c.Mesh.Pairs)
       if (l != c.Mesh.Background)
@@ -332,7 +354,15 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
       break;
     }
     this->UpdateProgress(double(c.Current - start) / double(std::max(1, k - start)));
-    if (this->CheckAbort())
+    // Distributed: every rank stops together (the next iteration's gather is collective).
+    int stop = this->CheckAbort() ? 1 : 0;
+    if (controller)
+    {
+      int any = 0;
+      controller->AllReduce(&stop, &any, 1, vtkCommunicator::MAX_OP);
+      stop = any;
+    }
+    if (stop)
     {
       c.Valid = false; // the partial run is not kept
       output->Initialize();

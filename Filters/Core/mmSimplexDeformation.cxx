@@ -355,9 +355,19 @@ void SimplexDeformer::Normal(int64_t v, int s, double n[3]) const
   std::copy(fr.N, fr.N + 3, n);
 }
 
+void SimplexDeformer::SetPartition(int64_t begin, int64_t end, Exchange exchange)
+{
+  this->Begin = begin;
+  this->End = end;
+  this->Share = std::move(exchange);
+}
+
 IterationStatistics SimplexDeformer::Step()
 {
   const int64_t nv = this->Mesh.NumberOfVertices();
+  const bool partitioned = static_cast<bool>(this->Share);
+  const int64_t first = partitioned ? std::max<int64_t>(0, this->Begin) : 0;
+  const int64_t last = partitioned ? std::min(nv, this->End) : nv;
   const auto& P = this->P;
   // Local frames (and normalised heights) per (vertex, slot), used by both passes.
   std::vector<Frame>& frames = this->Work->Frames;
@@ -426,7 +436,7 @@ IterationStatistics SimplexDeformer::Step()
   fint.assign(nv, 0.0);
   fext.assign(nv, 0.0);
   const auto& prm = this->Params;
-  vtkSMPTools::For(0, nv, 1024, // at least ~0.3 ms of work per chunk
+  vtkSMPTools::For(first, std::max(first, last), 1024, // at least ~0.3 ms of work per chunk
     [&](int64_t b, int64_t e)
     {
       Scratch& scratch = samples.Local();
@@ -608,6 +618,24 @@ IterationStatistics SimplexDeformer::Step()
         fext[v] = copies ? fe / copies : 0;
       }
     });
+  if (partitioned)
+  {
+    // The other processes' vertices: 5 values per vertex through the exchange.
+    std::vector<double> values(5 * nv, 0.0);
+    for (int64_t v = first; v < last; ++v)
+    {
+      std::copy(&next[3 * v], &next[3 * v] + 3, &values[5 * v]);
+      values[5 * v + 3] = fint[v];
+      values[5 * v + 4] = fext[v];
+    }
+    this->Share(values);
+    for (int64_t v = 0; v < nv; ++v)
+    {
+      std::copy(&values[5 * v], &values[5 * v] + 3, &next[3 * v]);
+      fint[v] = values[5 * v + 3];
+      fext[v] = values[5 * v + 4];
+    }
+  }
   IterationStatistics st;
   for (int64_t v = 0; v < nv; ++v)
   {

@@ -23,6 +23,7 @@
 #include "mmSimplexMesh.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -79,6 +80,15 @@ public:
   const std::vector<signed char>& Polarities() const { return this->Polarity; }
   /// One iteration; returns its statistics.
   IterationStatistics Step();
+  /**
+   * Distributed iterations: Step() computes the new positions (and force norms) of vertices
+   * [begin, end) only, then calls exchange(values), where values holds 5 doubles per vertex
+   * (x, y, z, |F_int|, |F_ext|) of which [5 begin, 5 end) are this process's; exchange must
+   * fill in the rest (every process's range), e.g. with an all-gather. Every process then holds
+   * the same state, bit for bit what one process computes alone. Empty exchange: all vertices.
+   */
+  using Exchange = std::function<void(std::vector<double>& values)>;
+  void SetPartition(int64_t begin, int64_t end, Exchange exchange);
   const std::vector<double>& Points() const { return this->P; }
   /// Restart from given current and previous positions (e.g. a cached time step).
   void SetState(const std::vector<double>& current, const std::vector<double>& previous);
@@ -104,6 +114,8 @@ private:
   double ToIndex[9];
   std::vector<double> P, Prev;
   std::vector<int64_t> Ordered; ///< 6 per vertex: neighbours per slot, counter-clockwise outside
+  int64_t Begin = 0, End = -1;  ///< the vertices this process updates (End < 0: all)
+  Exchange Share;
 };
 }
 

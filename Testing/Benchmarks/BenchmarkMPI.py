@@ -7,7 +7,9 @@ so only the filter is timed) on: the VTK frog (500 x 470 x 136, 15 tissues; conv
 .vti so that the XML reader splits it), AAL (181 x 217 x 181, 116 regions, read with the NIfTI
 World Reader, which reads sub-extents) and a 256^3 synthetic label volume (the Wavelet source,
 which every rank computes its own piece of, cut into 12 labels). Then the deformation of the
-bundled CIT168 simplex mesh: time per iteration and the bytes each rank receives per gather.
+bundled CIT168 simplex mesh: the set-up (the mesh gathered on every rank), the time per
+iteration (each rank updates its share of the vertices, then an all-gather of 5 doubles per
+vertex) and the bytes each rank receives per iteration.
 Run once with -np 1 and once with -np 2 (3, 4 with --oversubscribe) and compare the lines.
 """
 import os
@@ -39,7 +41,7 @@ def timed(filter_proxy, repeats=3):
 
 
 rows = []
-frog_mhd = os.path.join(shared, "frog_tissue_labels", "frog_tissue_labels.mhd")
+frog_mhd = os.path.join(shared, "frog_tissue_labels", "frogtissue.mhd")
 frog_vti = os.path.join(work, "frog.vti")
 if os.path.exists(frog_mhd) and not os.path.exists(frog_vti) and ranks == 1:
     SaveData(frog_vti, proxy=OpenDataFile(frog_mhd))
@@ -67,14 +69,19 @@ for name, t, n in rows:
 # mesh) and the data each rank receives in that gather.
 labels = XMLImageDataReader(FileName=[os.path.join(data, "cit168_labels.vti")])
 t1 = XMLImageDataReader(FileName=[os.path.join(data, "cit168_t1w.vti")])
-simplex = TrianglesToSimplexMesh(Input=MultiMaterialDualContouring(Input=labels))
+contour = MultiMaterialDualContouring(Input=labels)
+simplex = TrianglesToSimplexMesh(Input=contour)
 edges = ImageEdgeMap(Input=t1)
 simplex.UpdatePipeline()
 edges.UpdatePipeline()
-deform = MultiMaterialSimplexDeformation(Input=simplex, Image=edges, Iterations=20)
+deform = MultiMaterialSimplexDeformation(Input=simplex, Image=edges, Iterations=40)
 t = time.perf_counter()
-deform.UpdatePipeline(20)
-total = time.perf_counter() - t
-nv = simplex.GetDataInformation().GetNumberOfPoints()
-print("| deformation, %d vertices | %.4f s per iteration (20 iterations, gather included) | whole mesh per rank: %.1f MB |"
-      % (nv, total / 20, simplex.GetDataInformation().GetMemorySize() / 1024.0))
+deform.UpdatePipeline(0)  # the gather of the mesh and the set-up
+setup = time.perf_counter() - t
+t = time.perf_counter()
+deform.UpdatePipeline(40)
+per = (time.perf_counter() - t) / 40
+nv = contour.GetDataInformation().GetNumberOfCells()  # one simplex vertex per triangle
+print("| deformation, CIT168 simplex mesh (%d vertices) | set-up incl. gather %.3f s | %.4f s per iteration | "
+      "all-gather per iteration: %.2f MB received per rank |"
+      % (nv, setup, per, 5 * 8 * nv * (ranks - 1) / ranks / 1e6))
