@@ -7,6 +7,8 @@
 #include "Core/mmSimplexTopology.h"
 #include "vtkSimplexMeshIO.h"
 
+#include "vtkMaterialMeshMPI.h"
+
 #include <vtkCellData.h>
 #include <vtkDataSet.h>
 #include <vtkExtractSelection.h>
@@ -128,6 +130,17 @@ int vtkSimplexTopologyOperator::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkSelection* selection = vtkSelection::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  // Distributed: the operator acts on the whole mesh (gathered on every rank, pieces in rank
+  // order, so CellIds count cells in that order), then each rank keeps its share.
+  const mmvtk::DistributedMesh distributed(input);
+  const int result = this->Operate(distributed.Input(input), selection, output);
+  distributed.Share(output);
+  return result;
+}
+
+int vtkSimplexTopologyOperator::Operate(
+  vtkPolyData* input, vtkSelection* selection, vtkPolyData* output)
+{
   output->ShallowCopy(input); // replaced on success; kept on any error
   const char* names[] = { "TO1 (merge two cells)", "TO2 (split a cell)", "TO3 (handle or bridge)",
     "TO4 (cut a tube)" };

@@ -36,6 +36,8 @@
 
 #include <vector>
 
+class vtkSelection;
+
 class MULTIMATERIALMESHINGFILTERS_EXPORT vtkSimplexTopologyOperator : public vtkPolyDataAlgorithm
 {
 public:
@@ -83,6 +85,8 @@ protected:
   vtkSimplexTopologyOperator();
   ~vtkSimplexTopologyOperator() override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  /// The operator on a whole (serial or gathered) mesh.
+  int Operate(vtkPolyData* input, vtkSelection* selection, vtkPolyData* output);
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Operator = TO1;

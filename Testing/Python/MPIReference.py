@@ -19,7 +19,7 @@ LoadPlugin(plugin, remote=False, ns=globals())
 labels = XMLImageDataReader(FileName=[os.path.join(data, "cit168_labels.vti")])
 t1 = XMLImageDataReader(FileName=[os.path.join(data, "cit168_t1w.vti")])
 p = pipeline(globals(), labels, t1)
-for name in ("contour", "smooth", "simplex", "back", "coarse"):
+for name in ("contour", "smooth", "simplex", "back", "coarse", "to2"):
     SaveData(os.path.join(out, name + ".vtp"), proxy=p[name])
 SaveData(os.path.join(out, "blocks.vtm"), proxy=p["blocks"])
 SaveData(os.path.join(out, "check.csv"), proxy=p["check"], Precision=17)

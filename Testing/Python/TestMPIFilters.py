@@ -6,7 +6,9 @@ splits the image into pieces with ghost cells, and the MetaImage reader, which g
 everything and the other ranks empty pieces. Each filter's merged output is compared with the
 reference independently of point and cell order (mpifilters.canonical): the contouring exactly,
 the others within 1e-9. Resolution control, a greedy method whose ties follow the cell order, is checked for a
-valid mesh within 2 % of the serial cell count. The deformation is written at its last time step by the parallel writer
+valid mesh within 2 % of the serial cell count; the topology operator (its CellIds count the
+cells of the gathered mesh, pieces in rank order) against serial where rank 0 holds
+everything, and for its cell count otherwise. The deformation is written at its last time step by the parallel writer
 (pieces per rank) and read back; its time steps and convergence table are compared too.
 """
 import csv
@@ -120,6 +122,16 @@ for variant, make in (("split pieces", lambda: XMLImageDataReader(FileName=[os.p
           % (variant, valid, coarse.GetNumberOfCells(), serial_cells))
     report("  %s/coarse: %d cells (serial %d), valid %s" % (variant, coarse.GetNumberOfCells(), serial_cells, valid))
     row.append(rel)
+    # The topology operator: CellIds count the cells of the gathered mesh (pieces in rank
+    # order), which is the serial order when rank 0 holds everything.
+    if variant == "empty pieces":
+        row.append(compare_mesh("%s/TO2 cell 120" % variant, sm.Fetch(p["to2"]),
+                                read_vtp(os.path.join(ref, "to2.vtp")), 1e-9))
+    else:
+        to2 = sm.Fetch(p["to2"])
+        row.append(0.0)
+        check(to2.GetNumberOfCells() == read_vtp(os.path.join(ref, "to2.vtp")).GetNumberOfCells(),
+              "%s/TO2: %d cells" % (variant, to2.GetNumberOfCells()))
     # Blocks: each block's merged pieces against the serial block.
     mb = sm.Fetch(p["blocks"])
     if mb.GetNumberOfBlocks() and mb.GetBlock(0) is not None and mb.GetBlock(0).IsA("vtkMultiBlockDataSet"):
@@ -166,7 +178,7 @@ for variant, make in (("split pieces", lambda: XMLImageDataReader(FileName=[os.p
         row.append(compare_rows("%s/%s" % (variant, name), ra, rb, 1e-9))
     results.append(row)
 
-report("| ranks %d | contour | smooth | simplex | back | coarse (cell count) | blocks | check | deform | convergence | simplex check |" % ranks)
+report("| ranks %d | contour | smooth | simplex | back | coarse (cell count) | TO2 | blocks | check | deform | convergence | simplex check |" % ranks)
 for row in results:
     report("| " + row[0] + " | " + " | ".join("%.1e" % x for x in row[1:]) + " |")
 report("MPI FILTERS PASS" if not failures else "MPI FILTERS FAIL (%d)" % len(failures))

@@ -22,6 +22,7 @@ def pipeline(ns, labels, t1):
     SimplexMeshToTriangles = ns["SimplexMeshToTriangles"]
     ExtractMaterialSurfaces = ns["ExtractMaterialSurfaces"]
     MaterialMeshCheck = ns["MaterialMeshCheck"]
+    SimplexTopologyOperator = ns["SimplexTopologyOperator"]
     contour = MultiMaterialDualContouring(Input=labels)
     contour.LabelArray = ["POINTS", "labels"]
     simplex = TrianglesToSimplexMesh(Input=contour)
@@ -43,6 +44,7 @@ def pipeline(ns, labels, t1):
         "check": MaterialMeshCheck(Input=contour),
         "simplexcheck": MaterialMeshCheck(Input=deform),
         "coarsecheck": MaterialMeshCheck(Input=coarse),
+        "to2": SimplexTopologyOperator(Input=simplex, Operator="TO2 split a cell", CellIds=[120]),
     }
 
 
