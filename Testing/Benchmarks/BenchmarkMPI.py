@@ -11,6 +11,7 @@ bundled CIT168 simplex mesh: the set-up (the mesh gathered on every rank), the t
 iteration (each rank updates its share of the vertices, then an all-gather of 5 doubles per
 vertex) and the bytes each rank receives per iteration.
 Run once with -np 1 and once with -np 2 (3, 4 with --oversubscribe) and compare the lines.
+With --weak: only the contouring of a 256 x 256 x (96 R) synthetic volume (weak scaling).
 """
 import os
 import statistics
@@ -20,6 +21,12 @@ import time
 from paraview.simple import *
 from paraview import servermanager as sm
 
+if "--weak" in sys.argv:
+    # Weak scaling: a synthetic volume of 256 x 256 x (96 R) for R ranks (96 slices per rank).
+    sys.argv.remove("--weak")
+    WEAK = True
+else:
+    WEAK = False
 plugin, work = sys.argv[1], sys.argv[2]
 shared = sys.argv[3] if len(sys.argv) > 3 else os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data")
 data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data")
@@ -40,6 +47,17 @@ def timed(filter_proxy, repeats=3):
     return statistics.median(times)
 
 
+if WEAK:
+    wave = Wavelet(WholeExtent=[0, 255, 0, 255, 0, 96 * ranks - 1])
+    src = Calculator(Input=wave, ResultArrayName="labels", Function="floor(RTData/25)",
+                     ResultArrayType="Int")
+    src.UpdatePipeline()
+    dc = MultiMaterialDualContouring(Input=src)
+    t = timed(dc)
+    n = dc.GetDataInformation().GetNumberOfCells()
+    print("| weak %d ranks | 256x256x%d | %.3f s | %d triangles | %.0f k triangles per rank-second |"
+          % (ranks, 96 * ranks, t, n, n / t / ranks / 1000))
+    sys.exit(0)
 rows = []
 frog_mhd = os.path.join(shared, "frog_tissue_labels", "frogtissue.mhd")
 frog_vti = os.path.join(work, "frog.vti")
