@@ -24,9 +24,11 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
@@ -203,6 +205,23 @@ int vtkExtractMaterialSurfaces::RequestData(
     const auto fallback = mmvtk::DefaultLabelColor(b);
     colorField->InsertNextTuple(color != colors.end() ? color->second.data() : fallback.data());
     block->GetFieldData()->AddArray(colorField);
+    // The same colour per cell as RGB bytes: with Map Scalars off, ParaView shows each block in
+    // its atlas colour without a colour map.
+    vtkNew<vtkUnsignedCharArray> rgb;
+    rgb->SetName("LabelRGB");
+    rgb->SetNumberOfComponents(3);
+    rgb->SetNumberOfTuples(block->GetNumberOfCells());
+    unsigned char bytes[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      bytes[k] = static_cast<unsigned char>(
+        std::lround(255.0 * std::max(0.0, std::min(1.0, colorField->GetComponent(0, k)))));
+    }
+    for (vtkIdType t = 0; t < block->GetNumberOfCells(); ++t)
+    {
+      rgb->SetTypedTuple(t, bytes);
+    }
+    block->GetCellData()->AddArray(rgb);
     distributed.Share(block);
     output->SetBlock(static_cast<unsigned int>(b), block);
     const auto it = names.find(L);

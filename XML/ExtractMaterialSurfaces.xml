@@ -17,7 +17,10 @@
         A simplex mesh (the output of Triangles To Simplex Mesh, with BoundaryLabels per
         point) is split the same way: block L holds the faces of L's sub-mesh, wound outward
         from L, with their FaceLabels reordered to (L, neighbour); each block is a pure
-        2-simplex mesh.
+        2-simplex mesh. With label names (a Label Names File on the reader or the contouring), the
+        blocks are named after the structures and carry their atlas colour: the field array
+        LabelColor, and the cell array LabelRGB (bytes). Colour by LabelRGB and uncheck Map
+        Scalars (an advanced display property) to see every structure in its atlas colour.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -19,6 +19,7 @@
 #include "vtkSimplexMeshToTriangles.h"
 #include "vtkTrianglesToSimplexMesh.h"
 
+#include <vtkCellData.h>
 #include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
 #include <vtkExecutive.h>
@@ -32,6 +33,7 @@
 #include <vtkNIFTIImageWriter.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkXMLImageDataReader.h>
@@ -331,6 +333,14 @@ void TestLabelNamesThroughFilters(const std::string& data)
     EXPECT(stn && c && c->GetComponent(0, 0) == stn->Color[0] &&
         c->GetComponent(0, 1) == stn->Color[1] && c->GetComponent(0, 2) == stn->Color[2],
       "STN colour");
+    vtkDataArray* rgb =
+      vtkPolyData::SafeDownCast(mb->GetBlock(2))->GetCellData()->GetArray("LabelRGB");
+    bool bytes = rgb && rgb->GetNumberOfComponents() == 3 &&
+      rgb->GetNumberOfTuples() == vtkPolyData::SafeDownCast(mb->GetBlock(2))->GetNumberOfCells();
+    for (vtkIdType t = 0; bytes && stn && t < rgb->GetNumberOfTuples(); ++t)
+      for (int k = 0; k < 3; ++k)
+        bytes = bytes && rgb->GetComponent(t, k) == std::lround(255 * stn->Color[k]);
+    EXPECT(bytes, "STN LabelRGB cell colours");
   }
   vtkTable* t = check->GetOutput();
   bool named = t->GetNumberOfRows() >= 4;
