@@ -269,22 +269,8 @@ const char* vtkExtractMaterialSurfaces::GetLabelInventory()
       }
     }
   }
-  const auto names = mmvtk::LabelNames(input);
-  const auto colors = mmvtk::LabelColors(input);
-  std::ostringstream out;
-  out << (simplex ? "#Vertices\n" : "#Triangles\n");
-  size_t index = 0;
-  for (const auto& kv : counts)
-  {
-    const auto n = names.find(kv.first);
-    const auto c = colors.find(kv.first);
-    const auto fallback = mmvtk::DefaultLabelColor(index++);
-    const std::array<double, 3> rgb = c != colors.end() ? c->second : fallback;
-    out << kv.first << "\t" << kv.second << "\t"
-        << (n != names.end() ? n->second : "Label " + std::to_string(kv.first)) << "\t" << rgb[0]
-        << " " << rgb[1] << " " << rgb[2] << "\n";
-  }
-  this->Inventory = out.str();
+  this->Inventory = mmvtk::LabelInventory(counts, mmvtk::LabelNames(input),
+    mmvtk::LabelColors(input), simplex ? "Vertices" : "Triangles");
   return this->Inventory.c_str();
 }
 

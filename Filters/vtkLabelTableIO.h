@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <string>
 
 namespace mmvtk
@@ -113,6 +114,47 @@ inline std::map<int64_t, std::array<double, 3>> LabelColors(vtkDataObject* obj)
     }
   }
   return out;
+}
+
+/// Names and colours of parsed entries, as SetLabelTable stores them (entries without a colour
+/// get DefaultLabelColor of their index).
+inline void LabelMaps(const std::vector<mm::LabelEntry>& entries,
+  std::map<int64_t, std::string>& names, std::map<int64_t, std::array<double, 3>>& colors)
+{
+  for (size_t i = 0; i < entries.size(); ++i)
+  {
+    names[entries[i].Value] = entries[i].Name;
+    const auto c = DefaultLabelColor(i);
+    colors[entries[i].Value] = entries[i].HasColor
+      ? std::array<double, 3>{ entries[i].Color[0], entries[i].Color[1], entries[i].Color[2] }
+      : c;
+  }
+}
+
+/// The label picker's inventory (information property LabelInventory): an optional
+/// "#<what is counted>" line, then "value<TAB>count<TAB>name<TAB>r g b" per label; labels
+/// without a name are "Label <value>", without a colour DefaultLabelColor of their rank.
+inline std::string LabelInventory(const std::map<int64_t, int64_t>& counts,
+  const std::map<int64_t, std::string>& names,
+  const std::map<int64_t, std::array<double, 3>>& colors, const char* counted)
+{
+  std::ostringstream out;
+  if (counted)
+  {
+    out << "#" << counted << "\n";
+  }
+  size_t index = 0;
+  for (const auto& kv : counts)
+  {
+    const auto n = names.find(kv.first);
+    const auto c = colors.find(kv.first);
+    const std::array<double, 3> rgb = c != colors.end() ? c->second : DefaultLabelColor(index);
+    ++index;
+    out << kv.first << "\t" << kv.second << "\t"
+        << (n != names.end() ? n->second : "Label " + std::to_string(kv.first)) << "\t" << rgb[0]
+        << " " << rgb[1] << " " << rgb[2] << "\n";
+  }
+  return out.str();
 }
 }
 

@@ -994,32 +994,19 @@ const char* vtkMultiMaterialDualContouring::GetLabelInventory()
   std::vector<mm::LabelEntry> table;
   if (!this->LabelNamesFile.empty() && mm::ReadLabelTable(this->LabelNamesFile, table).empty())
   {
-    vtkNew<vtkFieldData> fd;
-    mmvtk::SetLabelTable(table, fd);
-    vtkNew<vtkImageData> holder;
-    holder->SetFieldData(fd);
-    names = mmvtk::LabelNames(holder);
-    colors = mmvtk::LabelColors(holder);
+    mmvtk::LabelMaps(table, names, colors);
   }
   else
   {
     names = mmvtk::LabelNames(input);
     colors = mmvtk::LabelColors(input);
   }
-  std::ostringstream out;
-  size_t index = 0;
+  std::map<int64_t, int64_t> voxels;
   for (const auto& kv : counts)
   {
-    const int64_t v = static_cast<int64_t>(kv.first);
-    const auto n = names.find(v);
-    const auto c = colors.find(v);
-    const auto fallback = mmvtk::DefaultLabelColor(index++);
-    const std::array<double, 3> rgb = c != colors.end() ? c->second : fallback;
-    out << kv.first << "\t" << kv.second << "\t"
-        << (n != names.end() ? n->second : "Label " + std::to_string(v)) << "\t" << rgb[0] << " "
-        << rgb[1] << " " << rgb[2] << "\n";
+    voxels[static_cast<int64_t>(kv.first)] += kv.second;
   }
-  this->Inventory = out.str();
+  this->Inventory = mmvtk::LabelInventory(voxels, names, colors, nullptr);
   return this->Inventory.c_str();
 }
 

@@ -144,6 +144,7 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
   // Distributed: the ranks agree on recomputing (MTimes are per process), then the whole
   // input mesh is gathered on every rank (collective) and the serial algorithm runs on it.
   vtkMultiProcessController* controller = mmvtk::DistributedController();
+  vtkSmartPointer<vtkPolyData> whole = c.Whole;
   if (controller)
   {
     int mine = stale ? 1 : 0, any = 0;
@@ -151,15 +152,12 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     stale = any != 0;
     if (stale)
     {
-      vtkSmartPointer<vtkPolyData> whole = mmvtk::GatherMesh(input, controller);
-      c = Cache();
-      c.Whole = whole;
+      whole = mmvtk::GatherMesh(input, controller);
     }
-    input = c.Whole ? c.Whole.Get() : input;
+    input = whole;
   }
   if (stale)
   {
-    vtkSmartPointer<vtkPolyData> whole = c.Whole;
     c = Cache();
     c.Whole = whole;
     std::copy(key, key + 3, c.Key);

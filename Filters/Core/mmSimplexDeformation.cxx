@@ -209,7 +209,7 @@ constexpr int64_t LightGrain = 16384;
 struct SimplexDeformer::Buffers
 {
   std::vector<Frame> Frames;
-  std::vector<double> PsiRef, Cur, Next, Fint, Fext;
+  std::vector<double> PsiRef, Cur, Next, Fint, Fext, Shared;
 };
 
 SimplexDeformer::~SimplexDeformer() = default;
@@ -621,7 +621,8 @@ IterationStatistics SimplexDeformer::Step()
   if (partitioned)
   {
     // The other processes' vertices: 5 values per vertex through the exchange.
-    std::vector<double> values(5 * nv, 0.0);
+    std::vector<double>& values = this->Work->Shared;
+    values.resize(5 * nv);
     for (int64_t v = first; v < last; ++v)
     {
       std::copy(&next[3 * v], &next[3 * v] + 3, &values[5 * v]);
