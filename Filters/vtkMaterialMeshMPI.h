@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Distributed meshes (mpirun pvbatch, pvserver with several ranks) for the mesh filters: every
 // rank's piece is gathered into the whole mesh on every rank (points merged by their
-// "GlobalPointIds", which the contouring writes, else by exact coordinates), the filter's serial
+// "GlobalPointIds", which the contouring writes, else by exact coordinates; points and cells
+// in global id order, the one-process order), the filter's serial
 // algorithm runs on it, and each rank keeps an equal, contiguous share of the result's cells
 // (points compacted, "GlobalPointIds" = the whole result's point index).
 // The merged shares are the serial result; memory per rank is the whole mesh.
@@ -10,6 +11,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCommunicator.h>
 #include <vtkDataSetAttributes.h>
 #include <vtkFieldData.h>
 #include <vtkIdList.h>
@@ -37,51 +39,114 @@ inline vtkMultiProcessController* DistributedController()
   return c && c->GetNumberOfProcesses() > 1 ? c : nullptr;
 }
 
-/// Every rank's piece (polygons) merged into the whole mesh, the same on every rank: pieces
-/// in rank order, points merged by "GlobalPointIds" (else exact coordinates), the point and
-/// cell arrays every non-empty piece has, the field data of the first non-empty piece.
-inline vtkSmartPointer<vtkPolyData> GatherMesh(vtkPolyData* piece, vtkMultiProcessController* c)
+namespace detail
+{
+/// A piece's global ids (point or cell data, by the attribute, else by name) as raw int64
+/// values, removed from the piece; empty when it has none.
+inline bool TakeGlobalIds(vtkDataSetAttributes* attributes, const char* name, vtkTypeInt64Array* to)
+{
+  vtkDataArray* a = attributes->GetGlobalIds();
+  if (!a)
+  {
+    a = attributes->GetArray(name);
+  }
+  auto* ids = vtkIdTypeArray::SafeDownCast(a);
+  if (!ids)
+  {
+    return false;
+  }
+  to->SetNumberOfValues(ids->GetNumberOfValues());
+  for (vtkIdType q = 0; q < ids->GetNumberOfValues(); ++q)
+  {
+    to->SetValue(q, ids->GetValue(q));
+  }
+  attributes->RemoveArray(ids->GetName());
+  return true;
+}
+}
+
+/// Every rank's piece (polygons) merged into the whole mesh, the same on every rank, with the
+/// point and cell arrays every non-empty piece has and the field data of the first non-empty
+/// piece. Points are merged by "GlobalPointIds" (else by exact coordinates, in rank order) and
+/// come in ascending id order; cells with global ids ("GlobalCellIds") come in ascending id
+/// order, once each (a ghost copy is dropped), else in rank order. The contouring's ids and
+/// those a share carries ascend in the one-process order, so the whole mesh is the
+/// one-process mesh, point for point and cell for cell, whatever the split.
+/// Cell keys of a gather, for mapping a rank's cells to the whole mesh's: the key of each
+/// whole cell (ascending) and of each of this rank's cells (its global id, else its position
+/// with the pieces in rank order).
+struct GatherKeys
+{
+  std::vector<vtkIdType> Whole, Piece;
+};
+
+inline vtkSmartPointer<vtkPolyData> GatherMesh(
+  vtkPolyData* piece, vtkMultiProcessController* c, GatherKeys* keys = nullptr)
 {
   vtkNew<vtkPolyData> mine;
   if (piece)
   {
-    mine->ShallowCopy(piece);
+    mine->ShallowCopy(piece); // own attribute objects: removing the ids leaves the input alone
   }
   // The ids travel as raw int64 values: data-object marshalling writes vtkIdType arrays in the
   // legacy format, as 32-bit values.
-  vtkNew<vtkTypeInt64Array> myIds, allIds, myCount, allCounts;
-  const auto* pieceIds =
-    vtkIdTypeArray::SafeDownCast(mine->GetPointData()->GetArray("GlobalPointIds"));
-  const vtkIdType np = mine->GetNumberOfPoints();
-  myCount->InsertNextValue(pieceIds ? np : -1);
-  if (pieceIds)
+  vtkNew<vtkTypeInt64Array> myIds, allIds, myCellIds, allCellIds, myCount, allCounts;
+  const vtkIdType np = mine->GetNumberOfPoints(), nc = mine->GetNumberOfPolys();
+  const bool pointIds = detail::TakeGlobalIds(mine->GetPointData(), "GlobalPointIds", myIds) &&
+    myIds->GetNumberOfValues() == np;
+  const bool cellIds = mine->GetNumberOfCells() == nc &&
+    detail::TakeGlobalIds(mine->GetCellData(), "GlobalCellIds", myCellIds) &&
+    myCellIds->GetNumberOfValues() == nc;
+  myCount->InsertNextValue(pointIds ? np : -1);
+  myCount->InsertNextValue(cellIds ? nc : -1);
+  if (!pointIds)
   {
-    myIds->SetNumberOfValues(np);
-    for (vtkIdType q = 0; q < np; ++q)
-    {
-      myIds->SetValue(q, pieceIds->GetValue(q));
-    }
-    mine->GetPointData()->RemoveArray("GlobalPointIds");
+    myIds->SetNumberOfValues(0);
+  }
+  if (!cellIds)
+  {
+    myCellIds->SetNumberOfValues(0);
   }
   c->AllGather(myCount, allCounts);
   c->AllGatherV(myIds, allIds);
+  c->AllGatherV(myCellIds, allCellIds);
   std::vector<vtkSmartPointer<vtkDataObject>> all;
   c->AllGather(mine, all);
   std::vector<vtkPolyData*> pieces;
-  std::vector<vtkIdType> idOffset; // where each kept piece's ids start in allIds
-  bool byId = true;
-  vtkIdType offset = 0;
+  std::vector<vtkIdType> idOffset, cellIdOffset; // where each kept piece's ids start
+  bool byId = true, cellsById = true;
+  vtkIdType offset = 0, cellOffset = 0;
   for (size_t r = 0; r < all.size(); ++r)
   {
     auto* pd = vtkPolyData::SafeDownCast(all[r]);
-    const vtkIdType count = allCounts->GetValue(static_cast<vtkIdType>(r));
+    const vtkIdType count = allCounts->GetValue(2 * static_cast<vtkIdType>(r));
+    const vtkIdType cellCount = allCounts->GetValue(2 * static_cast<vtkIdType>(r) + 1);
     if (pd && pd->GetNumberOfPoints() > 0)
     {
       pieces.push_back(pd);
       idOffset.push_back(offset);
+      cellIdOffset.push_back(cellOffset);
       byId = byId && count == pd->GetNumberOfPoints();
+      cellsById = cellsById && cellCount == pd->GetNumberOfPolys();
     }
     offset += std::max<vtkIdType>(count, 0);
+    cellOffset += std::max<vtkIdType>(cellCount, 0);
+  }
+  if (keys)
+  {
+    keys->Whole.clear();
+    keys->Piece.resize(static_cast<size_t>(mine->GetNumberOfPoints() > 0 ? nc : 0));
+    vtkIdType before = 0; // cells of the ranks before this one
+    for (int r = 0; r < c->GetLocalProcessId(); ++r)
+    {
+      auto* pd = vtkPolyData::SafeDownCast(all[r]);
+      before += pd && pd->GetNumberOfPoints() > 0 ? pd->GetNumberOfPolys() : 0;
+    }
+    for (size_t t = 0; t < keys->Piece.size(); ++t)
+    {
+      keys->Piece[t] = cellsById ? myCellIds->GetValue(static_cast<vtkIdType>(t))
+                                 : before + static_cast<vtkIdType>(t);
+    }
   }
   auto whole = vtkSmartPointer<vtkPolyData>::New();
   if (pieces.empty())
@@ -98,57 +163,132 @@ inline vtkSmartPointer<vtkPolyData> GatherMesh(vtkPolyData* piece, vtkMultiProce
     cells += pieces[i]->GetNumberOfPolys();
     points += pieces[i]->GetNumberOfPoints();
   }
+  // Where each point goes: first occurrence of its id (or coordinates) wins; with ids the
+  // whole mesh lists the points in ascending id order.
+  std::vector<std::vector<vtkIdType>> pointMap(n);
+  struct Source
+  {
+    vtkIdType Key;
+    int Piece;
+    vtkIdType Index;
+  };
+  std::vector<Source> firstPoints; // the whole mesh's points, in order
+  if (byId)
+  {
+    std::unordered_map<vtkIdType, vtkIdType> slot; // id -> index in firstPoints
+    slot.reserve(static_cast<size_t>(points));
+    std::vector<std::vector<vtkIdType>> slots(n);
+    for (int i = 0; i < n; ++i)
+    {
+      slots[i].resize(pieces[i]->GetNumberOfPoints());
+      for (vtkIdType q = 0; q < pieces[i]->GetNumberOfPoints(); ++q)
+      {
+        const vtkIdType key = allIds->GetValue(idOffset[i] + q);
+        auto it = slot.emplace(key, static_cast<vtkIdType>(firstPoints.size()));
+        if (it.second)
+        {
+          firstPoints.push_back({ key, i, q });
+        }
+        slots[i][q] = it.first->second;
+      }
+    }
+    std::vector<vtkIdType> order(firstPoints.size());
+    for (size_t u = 0; u < order.size(); ++u)
+    {
+      order[u] = static_cast<vtkIdType>(u);
+    }
+    std::sort(order.begin(), order.end(),
+      [&](vtkIdType a, vtkIdType b) { return firstPoints[a].Key < firstPoints[b].Key; });
+    std::vector<vtkIdType> rankOf(order.size());
+    std::vector<Source> sorted(order.size());
+    for (size_t u = 0; u < order.size(); ++u)
+    {
+      rankOf[order[u]] = static_cast<vtkIdType>(u);
+      sorted[u] = firstPoints[order[u]];
+    }
+    firstPoints.swap(sorted);
+    for (int i = 0; i < n; ++i)
+    {
+      pointMap[i].resize(slots[i].size());
+      for (size_t q = 0; q < slots[i].size(); ++q)
+      {
+        pointMap[i][q] = rankOf[slots[i][q]];
+      }
+    }
+  }
+  else
+  {
+    std::map<std::array<double, 3>, vtkIdType> coords;
+    for (int i = 0; i < n; ++i)
+    {
+      pointMap[i].resize(pieces[i]->GetNumberOfPoints());
+      for (vtkIdType q = 0; q < pieces[i]->GetNumberOfPoints(); ++q)
+      {
+        std::array<double, 3> x;
+        pieces[i]->GetPoint(q, x.data());
+        auto it = coords.emplace(x, static_cast<vtkIdType>(firstPoints.size()));
+        if (it.second)
+        {
+          firstPoints.push_back({ 0, i, q });
+        }
+        pointMap[i][q] = it.first->second;
+      }
+    }
+  }
   vtkNew<vtkPoints> pts;
   pts->SetDataType(pieces[0]->GetPoints()->GetDataType());
+  pts->SetNumberOfPoints(static_cast<vtkIdType>(firstPoints.size()));
   whole->GetPointData()->CopyAllOn();
-  whole->GetPointData()->CopyGlobalIdsOn();
-  whole->GetPointData()->CopyAllocate(pointFields, points);
-  whole->GetCellData()->CopyAllocate(cellFields, cells);
-  std::unordered_map<vtkIdType, vtkIdType> ids;
-  std::map<std::array<double, 3>, vtkIdType> coords;
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkIdList> cell;
-  vtkIdType nextCell = 0;
+  whole->GetPointData()->CopyAllocate(pointFields, static_cast<vtkIdType>(firstPoints.size()));
+  for (size_t u = 0; u < firstPoints.size(); ++u)
+  {
+    const Source& s = firstPoints[u];
+    pts->SetPoint(static_cast<vtkIdType>(u), pieces[s.Piece]->GetPoint(s.Index));
+    whole->GetPointData()->CopyData(
+      pointFields, pieces[s.Piece]->GetPointData(), s.Piece, s.Index, static_cast<vtkIdType>(u));
+  }
+  // The cells: ascending id order (stable, so a piece's own order breaks no tie), one copy of
+  // each id; else pieces in rank order.
+  std::vector<Source> cellOrder;
+  cellOrder.reserve(static_cast<size_t>(cells));
   for (int i = 0; i < n; ++i)
   {
-    vtkPolyData* p = pieces[i];
-    std::vector<vtkIdType> map(p->GetNumberOfPoints());
-    for (vtkIdType q = 0; q < p->GetNumberOfPoints(); ++q)
+    for (vtkIdType t = 0; t < pieces[i]->GetNumberOfPolys(); ++t)
     {
-      std::array<double, 3> x;
-      p->GetPoint(q, x.data());
-      bool fresh;
-      vtkIdType id;
-      if (byId)
-      {
-        auto it = ids.emplace(allIds->GetValue(idOffset[i] + q), pts->GetNumberOfPoints());
-        fresh = it.second;
-        id = it.first->second;
-      }
-      else
-      {
-        auto it = coords.emplace(x, pts->GetNumberOfPoints());
-        fresh = it.second;
-        id = it.first->second;
-      }
-      if (fresh)
-      {
-        pts->InsertNextPoint(x.data());
-        whole->GetPointData()->CopyData(pointFields, p->GetPointData(), i, q, id);
-      }
-      map[q] = id;
+      cellOrder.push_back({ cellsById ? allCellIds->GetValue(cellIdOffset[i] + t) : 0, i, t });
     }
-    vtkCellArray* src = p->GetPolys();
-    for (vtkIdType t = 0; t < src->GetNumberOfCells(); ++t)
+  }
+  if (cellsById)
+  {
+    std::stable_sort(cellOrder.begin(), cellOrder.end(),
+      [](const Source& a, const Source& b) { return a.Key < b.Key; });
+    cellOrder.erase(std::unique(cellOrder.begin(), cellOrder.end(),
+                      [](const Source& a, const Source& b) { return a.Key == b.Key; }),
+      cellOrder.end());
+  }
+  if (keys)
+  {
+    keys->Whole.resize(cellOrder.size());
+    for (size_t u = 0; u < cellOrder.size(); ++u)
     {
-      src->GetCellAtId(t, cell);
-      for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
-      {
-        cell->SetId(k, map[cell->GetId(k)]);
-      }
-      polys->InsertNextCell(cell);
-      whole->GetCellData()->CopyData(cellFields, p->GetCellData(), i, t, nextCell++);
+      keys->Whole[u] = cellsById ? cellOrder[u].Key : static_cast<vtkIdType>(u);
     }
+  }
+  whole->GetCellData()->CopyAllocate(cellFields, static_cast<vtkIdType>(cellOrder.size()));
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateEstimate(static_cast<vtkIdType>(cellOrder.size()), 3);
+  vtkNew<vtkIdList> cell;
+  for (size_t u = 0; u < cellOrder.size(); ++u)
+  {
+    const Source& s = cellOrder[u];
+    pieces[s.Piece]->GetPolys()->GetCellAtId(s.Index, cell);
+    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+    {
+      cell->SetId(k, pointMap[s.Piece][cell->GetId(k)]);
+    }
+    polys->InsertNextCell(cell);
+    whole->GetCellData()->CopyData(
+      cellFields, pieces[s.Piece]->GetCellData(), s.Piece, s.Index, static_cast<vtkIdType>(u));
   }
   whole->SetPoints(pts);
   whole->SetPolys(polys);
@@ -157,8 +297,9 @@ inline vtkSmartPointer<vtkPolyData> GatherMesh(vtkPolyData* piece, vtkMultiProce
 }
 
 /// This rank's share of a whole mesh: its cells [r n / R, (r + 1) n / R) with the points they
-/// use (first-use order), point and cell data and field data; "GlobalPointIds" = the whole
-/// mesh's point index (the same on every rank, since every rank holds the same whole mesh).
+/// use (first-use order), point and cell data and field data; "GlobalPointIds" and
+/// "GlobalCellIds" = the whole mesh's point and cell index (the same on every rank, since
+/// every rank holds the same whole mesh).
 inline void ShareOf(vtkPolyData* whole, int rank, int ranks, vtkPolyData* out)
 {
   out->Initialize();
@@ -200,13 +341,18 @@ inline void ShareOf(vtkPolyData* whole, int rank, int ranks, vtkPolyData* out)
     gids->SetValue(static_cast<vtkIdType>(q), used[q]);
   }
   out->GetCellData()->CopyAllocate(whole->GetCellData(), e - b);
+  vtkNew<vtkIdTypeArray> cellIds;
+  cellIds->SetName("GlobalCellIds");
+  cellIds->SetNumberOfValues(e - b);
   for (vtkIdType t = b; t < e; ++t)
   {
     out->GetCellData()->CopyData(whole->GetCellData(), t, t - b);
+    cellIds->SetValue(t - b, t);
   }
   out->SetPoints(pts);
   out->SetPolys(polys);
   out->GetPointData()->SetGlobalIds(gids);
+  out->GetCellData()->SetGlobalIds(cellIds);
   out->GetFieldData()->ShallowCopy(whole->GetFieldData());
 }
 
@@ -221,8 +367,42 @@ public:
   {
     if (this->Controller)
     {
-      this->Whole = GatherMesh(piece, this->Controller);
+      this->Whole = GatherMesh(piece, this->Controller, &this->Keys);
     }
+  }
+  /**
+   * Collective: the whole mesh's indices (ascending, once each) of the cells every rank names
+   * by its own piece's indices (a selection applied to the piece), and whether any rank named
+   * a cell or asked (had a selection).
+   */
+  std::vector<vtkIdType> WholeCells(
+    const std::vector<vtkIdType>& pieceCells, bool asked, bool* anyAsked) const
+  {
+    vtkNew<vtkTypeInt64Array> mine, all;
+    for (vtkIdType t : pieceCells)
+    {
+      if (t >= 0 && t < static_cast<vtkIdType>(this->Keys.Piece.size()))
+      {
+        mine->InsertNextValue(this->Keys.Piece[t]);
+      }
+    }
+    int flag = asked ? 1 : 0, any = 0;
+    this->Controller->AllReduce(&flag, &any, 1, vtkCommunicator::MAX_OP);
+    this->Controller->AllGatherV(mine, all);
+    *anyAsked = any != 0;
+    std::vector<vtkIdType> cells;
+    for (vtkIdType u = 0; u < all->GetNumberOfValues(); ++u)
+    {
+      const auto it =
+        std::lower_bound(this->Keys.Whole.begin(), this->Keys.Whole.end(), all->GetValue(u));
+      if (it != this->Keys.Whole.end() && *it == all->GetValue(u))
+      {
+        cells.push_back(static_cast<vtkIdType>(it - this->Keys.Whole.begin()));
+      }
+    }
+    std::sort(cells.begin(), cells.end());
+    cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+    return cells;
   }
   vtkPolyData* Input(vtkPolyData* piece) const
   {
@@ -244,6 +424,7 @@ public:
 private:
   vtkMultiProcessController* Controller;
   vtkSmartPointer<vtkPolyData> Whole;
+  GatherKeys Keys;
 };
 }
 

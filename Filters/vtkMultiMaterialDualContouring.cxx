@@ -347,11 +347,18 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   vtkNew<vtkUnsignedCharArray> nodeTypes;
   nodeTypes->SetName(vtkMultiMaterialDualContouring::NodeTypesArrayName());
   nodeTypes->SetNumberOfValues(numPts);
-  // Global point ids: the same vertex has the same id in every piece (merging pieces exactly).
-  vtkNew<vtkIdTypeArray> globalIds;
+  // Global point and cell ids: the same vertex or triangle has the same id in every piece
+  // (merging pieces exactly, in the one-piece order).
+  vtkNew<vtkIdTypeArray> globalIds, cellIds;
   globalIds->SetName("GlobalPointIds");
   globalIds->SetNumberOfValues(numPts);
-  std::vector<int64_t> gids(numPts);
+  cellIds->SetName("GlobalCellIds");
+  cellIds->SetNumberOfValues(numTris);
+  // vtkIdType is int64_t unless VTK was built with 32-bit ids.
+  constexpr bool ids64 = sizeof(vtkIdType) == sizeof(int64_t);
+  std::vector<int64_t> gids(ids64 ? 0 : numPts), cids(ids64 ? 0 : numTris);
+  int64_t* gidPtr = ids64 ? reinterpret_cast<int64_t*>(globalIds->GetPointer(0)) : gids.data();
+  int64_t* cidPtr = ids64 ? reinterpret_cast<int64_t*>(cellIds->GetPointer(0)) : cids.data();
   // 32-bit cell storage whenever the ids fit (half the memory); 64-bit otherwise.
   const bool small = 3 * numTris + 1 < VTK_INT_MAX && numPts < VTK_INT_MAX;
   vtkSmartPointer<vtkDataArray> conn, offsets;
@@ -377,13 +384,13 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   if (small)
   {
     used = dc.Fill(coords->GetPointer(0), static_cast<int32_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &fillProgress, gids.data(), &space);
+      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr);
     FillOffsets(static_cast<int32_t*>(offsets->GetVoidPointer(0)), numTris);
   }
   else
   {
     used = dc.Fill(coords->GetPointer(0), static_cast<int64_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &fillProgress, gids.data(), &space);
+      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr);
     FillOffsets(static_cast<int64_t*>(offsets->GetVoidPointer(0)), numTris);
   }
   if (used < 0)
@@ -392,8 +399,12 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   }
   coords->SetNumberOfTuples(used);
   nodeTypes->SetNumberOfValues(used);
+  if (!ids64)
+  {
+    std::copy(gids.begin(), gids.begin() + used, globalIds->GetPointer(0));
+    std::copy(cids.begin(), cids.end(), cellIds->GetPointer(0));
+  }
   globalIds->SetNumberOfValues(used);
-  std::copy(gids.begin(), gids.begin() + used, globalIds->GetPointer(0));
   if (!direct)
   {
     switch (outLabelType)
@@ -417,6 +428,7 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   output->GetCellData()->AddArray(labels);
   output->GetPointData()->AddArray(nodeTypes);
   output->GetPointData()->SetGlobalIds(globalIds);
+  output->GetCellData()->SetGlobalIds(cellIds);
   vtkDebugWithObjectMacro(self, << "active cubes " << dc.GetStats().ActiveCubes << ", decomposed "
                                 << dc.GetStats().DecomposedCubes << ", triangles " << numTris);
   return true;
@@ -758,26 +770,12 @@ int vtkMultiMaterialDualContouring::RequestData(
   }
   const mm::Placement placement =
     this->VertexPlacement == QEF ? mm::Placement::QEF : mm::Placement::MassPoint;
-  // Global point ids: cube indices from -1 (the pad below) to the whole extent's top.
+  // Global ids: cube indices from -1 (the pad below) to the whole extent's top.
   mm::GlobalIdSpace space;
+  for (int a = 0; a < 3; ++a)
   {
-    int64_t cubes = 1;
-    for (int a = 0; a < 3; ++a)
-    {
-      space.Lo[a] = wholeLo[a] - 1;
-      space.Dims[a] = int64_t(wholeHi[a]) - wholeLo[a] + 3;
-      cubes *= space.Dims[a];
-    }
-    // Extra points exist only in the piece that owns their edge: unique per process (and per
-    // piece, for streamed pieces).
-    vtkInformation* outInfo = outputVector->GetInformationObject(0);
-    const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
-      : 0;
-    vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-    const int rank = controller ? controller->GetLocalProcessId() : 0;
-    space.ExtraBase =
-      16 * cubes + (int64_t(std::max(rank, 0)) << 36) + (int64_t(std::max(piece, 0)) << 46);
+    space.Lo[a] = wholeLo[a] - 1;
+    space.Dims[a] = int64_t(wholeHi[a]) - wholeLo[a] + 3;
   }
   this->UpdateProgress(0.0);
 

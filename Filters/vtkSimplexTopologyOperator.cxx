@@ -18,6 +18,7 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 #include <vtkSelection.h>
+#include <vtkSelectionNode.h>
 #include <vtkStringArray.h>
 
 #include <algorithm>
@@ -124,22 +125,68 @@ bool OrderRing(const mm::SimplexMesh& mesh, std::vector<int64_t>& ring)
 }
 }
 
+namespace
+{
+// The cells of `mesh` a selection picks (ascending). rank >= 0: nodes meant for another
+// process (PROCESS_ID set, not -1, not rank) are left out.
+std::vector<vtkIdType> SelectedCells(vtkPolyData* mesh, vtkSelection* selection, int rank)
+{
+  std::vector<vtkIdType> ids;
+  if (!mesh || mesh->GetNumberOfCells() == 0 || !selection || selection->GetNumberOfNodes() == 0)
+    return ids;
+  vtkNew<vtkSelection> mine;
+  for (unsigned int n = 0; n < selection->GetNumberOfNodes(); ++n)
+  {
+    vtkSelectionNode* node = selection->GetNode(n);
+    vtkInformation* props = node->GetProperties();
+    const int pid =
+      props->Has(vtkSelectionNode::PROCESS_ID()) ? props->Get(vtkSelectionNode::PROCESS_ID()) : -1;
+    if (rank < 0 || pid == -1 || pid == rank)
+      mine->AddNode(node);
+  }
+  if (mine->GetNumberOfNodes() == 0)
+    return ids;
+  vtkNew<vtkExtractSelection> extract;
+  extract->SetInputData(0, mesh);
+  extract->SetInputData(1, mine);
+  extract->Update();
+  vtkDataSet* picked = vtkDataSet::SafeDownCast(extract->GetOutputDataObject(0));
+  vtkDataArray* original = picked ? picked->GetCellData()->GetArray("vtkOriginalCellIds") : nullptr;
+  for (vtkIdType i = 0; original && i < original->GetNumberOfTuples(); ++i)
+    ids.push_back(static_cast<vtkIdType>(original->GetComponent(i, 0)));
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+}
+
 int vtkSimplexTopologyOperator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkSelection* selection = vtkSelection::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  // Distributed: the operator acts on the whole mesh (gathered on every rank, pieces in rank
-  // order, so CellIds count cells in that order), then each rank keeps its share.
+  // Distributed: the operator acts on the whole mesh (gathered on every rank in the serial
+  // order, so CellIds count cells as in one process), then each rank keeps its share. A
+  // selection is applied to each rank's own piece (its cells, as the render view picked them)
+  // and the picked cells are mapped to the whole mesh.
   const mmvtk::DistributedMesh distributed(input);
-  const int result = this->Operate(distributed.Input(input), selection, output);
+  std::vector<vtkIdType> picked;
+  bool anySelection = false;
+  if (distributed.IsDistributed())
+  {
+    const bool asked = selection && selection->GetNumberOfNodes() > 0;
+    picked = distributed.WholeCells(
+      SelectedCells(input, selection, distributed.Rank()), asked, &anySelection);
+  }
+  const int result = this->Operate(distributed.Input(input), anySelection ? nullptr : selection,
+    output, anySelection ? &picked : nullptr);
   distributed.Share(output);
   return result;
 }
 
-int vtkSimplexTopologyOperator::Operate(
-  vtkPolyData* input, vtkSelection* selection, vtkPolyData* output)
+int vtkSimplexTopologyOperator::Operate(vtkPolyData* input, vtkSelection* selection,
+  vtkPolyData* output, const std::vector<vtkIdType>* picked)
 {
   output->ShallowCopy(input); // replaced on success; kept on any error
   const char* names[] = { "TO1 (merge two cells)", "TO2 (split a cell)", "TO3 (handle or bridge)",
@@ -155,18 +202,8 @@ int vtkSimplexTopologyOperator::Operate(
   this->UpdateProgress(0.2);
   // Targets: the selected cells, else CellIds.
   std::vector<int64_t> ids;
-  if (selection && selection->GetNumberOfNodes() > 0)
-  {
-    vtkNew<vtkExtractSelection> extract;
-    extract->SetInputData(0, input);
-    extract->SetInputData(1, selection);
-    extract->Update();
-    vtkDataSet* picked = vtkDataSet::SafeDownCast(extract->GetOutputDataObject(0));
-    vtkDataArray* original =
-      picked ? picked->GetCellData()->GetArray("vtkOriginalCellIds") : nullptr;
-    for (vtkIdType i = 0; original && i < original->GetNumberOfTuples(); ++i)
-      ids.push_back(static_cast<int64_t>(original->GetComponent(i, 0)));
-  }
+  const std::vector<vtkIdType> selected = picked ? *picked : SelectedCells(input, selection, -1);
+  ids.assign(selected.begin(), selected.end());
   if (ids.empty())
     ids.assign(this->CellIds.begin(), this->CellIds.end());
   const int64_t nf = mesh.NumberOfFaces();

@@ -86,7 +86,9 @@ protected:
   ~vtkSimplexTopologyOperator() override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   /// The operator on a whole (serial or gathered) mesh.
-  int Operate(vtkPolyData* input, vtkSelection* selection, vtkPolyData* output);
+  /// picked: the target cells already found (a distributed selection), else null.
+  int Operate(vtkPolyData* input, vtkSelection* selection, vtkPolyData* output,
+    const std::vector<vtkIdType>* picked);
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Operator = TO1;

@@ -27,7 +27,10 @@
         "Iso-Value": inside is value &gt;= Iso Value.
         Threads: set VTK_SMP_BACKEND_IN_USE=STDThread before starting ParaView to use all
         cores; the result does not depend on the number of threads. Under mpirun pvbatch the
-        filter requests ghost layers and its pieces join without seams.
+        filter requests ghost layers and its pieces join without seams: the point array
+        GlobalPointIds and the cell array GlobalCellIds (computed from global cube indices)
+        name each vertex and triangle the same way in every split, ascending in the
+        one-process order, and the other filters of this plugin gather by them.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

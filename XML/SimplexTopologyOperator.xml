@@ -8,7 +8,10 @@
         short_help="Delingette's TO1-TO4 on a simplex mesh.">
         Input: a simplex mesh (from Triangles To Simplex Mesh or another simplex filter).
         Targets: the cells selected in the render view (select cells on the input, then
-        apply: the selection is copied into the Selection input), else Cell Ids.
+        apply: the selection is copied into the Selection input), else Cell Ids. On a mesh
+        distributed over several server ranks the selection is applied to each rank's piece
+        and the picked cells are found in the whole mesh; Cell Ids count the cells of the
+        whole mesh as one process would.
         TO1 merges two adjacent cells (their common edge and its two vertices go; vertices
         -2, edges -3, cells -1). TO2 splits one cell in two (a new vertex on each of two of
         its edges, joined by a new edge; +2, +3, +1); Edge Indices choose the two edges,

@@ -106,16 +106,18 @@ struct LabelGrid
 };
 
 /**
- * Global point ids (Fill): a vertex of cube (i, j, k) (global grid indices) in slot s of that
- * cube gets 16 * cube + s, cube = (i - Lo0) + D0 ((j - Lo1) + D1 (k - Lo2)); the same vertex
- * has the same id in every piece that holds it. Extra points (fan centres, made only by the
- * piece that owns their crossing edge) get ExtraBase + their index in the piece.
+ * Global ids (Fill), the same for a vertex or triangle in every piece that holds it, whatever
+ * the split, and ascending in the one-piece output's order:
+ * - a vertex of cube (i, j, k) (global grid indices) in slot s (< 16) of that cube gets
+ *   16 cube + s, cube = (i - Lo0) + D0 ((j - Lo1) + D1 (k - Lo2));
+ * - an extra point (a fan centre, made by the piece that owns its crossing edge), the x-th
+ *   made by its cube (x < 16), gets 16 (D0 D1 D2 + cube) + x;
+ * - a triangle, the t-th emitted by its cube (t < 1024), gets 1024 cube + t.
  */
 struct GlobalIdSpace
 {
   int64_t Lo[3] = { 0, 0, 0 };   ///< lowest global cube index (-1 with padding)
   int64_t Dims[3] = { 0, 0, 0 }; ///< number of cube indices per axis
-  int64_t ExtraBase = 0;
 };
 
 struct ContourStats
@@ -144,10 +146,12 @@ public:
    * label pair in the BoundaryLabels convention); nodeTypes: per point, the number of labels
    * meeting there. Points that no owned triangle uses (piece mode) are removed; returns the
    * final number of points, or -1 when aborted. I is int32_t or int64_t (point ids).
+   * With a space, globalIds (per point, before removal) and cellIds (per triangle) receive
+   * the GlobalIdSpace ids; either may be null.
    */
   template <typename I>
   int64_t Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes, ProgressSink* progress,
-    int64_t* globalIds = nullptr, const GlobalIdSpace* space = nullptr);
+    int64_t* globalIds = nullptr, const GlobalIdSpace* space = nullptr, int64_t* cellIds = nullptr);
   const ContourStats& GetStats() const { return this->Stats; }
   /// True when Build() failed because one z-slice holds more than 2^31 vertices.
   bool GetTooLarge() const { return this->TooLarge; }
@@ -228,6 +232,14 @@ private:
     int64_t VertBase = 0;
     std::vector<T> Labels;
     std::vector<float> ExtraPoints;
+    /// Per cube that emitted: its index in Cubes, its row, and the block's triangle and extra
+    /// point counts after it (for the global ids).
+    struct Mark
+    {
+      int64_t Cube, Row;
+      int32_t TriEnd, ExtraEnd;
+    };
+    std::vector<Mark> Marks;
     int64_t TriOffset = 0, ExtraOffset = 0;
   };
   std::vector<EmitBlock> Blocks;

@@ -956,6 +956,7 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
       out.Tris.clear();
       out.Labels.clear();
       out.ExtraPoints.clear();
+      out.Marks.clear();
       const int64_t rowEnd = std::min(this->NumRows, (blk + 1) * RowsPerBlock);
       // Rings reach back one row and one slice: ids are stored relative to the first vertex there.
       const int64_t firstRow = std::max<int64_t>(0, blk * RowsPerBlock - this->CubeRowsY - 1);
@@ -1103,6 +1104,11 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
             }
             emit(P, this->G.Labels[pa], Weight(pa), Q, this->G.Labels[pb], Weight(pb));
           }
+          const auto triEnd = static_cast<int32_t>(out.Labels.size() / 2);
+          if (out.Marks.empty() ? triEnd > 0 : triEnd > out.Marks.back().TriEnd)
+          {
+            out.Marks.push_back({ c, r, triEnd, static_cast<int32_t>(out.ExtraPoints.size() / 3) });
+          }
         }
       }
     }
@@ -1125,33 +1131,65 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
 template <typename T>
 template <typename I>
 int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes,
-  ProgressSink* progress, int64_t* globalIds, const GlobalIdSpace* space)
+  ProgressSink* progress, int64_t* globalIds, const GlobalIdSpace* space, int64_t* cellIds)
 {
-  if (globalIds && space)
+  if (space && (globalIds || cellIds))
   {
     const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
-    vtkSMPTools::For(0, this->NumRows,
-      [&](int64_t b, int64_t e)
-      {
-        for (int64_t r = b; r < e; ++r)
+    auto globalCube = [&](int64_t c, int64_t r)
+    {
+      const int64_t j = r % this->CubeRowsY + oy - space->Lo[1];
+      const int64_t k = r / this->CubeRowsY + oz - space->Lo[2];
+      const int64_t i = this->Cubes[c].X + ox - space->Lo[0];
+      return i + space->Dims[0] * (j + space->Dims[1] * k);
+    };
+    if (globalIds)
+    {
+      vtkSMPTools::For(0, this->NumRows,
+        [&](int64_t b, int64_t e)
         {
-          const int64_t j = r % this->CubeRowsY + oy - space->Lo[1];
-          const int64_t k = r / this->CubeRowsY + oz - space->Lo[2];
-          for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+          for (int64_t r = b; r < e; ++r)
           {
-            const int64_t i = this->Cubes[c].X + ox - space->Lo[0];
-            const int64_t cube = i + space->Dims[0] * (j + space->Dims[1] * k);
-            for (int64_t v = this->VertOffset[c]; v < this->VertOffset[c + 1]; ++v)
+            for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
             {
-              globalIds[v] = 16 * cube + (v - this->VertOffset[c]);
+              const int64_t cube = globalCube(c, r);
+              for (int64_t v = this->VertOffset[c]; v < this->VertOffset[c + 1]; ++v)
+              {
+                globalIds[v] = 16 * cube + (v - this->VertOffset[c]);
+              }
+            }
+          }
+        });
+    }
+    const int64_t extraIds = 16 * space->Dims[0] * space->Dims[1] * space->Dims[2];
+    vtkSMPTools::For(0, static_cast<int64_t>(this->Blocks.size()),
+      [&](int64_t bb, int64_t be)
+      {
+        for (int64_t b = bb; b < be; ++b)
+        {
+          const EmitBlock& blk = this->Blocks[b];
+          int32_t t = 0, x = 0;
+          for (const auto& mark : blk.Marks)
+          {
+            const int64_t cube = globalCube(mark.Cube, mark.Row);
+            for (const int32_t t0 = t; t < mark.TriEnd; ++t)
+            {
+              if (cellIds)
+              {
+                cellIds[blk.TriOffset + t] = 1024 * cube + (t - t0);
+              }
+            }
+            for (const int32_t x0 = x; x < mark.ExtraEnd; ++x)
+            {
+              if (globalIds)
+              {
+                globalIds[this->NumCubeVerts + blk.ExtraOffset + x] =
+                  extraIds + 16 * cube + (x - x0);
+              }
             }
           }
         }
       });
-    for (int64_t x = 0; x < this->NumExtra; ++x)
-    {
-      globalIds[this->NumCubeVerts + x] = space->ExtraBase + x;
-    }
   }
 
   // Copy the vertices, then every block's triangles (resolving its extra points).

@@ -312,54 +312,136 @@ std::vector<TriKey> Canonical(const mmtest::Mesh& m)
   return keys;
 }
 
-// Split along z into two pieces with 3 ghost layers each, as the VTK filter does under MPI.
+// The pieces merged the way the distributed filters gather them: points by global id in
+// ascending order, cells by global id in ascending order.
+mmtest::Mesh MergeById(const std::vector<mmtest::Mesh>& pieces, int64_t* duplicateCells)
+{
+  std::map<int64_t, std::pair<size_t, int64_t>> points; // id -> (piece, index)
+  std::map<int64_t, std::pair<size_t, int64_t>> cells;
+  *duplicateCells = 0;
+  for (size_t p = 0; p < pieces.size(); ++p)
+  {
+    for (int64_t q = 0; q < pieces[p].NumPoints(); ++q)
+      points.emplace(pieces[p].PointIds[q], std::make_pair(p, q));
+    for (int64_t t = 0; t < pieces[p].NumTris(); ++t)
+      *duplicateCells += !cells.emplace(pieces[p].CellIds[t], std::make_pair(p, t)).second;
+  }
+  mmtest::Mesh m;
+  std::map<int64_t, int64_t> index; // id -> merged index
+  for (const auto& pt : points)
+  {
+    const auto& src = pieces[pt.second.first];
+    const int64_t q = pt.second.second;
+    index[pt.first] = m.NumPoints();
+    m.Points.insert(m.Points.end(), &src.Points[3 * q], &src.Points[3 * q] + 3);
+    m.NodeTypes.push_back(src.NodeTypes[q]);
+    m.PointIds.push_back(pt.first);
+  }
+  for (const auto& c : cells)
+  {
+    const auto& src = pieces[c.second.first];
+    const int64_t t = c.second.second;
+    for (int v = 0; v < 3; ++v)
+      m.Tris.push_back(index[src.PointIds[src.Tris[3 * t + v]]]);
+    m.Pairs.push_back(src.Pairs[2 * t]);
+    m.Pairs.push_back(src.Pairs[2 * t + 1]);
+    m.CellIds.push_back(c.first);
+  }
+  return m;
+}
+
+// Split along a random axis into 2 or 3 pieces with 3 ghost layers each, as the VTK filter does
+// under MPI: the pieces' triangles are the serial ones, and merged by their global ids they are
+// the serial mesh in the serial order (points, triangles, labels, node types, ids).
 void Pieces()
 {
   std::mt19937 rng(7);
-  for (int n = 0; n < 40; ++n)
+  int64_t splitTris = 0;
+  for (int n = 0; n < 60; ++n)
   {
-    const int nx = 6 + rng() % 8, ny = 6 + rng() % 8, nz = 10 + rng() % 10, labels = 2 + rng() % 4;
-    auto v = Make(nx, ny, nz);
+    const int axis = static_cast<int>(rng() % 3), numPieces = 2 + static_cast<int>(rng() % 2);
+    int dims[3] = { 6 + static_cast<int>(rng() % 8), 6 + static_cast<int>(rng() % 8),
+      6 + static_cast<int>(rng() % 8) };
+    dims[axis] = 12 + static_cast<int>(rng() % 10);
+    const int labels = 2 + static_cast<int>(rng() % 4);
+    auto v = Make(dims[0], dims[1], dims[2]);
     for (auto& l : v.Labels)
       l = (rng() % 3 == 0) ? 0 : static_cast<int>(rng() % labels);
+    mm::GlobalIdSpace space;
+    for (int a = 0; a < 3; ++a)
+    {
+      space.Lo[a] = -1;
+      space.Dims[a] = dims[a] + 2;
+    }
     auto padded = mmtest::Pad(v);
     auto sg = mmtest::Grid(padded);
     sg.Offset[0] = sg.Offset[1] = sg.Offset[2] = -1; // global index = image index
-    const auto serial = Canonical(mmtest::Contour(sg));
-    const int split = 3 + rng() % (nz - 6); // first z cell of piece 1 (image indices)
+    const mmtest::Mesh serialMesh = mmtest::Contour(sg, mm::Placement::MassPoint, &space);
+    const auto serial = Canonical(serialMesh);
+    // Cut points: piece p owns image cells [cut[p], cut[p + 1] - 1] along the axis.
+    const int cellsAlong = dims[axis] - 1;
+    std::vector<int> cut = { 0 };
+    for (int p = 1; p < numPieces; ++p)
+      cut.push_back(cut.back() + 2 + static_cast<int>(rng() % (cellsAlong / numPieces - 1)));
+    cut.push_back(cellsAlong);
     std::vector<TriKey> merged;
-    for (int piece = 0; piece < 2; ++piece)
+    std::vector<mmtest::Mesh> pieces;
+    for (int piece = 0; piece < numPieces; ++piece)
     {
-      // Cell range owned (image cell indices along z): [0, split-1] or [split, nz-2].
-      const int clo = piece == 0 ? 0 : split, chi = piece == 0 ? split - 1 : nz - 2;
-      const int plo = std::max(0, clo - 3), phi = std::min(nz - 1, chi + 1 + 3); // points + ghosts
-      mmtest::Volume b = Make(nx, ny, phi - plo + 1);
-      for (int k = plo; k <= phi; ++k)
-        for (int j = 0; j < ny; ++j)
-          for (int i = 0; i < nx; ++i)
-            b.At(i, j, k - plo) = v.Get(i, j, k);
-      // Pad only where the piece touches the whole image (x, y always; z at the ends).
-      const int padLo = plo == 0 ? 1 : 0, padHi = phi == nz - 1 ? 1 : 0;
-      mmtest::Volume pb = Make(nx + 2, ny + 2, b.Dims[2] + padLo + padHi);
-      for (int k = 0; k < b.Dims[2]; ++k)
-        for (int j = 0; j < ny; ++j)
-          for (int i = 0; i < nx; ++i)
-            pb.At(i + 1, j + 1, k + padLo) = b.Get(i, j, k);
+      const int clo = cut[piece], chi = cut[piece + 1] - 1;
+      const int plo = std::max(0, clo - 3), phi = std::min(dims[axis] - 1, chi + 1 + 3);
+      // Pad only where the piece touches the whole image (always across the axis).
+      const int padLo = plo == 0 ? 1 : 0, padHi = phi == dims[axis] - 1 ? 1 : 0;
+      int bd[3] = { dims[0] + 2, dims[1] + 2, dims[2] + 2 };
+      bd[axis] = phi - plo + 1 + padLo + padHi;
+      mmtest::Volume pb = Make(bd[0], bd[1], bd[2]);
+      for (int k = 0; k < bd[2]; ++k)
+        for (int j = 0; j < bd[1]; ++j)
+          for (int i = 0; i < bd[0]; ++i)
+          {
+            int g[3] = { i - 1, j - 1, k - 1 }; // image index
+            const int local[3] = { i, j, k };
+            g[axis] = local[axis] - padLo + plo;
+            const bool inside = g[0] >= 0 && g[0] < dims[0] && g[1] >= 0 && g[1] < dims[1] &&
+              g[2] >= 0 && g[2] < dims[2];
+            pb.At(i, j, k) = inside ? v.Get(g[0], g[1], g[2]) : 0;
+          }
       auto g = mmtest::Grid(pb);
-      g.Offset[0] = -1;
-      g.Offset[1] = -1;
-      g.Offset[2] = plo - padLo;
-      int glo = clo == 0 ? -1 : clo, ghi = chi == nz - 2 ? nz - 1 : chi;
-      g.Owned[4] = glo - g.Offset[2];
-      g.Owned[5] = ghi - g.Offset[2];
-      auto m = mmtest::Contour(g);
-      auto keys = Canonical(m);
+      g.Offset[0] = g.Offset[1] = g.Offset[2] = -1;
+      g.Offset[axis] = plo - padLo;
+      const int glo = clo == 0 ? -1 : clo, ghi = chi == cellsAlong - 1 ? dims[axis] - 1 : chi;
+      g.Owned[2 * axis] = glo - g.Offset[axis];
+      g.Owned[2 * axis + 1] = ghi - g.Offset[axis];
+      pieces.push_back(mmtest::Contour(g, mm::Placement::MassPoint, &space));
+      auto keys = Canonical(pieces.back());
       merged.insert(merged.end(), keys.begin(), keys.end());
     }
     std::sort(merged.begin(), merged.end());
-    EXPECT(merged == serial, "pieces %d: %zu merged vs %zu serial triangles", n, merged.size(),
-      serial.size());
+    EXPECT(merged == serial, "pieces %d (axis %d, %d pieces): %zu merged vs %zu serial triangles",
+      n, axis, numPieces, merged.size(), serial.size());
+    EXPECT(std::is_sorted(serialMesh.PointIds.begin(), serialMesh.PointIds.end()) &&
+        std::adjacent_find(serialMesh.PointIds.begin(), serialMesh.PointIds.end()) ==
+          serialMesh.PointIds.end(),
+      "pieces %d: serial point ids not strictly ascending", n);
+    EXPECT(std::is_sorted(serialMesh.CellIds.begin(), serialMesh.CellIds.end()) &&
+        std::adjacent_find(serialMesh.CellIds.begin(), serialMesh.CellIds.end()) ==
+          serialMesh.CellIds.end(),
+      "pieces %d: serial cell ids not strictly ascending", n);
+    int64_t duplicates = 0;
+    const mmtest::Mesh byId = MergeById(pieces, &duplicates);
+    EXPECT(
+      duplicates == 0, "pieces %d: %lld triangles emitted by two pieces", n, (long long)duplicates);
+    EXPECT(byId.Points == serialMesh.Points && byId.Tris == serialMesh.Tris &&
+        byId.Pairs == serialMesh.Pairs && byId.NodeTypes == serialMesh.NodeTypes &&
+        byId.PointIds == serialMesh.PointIds && byId.CellIds == serialMesh.CellIds,
+      "pieces %d (axis %d, %d pieces): merged by id (%lld points, %lld triangles) is not the "
+      "serial mesh in order (%lld points, %lld triangles)",
+      n, axis, numPieces, (long long)byId.NumPoints(), (long long)byId.NumTris(),
+      (long long)serialMesh.NumPoints(), (long long)serialMesh.NumTris());
+    splitTris += serialMesh.NumTris();
   }
+  std::printf("pieces: 60 splits (x, y, z; 2-3 pieces), %lld triangles, merged by id = serial\n",
+    (long long)splitTris);
 }
 
 void Threads()

@@ -61,12 +61,14 @@ struct Mesh
   std::vector<int64_t> Tris;
   std::vector<int> Pairs;
   std::vector<uint8_t> NodeTypes;
+  std::vector<int64_t> PointIds, CellIds; ///< global ids, when contoured with a space
   mm::ContourStats Stats;
   int64_t NumPoints() const { return static_cast<int64_t>(NodeTypes.size()); }
   int64_t NumTris() const { return static_cast<int64_t>(Tris.size() / 3); }
 };
 
-inline Mesh Contour(const mm::LabelGrid<int>& g, mm::Placement pl = mm::Placement::MassPoint)
+inline Mesh Contour(const mm::LabelGrid<int>& g, mm::Placement pl = mm::Placement::MassPoint,
+  const mm::GlobalIdSpace* space = nullptr)
 {
   Mesh m;
   mm::DualContouring<int> dc;
@@ -77,10 +79,19 @@ inline Mesh Contour(const mm::LabelGrid<int>& g, mm::Placement pl = mm::Placemen
   m.Tris.resize(3 * nt);
   m.Pairs.resize(2 * nt);
   m.NodeTypes.resize(np);
-  const int64_t used =
-    dc.Fill(m.Points.data(), m.Tris.data(), m.Pairs.data(), m.NodeTypes.data(), nullptr);
+  if (space)
+  {
+    m.PointIds.resize(np);
+    m.CellIds.resize(nt);
+  }
+  const int64_t used = dc.Fill(m.Points.data(), m.Tris.data(), m.Pairs.data(), m.NodeTypes.data(),
+    nullptr, space ? m.PointIds.data() : nullptr, space, space ? m.CellIds.data() : nullptr);
   m.Points.resize(3 * used);
   m.NodeTypes.resize(used);
+  if (space)
+  {
+    m.PointIds.resize(used);
+  }
   m.Stats = dc.GetStats();
   return m;
 }

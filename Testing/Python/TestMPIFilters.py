@@ -5,10 +5,8 @@ The reference comes from MPIReference.py (one process). Two inputs: the XML imag
 splits the image into pieces with ghost cells, and the MetaImage reader, which gives rank 0
 everything and the other ranks empty pieces. Each filter's merged output is compared with the
 reference independently of point and cell order (mpifilters.canonical): the contouring exactly,
-the others within 1e-9. Resolution control, a greedy method whose ties follow the cell order, is checked for a
-valid mesh within 2 % of the serial cell count; the topology operator (its CellIds count the
-cells of the gathered mesh, pieces in rank order) against serial where rank 0 holds
-everything, and for its cell count otherwise. The deformation is written at its last time step by the parallel writer
+the others within 1e-9, resolution control and the topology operator (which depend on the cell
+order) included. The deformation is written at its last time step by the parallel writer
 (pieces per rank) and read back; its time steps and convergence table are compared too.
 """
 import csv
@@ -22,7 +20,7 @@ import numpy as np
 
 plugin, data, ref, work = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mpifilters import pipeline, canonical, close, DEFORM_STEPS
+from mpifilters import pipeline, canonical, close, share_start, DEFORM_STEPS
 from mmtesting import table_rows
 
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -111,27 +109,29 @@ for variant, make in (("split pieces", lambda: XMLImageDataReader(FileName=[os.p
         merged = sm.Fetch(p[name])
         tol = 0.0 if name == "contour" else 1e-9
         row.append(compare_mesh("%s/%s" % (variant, name), merged, read_vtp(os.path.join(ref, name + ".vtp")), tol))
-    # Resolution control is greedy: its ties go by cell order, and the gathered mesh has the
-    # cells in rank order. Its result must be a valid multi-material simplex mesh with a cell
-    # count within 2 % of the serial one (equal when the pieces come in the serial order).
-    coarse = sm.Fetch(p["coarse"])
-    serial_cells = read_vtp(os.path.join(ref, "coarse.vtp")).GetNumberOfCells()
+    # Resolution control (greedy: ties go by cell order) and the topology operator (CellIds
+    # count the cells of the whole mesh) see the one-process mesh: the gather orders points
+    # and cells by their global ids.
+    for name in ("coarse", "to2"):
+        row.append(compare_mesh("%s/%s" % (variant, name), sm.Fetch(p[name]), read_vtp(os.path.join(ref, name + ".vtp")), 1e-9))
+    # Selections on the distributed simplex mesh, as the render view makes them: a cell by
+    # process and index within that rank's piece, or by global id (the pieces' GlobalCellIds);
+    # the operator maps them to the whole mesh. TO1 picks one cell on each side of a seam.
+    with open(os.path.join(ref, "targets_np%d.txt" % ranks)) as f:
+        last, a, b = (int(x) for x in f.read().split())
+    n = read_vtp(os.path.join(ref, "simplex.vtp")).GetNumberOfCells()
+    by_index = IDSelectionSource(FieldType="CELL",
+                                 IDs=[ranks - 1, last - share_start(n, ranks - 1, ranks)])
+    by_global = GlobalIDSelectionSource(FieldType="CELL", GlobalIDs=[last])
+    pair = IDSelectionSource(FieldType="CELL", IDs=[0, a, 1, b - share_start(n, 1, ranks)])
+    for name, sel, op, refname in (("TO2 by process and index", by_index, "TO2 split a cell", "to2last"),
+                                   ("TO2 by global id", by_global, "TO2 split a cell", "to2last"),
+                                   ("TO1 across the seam", pair, "TO1 merge two cells", "to1seam")):
+        to = SimplexTopologyOperator(Input=p["simplex"], Operator=op, Selection=sel)
+        row.append(compare_mesh("%s/%s" % (variant, name), sm.Fetch(to),
+                                read_vtp(os.path.join(ref, "%s_np%d.vtp" % (refname, ranks))), 1e-9))
     valid = all(int(r_["Valid"]) == 1 for r_ in table_rows(sm.Fetch(p["coarsecheck"])))
-    rel = abs(coarse.GetNumberOfCells() - serial_cells) / float(serial_cells)
-    check(valid and rel <= 0.02, "%s/coarse: valid %s, %d cells against %d serial"
-          % (variant, valid, coarse.GetNumberOfCells(), serial_cells))
-    report("  %s/coarse: %d cells (serial %d), valid %s" % (variant, coarse.GetNumberOfCells(), serial_cells, valid))
-    row.append(rel)
-    # The topology operator: CellIds count the cells of the gathered mesh (pieces in rank
-    # order), which is the serial order when rank 0 holds everything.
-    if variant == "empty pieces":
-        row.append(compare_mesh("%s/TO2 cell 120" % variant, sm.Fetch(p["to2"]),
-                                read_vtp(os.path.join(ref, "to2.vtp")), 1e-9))
-    else:
-        to2 = sm.Fetch(p["to2"])
-        row.append(0.0)
-        check(to2.GetNumberOfCells() == read_vtp(os.path.join(ref, "to2.vtp")).GetNumberOfCells(),
-              "%s/TO2: %d cells" % (variant, to2.GetNumberOfCells()))
+    check(valid, "%s/coarse: not a valid simplex mesh" % variant)
     # Blocks: each block's merged pieces against the serial block.
     mb = sm.Fetch(p["blocks"])
     if mb.GetNumberOfBlocks() and mb.GetBlock(0) is not None and mb.GetBlock(0).IsA("vtkMultiBlockDataSet"):
@@ -178,7 +178,7 @@ for variant, make in (("split pieces", lambda: XMLImageDataReader(FileName=[os.p
         row.append(compare_rows("%s/%s" % (variant, name), ra, rb, 1e-9))
     results.append(row)
 
-report("| ranks %d | contour | smooth | simplex | back | coarse (cell count) | TO2 | blocks | check | deform | convergence | simplex check |" % ranks)
+report("| ranks %d | contour | smooth | simplex | back | coarse | TO2 | TO2 sel. index | TO2 sel. global id | TO1 sel. seam | blocks | check | deform | convergence | simplex check |" % ranks)
 for row in results:
     report("| " + row[0] + " | " + " | ".join("%.1e" % x for x in row[1:]) + " |")
 report("MPI FILTERS PASS" if not failures else "MPI FILTERS FAIL (%d)" % len(failures))

@@ -9,6 +9,35 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 DEFORM_STEPS = 5
+RANKS = (2, 3)  # the MPI runs: the selection targets below depend on each rank's share
+
+
+def share_start(n, rank, ranks):
+    """First cell of a rank's share of n cells (vtkMaterialMeshMPI.h ShareOf)."""
+    return n * rank // ranks
+
+
+def selection_targets(simplex, ranks):
+    """Targets that test a selection made on a distributed simplex mesh of `ranks` ranks
+    (shares as ShareOf cuts them), from the serial mesh: a cell near the end (on the last
+    rank) for TO2, and for TO1 pairs of edge-adjacent cells, the first of rank 0's share and
+    the second of rank 1's, nearest the seam first."""
+    n = simplex.GetNumberOfCells()
+    last = n - 7
+    polys = simplex.GetPolys()
+    offsets = vtk_to_numpy(polys.GetOffsetsArray())
+    conn = vtk_to_numpy(polys.GetConnectivityArray())
+    seam = share_start(n, 1, ranks)
+    edges = {}
+    for c in range(share_start(n, 2, ranks)):
+        ids = conn[offsets[c]:offsets[c + 1]]
+        for k in range(len(ids)):
+            e = (min(ids[k], ids[(k + 1) % len(ids)]), max(ids[k], ids[(k + 1) % len(ids)]))
+            edges.setdefault(e, []).append(c)
+    pairs = sorted({(min(cs), max(cs)) for cs in edges.values()
+                    if len(cs) == 2 and min(cs) < seam <= max(cs)},
+                   key=lambda ab: (seam - ab[0]) + (ab[1] - seam))
+    return last, pairs
 
 
 def pipeline(ns, labels, t1):
