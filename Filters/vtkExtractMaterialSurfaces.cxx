@@ -44,6 +44,38 @@ int vtkExtractMaterialSurfaces::FillInputPortInformation(int, vtkInformation* in
   return 1;
 }
 
+namespace
+{
+std::string InventoryOf(vtkPolyData* input, int64_t bg)
+{
+  if (!input)
+  {
+    return std::string();
+  }
+  const bool simplex = mmvtk::IsSimplexMesh(input);
+  vtkDataArray* labels = simplex ? input->GetPointData()->GetArray("BoundaryLabels")
+                                 : input->GetCellData()->GetArray("BoundaryLabels");
+  if (!labels || labels->GetNumberOfComponents() != 2)
+  {
+    return std::string();
+  }
+  std::map<int64_t, int64_t> counts;
+  for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      const int64_t l = static_cast<int64_t>(labels->GetComponent(i, c));
+      if (l != bg)
+      {
+        ++counts[l];
+      }
+    }
+  }
+  return mmvtk::LabelInventory(counts, mmvtk::LabelNames(input), mmvtk::LabelColors(input),
+    simplex ? "Vertices" : "Triangles");
+}
+}
+
 int vtkExtractMaterialSurfaces::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -54,6 +86,13 @@ int vtkExtractMaterialSurfaces::RequestData(
   // block is then cut to this rank's share, so that a simplex mesh (not valid in pieces) works
   // too and every rank has every block.
   const mmvtk::DistributedMesh distributed(input);
+  if (distributed.IsDistributed())
+  {
+    // The label picker's inventory on the root rank describes the whole mesh.
+    this->WholeInventory =
+      InventoryOf(distributed.Input(input), static_cast<int64_t>(this->BackgroundLabel));
+    this->WholeInventoryTime = input ? input->GetMTime() : 0;
+  }
   input = distributed.Input(input);
   const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
   // Cells (triangles, or the faces of a simplex mesh) with their label pairs, as CSR.
@@ -241,36 +280,17 @@ int vtkExtractMaterialSurfaces::RequestData(
 
 const char* vtkExtractMaterialSurfaces::GetLabelInventory()
 {
-  this->Inventory.clear();
   vtkPolyData* input = this->GetNumberOfInputConnections(0) > 0
     ? vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0))
     : nullptr;
-  if (!input)
+  if (input && mmvtk::DistributedController() && this->WholeInventoryTime == input->GetMTime())
   {
-    return this->Inventory.c_str();
+    this->Inventory = this->WholeInventory;
   }
-  const bool simplex = mmvtk::IsSimplexMesh(input);
-  vtkDataArray* labels = simplex ? input->GetPointData()->GetArray("BoundaryLabels")
-                                 : input->GetCellData()->GetArray("BoundaryLabels");
-  if (!labels || labels->GetNumberOfComponents() != 2)
+  else
   {
-    return this->Inventory.c_str();
+    this->Inventory = InventoryOf(input, static_cast<int64_t>(this->BackgroundLabel));
   }
-  const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
-  std::map<int64_t, int64_t> counts;
-  for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i)
-  {
-    for (int c = 0; c < 2; ++c)
-    {
-      const int64_t l = static_cast<int64_t>(labels->GetComponent(i, c));
-      if (l != bg)
-      {
-        ++counts[l];
-      }
-    }
-  }
-  this->Inventory = mmvtk::LabelInventory(counts, mmvtk::LabelNames(input),
-    mmvtk::LabelColors(input), simplex ? "Vertices" : "Triangles");
   return this->Inventory.c_str();
 }
 

@@ -68,7 +68,9 @@ public:
    * "value<TAB>count<TAB>name<TAB>r g b" after a first line "#Triangles" (a triangle mesh: the
    * triangles of each label's surface) or "#Vertices" (a simplex mesh). Names and colours from
    * the input's label arrays, else "Label <value>" and a default colour. Computed from the input
-   * already present; empty before it has been computed; this process's piece only.
+   * already present; empty before it has been computed. Distributed (several server ranks):
+   * the whole mesh's, as found by the last execution on this input (before that, this
+   * process's piece).
    */
   const char* GetLabelInventory();
 
@@ -80,6 +82,9 @@ protected:
 
   mmvtk::LabelList Labels;
   std::string Inventory;
+  /// Distributed: the whole mesh's inventory from the last execution, and that input's time.
+  std::string WholeInventory;
+  vtkMTimeType WholeInventoryTime = 0;
   double BackgroundLabel = 0;
 
 private:

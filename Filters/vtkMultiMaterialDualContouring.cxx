@@ -20,6 +20,7 @@
 #include "Core/mmMemory.h"
 #include "vtkLabelTableIO.h"
 #include "vtkMaterialMeshInput.h"
+#include "vtkMaterialMeshMPI.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -437,31 +438,63 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
 // Voxel counts per output label (value -> count), ghost samples skipped; labels outside a
 // non-empty selection count as background and are not reported. Iso mode: value >= iso is 1.
 template <typename T>
-void CountVoxels(const T* v, vtkIdType n, const unsigned char* ghosts, bool iso, double isoValue,
-  double bg, const std::vector<double>& selected, std::map<double, int64_t>& counts)
+void RawVoxelCounts(const T* v, const int dims[3], const int box[6], bool iso, double isoValue,
+  std::map<double, int64_t>& raw)
 {
-  std::map<double, int64_t> raw;
+  raw.clear();
   T last = T();
   int64_t* slot = nullptr;
-  for (vtkIdType i = 0; i < n; ++i)
+  for (int k = box[4]; k <= box[5]; ++k)
   {
-    if (ghosts && (ghosts[i] & vtkDataSetAttributes::DUPLICATEPOINT))
+    for (int j = box[2]; j <= box[3]; ++j)
     {
-      continue;
+      const T* row = v + dims[0] * (j + int64_t(dims[1]) * k);
+      for (int i = box[0]; i <= box[1]; ++i)
+      {
+        if (iso)
+        {
+          raw[static_cast<double>(row[i]) >= isoValue ? 1.0 : 0.0]++;
+          continue;
+        }
+        if (!slot || row[i] != last)
+        {
+          last = row[i];
+          slot = &raw[static_cast<double>(row[i])];
+        }
+        ++*slot;
+      }
     }
-    if (iso)
-    {
-      raw[static_cast<double>(v[i]) >= isoValue ? 1.0 : 0.0]++;
-      continue;
-    }
-    if (!slot || v[i] != last)
-    {
-      last = v[i];
-      slot = &raw[static_cast<double>(v[i])];
-    }
-    ++*slot;
   }
-  counts.clear();
+}
+
+// The same over a whole array, samples marked as ghosts left out.
+template <typename T>
+void RawVoxelCounts(
+  const T* v, vtkIdType n, const unsigned char* ghosts, std::map<double, int64_t>& raw)
+{
+  raw.clear();
+  for (vtkIdType b = 0; b < n;)
+  {
+    if (ghosts && (ghosts[b] & (vtkDataSetAttributes::DUPLICATEPOINT)))
+    {
+      ++b;
+      continue;
+    }
+    vtkIdType e = b + 1; // a run of one value
+    while (e < n && v[e] == v[b] && !(ghosts && (ghosts[e] & vtkDataSetAttributes::DUPLICATEPOINT)))
+    {
+      ++e;
+    }
+    raw[static_cast<double>(v[b])] += e - b;
+    b = e;
+  }
+}
+
+// The counts of the labels contoured: background (iso: outside) and unselected labels left out.
+std::map<double, int64_t> ContouredCounts(
+  const std::map<double, int64_t>& raw, bool iso, double bg, const std::vector<double>& selected)
+{
+  std::map<double, int64_t> counts;
   for (const auto& kv : raw)
   {
     const double value = kv.first;
@@ -475,6 +508,26 @@ void CountVoxels(const T* v, vtkIdType n, const unsigned char* ghosts, bool iso,
     }
     counts[value] += kv.second;
   }
+  return counts;
+}
+
+// Field arrays LabelVoxelValues / LabelVoxelCounts (Multi-Material Surface Smoothing's Label
+// Voxels volume target), replaced if present.
+void SetVoxelCountArrays(vtkFieldData* fd, const std::map<double, int64_t>& counts)
+{
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("LabelVoxelValues");
+  vtkNew<vtkTypeInt64Array> numbers;
+  numbers->SetName("LabelVoxelCounts");
+  for (const auto& kv : counts)
+  {
+    values->InsertNextValue(kv.first);
+    numbers->InsertNextValue(kv.second);
+  }
+  fd->RemoveArray("LabelVoxelValues");
+  fd->RemoveArray("LabelVoxelCounts");
+  fd->AddArray(values);
+  fd->AddArray(numbers);
 }
 
 bool IsIntegralType(int t)
@@ -533,8 +586,70 @@ int vtkMultiMaterialDualContouring::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
+std::vector<double> vtkMultiMaterialDualContouring::SelectedLabels() const
+{
+  std::vector<double> selected = this->Labels.Values;
+  std::sort(selected.begin(), selected.end());
+  return selected;
+}
+
 int vtkMultiMaterialDualContouring::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  std::map<double, int64_t> raw;
+  bool counted = false;
+  const int result = this->ContourPiece(inputVector, outputVector, raw, counted);
+  // Distributed (collective: every rank gets here): the voxel counts of the whole image, for
+  // the output's count arrays, the label picker (root rank) and the absent-label warning.
+  if (vtkMultiProcessController* c = mmvtk::DistributedController())
+  {
+    vtkNew<vtkDoubleArray> mine, all;
+    for (const auto& kv : raw)
+    {
+      mine->InsertNextValue(kv.first);
+      mine->InsertNextValue(static_cast<double>(kv.second));
+    }
+    c->AllGatherV(mine, all);
+    std::map<double, int64_t> whole;
+    for (vtkIdType i = 0; i + 1 < all->GetNumberOfValues(); i += 2)
+    {
+      whole[all->GetValue(i)] += static_cast<int64_t>(all->GetValue(i + 1));
+    }
+    const bool isoMode = this->ContourMode == ISO_VALUE;
+    vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+    if (counted && output)
+    {
+      SetVoxelCountArrays(output->GetFieldData(),
+        ContouredCounts(whole, isoMode, this->BackgroundLabel, this->SelectedLabels()));
+    }
+    vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+    this->WholeCounts = isoMode ? std::map<double, int64_t>()
+                                : ContouredCounts(whole, false, this->BackgroundLabel, {});
+    this->WholeCountsTime = isoMode || !input ? 0 : input->GetMTime();
+    if (!isoMode && c->GetLocalProcessId() == 0 && result)
+    {
+      std::ostringstream absent;
+      int numAbsent = 0;
+      for (double v : this->SelectedLabels())
+      {
+        if (v != this->BackgroundLabel && !whole.count(v))
+        {
+          absent << (numAbsent++ ? ", " : "") << v;
+        }
+      }
+      if (numAbsent)
+      {
+        vtkWarningMacro(<< "Label" << (numAbsent > 1 ? "s " : " ") << absent.str()
+                        << (numAbsent > 1 ? " do" : " does")
+                        << " not occur in the input and produce no surface.");
+      }
+    }
+  }
+  return result;
+}
+
+int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector, std::map<double, int64_t>& rawCounts, bool& counted)
 {
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkDataObject* inObj = inInfo->Get(vtkDataObject::DATA_OBJECT());
@@ -706,6 +821,15 @@ int vtkMultiMaterialDualContouring::RequestData(
     owned[2 * a] = 0;
     owned[2 * a + 1] = layout.Dims[a] - 2;
   }
+  // The label samples this piece counts (array indices, inclusive): the voxels of its owned
+  // cells, or the points starting them (the last point goes with the last cell), so that the
+  // pieces' counts add up to the whole image's.
+  int countBox[6];
+  for (int a = 0; a < 3; ++a)
+  {
+    countBox[2 * a] = 0;
+    countBox[2 * a + 1] = layout.ArrayDims[a] - 1;
+  }
   if (vtkUnsignedCharArray* ghosts = input->GetCellGhostArray())
   {
     // The cells of an image are exactly the dual-contouring cubes (point labels) or the
@@ -739,6 +863,11 @@ int vtkMultiMaterialDualContouring::RequestData(
     for (int a = 0; a < 3; ++a)
     {
       int glo = arrayLo[a] + lo[a], ghi = arrayLo[a] + hi[a];
+      if (ext[2 * a + 1] > ext[2 * a])
+      {
+        countBox[2 * a] = lo[a];
+        countBox[2 * a + 1] = hi[a] + (!cellLabels && ghi == wholeHi[a] - 1 ? 1 : 0);
+      }
       if (glo == wholeLo[a])
       {
         glo -= 1; // the pad cube below the image
@@ -917,28 +1046,14 @@ int vtkMultiMaterialDualContouring::RequestData(
   output->GetFieldData()->AddArray(dualCells);
   // Voxel counts per label (Multi-Material Surface Smoothing's Label Voxels volume target).
   {
-    std::vector<double> selected = this->Labels.Values;
-    std::sort(selected.begin(), selected.end());
-    std::map<double, int64_t> counts;
-    vtkUnsignedCharArray* ghosts =
-      cellLabels ? input->GetCellGhostArray() : input->GetPointGhostArray();
     switch (array->GetDataType())
     {
-      vtkTemplateMacro(CountVoxels(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
-        array->GetNumberOfTuples(), ghosts ? ghosts->GetPointer(0) : nullptr, isoMode,
-        this->IsoValue, this->BackgroundLabel, selected, counts));
+      vtkTemplateMacro(RawVoxelCounts(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
+        layout.ArrayDims, countBox, isoMode, this->IsoValue, rawCounts));
     }
-    vtkNew<vtkDoubleArray> values;
-    values->SetName("LabelVoxelValues");
-    vtkNew<vtkTypeInt64Array> numbers;
-    numbers->SetName("LabelVoxelCounts");
-    for (const auto& kv : counts)
-    {
-      values->InsertNextValue(kv.first);
-      numbers->InsertNextValue(kv.second);
-    }
-    output->GetFieldData()->AddArray(values);
-    output->GetFieldData()->AddArray(numbers);
+    counted = true;
+    SetVoxelCountArrays(output->GetFieldData(),
+      ContouredCounts(rawCounts, isoMode, this->BackgroundLabel, this->SelectedLabels()));
   }
   // Label names and colours: from the file, else from the input.
   if (!this->LabelNamesFile.empty())
@@ -981,11 +1096,19 @@ const char* vtkMultiMaterialDualContouring::GetLabelInventory()
     ? input->GetCellGhostArray()
     : input->GetPointGhostArray();
   std::map<double, int64_t> counts;
-  switch (array->GetDataType())
+  if (mmvtk::DistributedController() && this->WholeCountsTime == input->GetMTime())
   {
-    vtkTemplateMacro(CountVoxels(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
-      array->GetNumberOfTuples(), ghosts ? ghosts->GetPointer(0) : nullptr, false, 0.0,
-      this->BackgroundLabel, std::vector<double>(), counts));
+    counts = this->WholeCounts; // the whole image's, from the last execution
+  }
+  else
+  {
+    std::map<double, int64_t> raw;
+    switch (array->GetDataType())
+    {
+      vtkTemplateMacro(RawVoxelCounts(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
+        array->GetNumberOfTuples(), ghosts ? ghosts->GetPointer(0) : nullptr, raw));
+    }
+    counts = ContouredCounts(raw, false, this->BackgroundLabel, std::vector<double>());
   }
   std::map<int64_t, std::string> names;
   std::map<int64_t, std::array<double, 3>> colors;

@@ -40,6 +40,7 @@
 #include "mmLabelList.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <map>
 #include <string>
 
 #include <vector>
@@ -166,8 +167,9 @@ public:
    * "Label <value>" and a default colour). Background excluded; ghost samples not counted.
    * Computed from the input data already present (the upstream pipeline is not updated), so
    * it is empty before the input has been computed. For the label picker of the Labels
-   * property (information property LabelInventory). In a parallel run it describes this
-   * process's piece only.
+   * property (information property LabelInventory). Distributed (several server ranks): the
+   * whole image's counts, as found by the last execution on this input (before that, this
+   * process's piece).
    */
   const char* GetLabelInventory();
 
@@ -178,6 +180,11 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// This process's piece; rawCounts: its voxel count per value (ghosts left out), counted:
+  /// whether the output got count arrays.
+  int ContourPiece(vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+    std::map<double, int64_t>& rawCounts, bool& counted);
+  std::vector<double> SelectedLabels() const;
 
   mmvtk::LabelList Labels;
   double BackgroundLabel = 0;
@@ -189,6 +196,10 @@ protected:
   bool JoinDiagonals = true;
   std::string LabelNamesFile;
   std::string Inventory;
+  /// Distributed: the whole image's voxel counts (background left out) from the last
+  /// execution, and that input's time.
+  std::map<double, int64_t> WholeCounts;
+  vtkMTimeType WholeCountsTime = 0;
 
 private:
   vtkMultiMaterialDualContouring(const vtkMultiMaterialDualContouring&) = delete;

@@ -19,7 +19,7 @@ LoadPlugin(plugin, remote=False, ns=globals())
 labels = XMLImageDataReader(FileName=[os.path.join(data, "cit168_labels.vti")])
 t1 = XMLImageDataReader(FileName=[os.path.join(data, "cit168_t1w.vti")])
 p = pipeline(globals(), labels, t1)
-for name in ("contour", "smooth", "simplex", "back", "coarse", "to2"):
+for name in ("contour", "smooth", "smoothvoxels", "simplex", "back", "coarse", "to2"):
     SaveData(os.path.join(out, name + ".vtp"), proxy=p[name])
 # Targets for the distributed selections: TO2 on a cell of the last rank's share, TO1 on
 # two adjacent cells on either side of the seam between ranks 0 and 1 (the first pair it

@@ -105,10 +105,28 @@ for variant, make in (("split pieces", lambda: XMLImageDataReader(FileName=[os.p
     t1 = XMLImageDataReader(FileName=[os.path.join(data, "cit168_t1w.vti")])
     p = pipeline(globals(), labels, t1)
     row = [variant]
-    for name in ("contour", "smooth", "simplex", "back"):
+    for name in ("contour", "smooth", "smoothvoxels", "simplex", "back"):
         merged = sm.Fetch(p[name])
         tol = 0.0 if name == "contour" else 1e-9
-        row.append(compare_mesh("%s/%s" % (variant, name), merged, read_vtp(os.path.join(ref, name + ".vtp")), tol))
+        serial = read_vtp(os.path.join(ref, name + ".vtp"))
+        row.append(compare_mesh("%s/%s" % (variant, name), merged, serial, tol))
+        if name == "contour":
+            # The whole image's voxel counts on every rank's piece (the smoothing's Label
+            # Voxels targets), and in the label picker's inventory (the root rank's).
+            def counts(poly):
+                fd = poly.GetFieldData()
+                v, c = fd.GetArray("LabelVoxelValues"), fd.GetArray("LabelVoxelCounts")
+                return {v.GetValue(i): c.GetValue(i) for i in range(v.GetNumberOfTuples())} if v and c else None
+            want = counts(serial)
+            got = counts(merged)
+            check(got == want, "%s/contour: voxel counts %s, serial %s" % (variant, got, want))
+            p["contour"].UpdatePropertyInformation()
+            inventory = {float(line.split("\t")[0]): int(line.split("\t")[1])
+                         for line in p["contour"].SMProxy.GetProperty("LabelInventory").GetElement(0).splitlines()
+                         if line and not line.startswith("#")}
+            check(inventory == want, "%s/contour: label inventory %s, serial %s" % (variant, inventory, want))
+            report("  %s/contour: voxel counts of %d labels as serial %s, inventory %s"
+                   % (variant, len(want), got == want, inventory == want))
     # Resolution control (greedy: ties go by cell order) and the topology operator (CellIds
     # count the cells of the whole mesh) see the one-process mesh: the gather orders points
     # and cells by their global ids.
@@ -133,6 +151,19 @@ for variant, make in (("split pieces", lambda: XMLImageDataReader(FileName=[os.p
     valid = all(int(r_["Valid"]) == 1 for r_ in table_rows(sm.Fetch(p["coarsecheck"])))
     check(valid, "%s/coarse: not a valid simplex mesh" % variant)
     # Blocks: each block's merged pieces against the serial block.
+    # The label picker's inventory of Extract Material Surfaces (the root rank's): triangles
+    # per label of the whole mesh.
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    pairs = vtk_to_numpy(read_vtp(os.path.join(ref, "contour.vtp")).GetCellData().GetArray("BoundaryLabels"))
+    values, numbers = np.unique(pairs[pairs != 0], return_counts=True)
+    want = {float(v): int(c) for v, c in zip(values, numbers)}
+    p["blocks"].UpdatePipeline()
+    p["blocks"].UpdatePropertyInformation()
+    inventory = {float(line.split("\t")[0]): int(line.split("\t")[1])
+                 for line in p["blocks"].SMProxy.GetProperty("LabelInventory").GetElement(0).splitlines()
+                 if line and not line.startswith("#")}
+    check(inventory == want, "%s/blocks: label inventory %s, serial %s" % (variant, inventory, want))
+    report("  %s/blocks: inventory of %d labels as serial %s" % (variant, len(want), inventory == want))
     mb = sm.Fetch(p["blocks"])
     if mb.GetNumberOfBlocks() and mb.GetBlock(0) is not None and mb.GetBlock(0).IsA("vtkMultiBlockDataSet"):
         # Fetch gives one multiblock per rank: append block b of every rank.
@@ -178,7 +209,7 @@ for variant, make in (("split pieces", lambda: XMLImageDataReader(FileName=[os.p
         row.append(compare_rows("%s/%s" % (variant, name), ra, rb, 1e-9))
     results.append(row)
 
-report("| ranks %d | contour | smooth | simplex | back | coarse | TO2 | TO2 sel. index | TO2 sel. global id | TO1 sel. seam | blocks | check | deform | convergence | simplex check |" % ranks)
+report("| ranks %d | contour | smooth | smooth (Label Voxels) | simplex | back | coarse | TO2 | TO2 sel. index | TO2 sel. global id | TO1 sel. seam | blocks | check | deform | convergence | simplex check |" % ranks)
 for row in results:
     report("| " + row[0] + " | " + " | ".join("%.1e" % x for x in row[1:]) + " |")
 report("MPI FILTERS PASS" if not failures else "MPI FILTERS FAIL (%d)" % len(failures))

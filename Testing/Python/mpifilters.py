@@ -65,6 +65,8 @@ def pipeline(ns, labels, t1):
     return {
         "contour": contour,
         "smooth": MultiMaterialSurfaceSmoothing(Input=contour),
+        # Label Voxels: the volume targets come from the contour's whole-image voxel counts.
+        "smoothvoxels": MultiMaterialSurfaceSmoothing(Input=contour, VolumeTarget="Label Voxels"),
         "simplex": simplex,
         "back": SimplexMeshToTriangles(Input=simplex),
         "coarse": coarse,
