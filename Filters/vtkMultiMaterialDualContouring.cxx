@@ -451,6 +451,28 @@ void RawVoxelCounts(const T* v, const int dims[3], const int box[6], bool iso, d
       const T* row = v + dims[0] * (j + int64_t(dims[1]) * k);
       for (int i = box[0]; i <= box[1]; ++i)
       {
+        // Runs of one label (most of a label map): 16 samples per test, vectorised.
+        if (!iso && slot)
+        {
+          while (i + 16 <= box[1] + 1)
+          {
+            bool same = true;
+            for (int u = 0; u < 16; ++u)
+            {
+              same &= row[i + u] == last;
+            }
+            if (!same)
+            {
+              break;
+            }
+            *slot += 16;
+            i += 16;
+          }
+          if (i > box[1])
+          {
+            break;
+          }
+        }
         if (iso)
         {
           raw[static_cast<double>(row[i]) >= isoValue ? 1.0 : 0.0]++;

@@ -232,12 +232,12 @@ private:
     int64_t VertBase = 0;
     std::vector<T> Labels;
     std::vector<float> ExtraPoints;
-    /// Per cube that emitted: its index in Cubes, its row, and the block's triangle and extra
-    /// point counts after it (for the global ids).
+    /// Per cube that emitted (for the global ids): its index in Cubes from the block's first
+    /// row's first cube, and its numbers of triangles (< 1024) and extra points (< 16).
     struct Mark
     {
-      int64_t Cube, Row;
-      int32_t TriEnd, ExtraEnd;
+      int32_t Cube;
+      uint16_t Tris, Extras;
     };
     std::vector<Mark> Marks;
     int64_t TriOffset = 0, ExtraOffset = 0;

@@ -975,6 +975,8 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
             continue;
           }
           nb.Seek(i);
+          const size_t trisBefore = out.Labels.size() / 2,
+                       extrasBefore = out.ExtraPoints.size() / 3;
           // Emit the polygon `ring` dual to the crossing edge P->Q (global index coordinates).
           auto emit = [&](const double P[3], T lP, double wP, const double Q[3], T lQ, double wQ)
           {
@@ -1104,10 +1106,12 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
             }
             emit(P, this->G.Labels[pa], Weight(pa), Q, this->G.Labels[pb], Weight(pb));
           }
-          const auto triEnd = static_cast<int32_t>(out.Labels.size() / 2);
-          if (out.Marks.empty() ? triEnd > 0 : triEnd > out.Marks.back().TriEnd)
+          const size_t tris = out.Labels.size() / 2 - trisBefore;
+          if (tris > 0)
           {
-            out.Marks.push_back({ c, r, triEnd, static_cast<int32_t>(out.ExtraPoints.size() / 3) });
+            out.Marks.push_back({ static_cast<int32_t>(c - this->RowStart[blk * RowsPerBlock]),
+              static_cast<uint16_t>(tris),
+              static_cast<uint16_t>(out.ExtraPoints.size() / 3 - extrasBefore) });
           }
         }
       }
@@ -1168,25 +1172,26 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
         for (int64_t b = bb; b < be; ++b)
         {
           const EmitBlock& blk = this->Blocks[b];
-          int32_t t = 0, x = 0;
+          int64_t t = blk.TriOffset, x = this->NumCubeVerts + blk.ExtraOffset;
+          int64_t row = b * RowsPerBlock;
           for (const auto& mark : blk.Marks)
           {
-            const int64_t cube = globalCube(mark.Cube, mark.Row);
-            for (const int32_t t0 = t; t < mark.TriEnd; ++t)
+            const int64_t c = this->RowStart[b * RowsPerBlock] + mark.Cube;
+            while (this->RowStart[row + 1] <= c)
             {
-              if (cellIds)
-              {
-                cellIds[blk.TriOffset + t] = 1024 * cube + (t - t0);
-              }
+              ++row;
             }
-            for (const int32_t x0 = x; x < mark.ExtraEnd; ++x)
+            const int64_t cube = globalCube(c, row);
+            for (int u = 0; cellIds && u < mark.Tris; ++u)
             {
-              if (globalIds)
-              {
-                globalIds[this->NumCubeVerts + blk.ExtraOffset + x] =
-                  extraIds + 16 * cube + (x - x0);
-              }
+              cellIds[t + u] = 1024 * cube + u;
             }
+            for (int u = 0; globalIds && u < mark.Extras; ++u)
+            {
+              globalIds[x + u] = extraIds + 16 * cube + u;
+            }
+            t += mark.Tris;
+            x += mark.Extras;
           }
         }
       });

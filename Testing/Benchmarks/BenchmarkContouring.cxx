@@ -210,7 +210,8 @@ int main(int argc, char* argv[])
 {
   const std::string dir = argc > 1 ? argv[1] : "../shared/data";
   const int runs = argc > 2 ? std::atoi(argv[2]) : 5;
-  const bool quick = argc > 3 && std::string(argv[3]) == "--quick";
+  const bool once = argc > 3 && std::string(argv[3]) == "--once";
+  const bool quick = once || (argc > 3 && std::string(argv[3]) == "--quick");
   struct Volume
   {
     std::string Name;
@@ -225,10 +226,13 @@ int main(int argc, char* argv[])
     else
       std::printf("skipping %s (no %s)\n", name.c_str(), path.c_str());
   };
-  add("CIT168 (32 labels)", "brain_cit168_subcortical/CIT168_maxprob_thr25_on_T1w_grid.mha");
-  add("AAL (116 labels)", "brain_colin27_aal/aal.nii.gz");
-  add("TotalSegmentator (61 labels)",
-    "ct_abdomen_totalsegmentator/example_seg_fast_force_split.nii.gz");
+  if (!once)
+  {
+    add("CIT168 (32 labels)", "brain_cit168_subcortical/CIT168_maxprob_thr25_on_T1w_grid.mha");
+    add("AAL (116 labels)", "brain_colin27_aal/aal.nii.gz");
+    add("TotalSegmentator (61 labels)",
+      "ct_abdomen_totalsegmentator/example_seg_fast_force_split.nii.gz");
+  }
   add("frog (25 labels)", "frog_tissue_labels/frogtissue.mhd");
   if (!volumes.empty() && volumes.back().Name.rfind("frog", 0) == 0)
   {
@@ -240,6 +244,18 @@ int main(int argc, char* argv[])
     for (vtkIdType i = 0; u && i < u->GetNumberOfValues(); ++i)
       u->SetValue(i, u->GetValue(i) ? 1 : 0);
     volumes.push_back({ "frog body mask (1 label)", mask });
+  }
+  if (once)
+  {
+    // One run of ours on the frog body mask, for callgrind:
+    //   valgrind --tool=callgrind --toggle-collect='*RunOurs*' BenchmarkContouring <dir> 1 --once
+    if (volumes.empty() || volumes.back().Name.rfind("frog body", 0) != 0)
+    {
+      std::printf("--once needs the frog (%s/frog_tissue_labels)\n", dir.c_str());
+      return 1;
+    }
+    std::printf("frog body mask: %lld triangles\n", (long long)RunOurs(volumes.back().Image));
+    return 0;
   }
   if (!quick)
   {
