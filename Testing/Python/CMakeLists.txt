@@ -90,6 +90,17 @@ if (MM_MPIEXEC)
 endif ()
 
 if (MM_MPIEXEC)
+  # The README's client/server set-up: a pvpython client against mpirun -np 2 pvserver.
+  add_test(NAME MPI.TestClientServer
+    COMMAND ParaView::pvpython "${here}/TestClientServer.py" "${plugin_file}" "${data_dir}"
+            "${mpi_ref}" "${CMAKE_BINARY_DIR}/client-server-work" "$<TARGET_FILE:ParaView::pvserver>"
+            "${MM_MPIEXEC}" "$<TARGET_FILE:ParaView::pvpython>")
+  set_tests_properties(MPI.TestClientServer PROPERTIES FIXTURES_REQUIRED mpiref
+    PASS_REGULAR_EXPRESSION "CLIENT SERVER PASS" FAIL_REGULAR_EXPRESSION "CLIENT SERVER FAIL;Traceback"
+    TIMEOUT 300 RESOURCE_LOCK mpi)
+endif ()
+
+if (MM_MPIEXEC)
   foreach (np 2 3)
     add_test(NAME MPI.TestMPI.np${np}
       COMMAND "${MM_MPIEXEC}" --allow-run-as-root --oversubscribe -np ${np}
