@@ -865,19 +865,55 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
       std::numeric_limits<int>::max() };
     int hi[3] = { -1, -1, -1 };
     const unsigned char* g = ghosts->GetPointer(0);
-    for (int k = 0; k < cdims[2]; ++k)
-      for (int j = 0; j < cdims[1]; ++j)
-        for (int i = 0; i < cdims[0]; ++i)
+    auto ghost = [&](const int c[3])
+    {
+      return (g[c[0] + cdims[0] * (c[1] + int64_t(cdims[1]) * c[2])] &
+               vtkDataSetAttributes::DUPLICATECELL) != 0;
+    };
+    const int mid[3] = { cdims[0] / 2, cdims[1] / 2, cdims[2] / 2 };
+    if (!ghost(mid))
+    {
+      // Ghost layers wrap the owned box: walk from the middle cell along each axis.
+      for (int a = 0; a < 3; ++a)
+      {
+        int c[3] = { mid[0], mid[1], mid[2] };
+        for (c[a] = mid[a]; c[a] > 0; --c[a])
         {
-          if (g[i + cdims[0] * (j + int64_t(cdims[1]) * k)] & vtkDataSetAttributes::DUPLICATECELL)
-            continue;
-          const int c[3] = { i, j, k };
-          for (int a = 0; a < 3; ++a)
-          {
-            lo[a] = std::min(lo[a], c[a]);
-            hi[a] = std::max(hi[a], c[a]);
-          }
+          c[a] -= 1;
+          const bool out = ghost(c);
+          c[a] += 1;
+          if (out)
+            break;
         }
+        lo[a] = c[a];
+        for (c[a] = mid[a]; c[a] < cdims[a] - 1; ++c[a])
+        {
+          c[a] += 1;
+          const bool out = ghost(c);
+          c[a] -= 1;
+          if (out)
+            break;
+        }
+        hi[a] = c[a];
+      }
+    }
+    else
+    {
+      // A piece whose middle is a ghost (thin pieces): the bounding box of its owned cells.
+      for (int k = 0; k < cdims[2]; ++k)
+        for (int j = 0; j < cdims[1]; ++j)
+          for (int i = 0; i < cdims[0]; ++i)
+          {
+            const int c[3] = { i, j, k };
+            if (ghost(c))
+              continue;
+            for (int a = 0; a < 3; ++a)
+            {
+              lo[a] = std::min(lo[a], c[a]);
+              hi[a] = std::max(hi[a], c[a]);
+            }
+          }
+    }
     if (hi[0] < 0)
     {
       return 1; // every cell is a ghost: this piece owns nothing
