@@ -92,6 +92,7 @@ int vtkExtractMaterialSurfaces::RequestData(
     this->WholeInventory =
       InventoryOf(distributed.Input(input), static_cast<int64_t>(this->BackgroundLabel));
     this->WholeInventoryTime = input ? input->GetMTime() : 0;
+    this->WholeInventoryFilterTime = this->GetMTime();
   }
   input = distributed.Input(input);
   const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
@@ -283,7 +284,8 @@ const char* vtkExtractMaterialSurfaces::GetLabelInventory()
   vtkPolyData* input = this->GetNumberOfInputConnections(0) > 0
     ? vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0))
     : nullptr;
-  if (input && mmvtk::DistributedController() && this->WholeInventoryTime == input->GetMTime())
+  if (input && mmvtk::DistributedController() && this->WholeInventoryTime == input->GetMTime() &&
+    this->WholeInventoryFilterTime == this->GetMTime())
   {
     this->Inventory = this->WholeInventory;
   }

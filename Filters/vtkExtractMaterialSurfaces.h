@@ -82,9 +82,10 @@ protected:
 
   mmvtk::LabelList Labels;
   std::string Inventory;
-  /// Distributed: the whole mesh's inventory from the last execution, and that input's time.
+  /// Distributed: the whole mesh's inventory from the last execution, valid while the input
+  /// and the filter are unchanged since then.
   std::string WholeInventory;
-  vtkMTimeType WholeInventoryTime = 0;
+  vtkMTimeType WholeInventoryTime = 0, WholeInventoryFilterTime = 0;
   double BackgroundLabel = 0;
 
 private:

@@ -27,7 +27,6 @@
 #include <algorithm>
 #include <array>
 #include <map>
-#include <unordered_map>
 #include <vector>
 
 namespace mmvtk
@@ -65,13 +64,6 @@ inline bool TakeGlobalIds(vtkDataSetAttributes* attributes, const char* name, vt
 }
 }
 
-/// Every rank's piece (polygons) merged into the whole mesh, the same on every rank, with the
-/// point and cell arrays every non-empty piece has and the field data of the first non-empty
-/// piece. Points are merged by "GlobalPointIds" (else by exact coordinates, in rank order) and
-/// come in ascending id order; cells with global ids ("GlobalCellIds") come in ascending id
-/// order, once each (a ghost copy is dropped), else in rank order. The contouring's ids and
-/// those a share carries ascend in the one-process order, so the whole mesh is the
-/// one-process mesh, point for point and cell for cell, whatever the split.
 /// Cell keys of a gather, for mapping a rank's cells to the whole mesh's: the key of each
 /// whole cell (ascending) and of each of this rank's cells (its global id, else its position
 /// with the pieces in rank order).
@@ -80,6 +72,13 @@ struct GatherKeys
   std::vector<vtkIdType> Whole, Piece;
 };
 
+/// Every rank's piece (polygons) merged into the whole mesh, the same on every rank, with the
+/// point and cell arrays every non-empty piece has and the field data of the first non-empty
+/// piece. Points are merged by "GlobalPointIds" (else by exact coordinates, in rank order) and
+/// come in ascending id order; cells with global ids ("GlobalCellIds") come in ascending id
+/// order, once each (a ghost copy is dropped), else in rank order. The contouring's ids and
+/// those a share carries ascend in the one-process order, so the whole mesh is the
+/// one-process mesh, point for point and cell for cell, whatever the split.
 inline vtkSmartPointer<vtkPolyData> GatherMesh(
   vtkPolyData* piece, vtkMultiProcessController* c, GatherKeys* keys = nullptr)
 {
@@ -175,45 +174,26 @@ inline vtkSmartPointer<vtkPolyData> GatherMesh(
   std::vector<Source> firstPoints; // the whole mesh's points, in order
   if (byId)
   {
-    std::unordered_map<vtkIdType, vtkIdType> slot; // id -> index in firstPoints
-    slot.reserve(static_cast<size_t>(points));
-    std::vector<std::vector<vtkIdType>> slots(n);
+    // Every piece's points by id (stable: the first copy of an id is the lowest rank's).
+    std::vector<Source> byKey;
+    byKey.reserve(static_cast<size_t>(points));
     for (int i = 0; i < n; ++i)
     {
-      slots[i].resize(pieces[i]->GetNumberOfPoints());
+      pointMap[i].resize(pieces[i]->GetNumberOfPoints());
       for (vtkIdType q = 0; q < pieces[i]->GetNumberOfPoints(); ++q)
       {
-        const vtkIdType key = allIds->GetValue(idOffset[i] + q);
-        auto it = slot.emplace(key, static_cast<vtkIdType>(firstPoints.size()));
-        if (it.second)
-        {
-          firstPoints.push_back({ key, i, q });
-        }
-        slots[i][q] = it.first->second;
+        byKey.push_back({ allIds->GetValue(idOffset[i] + q), i, q });
       }
     }
-    std::vector<vtkIdType> order(firstPoints.size());
-    for (size_t u = 0; u < order.size(); ++u)
+    std::stable_sort(
+      byKey.begin(), byKey.end(), [](const Source& a, const Source& b) { return a.Key < b.Key; });
+    for (const Source& s : byKey)
     {
-      order[u] = static_cast<vtkIdType>(u);
-    }
-    std::sort(order.begin(), order.end(),
-      [&](vtkIdType a, vtkIdType b) { return firstPoints[a].Key < firstPoints[b].Key; });
-    std::vector<vtkIdType> rankOf(order.size());
-    std::vector<Source> sorted(order.size());
-    for (size_t u = 0; u < order.size(); ++u)
-    {
-      rankOf[order[u]] = static_cast<vtkIdType>(u);
-      sorted[u] = firstPoints[order[u]];
-    }
-    firstPoints.swap(sorted);
-    for (int i = 0; i < n; ++i)
-    {
-      pointMap[i].resize(slots[i].size());
-      for (size_t q = 0; q < slots[i].size(); ++q)
+      if (firstPoints.empty() || firstPoints.back().Key != s.Key)
       {
-        pointMap[i][q] = rankOf[slots[i][q]];
+        firstPoints.push_back(s);
       }
+      pointMap[s.Piece][s.Index] = static_cast<vtkIdType>(firstPoints.size()) - 1;
     }
   }
   else

@@ -621,10 +621,13 @@ int vtkMultiMaterialDualContouring::RequestData(
   std::map<double, int64_t> raw;
   bool counted = false;
   const int result = this->ContourPiece(inputVector, outputVector, raw, counted);
-  // Distributed (collective: every rank gets here): the voxel counts of the whole image, for
-  // the output's count arrays, the label picker (root rank) and the absent-label warning.
-  if (vtkMultiProcessController* c = mmvtk::DistributedController())
+  const bool isoMode = this->ContourMode == ISO_VALUE;
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkMultiProcessController* c = mmvtk::DistributedController();
+  if (c)
   {
+    // Distributed (collective: every rank gets here): the voxel counts of the whole image, for
+    // the output's count arrays, the label picker (root rank) and the absent-label warning.
     vtkNew<vtkDoubleArray> mine, all;
     for (const auto& kv : raw)
     {
@@ -632,29 +635,24 @@ int vtkMultiMaterialDualContouring::RequestData(
       mine->InsertNextValue(static_cast<double>(kv.second));
     }
     c->AllGatherV(mine, all);
-    std::map<double, int64_t> whole;
+    raw.clear();
     for (vtkIdType i = 0; i + 1 < all->GetNumberOfValues(); i += 2)
     {
-      whole[all->GetValue(i)] += static_cast<int64_t>(all->GetValue(i + 1));
+      raw[all->GetValue(i)] += static_cast<int64_t>(all->GetValue(i + 1));
     }
-    const bool isoMode = this->ContourMode == ISO_VALUE;
     vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
     if (counted && output)
     {
       SetVoxelCountArrays(output->GetFieldData(),
-        ContouredCounts(whole, isoMode, this->BackgroundLabel, this->SelectedLabels()));
+        ContouredCounts(raw, isoMode, this->BackgroundLabel, this->SelectedLabels()));
     }
-    vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
-    this->WholeCounts = isoMode ? std::map<double, int64_t>()
-                                : ContouredCounts(whole, false, this->BackgroundLabel, {});
-    this->WholeCountsTime = isoMode || !input ? 0 : input->GetMTime();
     if (!isoMode && c->GetLocalProcessId() == 0 && result)
     {
       std::ostringstream absent;
       int numAbsent = 0;
       for (double v : this->SelectedLabels())
       {
-        if (v != this->BackgroundLabel && !whole.count(v))
+        if (v != this->BackgroundLabel && !raw.count(v))
         {
           absent << (numAbsent++ ? ", " : "") << v;
         }
@@ -667,6 +665,12 @@ int vtkMultiMaterialDualContouring::RequestData(
       }
     }
   }
+  // The label picker reads these counts instead of counting the image again.
+  const bool valid = !isoMode && input && (counted || c);
+  this->InventoryCounts =
+    valid ? ContouredCounts(raw, false, this->BackgroundLabel, {}) : std::map<double, int64_t>();
+  this->InventoryInputTime = valid ? input->GetMTime() : 0;
+  this->InventoryFilterTime = valid ? this->GetMTime() : 0;
   return result;
 }
 
@@ -1154,9 +1158,10 @@ const char* vtkMultiMaterialDualContouring::GetLabelInventory()
     ? input->GetCellGhostArray()
     : input->GetPointGhostArray();
   std::map<double, int64_t> counts;
-  if (mmvtk::DistributedController() && this->WholeCountsTime == input->GetMTime())
+  if (this->InventoryInputTime == input->GetMTime() &&
+    this->InventoryFilterTime == this->GetMTime())
   {
-    counts = this->WholeCounts; // the whole image's, from the last execution
+    counts = this->InventoryCounts; // the last execution's (the whole image's, distributed)
   }
   else
   {

@@ -167,9 +167,9 @@ public:
    * "Label <value>" and a default colour). Background excluded; ghost samples not counted.
    * Computed from the input data already present (the upstream pipeline is not updated), so
    * it is empty before the input has been computed. For the label picker of the Labels
-   * property (information property LabelInventory). Distributed (several server ranks): the
-   * whole image's counts, as found by the last execution on this input (before that, this
-   * process's piece).
+   * property (information property LabelInventory). After an execution, the counts it made
+   * (distributed over several server ranks: the whole image's); before one, this process's
+   * piece is counted.
    */
   const char* GetLabelInventory();
 
@@ -196,10 +196,10 @@ protected:
   bool JoinDiagonals = true;
   std::string LabelNamesFile;
   std::string Inventory;
-  /// Distributed: the whole image's voxel counts (background left out) from the last
-  /// execution, and that input's time.
-  std::map<double, int64_t> WholeCounts;
-  vtkMTimeType WholeCountsTime = 0;
+  /// The (whole image's) voxel counts of the last execution, background left out, for
+  /// GetLabelInventory, valid while the input and the filter are unchanged since then.
+  std::map<double, int64_t> InventoryCounts;
+  vtkMTimeType InventoryInputTime = 0, InventoryFilterTime = 0;
 
 private:
   vtkMultiMaterialDualContouring(const vtkMultiMaterialDualContouring&) = delete;
