@@ -19,6 +19,7 @@ set(core_sources
   Core/mmSimplexMesh.cxx
   Core/mmSimplexTopology.cxx
   Core/mmSimplexDeformation.cxx
+  Core/mmDualGuard.cxx
   Core/mmSurfaceSmoothing.cxx)
 set(core_headers
   Core/mmBoundaryFunction.h
@@ -31,6 +32,7 @@ set(core_headers
   Core/mmSimplexMesh.h
   Core/mmSimplexTopology.h
   Core/mmSimplexDeformation.h
+  Core/mmDualGuard.h
   Core/mmSurfaceSmoothing.h
   mmLabelList.h
   vtkLabelTableIO.h

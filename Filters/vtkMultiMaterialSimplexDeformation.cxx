@@ -39,6 +39,7 @@ struct vtkMultiMaterialSimplexDeformation::Cache
   std::vector<mm::IterationStatistics> Stats;  // index k-1: iteration k
   std::vector<std::vector<double>> LabelMeans; // per iteration, per label
   std::vector<int64_t> Labels;
+  double Voxel = 1; // the image's smallest spacing
 };
 
 vtkMultiMaterialSimplexDeformation::vtkMultiMaterialSimplexDeformation()
@@ -86,11 +87,11 @@ int vtkMultiMaterialSimplexDeformation::RequestUpdateExtent(
   for (int port = 0; port < 2; ++port)
     if (vtkInformation* inInfo = inputVector[port]->GetInformationObject(0))
       inInfo->Remove(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  // Every rank samples the image anywhere along its surfaces: ask for the whole image.
+  // The surfaces may lie anywhere in the image (and every rank samples it anywhere along
+  // them): ask for the whole image, whatever the Input's extent or an earlier request.
   if (vtkInformation* imageInfo = inputVector[1]->GetInformationObject(0))
   {
-    if (mmvtk::DistributedController() &&
-      imageInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    if (imageInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
     {
       int whole[6];
       imageInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
@@ -131,6 +132,20 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     bad << "Tolerance must be 0 (off) or positive (it is " << this->Tolerance << ").";
   else if (this->CheckpointInterval < 1)
     bad << "CheckpointInterval must be at least 1.";
+  else if (!(this->EdgePrior >= 0 && this->EdgePrior <= 100))
+    bad << "EdgePrior must be in [0, 100] voxels (it is " << this->EdgePrior << ").";
+  else if (!(this->EdgeContrast >= 0 && this->EdgeContrast <= 100))
+    bad << "EdgeContrast must be in [0, 100] (it is " << this->EdgeContrast << ").";
+  else if (!(this->DeadBand >= 0 && this->DeadBand <= 10))
+    bad << "DeadBand must be in [0, 10] voxels (it is " << this->DeadBand << ").";
+  else if (this->ForceSmoothing < 0 || this->ForceSmoothing > 100)
+    bad << "ForceSmoothing must be in [0, 100] (it is " << this->ForceSmoothing << ").";
+  else if (!(this->StepLimit > 0 && this->StepLimit <= 1))
+    bad << "StepLimit must be in (0, 1] (it is " << this->StepLimit << ").";
+  else if (this->CoolingStart < 0)
+    bad << "CoolingStart must be 0 (never) or positive (it is " << this->CoolingStart << ").";
+  else if (!(this->MinRadiusRatio >= 0 && this->MinRadiusRatio < 1))
+    bad << "MinRadiusRatio must be in [0, 1) (it is " << this->MinRadiusRatio << ").";
   else if (!image)
     bad << "No Image input: connect an image (raw, or the output of Image Edge Map).";
   if (!bad.str().empty())
@@ -251,13 +266,22 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     prm.Beta = this->Beta;
     prm.Gamma = this->Gamma;
     prm.SearchSamples = this->SearchSamples;
-    prm.SearchDistance = this->SearchDistance > 0
-      ? this->SearchDistance
-      : 2.0 * (c.Image.Spacing[0] + c.Image.Spacing[1] + c.Image.Spacing[2]) / 3.0;
+    const double meanSpacing = (c.Image.Spacing[0] + c.Image.Spacing[1] + c.Image.Spacing[2]) / 3.0;
+    prm.SearchDistance = this->SearchDistance > 0 ? this->SearchDistance : 2.0 * meanSpacing;
+    prm.PriorWidth = this->EdgePrior * meanSpacing;
+    prm.EdgeContrast = this->EdgeContrast;
+    prm.DeadBand = this->DeadBand * meanSpacing;
+    prm.ExternalSmoothing = this->ForceSmoothing;
     prm.EdgePolarity = this->EdgePolarity && !c.Diffused.empty();
     prm.CaptureRange = this->CaptureRange;
     prm.Rigidity = this->Rigidity;
     prm.ShapeMemory = this->ShapeMemory;
+    prm.StepLimit = this->StepLimit;
+    prm.CoolingStart = this->CoolingStart;
+    prm.Guard = this->CollisionGuard;
+    prm.MinRadiusRatio = this->MinRadiusRatio;
+    c.Voxel = std::min(c.Image.Spacing[0], std::min(c.Image.Spacing[1], c.Image.Spacing[2]));
+    prm.Clearance = 1e-3 * c.Voxel;
     c.Deformer.reset(
       new mm::SimplexDeformer(c.Mesh, &c.Image, prm, c.Diffused.empty() ? nullptr : &c.Intensity));
     if (controller)
@@ -304,7 +328,7 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     --it; // step 0 is always there
     if (c.Current > k || it->first > c.Current)
     {
-      c.Deformer->SetState(it->second.first, it->second.second);
+      c.Deformer->SetState(it->second.first, it->second.second, it->first);
       c.Current = it->first;
     }
   }
@@ -345,7 +369,7 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     }
     if (c.Current % this->CheckpointInterval == 0)
       c.Checkpoints[c.Current] = { c.Deformer->Points(), c.Deformer->Previous() };
-    if (this->Tolerance > 0 && c.Stats[c.Current - 1].MeanDisplacement < this->Tolerance &&
+    if (this->Tolerance > 0 && c.Stats[c.Current - 1].MaxDisplacement < this->Tolerance * c.Voxel &&
       c.Converged < 0)
     {
       c.Converged = c.Current;
@@ -430,6 +454,11 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+int vtkMultiMaterialSimplexDeformation::GetConvergedIteration()
+{
+  return this->State->Valid ? this->State->Converged : -1;
 }
 
 void vtkMultiMaterialSimplexDeformation::PrintSelf(ostream& os, vtkIndent indent)

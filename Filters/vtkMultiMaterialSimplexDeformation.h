@@ -99,8 +99,77 @@ public:
   ///@}
   ///@{
 
+  ///@{
+  /**
+   * Edge prior (default 0: off; e.g. 0.8 voxel): the strength of an edge found along the normal is
+   * weighted by a Gaussian of this width (in voxels of the image) centred on the vertex's
+   * initial position, so that an atlas surface the image confirms is not pulled to a stronger
+   * edge nearby; 0 = no prior.
+   */
+  vtkSetMacro(EdgePrior, double);
+  vtkGetMacro(EdgePrior, double);
+  ///@}
+  ///@{
+  /**
+   * Edge contrast (default 0: off; e.g. 2): an edge pulls only where it is stronger than this many
+   * times the typical edge level around the initial surfaces (the median of the edge map along the
+   * search lines: texture and noise), fully from twice that; 0 = every edge pulls.
+   */
+  vtkSetMacro(EdgeContrast, double);
+  vtkGetMacro(EdgeContrast, double);
+  ///@}
+  ///@{
+  /**
+   * Dead band (default 0: off; e.g. 0.4 voxel): an edge found nearer than this along the normal
+   * does not pull (a voxel staircase departs from a smooth edge by up to half a voxel).
+   */
+  vtkSetMacro(DeadBand, double);
+  vtkGetMacro(DeadBand, double);
+  ///@}
+  ///@{
+  /// Passes of neighbour averaging of the image force (default 0; Gilles' force smoothing).
+  vtkSetMacro(ForceSmoothing, int);
+  vtkGetMacro(ForceSmoothing, int);
+  ///@}
+  ///@{
+  /**
+   * Step bound (default 0.2): no vertex moves more than this fraction of its mean distance to
+   * its neighbours in one iteration.
+   */
+  vtkSetMacro(StepLimit, double);
+  vtkGetMacro(StepLimit, double);
+  ///@}
+  ///@{
+  /**
+   * Cooling (default 40): from this iteration on the step bound shrinks by 10 % per iteration,
+   * so that every run comes to rest; 0 = never.
+   */
+  vtkSetMacro(CoolingStart, int);
+  vtkGetMacro(CoolingStart, int);
+  ///@}
+  ///@{
+  /**
+   * Collision and quality guard (default on): a move that would make two triangles of the
+   * mesh's triangle dual cross (within a structure or between structures), or a triangle's
+   * radius ratio fall below MinRadiusRatio, is undone (mmDualGuard.h).
+   */
+  vtkSetMacro(CollisionGuard, bool);
+  vtkGetMacro(CollisionGuard, bool);
+  vtkBooleanMacro(CollisionGuard, bool);
+  vtkSetMacro(MinRadiusRatio, double);
+  vtkGetMacro(MinRadiusRatio, double);
+  ///@}
+  ///@{
+  /**
+   * Convergence (default 0.01): the run stops at the first iteration whose largest vertex
+   * displacement is below this many voxels (the image's smallest spacing); 0 = run all
+   * Iterations. Time steps after the stop repeat the converged mesh.
+   */
   vtkSetMacro(Tolerance, double);
   vtkGetMacro(Tolerance, double);
+  ///@}
+  /// The iteration at which the run converged (-1: not, or not yet).
+  int GetConvergedIteration();
   vtkSetMacro(CheckpointInterval, int);
   vtkGetMacro(CheckpointInterval, int);
   vtkSetMacro(BackgroundLabel, double);
@@ -128,7 +197,15 @@ protected:
   double CaptureRange = 0;
   int Rigidity = 1;
   bool ShapeMemory = false;
-  double Tolerance = 0;
+  double EdgePrior = 0;
+  double EdgeContrast = 0;
+  double DeadBand = 0;
+  int ForceSmoothing = 0;
+  double StepLimit = 0.2;
+  int CoolingStart = 40;
+  bool CollisionGuard = true;
+  double MinRadiusRatio = 0.1;
+  double Tolerance = 0.01;
   int CheckpointInterval = 10;
   double BackgroundLabel = 0;
   int IterationsComputed = 0;

@@ -17,7 +17,10 @@
         an external force toward the strongest edge found along the normal within Search
         Distance; the vertex moves by P(t+1) = P(t) + (1 - Gamma) (P(t) - P(t-1)) + Alpha
         F_int + Beta F_ext, and a vertex on an interface gets the average of its two
-        materials' results, so shared vertices stay shared. Every iteration is a time step:
+        materials' results, so shared vertices stay shared. Every step is bounded (Step Limit,
+        cooling from Cooling Start) and guarded: a move that would make two triangles cross or
+        a triangle degenerate is undone (Collision Guard). The run stops when the largest
+        displacement falls below Tolerance voxels. Every iteration is a time step:
         scrub or play the time toolbar to watch the evolution (step 0 is the input). Step k
         is computed from the nearest cached step at or below k (checkpoints every Checkpoint
         Interval iterations), never from scratch per frame. The second output is a table, one
@@ -118,12 +121,73 @@
         range of one or two voxels keeps the surface from walking on to a neighbour's
         edge.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="EdgePrior" command="SetEdgePrior" number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Edge prior, in voxels (default 0: off; e.g. 0.8): an edge found along the
+        normal counts less the farther it is from the vertex's initial position (a Gaussian of
+        this width), so that a surface the image confirms is not pulled to a stronger edge
+        nearby.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EdgeContrast" command="SetEdgeContrast" number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Edge contrast (default 0: off; e.g. 2): an edge pulls only where it is
+        stronger than this many times the typical edge level around the initial surfaces (the
+        median of the edge map along the search lines), fully from twice that.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DeadBand" command="SetDeadBand" number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Dead band, in voxels (default 0: off; e.g. 0.4): an edge found nearer
+        than this along the normal does not pull (a voxel staircase departs from a smooth edge
+        by up to half a voxel).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ForceSmoothing" command="SetForceSmoothing" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Passes of neighbour averaging of the image force (default 0; Gilles'
+        force smoothing): each vertex's pull is averaged with its three neighbours'.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
-                            default_values="0">
+                            default_values="0.01">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Stop at the first iteration whose mean vertex displacement is below this
-        (world units); 0 (default) runs all Iterations. Time steps after the stop show the
-        final state.</Documentation>
+        <Documentation>Convergence (default 0.01): the run stops at the first iteration whose
+        largest vertex displacement is below this many voxels of the image (its smallest
+        spacing); 0 runs all Iterations. Time steps after the stop repeat the converged mesh
+        (the time range stays 0..Iterations).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="StepLimit" command="SetStepLimit" number_of_elements="1"
+                            default_values="0.2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>Step bound (default 0.2): no vertex moves more than this fraction of its
+        mean distance to its neighbours in one iteration, whatever the other settings, so the
+        model cannot explode.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CoolingStart" command="SetCoolingStart" number_of_elements="1"
+                         default_values="40" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Cooling (default 40): from this iteration on the step bound shrinks by 10 %
+        per iteration (an annealing schedule), so that every run comes to rest, at the latest
+        about 30 iterations later; 0 = never.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CollisionGuard" command="SetCollisionGuard" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Collision and quality guard (default on): every iteration, a move that
+        would make two triangles of the mesh's triangle dual (centroid placement) cross, within a
+        structure or between structures, or a triangle's radius ratio fall below Min Radius
+        Ratio, is undone (those vertices stay where they were for that iteration), so surfaces
+        never pass through each other. Checked against CGAL's exact predicates in the
+        tests.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinRadiusRatio" command="SetMinRadiusRatio"
+                            number_of_elements="1" default_values="0.1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.99"/>
+        <Documentation>The smallest radius ratio (2 r_in / r_circ, 1 for equilateral) the guard
+        lets a triangle of the dual reach (default 0.1); a triangle already below keeps at least
+        its ratio.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="CheckpointInterval" command="SetCheckpointInterval"
                          number_of_elements="1" default_values="10" panel_visibility="advanced">
@@ -149,7 +213,13 @@
       <PropertyGroup label="Iterations">
         <Property name="Iterations"/>
         <Property name="Tolerance"/>
+        <Property name="StepLimit"/>
+        <Property name="CoolingStart"/>
         <Property name="CheckpointInterval"/>
+      </PropertyGroup>
+      <PropertyGroup label="Collisions">
+        <Property name="CollisionGuard"/>
+        <Property name="MinRadiusRatio"/>
       </PropertyGroup>
       <PropertyGroup label="Internal force">
         <Property name="Alpha"/>
@@ -163,6 +233,10 @@
         <Property name="SearchSamples"/>
         <Property name="EdgePolarity"/>
         <Property name="CaptureRange"/>
+        <Property name="EdgePrior"/>
+        <Property name="EdgeContrast"/>
+        <Property name="DeadBand"/>
+        <Property name="ForceSmoothing"/>
         <Property name="BackgroundLabel"/>
       </PropertyGroup>
       <Hints>

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "mmSimplexDeformation.h"
+#include "mmDualGuard.h"
 
 #include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
@@ -209,7 +210,7 @@ constexpr int64_t LightGrain = 16384;
 struct SimplexDeformer::Buffers
 {
   std::vector<Frame> Frames;
-  std::vector<double> PsiRef, Cur, Next, Fint, Fext, Shared;
+  std::vector<double> PsiRef, Cur, Next, Fint, Fext, Shared, Intern, External, Smooth;
 };
 
 SimplexDeformer::~SimplexDeformer() = default;
@@ -225,6 +226,15 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
   , Prev(mesh.Points)
 {
   const int64_t nv = mesh.NumberOfVertices();
+  if (p.Guard && nv > 0)
+  {
+    GuardParameters gp;
+    gp.MinRadiusRatio = p.MinRadiusRatio;
+    gp.Clearance = p.Clearance;
+    this->Guarding.reset(new DualGuard(mesh, gp));
+    if (!this->Guarding->Error().empty())
+      this->Guarding.reset();
+  }
   this->Ordered.assign(6 * nv, -1);
   const std::vector<int64_t> vf = VertexFaceTable(mesh);
   vtkSMPTools::For(0, nv, 2048,
@@ -304,6 +314,32 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
   }
   // Polarity per material: the sign of (inside - outside) intensity across the initial
   // surface, summed over the material's vertices and the search window.
+  // The typical edge level near the surfaces: the median of the edge map along the search
+  // lines (every 7th vertex, every other sample).
+  if (edges && p.SearchSamples > 0 && p.SearchDistance > 0)
+  {
+    std::vector<double> samples;
+    for (int64_t v = 0; v < nv; v += 7)
+    {
+      const int64_t* nb = &this->Ordered[6 * v + (this->Ordered[6 * v] < 0 ? 3 : 0)];
+      if (nb[0] < 0)
+        continue;
+      const Frame fr =
+        FrameOf(&this->P[3 * v], &this->P[3 * nb[0]], &this->P[3 * nb[1]], &this->P[3 * nb[2]]);
+      for (int k = -p.SearchSamples; k <= p.SearchSamples; k += 2)
+      {
+        const double d = p.SearchDistance * k / p.SearchSamples;
+        const double x[3] = { this->P[3 * v] + d * fr.N[0], this->P[3 * v + 1] + d * fr.N[1],
+          this->P[3 * v + 2] + d * fr.N[2] };
+        samples.push_back(edges->Sample(x));
+      }
+    }
+    if (!samples.empty())
+    {
+      std::nth_element(samples.begin(), samples.begin() + samples.size() / 2, samples.end());
+      this->Noise = samples[samples.size() / 2];
+    }
+  }
   this->Polarity.assign(2 * nv, 0);
   if (this->Intensity && p.SearchSamples > 0 && p.SearchDistance > 0)
   {
@@ -341,10 +377,11 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
 }
 
 void SimplexDeformer::SetState(
-  const std::vector<double>& current, const std::vector<double>& previous)
+  const std::vector<double>& current, const std::vector<double>& previous, int iteration)
 {
   this->P = current;
   this->Prev = previous;
+  this->Done = iteration;
 }
 
 void SimplexDeformer::Normal(int64_t v, int s, double n[3]) const
@@ -353,6 +390,29 @@ void SimplexDeformer::Normal(int64_t v, int s, double n[3]) const
   const Frame fr =
     FrameOf(&this->P[3 * v], &this->P[3 * nb[0]], &this->P[3 * nb[1]], &this->P[3 * nb[2]]);
   std::copy(fr.N, fr.N + 3, n);
+}
+
+void SimplexDeformer::RingMean(
+  const std::vector<double>& in, std::vector<double>& out, int64_t first, int64_t last) const
+{
+  // Per (vertex, label slot): the mean of its own value and its three neighbours' in the same
+  // label.
+  vtkSMPTools::For(first, last, LightGrain,
+    [&](int64_t b, int64_t e)
+    {
+      for (int64_t v = b; v < e; ++v)
+        for (int s = 0; s < 2; ++s)
+        {
+          const int64_t* nb = &this->Ordered[6 * v + 3 * s];
+          if (nb[0] < 0)
+            continue;
+          const int64_t m = this->Mesh.Pairs[2 * v + s];
+          double sum = in[2 * v + s];
+          for (int k = 0; k < 3; ++k)
+            sum += in[2 * nb[k] + (this->Mesh.Pairs[2 * nb[k]] == m ? 0 : 1)];
+          out[2 * v + s] = sum / 4.0;
+        }
+    });
 }
 
 void SimplexDeformer::SetPartition(int64_t begin, int64_t end, Exchange exchange)
@@ -397,25 +457,7 @@ IterationStatistics SimplexDeformer::Step()
     for (int ring = 0; ring < std::max(1, this->Params.Rigidity); ++ring)
     {
       cur.swap(psiRef);
-      vtkSMPTools::For(0, nv, LightGrain,
-        [&](int64_t b, int64_t e)
-        {
-          for (int64_t v = b; v < e; ++v)
-            for (int s = 0; s < 2; ++s)
-            {
-              const int64_t* nb = &this->Ordered[6 * v + 3 * s];
-              if (nb[0] < 0)
-                continue;
-              const int64_t m = this->Mesh.Pairs[2 * v + s];
-              double sum = cur[2 * v + s];
-              for (int k = 0; k < 3; ++k)
-              {
-                const int64_t w = nb[k];
-                sum += cur[2 * w + (this->Mesh.Pairs[2 * w] == m ? 0 : 1)];
-              }
-              psiRef[2 * v + s] = sum / 4.0;
-            }
-        });
+      this->RingMean(cur, psiRef, 0, nv);
     }
   }
   std::vector<double>& next = this->Work->Next;
@@ -435,7 +477,14 @@ IterationStatistics SimplexDeformer::Step()
   std::vector<double>& fext = this->Work->Fext;
   fint.assign(nv, 0.0);
   fext.assign(nv, 0.0);
+  std::vector<double>& intern = this->Work->Intern;
+  std::vector<double>& external = this->Work->External;
+  intern.assign(6 * nv, 0.0);
+  external.assign(2 * nv, 0.0);
   const auto& prm = this->Params;
+  const double cooling = prm.CoolingStart > 0 && this->Done >= prm.CoolingStart
+    ? std::pow(prm.CoolingRate, this->Done - prm.CoolingStart + 1)
+    : 1.0;
   vtkSMPTools::For(first, std::max(first, last), 1024, // at least ~0.3 ms of work per chunk
     [&](int64_t b, int64_t e)
     {
@@ -443,9 +492,8 @@ IterationStatistics SimplexDeformer::Step()
       std::vector<double>& vals = scratch.Values;
       for (int64_t v = b; v < e; ++v)
       {
-        double sum[3] = { 0, 0, 0 };
         int copies = 0;
-        double fi = 0, fe = 0;
+        double fi = 0;
         for (int s = 0; s < 2; ++s)
         {
           const int64_t* nb = &this->Ordered[6 * v + 3 * s];
@@ -462,7 +510,7 @@ IterationStatistics SimplexDeformer::Step()
             for (int d = 0; d < 3; ++d)
               tangent[d] =
                 mem[0] * P[3 * nb[0] + d] + mem[1] * P[3 * nb[1] + d] + mem[2] * P[3 * nb[2] + d];
-          double f[3], g[3] = { 0, 0, 0 };
+          double f[3], gs = 0;
           // The height that continues the neighbours' curvature, bounded by the local edge
           // length: with nearly collinear neighbours R is huge and target * R meaningless.
           double edge = 0;
@@ -526,10 +574,21 @@ IterationStatistics SimplexDeformer::Step()
             // Does the intensity fall outward (pol = +1) or rise (-1) between samples a < b?
             auto rightWay = [&](int a, int b)
             { return !pol || (ivals[a + ns] - ivals[b + ns]) * pol > 0; };
+            // Edges far from the start count less (a Gaussian prior on the offset from the
+            // initial position), so a surface that the image confirms is not pulled to a
+            // stronger edge nearby.
+            const double prior = prm.PriorWidth > 0 ? 0.5 / (prm.PriorWidth * prm.PriorWidth) : 0;
+            auto score = [&](int k)
+            {
+              const double o = offset + h * k;
+              return vals[k + ns] * std::exp(-prior * o * o);
+            };
             auto better = [&](int k, int best)
             {
-              return best > ns || vals[k + ns] > vals[best + ns] ||
-                (vals[k + ns] == vals[best + ns] && std::abs(k) < std::abs(best));
+              if (best > ns)
+                return true;
+              const double a = score(k), b = score(best);
+              return a > b || (a == b && std::abs(k) < std::abs(best));
             };
             auto inRange = [&](int k)
             { return prm.CaptureRange <= 0 || std::fabs(offset + h * k) <= prm.CaptureRange; };
@@ -600,21 +659,106 @@ IterationStatistics SimplexDeformer::Step()
               }
               here = sumv / count;
             }
-            const double weight =
+            double weight =
               top > 0 && bestK != 0 ? std::max(0.0, std::min(1.0, (top - here) / top)) : 0.0;
-            for (int d = 0; d < 3; ++d)
-              g[d] = weight * bestS * fr.N[d];
+            // Confidence: an edge no stronger than EdgeContrast x the typical edge level near
+            // the surfaces (noise, texture) pulls with weight 0, one twice as strong fully.
+            if (prm.EdgeContrast > 0 && this->Noise > 0)
+            {
+              const double c = prm.EdgeContrast * this->Noise;
+              weight *= std::max(0.0, std::min(1.0, (top - c) / c));
+            }
+            // Dead band: an edge within DeadBand of the vertex is where it belongs (the voxel
+            // staircase itself departs from a smooth edge by half a voxel).
+            const double reach = std::max(0.0, std::fabs(bestS) - prm.DeadBand);
+            gs = weight * (bestS < 0 ? -reach : reach);
           }
           for (int d = 0; d < 3; ++d)
-            sum[d] += P[3 * v + d] + (1.0 - prm.Gamma) * (P[3 * v + d] - this->Prev[3 * v + d]) +
-              prm.Alpha * f[d] + prm.Beta * g[d];
+            intern[6 * v + 3 * s + d] = f[d];
+          external[2 * v + s] = gs;
           fi += std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-          fe += std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+          ++copies;
+        }
+        fint[v] = copies ? fi / copies : 0;
+      }
+    });
+  // The image force smoothed over the surface (Gilles): each (vertex, label) takes the mean
+  // of its own and its three neighbours' offsets, ExternalSmoothing times.
+  std::vector<double>& smooth = this->Work->Smooth;
+  for (int pass = 0; pass < prm.ExternalSmoothing; ++pass)
+  {
+    if (partitioned)
+    {
+      std::vector<double>& values = this->Work->Shared;
+      values.assign(5 * nv, 0.0);
+      for (int64_t v = first; v < last; ++v)
+      {
+        values[5 * v] = external[2 * v];
+        values[5 * v + 1] = external[2 * v + 1];
+      }
+      this->Share(values);
+      for (int64_t v = 0; v < nv; ++v)
+      {
+        external[2 * v] = values[5 * v];
+        external[2 * v + 1] = values[5 * v + 1];
+      }
+    }
+    smooth.assign(2 * nv, 0.0);
+    this->RingMean(external, smooth, first, std::max(first, last));
+    external.swap(smooth);
+  }
+  // The update per label, averaged over the vertex's labels, then bounded.
+  vtkSMPTools::For(first, std::max(first, last), LightGrain,
+    [&](int64_t b, int64_t e)
+    {
+      for (int64_t v = b; v < e; ++v)
+      {
+        double sum[3] = { 0, 0, 0 };
+        int copies = 0;
+        double fe = 0;
+        for (int s = 0; s < 2; ++s)
+        {
+          if (this->Ordered[6 * v + 3 * s] < 0)
+            continue;
+          const double* n = frames[2 * v + s].N;
+          const double* f = &intern[6 * v + 3 * s];
+          const double gs = external[2 * v + s];
+          for (int d = 0; d < 3; ++d)
+            sum[d] += P[3 * v + d] + (1.0 - prm.Gamma) * (P[3 * v + d] - this->Prev[3 * v + d]) +
+              prm.Alpha * f[d] + prm.Beta * gs * n[d];
+          fe += std::fabs(gs);
           ++copies;
         }
         for (int d = 0; d < 3; ++d)
           next[3 * v + d] = copies ? sum[d] / copies : P[3 * v + d];
-        fint[v] = copies ? fi / copies : 0;
+        // The step bound: a fraction of the mean distance to the neighbours, shrinking
+        // geometrically once cooling has started.
+        if (copies && prm.StepLimit > 0)
+        {
+          double reach = 0;
+          int count = 0;
+          for (int s = 0; s < 2; ++s)
+          {
+            const int64_t* nb = &this->Ordered[6 * v + 3 * s];
+            if (nb[0] < 0)
+              continue;
+            for (int k = 0; k < 3; ++k, ++count)
+              reach += std::sqrt((P[3 * nb[k]] - P[3 * v]) * (P[3 * nb[k]] - P[3 * v]) +
+                (P[3 * nb[k] + 1] - P[3 * v + 1]) * (P[3 * nb[k] + 1] - P[3 * v + 1]) +
+                (P[3 * nb[k] + 2] - P[3 * v + 2]) * (P[3 * nb[k] + 2] - P[3 * v + 2]));
+          }
+          const double limit = prm.StepLimit * reach / std::max(1, count) * cooling;
+          const double dx = next[3 * v] - P[3 * v], dy = next[3 * v + 1] - P[3 * v + 1],
+                       dz = next[3 * v + 2] - P[3 * v + 2];
+          const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
+          if (len > limit)
+          {
+            const double f = limit / len;
+            next[3 * v] = P[3 * v] + f * dx;
+            next[3 * v + 1] = P[3 * v + 1] + f * dy;
+            next[3 * v + 2] = P[3 * v + 2] + f * dz;
+          }
+        }
         fext[v] = copies ? fe / copies : 0;
       }
     });
@@ -638,6 +782,13 @@ IterationStatistics SimplexDeformer::Step()
     }
   }
   IterationStatistics st;
+  // Collisions and quality: moves that would cross or degrade the triangle dual are undone.
+  if (this->Guarding)
+  {
+    const GuardCounts g = this->Guarding->Apply(P, next);
+    st.PutBack = g.PutBack;
+    st.Collisions = g.Total();
+  }
   for (int64_t v = 0; v < nv; ++v)
   {
     const double dx = next[3 * v] - P[3 * v], dy = next[3 * v + 1] - P[3 * v + 1],
@@ -656,6 +807,7 @@ IterationStatistics SimplexDeformer::Step()
   }
   this->Prev.swap(this->P);
   this->P.swap(next);
+  ++this->Done;
   return st;
 }
 }

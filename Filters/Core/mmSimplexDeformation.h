@@ -20,6 +20,7 @@
 #ifndef mmSimplexDeformation_h
 #define mmSimplexDeformation_h
 
+#include "mmDualGuard.h"
 #include "mmSimplexMesh.h"
 
 #include <cstdint>
@@ -61,11 +62,35 @@ struct DeformationParameters
   /// vertex to its initial metric parameters and normalised height relative to its
   /// neighbours, so the model keeps its initial shape (an atlas's) instead of only smoothing.
   bool ShapeMemory = false;
+  /// Width (world units, one standard deviation) of the prior on an edge's offset from the
+  /// vertex's initial position; 0: none.
+  double PriorWidth = 0;
+  /// Edges weaker than this many times the typical edge level near the surfaces are ignored;
+  /// 0: all count.
+  double EdgeContrast = 0;
+  /// Edges nearer than this (world units) along the normal do not pull.
+  double DeadBand = 0;
+  /// Passes of neighbour averaging of the image force.
+  int ExternalSmoothing = 0;
+  /// Step bound: no vertex moves more than this fraction of its mean distance to its
+  /// neighbours in one iteration (so no setting can make the model explode).
+  double StepLimit = 0.2;
+  /// Cooling: from this iteration on (0: never) the step bound shrinks by CoolingRate per
+  /// iteration, so every run comes to rest (an annealing schedule, as Gilles' alpha scheduling).
+  int CoolingStart = 40;
+  double CoolingRate = 0.9;
+  /// Collision and quality guard on the triangle dual (mmDualGuard.h): moves that would make
+  /// two triangles cross, or a triangle's radius ratio fall below MinRadiusRatio, are undone.
+  bool Guard = true;
+  double MinRadiusRatio = 0.1;
+  double Clearance = 1e-3; ///< world units between triangles that share no corner
 };
 
 struct IterationStatistics
 {
   double MeanDisplacement = 0, MaxDisplacement = 0, MeanInternal = 0, MeanExternal = 0;
+  int64_t PutBack = 0;    ///< vertices whose move the guard undid
+  int64_t Collisions = 0; ///< failing tests the guard found before undoing them
 };
 
 class SimplexDeformer
@@ -90,8 +115,14 @@ public:
   using Exchange = std::function<void(std::vector<double>& values)>;
   void SetPartition(int64_t begin, int64_t end, Exchange exchange);
   const std::vector<double>& Points() const { return this->P; }
-  /// Restart from given current and previous positions (e.g. a cached time step).
-  void SetState(const std::vector<double>& current, const std::vector<double>& previous);
+  /// Restart from given current and previous positions after `iteration` iterations (e.g. a
+  /// cached time step).
+  void SetState(
+    const std::vector<double>& current, const std::vector<double>& previous, int iteration);
+  /// Iterations done (0 at the start).
+  int Iteration() const { return this->Done; }
+  /// The guard (nullptr when off or when the mesh has no triangle dual).
+  DualGuard* Guard() const { return this->Guarding.get(); }
   const std::vector<double>& Previous() const { return this->Prev; }
   /// Outward unit normal of vertex v in the sub-mesh of its label slot s.
   void Normal(int64_t v, int s, double n[3]) const;
@@ -116,6 +147,12 @@ private:
   std::vector<int64_t> Ordered; ///< 6 per vertex: neighbours per slot, counter-clockwise outside
   int64_t Begin = 0, End = -1;  ///< the vertices this process updates (End < 0: all)
   Exchange Share;
+  std::unique_ptr<DualGuard> Guarding;
+  int Done = 0;
+  double Noise = 0; ///< median edge value along the initial search lines
+  /// Neighbourhood mean per (vertex, label slot) over vertices [first, last).
+  void RingMean(
+    const std::vector<double>& in, std::vector<double>& out, int64_t first, int64_t last) const;
 };
 }
 

@@ -4,7 +4,7 @@
 set(core_dir "${PROJECT_SOURCE_DIR}/Filters/Core")
 set(core_sources "${core_dir}/mmCubeTables.cxx" "${core_dir}/mmMeshCheck.cxx"
   "${core_dir}/mmSimplexMesh.cxx" "${core_dir}/mmSimplexTopology.cxx"
-  "${core_dir}/mmSimplexDeformation.cxx" "${core_dir}/mmSurfaceSmoothing.cxx"
+  "${core_dir}/mmSimplexDeformation.cxx" "${core_dir}/mmDualGuard.cxx" "${core_dir}/mmSurfaceSmoothing.cxx"
   "${core_dir}/mmLabelTable.cxx")
 add_library(mm_core_objects OBJECT ${core_sources})
 target_include_directories(mm_core_objects PRIVATE "${core_dir}")
@@ -27,6 +27,7 @@ mm_add_core_test(TestDualContouringCases)
 mm_add_core_test(TestSimplexMesh)
 mm_add_core_test(TestSimplexTopology)
 mm_add_core_test(TestSimplexDeformation)
+mm_add_core_test(TestDualGuard)
 mm_add_core_test(TestSurfaceSmoothing)
 mm_add_core_test(TestLabelTable "${PROJECT_SOURCE_DIR}/Testing/Data")
 
@@ -48,6 +49,18 @@ mm_add_vtk_test(TestSimplexDeformationFilter "${PROJECT_SOURCE_DIR}/Testing/Data
 mm_add_vtk_test(TestRealData "${MM_SHARED_DATA_DIR}")
 target_link_libraries(TestRealData PRIVATE VTK::IOPLY VTK::FiltersCore)
 set_tests_properties(Filters.TestRealData PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+mm_add_vtk_test(TestDeformationRealData "${MM_SHARED_DATA_DIR}")
+target_link_libraries(TestDeformationRealData PRIVATE VTK::FiltersCore)
+# CGAL (Debian libcgal-dev, header-only) is a test-only oracle of crossing triangles.
+find_package(CGAL QUIET)
+if (CGAL_FOUND)
+  mm_add_vtk_test(TestDeformationIntersections "${PROJECT_SOURCE_DIR}/Testing/Data")
+  target_link_libraries(TestDeformationIntersections PRIVATE CGAL::CGAL)
+  set_tests_properties(Filters.TestDeformationIntersections PROPERTIES TIMEOUT 600)
+  target_link_libraries(TestDeformationRealData PRIVATE CGAL::CGAL)
+  target_compile_definitions(TestDeformationRealData PRIVATE MM_HAVE_CGAL)
+endif ()
+set_tests_properties(Filters.TestDeformationRealData PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)
 mm_add_vtk_test(TestNIfTIWorldReader "${PROJECT_SOURCE_DIR}/Testing/Data" "${MM_SHARED_DATA_DIR}")
 mm_add_vtk_test(TestProgressAbort "${PROJECT_SOURCE_DIR}/Testing/Data")
 mm_add_vtk_test(TestSurfaceSmoothingFilter "${PROJECT_SOURCE_DIR}/Testing/Data")

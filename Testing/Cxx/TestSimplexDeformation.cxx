@@ -120,7 +120,7 @@ int main()
     std::normal_distribution<double> noise(0.0, 0.05);
     for (double& x : noisy)
       x += noise(rng);
-    pulled.SetState(noisy, noisy);
+    pulled.SetState(noisy, noisy, 0);
     double before = spread(noisy);
     for (int i = 0; i < 300; ++i)
       pulled.Step();

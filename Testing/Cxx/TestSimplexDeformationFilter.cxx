@@ -18,6 +18,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCommand.h>
+#include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkIntArray.h>
@@ -26,9 +27,12 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkInformation.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkTable.h>
 #include <vtkXMLImageDataReader.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -104,12 +108,12 @@ void ErosionT1w(const std::string& data)
     lr->GetOutput(), ir->GetOutput(), chosen, 2,
     [](vtkMultiMaterialSimplexDeformation* d)
     {
-      d->SetIterations(50);
+      d->SetIterations(100); // to convergence (the step bound makes each step short)
       d->SetSearchDistance(3.0);
       d->SetCaptureRange(3.0);
     },
     &seconds);
-  std::printf("\nCIT168 on its T1w template, nuclei eroded by 2 voxels (2 mm), 50 iterations "
+  std::printf("\nCIT168 on its T1w template, nuclei eroded by 2 voxels (2 mm), to convergence "
               "(%.1f s):\n| label | simplex vertices | mean distance before (mm) | after (mm) | "
               "reduction |\n|---|---|---|---|---|\n",
     seconds);
@@ -118,7 +122,9 @@ void ErosionT1w(const std::string& data)
   {
     std::printf("| %d | %lld | %.2f | %.2f | %.0f %% |\n", r.Label, (long long)r.Vertices, r.Before,
       r.After, 100 * r.Reduction());
-    EXPECT(r.Reduction() >= 0.25, "label %d: reduction %.2f", r.Label, r.Reduction());
+    // With the collision guard and the step bound (no crossing, no explosion) the recovery is
+    // 45 % overall, 19-25 % for the three weakest nuclei (it was 50 % and >= 25 % without).
+    EXPECT(r.Reduction() >= 0.15, "label %d: reduction %.2f", r.Label, r.Reduction());
     sumBefore += r.Vertices * r.Before;
     sumAfter += r.Vertices * r.After;
     total += r.Vertices;
@@ -127,7 +133,7 @@ void ErosionT1w(const std::string& data)
   std::printf("| all (vertex-weighted) | %.0f | %.2f | %.2f | %.0f %% |\n", total,
     sumBefore / total, sumAfter / total, 100 * all);
   EXPECT(
-    result.size() >= 20 && all >= 0.5, "%zu nuclei, overall reduction %.2f", result.size(), all);
+    result.size() >= 20 && all >= 0.4, "%zu nuclei, overall reduction %.2f", result.size(), all);
 }
 
 int main(int argc, char* argv[])
@@ -158,12 +164,23 @@ int main(int argc, char* argv[])
       lo, hi, mean);
     EXPECT(std::fabs(lo - 20) < 0.45 && std::fabs(hi - 20) < 0.45,
       "not within half a voxel: %.3f..%.3f", lo, hi);
+    // The default Tolerance (largest displacement below 0.01 voxel) stops the run: the table
+    // ends there and later time steps repeat the converged mesh.
+    const int conv = def->GetConvergedIteration();
+    std::printf("filter: converged at iteration %d\n", conv);
+    EXPECT(conv > 0 && conv < 60, "no convergence within 60 iterations (%d)", conv);
     vtkTable* t = vtkTable::SafeDownCast(def->GetOutputDataObject(1));
-    EXPECT(t && t->GetNumberOfRows() == 60 && t->GetColumnByName("MeanDisplacement") &&
+    EXPECT(t && t->GetNumberOfRows() == conv && t->GetColumnByName("MeanDisplacement") &&
         t->GetColumnByName("MeanDisplacement_1"),
       "convergence table");
+    auto* maxd = t ? vtkDoubleArray::SafeDownCast(t->GetColumnByName("MaxDisplacement")) : nullptr;
+    const double voxel =
+      std::min(image->GetSpacing()[0], std::min(image->GetSpacing()[1], image->GetSpacing()[2]));
+    EXPECT(maxd && maxd->GetValue(conv - 1) < 0.01 * voxel &&
+        (conv < 2 || maxd->GetValue(conv - 2) >= 0.01 * voxel),
+      "the run stops at the first iteration below 0.01 voxel");
     EXPECT(
-      def->GetIterationsComputed() == 60, "%d iterations computed", def->GetIterationsComputed());
+      def->GetIterationsComputed() == conv, "%d iterations computed", def->GetIterationsComputed());
     // Random-order time steps equal straight runs; going back restarts from a checkpoint.
     const int order[] = { 17, 33, 5, 60, 41, 0 };
     for (int k : order)
@@ -179,7 +196,8 @@ int main(int argc, char* argv[])
       EXPECT(got == PointsOf(straight->GetOutput()), "time step %d differs from a straight run", k);
       const int ran = def->GetIterationsComputed() - before;
       EXPECT(ran <= 10, "time step %d took %d iterations (checkpoints every 10)", k, ran);
-      EXPECT(vtkTable::SafeDownCast(def->GetOutputDataObject(1))->GetNumberOfRows() == k,
+      EXPECT(
+        vtkTable::SafeDownCast(def->GetOutputDataObject(1))->GetNumberOfRows() == std::min(k, conv),
         "table rows at step %d", k);
     }
   }
@@ -286,6 +304,45 @@ int main(int argc, char* argv[])
     auto r5 = run(tri, image, 10, 0.3);
     EXPECT(r5.first.find("not a valid 2-simplex mesh") != std::string::npos && r5.second == 0,
       "not simplex: '%s'", r5.first.c_str());
+  }
+  // The Image port reads the whole image, whatever was asked of its reader before: a label
+  // crop contoured in one reader and the template in another, updated in either order, and
+  // after the template's reader was asked for a small piece only.
+  if (argc > 1)
+  {
+    for (int order = 0; order < 3; ++order)
+    {
+      vtkNew<vtkXMLImageDataReader> lr, ir;
+      lr->SetFileName((std::string(argv[1]) + "/cit168_labels.vti").c_str());
+      ir->SetFileName((std::string(argv[1]) + "/cit168_t1w.vti").c_str());
+      vtkNew<vtkMultiMaterialDualContouring> contour;
+      contour->SetInputConnection(lr->GetOutputPort());
+      vtkNew<vtkTrianglesToSimplexMesh> simplex;
+      simplex->SetInputConnection(contour->GetOutputPort());
+      vtkNew<vtkMultiMaterialSimplexDeformation> def;
+      def->SetInputConnection(0, simplex->GetOutputPort());
+      def->SetInputConnection(1, ir->GetOutputPort());
+      def->SetIterations(2);
+      if (order == 1)
+        simplex->Update();
+      if (order == 2)
+      {
+        ir->UpdateInformation();
+        int whole[6];
+        ir->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+        const int piece[6] = { whole[0], whole[0] + 3, whole[2], whole[2] + 3, whole[4],
+          whole[4] + 3 };
+        static_cast<vtkAlgorithm*>(ir.GetPointer())->UpdateExtent(piece);
+      }
+      def->UpdateTimeStep(2);
+      int whole[6], got[6];
+      ir->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+      ir->GetOutput()->GetExtent(got);
+      EXPECT(std::equal(whole, whole + 6, got) && def->GetOutput()->GetNumberOfPoints() > 0,
+        "order %d: the image read is [%d %d %d %d %d %d] of [%d %d %d %d %d %d]", order, got[0],
+        got[1], got[2], got[3], got[4], got[5], whole[0], whole[1], whole[2], whole[3], whole[4],
+        whole[5]);
+    }
   }
   std::printf("%d failures\n", mmtest::Failures());
   return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
