@@ -468,26 +468,27 @@ GuardCounts DualGuard::Test(const std::vector<double>& Qo, const std::vector<dou
     });
   // 4. Pairs sharing no corner: a grid of the triangles' boxes (cells at least as large as
   // any box plus the clearance, so overlapping boxes are in neighbouring cells).
-  Grid g;
-  g.Boxes.resize(6 * nv);
-  double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 }, extent = 0;
-  for (int64_t t = 0; t < nv; ++t)
-  {
-    double* box = &g.Boxes[6 * t];
-    for (int a = 0; a < 3; ++a)
-    {
-      box[a] = std::min(
-        { Qn[3 * tris[3 * t] + a], Qn[3 * tris[3 * t + 1] + a], Qn[3 * tris[3 * t + 2] + a] });
-      box[3 + a] = std::max(
-        { Qn[3 * tris[3 * t] + a], Qn[3 * tris[3 * t + 1] + a], Qn[3 * tris[3 * t + 2] + a] });
-      lo[a] = std::min(lo[a], box[a]);
-      hi[a] = std::max(hi[a], box[3 + a]);
-      extent = std::max(extent, box[3 + a] - box[a]);
-    }
-  }
   const double gap = this->Params.Clearance;
   if (nv > 0 && nm > 0)
   {
+    Grid g;
+    g.Boxes.resize(6 * nv);
+    double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 }, extent = 0;
+    for (int64_t t = 0; t < nv; ++t)
+    {
+      double* box = &g.Boxes[6 * t];
+      for (int a = 0; a < 3; ++a)
+      {
+        box[a] = std::min(
+          { Qn[3 * tris[3 * t] + a], Qn[3 * tris[3 * t + 1] + a], Qn[3 * tris[3 * t + 2] + a] });
+        box[3 + a] = std::max(
+          { Qn[3 * tris[3 * t] + a], Qn[3 * tris[3 * t + 1] + a], Qn[3 * tris[3 * t + 2] + a] });
+        lo[a] = std::min(lo[a], box[a]);
+        hi[a] = std::max(hi[a], box[3 + a]);
+        extent = std::max(extent, box[3 + a] - box[a]);
+      }
+    }
+
     g.H = extent + gap;
     double cells = 1;
     for (int a = 0; a < 3; ++a)

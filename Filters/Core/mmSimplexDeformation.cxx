@@ -210,7 +210,7 @@ constexpr int64_t LightGrain = 16384;
 struct SimplexDeformer::Buffers
 {
   std::vector<Frame> Frames;
-  std::vector<double> PsiRef, Cur, Next, Fint, Fext, Shared, Intern, External, Smooth;
+  std::vector<double> PsiRef, Cur, Next, Fint, Fext, Shared, Intern, External, Smooth, Reach;
 };
 
 SimplexDeformer::~SimplexDeformer() = default;
@@ -312,11 +312,9 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
       for (int b = 0; b < 3; ++b)
         this->ToIndex[3 * a + b] = edges->Direction[3 * b + a] / edges->Spacing[a];
   }
-  // Polarity per material: the sign of (inside - outside) intensity across the initial
-  // surface, summed over the material's vertices and the search window.
-  // The typical edge level near the surfaces: the median of the edge map along the search
-  // lines (every 7th vertex, every other sample).
-  if (edges && p.SearchSamples > 0 && p.SearchDistance > 0)
+  // The typical edge level near the surfaces (for EdgeContrast): the median of the edge map
+  // along the search lines (every 7th vertex, every other sample).
+  if (edges && p.EdgeContrast > 0 && p.SearchSamples > 0 && p.SearchDistance > 0)
   {
     std::vector<double> samples;
     for (int64_t v = 0; v < nv; v += 7)
@@ -340,6 +338,8 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
       this->Noise = samples[samples.size() / 2];
     }
   }
+  // Polarity per material: the sign of (inside - outside) intensity across the initial
+  // surface, summed over the material's vertices and the search window.
   this->Polarity.assign(2 * nv, 0);
   if (this->Intensity && p.SearchSamples > 0 && p.SearchDistance > 0)
   {
@@ -479,8 +479,10 @@ IterationStatistics SimplexDeformer::Step()
   fext.assign(nv, 0.0);
   std::vector<double>& intern = this->Work->Intern;
   std::vector<double>& external = this->Work->External;
+  std::vector<double>& reach = this->Work->Reach; // mean distance to the neighbours
   intern.assign(6 * nv, 0.0);
   external.assign(2 * nv, 0.0);
+  reach.assign(nv, 0.0);
   const auto& prm = this->Params;
   const double cooling = prm.CoolingStart > 0 && this->Done >= prm.CoolingStart
     ? std::pow(prm.CoolingRate, this->Done - prm.CoolingStart + 1)
@@ -522,6 +524,7 @@ IterationStatistics SimplexDeformer::Step()
                       (q[2] - P[3 * v + 2]) * (q[2] - P[3 * v + 2])) /
               3.0;
           }
+          reach[v] += edge;
           const double height = std::max(-edge, std::min(edge, target * fr.R));
           for (int d = 0; d < 3; ++d)
             f[d] = tangent[d] + height * fr.N[d] - P[3 * v + d];
@@ -680,6 +683,7 @@ IterationStatistics SimplexDeformer::Step()
           ++copies;
         }
         fint[v] = copies ? fi / copies : 0;
+        reach[v] = copies ? reach[v] / copies : 0;
       }
     });
   // The image force smoothed over the surface (Gilles): each (vertex, label) takes the mean
@@ -735,19 +739,7 @@ IterationStatistics SimplexDeformer::Step()
         // geometrically once cooling has started.
         if (copies && prm.StepLimit > 0)
         {
-          double reach = 0;
-          int count = 0;
-          for (int s = 0; s < 2; ++s)
-          {
-            const int64_t* nb = &this->Ordered[6 * v + 3 * s];
-            if (nb[0] < 0)
-              continue;
-            for (int k = 0; k < 3; ++k, ++count)
-              reach += std::sqrt((P[3 * nb[k]] - P[3 * v]) * (P[3 * nb[k]] - P[3 * v]) +
-                (P[3 * nb[k] + 1] - P[3 * v + 1]) * (P[3 * nb[k] + 1] - P[3 * v + 1]) +
-                (P[3 * nb[k] + 2] - P[3 * v + 2]) * (P[3 * nb[k] + 2] - P[3 * v + 2]));
-          }
-          const double limit = prm.StepLimit * reach / std::max(1, count) * cooling;
+          const double limit = prm.StepLimit * reach[v] * cooling;
           const double dx = next[3 * v] - P[3 * v], dy = next[3 * v + 1] - P[3 * v + 1],
                        dz = next[3 * v + 2] - P[3 * v + 2];
           const double len = std::sqrt(dx * dx + dy * dy + dz * dz);

@@ -181,12 +181,11 @@ void Run(const std::string& dir, const Dataset& d, int change, bool table)
       continue;
     }
     reductions.push_back(red);
-    if (s.TrueAfter > s.TrueBefore * 1.0)
+    if (s.TrueAfter > s.TrueBefore)
       ++worse;
     if (s.Voxels >= 200 && s.Visibility >= 2.0 && red < 0.3)
       ++weak;
   }
-  (void)voxelVolume;
   if (change == 0)
   {
     std::printf("stays put: worst volume change %.1f %%, worst mean move %.2f voxel (structures "
