@@ -9,7 +9,8 @@
 // Ours: the same ball through vtkImageEdgeMap (defaults, diffused image kept for the
 // gradient-direction test) and mm::SimplexDeformer with its defaults.
 // Prints: cost per vertex-iteration (median of 5 runs of 10 iterations after a warm-up run),
-// ours on 1 and 2 threads; the mean |r - 20| after 25..400 iterations at 8,192 vertices.
+// ours on 1 and 2 threads (collision guard on, the default) and on 1 thread with the guard off;
+// the mean |r - 20| after 25..400 iterations at 8,192 vertices.
 // Usage: BenchmarkDeformation [max resolution, default 7]
 #include "mmBenchmarkTiming.h"
 #include "mmSimplexDeformation.h"
@@ -276,8 +277,9 @@ int main(int argc, char* argv[])
     "image preparation (once): ITK gradient pipeline %.2f s, ours Image Edge Map %.2f s\n", tItk,
     tOurs);
   std::printf("cost per vertex-iteration, median of 5 x 10 iterations (after a warm-up)\n");
-  std::printf("| vertices | ITK us | ours 1 thread us | x ITK | ours 2 threads us | x ITK |\n"
-              "|---|---|---|---|---|---|\n");
+  std::printf("| vertices | ITK us | ours 1 thread us | x ITK | ours 2 threads us | x ITK | "
+              "guard off, 1 thread us | guard on / off |\n"
+              "|---|---|---|---|---|---|---|---|\n");
   for (unsigned res = 3; res <= maxRes; ++res)
   {
     auto tri = Sphere(res);
@@ -292,12 +294,15 @@ int main(int argc, char* argv[])
       (10 * nv);
     vtkSMPTools::SetBackend("Sequential");
     const double one = OurPerVertexIteration(ourMesh, ours, 10);
+    mm::DeformationParameters unguarded;
+    unguarded.Guard = false;
+    const double off = OurPerVertexIteration(ourMesh, ours, 10, unguarded);
     vtkSMPTools::SetBackend("STDThread");
     vtkSMPTools::Initialize(2);
     const double two = OurPerVertexIteration(ourMesh, ours, 10);
     vtkSMPTools::SetBackend("Sequential");
-    std::printf("| %.0f | %.3f | %.3f | %.2f | %.3f | %.2f |\n", nv, 1e6 * itk, 1e6 * one,
-      itk / one, 1e6 * two, itk / two);
+    std::printf("| %.0f | %.3f | %.3f | %.2f | %.3f | %.2f | %.3f | %.2f |\n", nv, 1e6 * itk,
+      1e6 * one, itk / one, 1e6 * two, itk / two, 1e6 * off, one / off);
   }
   // Convergence at 8,192 vertices.
   auto tri = Sphere(5);

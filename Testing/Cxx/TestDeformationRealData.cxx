@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The deformation with its defaults on real atlases and their own images (CIT168 on its T1w,
-// TotalSegmentator on its CT, AAL on Colin27; skipped, exit 77, without ../shared/data):
+// TotalSegmentator on its CT (7 organs and bones; the 30-slice pair: all 41 labels), AAL on
+// Colin27 (12 deep structures), the voxelized dragon on its own mask; the frog has no image;
+// skipped, exit 77, without ../shared/data):
 // - as it is, the atlas stays put: every structure of >= 200 voxels keeps its volume within
 //   5 % and moves <= 0.3 voxel on average, none changes by more than 10 %;
 // - eroded or dilated by 1 and 2 voxels, it comes back: the median structure's mean distance
@@ -12,7 +14,9 @@
 // fifth iteration, the centroid dual's radius ratio >= 0.1. Reported against issue 13's
 // targets (not yet met by the defaults): the volume and distance tables.
 // Usage: TestDeformationRealData <data dir> [dataset|all] [change|all] [--table]
-// (default: every dataset, changes 0 and +-1 voxel; "all" adds +-2).
+// (default: every dataset, changes 0 and +-1 voxel; "all" adds +-2). For tuning, MM_ALPHA,
+// MM_BETA, MM_GAMMA, MM_PRIOR, MM_CONTRAST, MM_CAPTURE, MM_SEARCH, MM_STEP and MM_MEMORY in the
+// environment override the defaults (ctest sets none).
 #include "mmTestDeformationCases.h"
 #include "mmTestReaders.h"
 #ifdef MM_HAVE_CGAL
@@ -227,6 +231,11 @@ int main(int argc, char* argv[])
       "ct_abdomen_totalsegmentator/example_ct.nii.gz", { 1, 2, 3, 5, 21, 75, 76 } },
     { "aal", "brain_colin27_aal/aal.nii.gz", "brain_colin27_aal/ch2.nii.gz",
       { 37, 38, 41, 42, 71, 72, 73, 74, 75, 76, 77, 78 } },
+    { "totalseg-slab", "ct_abdomen_totalsegmentator/example_seg.nii.gz",
+      "ct_abdomen_totalsegmentator/example_ct_sm.nii.gz", {} },
+    // The voxelized dragon toward its own mask (the only image it has).
+    { "dragon", "stanford_dragon_decimated/dragon_binary_h1.mha",
+      "stanford_dragon_decimated/dragon_binary_h1.mha", { 1 } },
   };
   for (const auto& d : sets)
   {
