@@ -14,9 +14,10 @@
 // fifth iteration, the centroid dual's radius ratio >= 0.1. Reported against issue 13's
 // targets (not yet met by the defaults): the volume and distance tables.
 // Usage: TestDeformationRealData <data dir> [dataset|all] [change|all] [--table]
-// (default: every dataset, changes 0 and +-1 voxel; "all" adds +-2). For tuning, MM_ALPHA,
-// MM_BETA, MM_GAMMA, MM_PRIOR, MM_CONTRAST, MM_CAPTURE, MM_SEARCH, MM_STEP and MM_MEMORY in the
-// environment override the defaults (ctest sets none).
+// (default: every dataset, changes 0 and +-1 voxel, the 30-slice TotalSegmentator pair (138k
+// vertices) as it is only; "all" runs every change, +-2 included, on every dataset). For tuning,
+// MM_ALPHA, MM_BETA, MM_GAMMA, MM_PRIOR, MM_CONTRAST, MM_CAPTURE, MM_SEARCH, MM_STEP and MM_MEMORY
+// in the environment override the defaults (ctest sets none).
 #include "mmTestDeformationCases.h"
 #include "mmTestReaders.h"
 #ifdef MM_HAVE_CGAL
@@ -39,6 +40,7 @@ struct Dataset
   const char* Labels;
   const char* Image;
   std::vector<int> Chosen; // empty: every label
+  int MaxChange = 1;       // largest erosion/dilation run by default (CI time)
 };
 
 std::vector<int> LabelsOf(vtkImageData* img)
@@ -232,7 +234,7 @@ int main(int argc, char* argv[])
     { "aal", "brain_colin27_aal/aal.nii.gz", "brain_colin27_aal/ch2.nii.gz",
       { 37, 38, 41, 42, 71, 72, 73, 74, 75, 76, 77, 78 } },
     { "totalseg-slab", "ct_abdomen_totalsegmentator/example_seg.nii.gz",
-      "ct_abdomen_totalsegmentator/example_ct_sm.nii.gz", {} },
+      "ct_abdomen_totalsegmentator/example_ct_sm.nii.gz", {}, 0 },
     // The voxelized dragon toward its own mask (the only image it has).
     { "dragon", "stanford_dragon_decimated/dragon_binary_h1.mha",
       "stanford_dragon_decimated/dragon_binary_h1.mha", { 1 } },
@@ -242,7 +244,7 @@ int main(int argc, char* argv[])
     if (only != "all" && only != d.Name)
       continue;
     for (int c : { 0, -1, 1, -2, 2 })
-      if ((!oneChange && std::abs(c) <= 1) || (oneChange && c == change) ||
+      if ((!oneChange && std::abs(c) <= d.MaxChange) || (oneChange && c == change) ||
         (argc > 3 && std::strcmp(argv[3], "all") == 0))
         Run(dir, d, c, table);
   }
