@@ -70,15 +70,17 @@ bool Separated(const V3 p[3], const V3 r[3], double gap)
     }
     return std::max(b0 - a1, a0 - b1) >= gap * len;
   };
+  // Neighbours on one smooth sheet are most often apart in the plane: in-plane edge normals
+  // before the edge-edge axes (the order does not change the answer).
   if (test(np) || test(nr))
     return true;
+  for (int i = 0; i < 3; ++i)
+    if (test(Cross(np, ep[i])) || test(Cross(nr, er[i])))
+      return true;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       if (test(Cross(ep[i], er[j])))
         return true;
-  for (int i = 0; i < 3; ++i)
-    if (test(Cross(np, ep[i])) || test(Cross(nr, er[i])))
-      return true;
   return false;
 }
 
@@ -180,16 +182,97 @@ struct DualGuard::Grid
   int64_t N[3] = { 1, 1, 1 };
   std::vector<int64_t> Offsets, Items; // triangles per cell (CSR)
   std::vector<double> Boxes;           // 6 per triangle: min, max
-  int64_t Cell(const double* box, int a) const
+  std::vector<int32_t> Range;          // 6 per triangle: first and last cell per axis
+  std::vector<double> Spheres;         // 4 per triangle: centroid, radius
+  std::vector<int64_t> Fill;
+  int32_t CellOf(double c, int a) const
   {
-    const double c = 0.5 * (box[a] + box[3 + a]);
-    return std::min(N[a] - 1, std::max<int64_t>(0, static_cast<int64_t>((c - Origin[a]) / H)));
+    return static_cast<int32_t>(
+      std::min<int64_t>(N[a] - 1, std::max<int64_t>(0, static_cast<int64_t>((c - Origin[a]) / H))));
+  }
+  void Build(const std::vector<double>& Q, const std::vector<int64_t>& tris, int64_t nt, double gap)
+  {
+    this->Boxes.resize(6 * nt);
+    this->Spheres.resize(4 * nt);
+    double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 }, extent = 0;
+    for (int64_t t = 0; t < nt; ++t)
+    {
+      double* box = &this->Boxes[6 * t];
+      for (int a = 0; a < 3; ++a)
+      {
+        box[a] = std::min(
+          { Q[3 * tris[3 * t] + a], Q[3 * tris[3 * t + 1] + a], Q[3 * tris[3 * t + 2] + a] });
+        box[3 + a] = std::max(
+          { Q[3 * tris[3 * t] + a], Q[3 * tris[3 * t + 1] + a], Q[3 * tris[3 * t + 2] + a] });
+        lo[a] = std::min(lo[a], box[a]);
+        hi[a] = std::max(hi[a], box[3 + a]);
+        extent += box[3 + a] - box[a];
+      }
+      double* sphere = &this->Spheres[4 * t];
+      for (int a = 0; a < 3; ++a)
+        sphere[a] =
+          (Q[3 * tris[3 * t] + a] + Q[3 * tris[3 * t + 1] + a] + Q[3 * tris[3 * t + 2] + a]) / 3.0;
+      double r2 = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double* q = &Q[3 * tris[3 * t + k]];
+        r2 = std::max(r2,
+          (q[0] - sphere[0]) * (q[0] - sphere[0]) + (q[1] - sphere[1]) * (q[1] - sphere[1]) +
+            (q[2] - sphere[2]) * (q[2] - sphere[2]));
+      }
+      sphere[3] = std::sqrt(r2);
+    }
+    // Cells of about twice the mean box size; fewer if the surfaces are sparse in their box.
+    this->H = 2.0 * extent / (3.0 * double(std::max<int64_t>(1, nt))) + gap;
+    if (!(this->H > 0))
+      this->H = 1;
+    double cells = 1;
+    for (int a = 0; a < 3; ++a)
+      cells *= (hi[a] - lo[a] + 2 * gap) / this->H + 1;
+    if (cells > 4.0 * nt + 1024)
+      this->H *= std::cbrt(cells / (4.0 * nt + 1024));
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Origin[a] = lo[a] - gap;
+      this->N[a] = static_cast<int64_t>((hi[a] - lo[a] + 2 * gap) / this->H) + 1;
+    }
+    const int64_t ncell = this->N[0] * this->N[1] * this->N[2];
+    this->Range.resize(6 * nt);
+    this->Offsets.assign(ncell + 1, 0);
+    for (int64_t t = 0; t < nt; ++t)
+    {
+      const double* box = &this->Boxes[6 * t];
+      int32_t* r = &this->Range[6 * t];
+      for (int a = 0; a < 3; ++a)
+      {
+        r[a] = this->CellOf(box[a] - 0.5 * gap, a);
+        r[3 + a] = this->CellOf(box[3 + a] + 0.5 * gap, a);
+      }
+      for (int32_t z = r[2]; z <= r[5]; ++z)
+        for (int32_t y = r[1]; y <= r[4]; ++y)
+          for (int32_t x = r[0]; x <= r[3]; ++x)
+            ++this->Offsets[x + this->N[0] * (y + this->N[1] * int64_t(z)) + 1];
+    }
+    std::partial_sum(this->Offsets.begin(), this->Offsets.end(), this->Offsets.begin());
+    this->Items.resize(this->Offsets.back());
+    this->Fill.assign(this->Offsets.begin(), this->Offsets.end() - 1);
+    for (int64_t t = 0; t < nt; ++t)
+    {
+      const int32_t* r = &this->Range[6 * t];
+      for (int32_t z = r[2]; z <= r[5]; ++z)
+        for (int32_t y = r[1]; y <= r[4]; ++y)
+          for (int32_t x = r[0]; x <= r[3]; ++x)
+            this->Items[this->Fill[x + this->N[0] * (y + this->N[1] * int64_t(z))]++] = t;
+    }
   }
 };
+
+DualGuard::~DualGuard() = default;
 
 DualGuard::DualGuard(const SimplexMesh& mesh, const GuardParameters& p)
   : Mesh(mesh)
   , Params(p)
+  , Cells(new Grid)
 {
   std::vector<double> unused;
   this->Problem = SimplexMeshToTriangles(mesh, -1, unused, this->Tris, SimplexPlacement::Centroid);
@@ -377,7 +460,8 @@ bool AdjacentApart(
 }
 
 GuardCounts DualGuard::Test(const std::vector<double>& Qo, const std::vector<double>& Qn,
-  const std::vector<unsigned char>& moved, std::vector<unsigned char>& bad)
+  const std::vector<unsigned char>& moved, const std::vector<unsigned char>& test,
+  std::vector<unsigned char>& bad)
 {
   const SimplexMesh& mesh = this->Mesh;
   const int64_t nv = mesh.NumberOfVertices(), nf = mesh.NumberOfFaces();
@@ -385,7 +469,7 @@ GuardCounts DualGuard::Test(const std::vector<double>& Qo, const std::vector<dou
   const std::vector<int64_t>& tris = this->Tris;
   std::vector<int64_t> movedList;
   for (int64_t t = 0; t < nv; ++t)
-    if (moved[t])
+    if (test[t])
       movedList.push_back(t);
   struct Local
   {
@@ -418,7 +502,7 @@ GuardCounts DualGuard::Test(const std::vector<double>& Qo, const std::vector<dou
   std::vector<int64_t> faces;
   for (int64_t f = 0; f < nf; ++f)
     for (int64_t i = mesh.FaceOffsets[f]; i < mesh.FaceOffsets[f + 1]; ++i)
-      if (moved[mesh.FaceVerts[i]])
+      if (test[mesh.FaceVerts[i]])
       {
         faces.push_back(f);
         break;
@@ -456,7 +540,7 @@ GuardCounts DualGuard::Test(const std::vector<double>& Qo, const std::vector<dou
       for (int64_t i = b; i < e; ++i)
       {
         const int64_t t = this->CrossPairs[2 * i], u = this->CrossPairs[2 * i + 1];
-        if ((moved[t] || moved[u]) && !AdjacentApart(tris, Qn, t, u))
+        if ((test[t] || test[u]) && !AdjacentApart(tris, Qn, t, u))
         {
           ++l.Counts.Fans;
           if (moved[t])
@@ -466,56 +550,14 @@ GuardCounts DualGuard::Test(const std::vector<double>& Qo, const std::vector<dou
         }
       }
     });
-  // 4. Pairs sharing no corner: a grid of the triangles' boxes (cells at least as large as
-  // any box plus the clearance, so overlapping boxes are in neighbouring cells).
+  // 4. Pairs sharing no corner: a uniform grid of the triangles' boxes (grown by the clearance),
+  // each box listed in every cell it overlaps; a pair is tested in the first cell both boxes
+  // overlap only.
   const double gap = this->Params.Clearance;
   if (nv > 0 && nm > 0)
   {
-    Grid g;
-    g.Boxes.resize(6 * nv);
-    double lo[3] = { 1e300, 1e300, 1e300 }, hi[3] = { -1e300, -1e300, -1e300 }, extent = 0;
-    for (int64_t t = 0; t < nv; ++t)
-    {
-      double* box = &g.Boxes[6 * t];
-      for (int a = 0; a < 3; ++a)
-      {
-        box[a] = std::min(
-          { Qn[3 * tris[3 * t] + a], Qn[3 * tris[3 * t + 1] + a], Qn[3 * tris[3 * t + 2] + a] });
-        box[3 + a] = std::max(
-          { Qn[3 * tris[3 * t] + a], Qn[3 * tris[3 * t + 1] + a], Qn[3 * tris[3 * t + 2] + a] });
-        lo[a] = std::min(lo[a], box[a]);
-        hi[a] = std::max(hi[a], box[3 + a]);
-        extent = std::max(extent, box[3 + a] - box[a]);
-      }
-    }
-
-    g.H = extent + gap;
-    double cells = 1;
-    for (int a = 0; a < 3; ++a)
-      cells *= (hi[a] - lo[a]) / g.H + 1;
-    if (cells > 8.0 * nv + 1024) // sparse surfaces in a large box: larger cells
-      g.H *= std::cbrt(cells / (8.0 * nv + 1024));
-    for (int a = 0; a < 3; ++a)
-    {
-      g.Origin[a] = lo[a];
-      g.N[a] = static_cast<int64_t>((hi[a] - lo[a]) / g.H) + 1;
-    }
-    const int64_t ncell = g.N[0] * g.N[1] * g.N[2];
-    std::vector<int64_t> cellOf(nv);
-    g.Offsets.assign(ncell + 1, 0);
-    for (int64_t t = 0; t < nv; ++t)
-    {
-      const double* box = &g.Boxes[6 * t];
-      cellOf[t] = g.Cell(box, 0) + g.N[0] * (g.Cell(box, 1) + g.N[1] * g.Cell(box, 2));
-      ++g.Offsets[cellOf[t] + 1];
-    }
-    std::partial_sum(g.Offsets.begin(), g.Offsets.end(), g.Offsets.begin());
-    g.Items.resize(nv);
-    {
-      std::vector<int64_t> fill(g.Offsets.begin(), g.Offsets.end() - 1);
-      for (int64_t t = 0; t < nv; ++t)
-        g.Items[fill[cellOf[t]]++] = t;
-    }
+    Grid& g = *this->Cells;
+    g.Build(Qn, tris, nv, gap);
     vtkSMPTools::For(0, nm, 1024,
       [&](int64_t b, int64_t e)
       {
@@ -524,27 +566,36 @@ GuardCounts DualGuard::Test(const std::vector<double>& Qo, const std::vector<dou
         {
           const int64_t t = movedList[i];
           const double* bt = &g.Boxes[6 * t];
+          const double* st = &g.Spheres[4 * t];
+          const int32_t* rt = &g.Range[6 * t];
           const int64_t* ct = &tris[3 * t];
-          int64_t cell[3];
-          for (int a = 0; a < 3; ++a)
-            cell[a] = g.Cell(bt, a);
           const V3 p[3] = { At(Qn, ct[0]), At(Qn, ct[1]), At(Qn, ct[2]) };
-          for (int64_t z = std::max<int64_t>(0, cell[2] - 1);
-               z <= std::min(g.N[2] - 1, cell[2] + 1); ++z)
-            for (int64_t y = std::max<int64_t>(0, cell[1] - 1);
-                 y <= std::min(g.N[1] - 1, cell[1] + 1); ++y)
-              for (int64_t x = std::max<int64_t>(0, cell[0] - 1);
-                   x <= std::min(g.N[0] - 1, cell[0] + 1); ++x)
+          for (int32_t z = rt[2]; z <= rt[5]; ++z)
+            for (int32_t y = rt[1]; y <= rt[4]; ++y)
+              for (int32_t x = rt[0]; x <= rt[3]; ++x)
               {
-                const int64_t id = x + g.N[0] * (y + g.N[1] * z);
+                const int64_t id = x + g.N[0] * (y + g.N[1] * int64_t(z));
                 for (int64_t k = g.Offsets[id]; k < g.Offsets[id + 1]; ++k)
                 {
                   const int64_t u = g.Items[k];
-                  if (u == t || (moved[u] && u < t))
+                  if (u == t || (test[u] && u < t))
+                    continue;
+                  const int32_t* ru = &g.Range[6 * u];
+                  // The first common cell only.
+                  if (std::max(rt[0], ru[0]) != x || std::max(rt[1], ru[1]) != y ||
+                    std::max(rt[2], ru[2]) != z)
                     continue;
                   const double* bu = &g.Boxes[6 * u];
                   if (bu[0] > bt[3] + gap || bt[0] > bu[3] + gap || bu[1] > bt[4] + gap ||
                     bt[1] > bu[4] + gap || bu[2] > bt[5] + gap || bt[2] > bu[5] + gap)
+                    continue;
+                  // Bounding spheres apart by more than the clearance: apart (with a margin
+                  // far above rounding).
+                  const double* su = &g.Spheres[4 * u];
+                  const double reach = st[3] + su[3] + gap;
+                  const double d2 = (st[0] - su[0]) * (st[0] - su[0]) +
+                    (st[1] - su[1]) * (st[1] - su[1]) + (st[2] - su[2]) * (st[2] - su[2]);
+                  if (d2 > reach * reach * (1 + 1e-9))
                     continue;
                   const int64_t* cu = &tris[3 * u];
                   bool adjacent = false;
@@ -582,7 +633,7 @@ GuardCounts DualGuard::Check(const std::vector<double>& P)
 {
   this->Place(P, this->Qnew);
   std::vector<unsigned char> moved(this->Mesh.NumberOfVertices(), 1), bad;
-  return this->Test(this->Qnew, this->Qnew, moved, bad);
+  return this->Test(this->Qnew, this->Qnew, moved, moved, bad);
 }
 
 GuardCounts DualGuard::Apply(const std::vector<double>& previous, std::vector<double>& proposed)
@@ -590,18 +641,25 @@ GuardCounts DualGuard::Apply(const std::vector<double>& previous, std::vector<do
   const int64_t nv = this->Mesh.NumberOfVertices();
   this->Place(previous, this->Qold);
   this->Place(proposed, this->Qnew);
-  std::vector<unsigned char> cornerMoved(this->NumCorners), moved(nv), bad;
+  std::vector<unsigned char> cornerMoved(this->NumCorners), moved(nv), test(nv), bad;
+  std::vector<double> before;
   GuardCounts result;
+  auto differ = [](const std::vector<double>& a, const std::vector<double>& b, int64_t c)
+  { return a[3 * c] != b[3 * c] || a[3 * c + 1] != b[3 * c + 1] || a[3 * c + 2] != b[3 * c + 2]; };
+  auto touches = [this](const std::vector<unsigned char>& corners, int64_t t)
+  {
+    return corners[this->Tris[3 * t]] || corners[this->Tris[3 * t + 1]] ||
+      corners[this->Tris[3 * t + 2]];
+  };
+  for (int64_t c = 0; c < this->NumCorners; ++c)
+    cornerMoved[c] = differ(this->Qold, this->Qnew, c);
+  for (int64_t t = 0; t < nv; ++t)
+    test[t] = moved[t] = touches(cornerMoved, t);
   for (;;)
   {
-    for (int64_t c = 0; c < this->NumCorners; ++c)
-      cornerMoved[c] = this->Qold[3 * c] != this->Qnew[3 * c] ||
-        this->Qold[3 * c + 1] != this->Qnew[3 * c + 1] ||
-        this->Qold[3 * c + 2] != this->Qnew[3 * c + 2];
-    for (int64_t t = 0; t < nv; ++t)
-      moved[t] = cornerMoved[this->Tris[3 * t]] || cornerMoved[this->Tris[3 * t + 1]] ||
-        cornerMoved[this->Tris[3 * t + 2]];
-    const GuardCounts found = this->Test(this->Qold, this->Qnew, moved, bad);
+    // Round 1 tests every moved triangle; later rounds only those that a put-back changed (the
+    // others' pairs passed and are as they were).
+    const GuardCounts found = this->Test(this->Qold, this->Qnew, moved, test, bad);
     if (result.Rounds == 0)
     {
       result.Quality = found.Quality;
@@ -633,7 +691,19 @@ GuardCounts DualGuard::Apply(const std::vector<double>& previous, std::vector<do
         }
       }
     }
+    before.swap(this->Qnew);
     this->Place(proposed, this->Qnew);
+    std::vector<unsigned char> changed(this->NumCorners);
+    for (int64_t c = 0; c < this->NumCorners; ++c)
+    {
+      changed[c] = differ(before, this->Qnew, c);
+      cornerMoved[c] = cornerMoved[c] && differ(this->Qold, this->Qnew, c);
+    }
+    for (int64_t t = 0; t < nv; ++t)
+    {
+      test[t] = touches(changed, t);
+      moved[t] = touches(cornerMoved, t);
+    }
   }
   return result;
 }

@@ -28,6 +28,7 @@
 #include "mmSimplexMesh.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace mm
@@ -52,6 +53,7 @@ class DualGuard
 {
 public:
   DualGuard(const SimplexMesh& mesh, const GuardParameters& p);
+  ~DualGuard();
   /// An empty string, or why the mesh has no triangle dual to guard.
   const std::string& Error() const { return this->Problem; }
   /// The dual's corner positions (3 per triangle-mesh vertex) for simplex positions P.
@@ -71,9 +73,11 @@ public:
 
 private:
   struct Grid;
-  /// Marks in `bad` (per triangle) the moved triangles (`moved` per triangle) that fail.
+  /// Tests the triangles marked in `test` (against all) and marks in `bad` (per triangle) the
+  /// moved triangles (`moved` per triangle) of the failing tests.
   GuardCounts Test(const std::vector<double>& Qold, const std::vector<double>& Qnew,
-    const std::vector<unsigned char>& moved, std::vector<unsigned char>& bad);
+    const std::vector<unsigned char>& moved, const std::vector<unsigned char>& test,
+    std::vector<unsigned char>& bad);
 
   const SimplexMesh& Mesh;
   GuardParameters Params;
@@ -84,6 +88,7 @@ private:
   std::vector<int64_t> CornerTriOffsets, CornerTris; ///< triangles around a corner
   std::vector<int64_t> CrossPairs; ///< adjacent triangle pairs in no common face (junctions)
   std::vector<double> Qold, Qnew;
+  std::unique_ptr<Grid> Cells; ///< the broad phase, kept between calls (its buffers)
 };
 }
 
