@@ -10,9 +10,11 @@
 #include "vtkSimplexMeshIO.h"
 
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkIntArray.h>
 #include <vtkMatrix3x3.h>
 #include <vtkObjectFactory.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
@@ -105,7 +107,7 @@ int vtkMultiMaterialSimplexDeformation::RequestUpdateExtent(
 }
 
 int vtkMultiMaterialSimplexDeformation::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkImageData* image = vtkImageData::GetData(inputVector[1], 0);
@@ -136,6 +138,14 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     bad << "EdgePrior must be in [0, 100] voxels (it is " << this->EdgePrior << ").";
   else if (!(this->EdgeContrast >= 0 && this->EdgeContrast <= 100))
     bad << "EdgeContrast must be in [0, 100] (it is " << this->EdgeContrast << ").";
+  else if (this->ImageForce < 0 || this->ImageForce > 1)
+    bad << "ImageForce must be 0 (Edge) or 1 (Region) (it is " << this->ImageForce << ").";
+  else if (!(this->RegionDepth >= 0.5 && this->RegionDepth <= 20))
+    bad << "RegionDepth must be in [0.5, 20] voxels (it is " << this->RegionDepth << ").";
+  else if (!(this->RegionContrast >= 0 && this->RegionContrast <= 100))
+    bad << "RegionContrast must be in [0, 100] (it is " << this->RegionContrast << ").";
+  else if (!(this->ConfirmBand >= 0 && this->ConfirmBand <= 10))
+    bad << "ConfirmBand must be in [0, 10] voxels (it is " << this->ConfirmBand << ").";
   else if (!(this->DeadBand >= 0 && this->DeadBand <= 10))
     bad << "DeadBand must be in [0, 10] voxels (it is " << this->DeadBand << ").";
   else if (this->ForceSmoothing < 0 || this->ForceSmoothing > 100)
@@ -198,7 +208,7 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
         }
       vtkNew<vtkImageEdgeMap> edges;
       edges->SetInputData(image);
-      edges->SetKeepDiffused(this->EdgePolarity);
+      edges->SetKeepDiffused(this->EdgePolarity || this->ImageForce == 1);
       edges->Update();
       edgeImage = edges->GetOutput();
       mag = edgeImage->GetPointData()->GetArray("EdgeMagnitude");
@@ -220,8 +230,9 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
         return 0;
       }
     }
-    vtkDataArray* diffused =
-      this->EdgePolarity ? edgeImage->GetPointData()->GetArray("Diffused") : nullptr;
+    vtkDataArray* diffused = this->EdgePolarity || this->ImageForce == 1
+      ? edgeImage->GetPointData()->GetArray("Diffused")
+      : nullptr;
     if (diffused)
     {
       c.Diffused.resize(np);
@@ -273,6 +284,17 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     prm.DeadBand = this->DeadBand * meanSpacing;
     prm.ExternalSmoothing = this->ForceSmoothing;
     prm.EdgePolarity = this->EdgePolarity && !c.Diffused.empty();
+    prm.Force = this->ImageForce == 1 ? mm::ImageForce::Region : mm::ImageForce::Edge;
+    if (prm.Force == mm::ImageForce::Region && c.Diffused.empty())
+    {
+      vtkWarningMacro(<< "ImageForce Region needs the image's intensity, and the Image is an "
+                         "edge map without it: the Edge force is used. Connect the raw image, or "
+                         "Image Edge Map with KeepDiffused on.");
+      prm.Force = mm::ImageForce::Edge;
+    }
+    prm.RegionDepth = this->RegionDepth * meanSpacing;
+    prm.RegionContrast = this->RegionContrast;
+    prm.ConfirmBand = this->ConfirmBand * meanSpacing;
     prm.CaptureRange = this->CaptureRange;
     prm.Rigidity = this->Rigidity;
     prm.ShapeMemory = this->ShapeMemory;
@@ -314,7 +336,15 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     c.Labels.erase(std::unique(c.Labels.begin(), c.Labels.end()), c.Labels.end());
     c.Valid = true;
   }
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // The time step asked for on the port being updated (the table's port may be asked alone).
+  int port = request->Has(vtkDemandDrivenPipeline::FROM_OUTPUT_PORT())
+    ? request->Get(vtkDemandDrivenPipeline::FROM_OUTPUT_PORT())
+    : 0;
+  if (port < 0 || port >= outputVector->GetNumberOfInformationObjects() ||
+    !outputVector->GetInformationObject(port)->Has(
+      vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    port = 0;
+  vtkInformation* outInfo = outputVector->GetInformationObject(port);
   int k = 0;
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
     k = static_cast<int>(
@@ -409,6 +439,18 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
   }
   output->SetPoints(pts);
   output->GetPointData()->AddArray(disp);
+  if (this->CollisionGuard && c.Deformer->Guard())
+  {
+    // The placement whose triangles the guard kept apart (Simplex Mesh To Triangles' Automatic
+    // placement follows it); a field data of the output's own, the input's is shared.
+    vtkNew<vtkFieldData> fd;
+    fd->ShallowCopy(input->GetFieldData());
+    vtkNew<vtkIntArray> placement;
+    placement->SetName("GuardedPlacement");
+    placement->InsertNextValue(0);
+    fd->AddArray(placement);
+    output->SetFieldData(fd);
+  }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
   // Output 1: one row per iteration up to the shown step.
   auto column = [&](const char* name)

@@ -89,7 +89,7 @@ public:
   ///@}
   ///@{
   /**
-   * Shape memory (default off): the internal force pulls each vertex back to its initial
+   * Shape memory (default on): the internal force pulls each vertex back to its initial
    * metric parameters and height relative to its neighbours (Delingette; Gilles), so the model
    * keeps the input's shape (an atlas's) while it moves, instead of only being smoothed.
    */
@@ -108,6 +108,28 @@ public:
    */
   vtkSetMacro(EdgePrior, double);
   vtkGetMacro(EdgePrior, double);
+  ///@}
+  ///@{
+  /**
+   * Image force: Edge (0), the strongest edge of the right direction within SearchDistance;
+   * Region (1, default), where the intensity crosses the midpoint between the levels
+   * measured inside and outside the initial surface (RegionDepth), weighted by the local
+   * contrast over the structure's noise (RegionContrast). Region needs the intensity (a raw
+   * image, or Image Edge Map with KeepDiffused; given an edge map without it, the filter
+   * warns and uses Edge).
+   */
+  vtkSetMacro(ImageForce, int);
+  vtkGetMacro(ImageForce, int);
+  /// Region force: depth of the level windows, in voxels (default 2).
+  vtkSetMacro(RegionDepth, double);
+  vtkGetMacro(RegionDepth, double);
+  /// Region force: contrast over noise below which the image does not pull (default 1).
+  vtkSetMacro(RegionContrast, double);
+  vtkGetMacro(RegionContrast, double);
+  /// Region force: a transition within this many voxels of a vertex still at its start
+  /// confirms the surface there, which then stays (default 0.7).
+  vtkSetMacro(ConfirmBand, double);
+  vtkGetMacro(ConfirmBand, double);
   ///@}
   ///@{
   /**
@@ -133,8 +155,9 @@ public:
   ///@}
   ///@{
   /**
-   * Step bound (default 0.2): no vertex moves more than this fraction of its mean distance to
-   * its neighbours in one iteration.
+   * Step bound of the image force (default 0.3): per iteration the image moves a vertex by at
+   * most this fraction of its mean distance to its neighbours (or the mesh's typical one, if
+   * smaller). The whole step is at most 0.8 times the vertex's mean neighbour distance.
    */
   vtkSetMacro(StepLimit, double);
   vtkGetMacro(StepLimit, double);
@@ -187,7 +210,7 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Iterations = 50;
+  int Iterations = 100;
   double Alpha = 0.3;
   double Beta = 0.5;
   double Gamma = 0.5;
@@ -196,12 +219,16 @@ protected:
   bool EdgePolarity = true;
   double CaptureRange = 0;
   int Rigidity = 1;
-  bool ShapeMemory = false;
+  bool ShapeMemory = true;
   double EdgePrior = 0;
   double EdgeContrast = 0;
+  int ImageForce = 1;
+  double RegionDepth = 2;
+  double RegionContrast = 1;
+  double ConfirmBand = 0.7;
   double DeadBand = 0;
   int ForceSmoothing = 0;
-  double StepLimit = 0.2;
+  double StepLimit = 0.3;
   int CoolingStart = 40;
   bool CollisionGuard = true;
   double MinRadiusRatio = 0.1;

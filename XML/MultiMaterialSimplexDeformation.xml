@@ -5,17 +5,19 @@
                  label="Multi-Material Simplex Deformation">
       <Documentation
         long_help="Deforms a multi-material 2-simplex mesh toward the edges of an image; each material's sub-mesh is deformed and shared vertices re-synchronised every iteration; iteration k is time step k."
-        short_help="Simplex deformation toward image edges, one time step per iteration.">
+        short_help="Simplex deformation toward image boundaries, one time step per iteration.">
         Input: a simplex mesh (Triangles To Simplex Mesh), for example an atlas's nuclei.
         Image: the image to fit (a T1w template, a CT), raw or already passed through Image
         Edge Map (its EdgeMagnitude array is then used; a raw image goes through Image Edge
         Map with its default settings). Mesh and image may have any origin, spacing and
         direction, but must overlap in world coordinates. Each iteration computes, for every
-        vertex and every material it belongs to, Delingette's internal force (toward the
-        centroid of its three neighbours, metric parameters 1/3, plus the normal offset that
-        keeps the curvature continuous with its neighbours, so a sphere does not shrink) and
-        an external force toward the strongest edge found along the normal within Search
-        Distance; the vertex moves by P(t+1) = P(t) + (1 - Gamma) (P(t) - P(t-1)) + Alpha
+        vertex and every material it belongs to, Delingette's internal force (by default with
+        Shape Memory: toward the vertex's initial position relative to its three neighbours,
+        so an atlas nucleus keeps its shape) and an external force along the normal (by
+        default Image Force Region: toward where the intensity crosses the midpoint between
+        the structure's inside and outside levels there, only where that contrast stands out
+        of the structure's noise and the crossing is not already within Confirm Band; or Edge:
+        toward the strongest edge within Search Distance); the vertex moves by P(t+1) = P(t) + (1 - Gamma) (P(t) - P(t-1)) + Alpha
         F_int + Beta F_ext, and a vertex on an interface gets the average of its two
         materials' results, so shared vertices stay shared. Every step is bounded (Step Limit,
         cooling from Cooling Start) and guarded: a move that would make two triangles cross or
@@ -51,10 +53,11 @@
         <Documentation>The image to fit: raw intensities or an Image Edge Map output.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Iterations" command="SetIterations" number_of_elements="1"
-                         default_values="50">
+                         default_values="100">
         <IntRangeDomain name="range" min="1" max="10000"/>
-        <Documentation>The number of iterations, i.e. of time steps after step 0 (default
-        50).</Documentation>
+        <Documentation>The largest number of iterations, i.e. of time steps after step 0
+        (default 100; with the other defaults the run comes to rest, Tolerance, before
+        that).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1"
                             default_values="0.3">
@@ -65,7 +68,7 @@
                             default_values="0.5">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Weight of the external (image) force, 0 to 1 (default 0.5: each
-        iteration moves half-way to the strongest edge found).</Documentation>
+        iteration moves half-way to the boundary found, within the Step Limit).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Rigidity" command="SetRigidity" number_of_elements="1"
                          default_values="1">
@@ -75,9 +78,9 @@
         bends only at larger scales.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ShapeMemory" command="SetShapeMemory" number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Shape memory (default off): the internal force pulls each vertex back to
+        <Documentation>Shape memory (default on): the internal force pulls each vertex back to
         its initial position relative to its three neighbours (metric parameters and height,
         Delingette; Gilles), so the model keeps the input's shape, for example an atlas
         nucleus's, while the image moves it. Off: the internal force smooths (metric 1/3,
@@ -129,6 +132,44 @@
         this width), so that a surface the image confirms is not pulled to a stronger edge
         nearby.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ImageForce" command="SetImageForce" number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Edge"/>
+          <Entry value="1" text="Region"/>
+        </EnumerationDomain>
+        <Documentation>What the image pulls each vertex to along its normal (default
+        Region). Edge: the
+        strongest edge of the right direction within Search Distance (Delingette's and ITK's
+        force). Region: the place where the intensity crosses the midpoint between the levels
+        measured inside and outside the initial surface (medians over Region Depth / 2 to Region
+        Depth on either side, averaged over the neighbourhood), weighted by that contrast over
+        the structure's noise (Region Contrast); texture and weak edges do not pull, and where
+        the crossing lies within Confirm Band of a vertex still at its start, the image
+        confirms the surface there and it stays. Region needs the intensity: a raw image, or
+        Image Edge Map with Keep Diffused (given an edge map without it, the filter warns and
+        uses Edge).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RegionDepth" command="SetRegionDepth" number_of_elements="1"
+                            default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.5" max="20"/>
+        <Documentation>Region force: depth of the inside and outside level windows, in voxels
+        (default 2).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RegionContrast" command="SetRegionContrast"
+                            number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Region force: where the inside and outside levels differ by less than
+        this many times the structure's noise (the robust spread of its inside levels), the
+        image does not pull; from twice that, fully (default 1).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ConfirmBand" command="SetConfirmBand" number_of_elements="1"
+                            default_values="0.7" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Region force: a crossing within this many voxels of a vertex that has
+        not left its start confirms the surface there, which stays (default 0.7; a voxel
+        staircase departs from a smooth boundary by up to half a voxel); 0 = off.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="EdgeContrast" command="SetEdgeContrast" number_of_elements="1"
                             default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
@@ -158,11 +199,13 @@
         (the time range stays 0..Iterations).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="StepLimit" command="SetStepLimit" number_of_elements="1"
-                            default_values="0.2" panel_visibility="advanced">
+                            default_values="0.3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="1"/>
-        <Documentation>Step bound (default 0.2): no vertex moves more than this fraction of its
-        mean distance to its neighbours in one iteration, whatever the other settings, so the
-        model cannot explode.</Documentation>
+        <Documentation>Step bound of the image force (default 0.3): in one iteration the image
+        moves a vertex by at most this fraction of its mean distance to its neighbours (or of
+        the mesh's typical distance, if smaller), so the surfaces advance evenly. Whatever the
+        settings, no vertex moves more than 0.8 times its mean distance to its neighbours in
+        one iteration, so the model cannot explode.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="CoolingStart" command="SetCoolingStart" number_of_elements="1"
                          default_values="40" panel_visibility="advanced">
@@ -234,6 +277,10 @@
         <Property name="EdgePolarity"/>
         <Property name="CaptureRange"/>
         <Property name="EdgePrior"/>
+        <Property name="ImageForce"/>
+        <Property name="RegionDepth"/>
+        <Property name="RegionContrast"/>
+        <Property name="ConfirmBand"/>
         <Property name="EdgeContrast"/>
         <Property name="DeadBand"/>
         <Property name="ForceSmoothing"/>

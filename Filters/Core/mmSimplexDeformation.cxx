@@ -2,6 +2,7 @@
 #include "mmSimplexDeformation.h"
 #include "mmDualGuard.h"
 
+#include <cstdlib>
 #include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
 
@@ -200,12 +201,25 @@ inline void BarycentricOf(
   eps[1] = e2;
   eps[2] = e3;
 }
+// The frame of vertex v in label slot s from positions P; false if v has no such slot.
+inline bool FrameAt(
+  const std::vector<int64_t>& ordered, const std::vector<double>& P, int64_t v, int s, Frame& fr)
+{
+  const int64_t* nb = &ordered[6 * v + 3 * s];
+  if (nb[0] < 0)
+    return false;
+  fr = FrameOf(&P[3 * v], &P[3 * nb[0]], &P[3 * nb[1]], &P[3 * nb[2]]);
+  return true;
+}
 }
 
 // Grain of the light per-step passes (frames, reference heights; ~30 ns per vertex). VTK 9.2's
 // STDThread backend builds a new thread pool for every parallel For, about 110 us on a 2-core
 // machine, so these passes run in one chunk unless the mesh is large.
 constexpr int64_t LightGrain = 16384;
+// No vertex moves farther than this fraction of its mean distance to its neighbours in one
+// iteration (the image force's share is bounded by StepLimit, more tightly).
+constexpr double MaxStep = 0.8;
 
 struct SimplexDeformer::Buffers
 {
@@ -219,7 +233,7 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
   const DeformationParameters& p, const WorldImage* intensity)
   : Mesh(mesh)
   , Edges(edges)
-  , Intensity(p.EdgePolarity ? intensity : nullptr)
+  , Intensity(p.EdgePolarity || p.Force == ImageForce::Region ? intensity : nullptr)
   , Params(p)
   , Work(new Buffers)
   , P(mesh.Points)
@@ -245,6 +259,22 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
           if (vf[6 * v + 3 * s] >= 0)
             OrderNeighbours(mesh, vf, v, s, &this->Ordered[6 * v + 3 * s]);
     });
+  // The typical edge length: the mean initial distance of a vertex to its neighbours.
+  {
+    double sum = 0;
+    int64_t count = 0;
+    for (int64_t v = 0; v < nv; ++v)
+      for (int s = 0; s < 2; ++s)
+        for (int k = 0; k < 3 && this->Ordered[6 * v + 3 * s] >= 0; ++k)
+        {
+          const double* a = &mesh.Points[3 * v];
+          const double* b = &mesh.Points[3 * this->Ordered[6 * v + 3 * s + k]];
+          sum += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+            (a[2] - b[2]) * (a[2] - b[2]));
+          ++count;
+        }
+    this->TypicalEdge = count ? sum / double(count) : 0.0;
+  }
   // Shape memory: the initial metric parameters (barycentric coordinates of the vertex's
   // projection on its neighbours' plane) and normalised height.
   if (p.ShapeMemory)
@@ -347,11 +377,9 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
     for (int64_t v = 0; v < nv; ++v)
       for (int s = 0; s < 2; ++s)
       {
-        const int64_t* nb = &this->Ordered[6 * v + 3 * s];
-        if (nb[0] < 0)
+        Frame fr;
+        if (!FrameAt(this->Ordered, this->P, v, s, fr))
           continue;
-        const Frame fr =
-          FrameOf(&this->P[3 * v], &this->P[3 * nb[0]], &this->P[3 * nb[1]], &this->P[3 * nb[2]]);
         double sum = 0;
         for (int k = 1; k <= 4; ++k)
         {
@@ -374,6 +402,141 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
         this->Polarity[2 * v + s] = c > 0 ? 1 : (c < 0 ? -1 : 0);
       }
   }
+  if (p.Force == ImageForce::Region && this->FieldComponents == 2)
+    this->MeasureLevels();
+}
+
+void SimplexDeformer::MeasureLevels()
+{
+  // Per (vertex, slot) at the initial positions: the median intensity over RegionDepth / 2 ..
+  // RegionDepth inside and outside along the normal, then neighbourhood means; per label the
+  // noise: the robust spread (1.4826 x median absolute deviation) of the inside samples.
+  const int64_t nv = this->Mesh.NumberOfVertices();
+  const auto& p = this->Params;
+  constexpr int W = 5;
+  std::vector<double> in(2 * nv, 0.0), out(2 * nv, 0.0), tmp(2 * nv, 0.0);
+  std::vector<unsigned char> has(2 * nv, 0);
+  std::map<int64_t, std::vector<double>> inside;
+  const FieldSampler<2> sample(this->Field.data(), this->Edges->Dims);
+  for (int64_t v = 0; v < nv; ++v)
+    for (int s = 0; s < 2; ++s)
+    {
+      Frame fr;
+      if (!FrameAt(this->Ordered, this->P, v, s, fr))
+        continue;
+      double a[W], b[W];
+      for (int k = 0; k < W; ++k)
+      {
+        const double d = p.RegionDepth * (0.5 + 0.5 * k / (W - 1));
+        double xa[3], xb[3], ca[3], cb[3], va[2], vb[2];
+        for (int c = 0; c < 3; ++c)
+        {
+          xa[c] = this->P[3 * v + c] - d * fr.N[c] - this->Edges->Origin[c];
+          xb[c] = this->P[3 * v + c] + d * fr.N[c] - this->Edges->Origin[c];
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          const double* M = this->ToIndex + 3 * c;
+          ca[c] = M[0] * xa[0] + M[1] * xa[1] + M[2] * xa[2];
+          cb[c] = M[0] * xb[0] + M[1] * xb[1] + M[2] * xb[2];
+        }
+        sample(ca, va);
+        sample(cb, vb);
+        a[k] = va[1];
+        b[k] = vb[1];
+      }
+      std::nth_element(a, a + W / 2, a + W);
+      std::nth_element(b, b + W / 2, b + W);
+      in[2 * v + s] = a[W / 2];
+      out[2 * v + s] = b[W / 2];
+      has[2 * v + s] = 1;
+      inside[this->Mesh.Pairs[2 * v + s]].insert(
+        inside[this->Mesh.Pairs[2 * v + s]].end(), a, a + W);
+    }
+  // The noise, at least 1e-4 of the typical level (a noise-free image: contrasts below
+  // rounding do not count).
+  std::map<int64_t, double> noise;
+  for (auto& kv : inside)
+  {
+    std::vector<double>& x = kv.second;
+    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+    const double med = x[x.size() / 2];
+    for (double& y : x)
+      y = std::fabs(y - med);
+    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+    noise[kv.first] = std::max({ 1.4826 * x[x.size() / 2], 1e-4 * std::fabs(med), 1e-12 });
+  }
+  for (int pass = 0; pass < p.RegionSmoothing; ++pass)
+  {
+    this->RingMean(in, tmp, 0, nv);
+    in.swap(tmp);
+    this->RingMean(out, tmp, 0, nv);
+    out.swap(tmp);
+  }
+  this->Threshold.assign(2 * nv, 0.0);
+  this->RegionWeight.assign(2 * nv, 0.0);
+  this->RegionSign.assign(2 * nv, 0);
+  for (int64_t i = 0; i < 2 * nv; ++i)
+  {
+    if (!has[i])
+      continue;
+    const double c = in[i] - out[i];
+    const double n = noise[this->Mesh.Pairs[i]];
+    const double k = p.RegionContrast;
+    this->Threshold[i] = 0.5 * (in[i] + out[i]);
+    this->RegionSign[i] = c > 0 ? 1 : (c < 0 ? -1 : 0);
+    this->RegionWeight[i] = k > 0 ? std::max(0.0, std::min(1.0, (std::fabs(c) / n - k) / k))
+                                  : (std::fabs(c) > n ? 1.0 : 0.0);
+  }
+}
+
+double SimplexDeformer::RegionOffset(
+  int64_t v, int s, const double x[3], const double n[3], double& w) const
+{
+  // March from x along +-n in steps of at most 0.25 voxel to where the intensity crosses the
+  // threshold (linear between the samples); none within SearchDistance: the whole distance.
+  const int64_t i = 2 * v + s;
+  w = this->RegionWeight[i];
+  if (w <= 0 || this->RegionSign[i] == 0)
+    return 0.0;
+  const FieldSampler<2> sample(this->Field.data(), this->Edges->Dims);
+  const double* O = this->Edges->Origin;
+  const double rel[3] = { x[0] - O[0], x[1] - O[1], x[2] - O[2] };
+  const double voxel =
+    std::min(this->Edges->Spacing[0], std::min(this->Edges->Spacing[1], this->Edges->Spacing[2]));
+  const int steps =
+    std::max(1, static_cast<int>(std::ceil(4.0 * this->Params.SearchDistance / voxel)));
+  const double h = this->Params.SearchDistance / steps;
+  double c0[3], dc[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    const double* M = this->ToIndex + 3 * a;
+    c0[a] = M[0] * rel[0] + M[1] * rel[1] + M[2] * rel[2];
+    dc[a] = h * (M[0] * n[0] + M[1] * n[1] + M[2] * n[2]);
+  }
+  const double T = this->Threshold[i];
+  const int sign = this->RegionSign[i];
+  auto g = [&](int k)
+  {
+    const double c[3] = { c0[0] + k * dc[0], c0[1] + k * dc[1], c0[2] + k * dc[2] };
+    double val[2];
+    sample(c, val);
+    return sign * (val[1] - T);
+  };
+  const double g0 = g(0);
+  const int dir = g0 >= 0 ? 1 : -1; // inside-like: the transition is outward
+  double prev = g0;
+  for (int k = 1; k <= steps; ++k)
+  {
+    const double gk = g(dir * k);
+    if ((dir > 0 && gk < 0) || (dir < 0 && gk >= 0))
+    {
+      const double f = prev != gk ? prev / (prev - gk) : 0.5;
+      return dir * h * (k - 1 + f);
+    }
+    prev = gk;
+  }
+  return dir * h * steps;
 }
 
 void SimplexDeformer::SetState(
@@ -528,7 +691,21 @@ IterationStatistics SimplexDeformer::Step()
           const double height = std::max(-edge, std::min(edge, target * fr.R));
           for (int d = 0; d < 3; ++d)
             f[d] = tangent[d] + height * fr.N[d] - P[3 * v + d];
-          if (this->Edges && prm.Beta != 0 && prm.SearchSamples > 0)
+          if (!this->RegionWeight.empty() && prm.Beta != 0)
+          {
+            // Where the transition lies within ConfirmBand of a vertex that has not left its
+            // start, the image confirms the surface: no pull (hysteresis, so that a vertex
+            // that moves goes all the way).
+            const double* p0 = &this->Mesh.Points[3 * v];
+            const double offset = (P[3 * v] - p0[0]) * fr.N[0] + (P[3 * v + 1] - p0[1]) * fr.N[1] +
+              (P[3 * v + 2] - p0[2]) * fr.N[2];
+            double w = 0;
+            const double target = this->RegionOffset(v, s, &P[3 * v], fr.N, w);
+            const bool confirmed =
+              std::fabs(target) < prm.ConfirmBand && std::fabs(offset) < 0.25 * prm.ConfirmBand;
+            gs = confirmed ? 0.0 : w * target;
+          }
+          else if (this->Edges && prm.Beta != 0 && prm.SearchSamples > 0)
           {
             const int ns = prm.SearchSamples;
             const double h = prm.SearchDistance / ns;
@@ -720,13 +897,19 @@ IterationStatistics SimplexDeformer::Step()
         double sum[3] = { 0, 0, 0 };
         int copies = 0;
         double fe = 0;
+        // The image force's step is bounded by a fraction of the typical edge length, so that
+        // the model advances evenly; the internal force keeps the cells even.
+        const double extLimit =
+          prm.StepLimit > 0 ? prm.StepLimit * std::min(reach[v], this->TypicalEdge) * cooling : -1;
         for (int s = 0; s < 2; ++s)
         {
           if (this->Ordered[6 * v + 3 * s] < 0)
             continue;
           const double* n = frames[2 * v + s].N;
           const double* f = &intern[6 * v + 3 * s];
-          const double gs = external[2 * v + s];
+          const double gs = extLimit < 0 || prm.Beta == 0
+            ? external[2 * v + s]
+            : std::max(-extLimit / prm.Beta, std::min(extLimit / prm.Beta, external[2 * v + s]));
           for (int d = 0; d < 3; ++d)
             sum[d] += P[3 * v + d] + (1.0 - prm.Gamma) * (P[3 * v + d] - this->Prev[3 * v + d]) +
               prm.Alpha * f[d] + prm.Beta * gs * n[d];
@@ -735,11 +918,11 @@ IterationStatistics SimplexDeformer::Step()
         }
         for (int d = 0; d < 3; ++d)
           next[3 * v + d] = copies ? sum[d] / copies : P[3 * v + d];
-        // The step bound: a fraction of the mean distance to the neighbours, shrinking
+        // The whole step's bound: a fraction of the mean distance to the neighbours, shrinking
         // geometrically once cooling has started.
         if (copies && prm.StepLimit > 0)
         {
-          const double limit = prm.StepLimit * reach[v] * cooling;
+          const double limit = MaxStep * reach[v] * cooling;
           const double dx = next[3 * v] - P[3 * v], dy = next[3 * v + 1] - P[3 * v + 1],
                        dz = next[3 * v + 2] - P[3 * v + 2];
           const double len = std::sqrt(dx * dx + dy * dy + dz * dz);

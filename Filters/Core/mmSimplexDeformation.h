@@ -12,7 +12,9 @@
  *   psi = (P - C).n / r over P and its neighbours (Rigidity 1: curvature continuity), so a
  *   sphere feels no shrinking force;
  * - external force F_ext = s* n, where s* in [-SearchDistance, +SearchDistance] (world units)
- *   maximises the edge magnitude sampled along the normal (trilinear, world coordinates).
+ *   maximises the edge magnitude sampled along the normal (trilinear, world coordinates)
+ *   (ImageForce::Edge), or is where the intensity crosses the vertex's threshold between its
+ *   inside and outside levels, weighted by their contrast (ImageForce::Region).
  * Update: P(t+1) = P(t) + (1 - Gamma) (P(t) - P(t-1)) + Alpha F_int + Beta F_ext, computed per
  * label; a vertex on two labels (an interface) then gets the average of its two copies, so
  * shared vertices coincide exactly after every iteration.
@@ -42,8 +44,32 @@ struct WorldImage
   double Sample(const double x[3]) const;
 };
 
+/// What the image force pulls a vertex to along its normal.
+enum class ImageForce
+{
+  /// The strongest edge of the right direction within SearchDistance (Delingette, ITK).
+  Edge = 0,
+  /// Where the intensity crosses the midpoint between the vertex's inside and outside levels
+  /// (measured once, from the initial surface: medians over RegionDepth / 2 .. RegionDepth
+  /// inside and outside, averaged over the neighbourhood), weighted by the local contrast over
+  /// the structure's noise. Texture and weak edges do not pull; a surface that sits on its
+  /// intensity transition stays.
+  Region = 1
+};
+
 struct DeformationParameters
 {
+  ImageForce Force = ImageForce::Edge;
+  /// Region force: depth (world units) of the inside and outside level windows.
+  double RegionDepth = 3.0;
+  /// Region force: contrasts below this many times the structure's noise pull with weight 0,
+  /// twice as high with weight 1.
+  double RegionContrast = 1.0;
+  /// Region force: neighbourhood averaging passes of the levels.
+  int RegionSmoothing = 3;
+  /// Region force: a transition found nearer than this (world units) to a vertex still at its
+  /// start confirms the surface there (no pull); 0: off.
+  double ConfirmBand = 0;
   double Alpha = 0.3;          ///< internal force weight
   double Beta = 0.5;           ///< external force weight
   double Gamma = 0.5;          ///< damping: 1 = no inertia
@@ -72,9 +98,11 @@ struct DeformationParameters
   double DeadBand = 0;
   /// Passes of neighbour averaging of the image force.
   int ExternalSmoothing = 0;
-  /// Step bound: no vertex moves more than this fraction of its mean distance to its
-  /// neighbours in one iteration (so no setting can make the model explode).
-  double StepLimit = 0.2;
+  /// Step bound of the image force: its share of a vertex's move is at most this fraction of
+  /// the smaller of the vertex's mean distance to its neighbours and the mesh's typical one
+  /// (so the model advances evenly and no setting can make it explode). The internal force is
+  /// bounded only by the whole step's bound: 0.8 x the vertex's mean neighbour distance.
+  double StepLimit = 0.3;
   /// Cooling: from this iteration on (0: never) the step bound shrinks by CoolingRate per
   /// iteration, so every run comes to rest (an annealing schedule, as Gilles' alpha scheduling).
   int CoolingStart = 40;
@@ -149,6 +177,15 @@ private:
   Exchange Share;
   std::unique_ptr<DualGuard> Guarding;
   int Done = 0;
+  double TypicalEdge = 0; ///< mean initial distance of a vertex to its neighbours
+  /// Region force per (vertex, slot): the intensity threshold, the sign of inside - outside
+  /// and the contrast weight in [0, 1].
+  std::vector<double> Threshold, RegionWeight;
+  std::vector<signed char> RegionSign;
+  void MeasureLevels();
+  /// The region force's offset along the normal n from position x (world units) and its
+  /// weight w.
+  double RegionOffset(int64_t v, int s, const double x[3], const double n[3], double& w) const;
   double Noise = 0; ///< median edge value along the initial search lines
   /// Neighbourhood mean per (vertex, label slot) over vertices [first, last).
   void RingMean(

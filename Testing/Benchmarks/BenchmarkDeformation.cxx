@@ -11,7 +11,9 @@
 // Prints: cost per vertex-iteration (median of 5 runs of 10 iterations after a warm-up run),
 // ours on 1 and 2 threads (collision guard on, the default) and on 1 thread with the guard off;
 // the mean |r - 20| after 25..400 iterations at 8,192 vertices.
-// Usage: BenchmarkDeformation [max resolution, default 7]
+// Usage: BenchmarkDeformation [max resolution, default 7]; --ours <resolution> (ours alone, for
+// profiling); --trace [iterations] [StepLimit] [CoolingStart] [guard] (the ball run per
+// iteration).
 #include "mmBenchmarkTiming.h"
 #include "mmSimplexDeformation.h"
 #include "mmSimplexMesh.h"
@@ -266,6 +268,31 @@ int main(int argc, char* argv[])
     std::printf("%lld vertices: internal only %.3f us, all %.3f us per vertex-iteration\n",
       (long long)mesh.NumberOfVertices(), 1e6 * OurPerVertexIteration(mesh, img, 10, internal),
       1e6 * OurPerVertexIteration(mesh, img, 10));
+    return 0;
+  }
+  if (argc > 1 && std::string(argv[1]) == "--trace")
+  {
+    // Ours at 8,192 vertices, one line per iteration: deviation, displacement, guard.
+    // --trace [iterations] [StepLimit] [CoolingStart] [guard 0/1]
+    OurImage img;
+    OurEdges(img);
+    const auto mesh = OurSimplex(Sphere(5));
+    mm::DeformationParameters prm;
+    if (argc > 3)
+      prm.StepLimit = std::atof(argv[3]);
+    if (argc > 4)
+      prm.CoolingStart = std::atoi(argv[4]);
+    if (argc > 5)
+      prm.Guard = std::atoi(argv[5]) != 0;
+    mm::SimplexDeformer d(mesh, &img.E, prm, &img.I);
+    std::printf("| iteration | mean abs(r - 20) | max step | put back | failing tests |\n"
+                "|---|---|---|---|---|\n");
+    for (int it = 1; it <= (argc > 2 ? std::atoi(argv[2]) : 100); ++it)
+    {
+      const mm::IterationStatistics st = d.Step();
+      std::printf("| %d | %.3f | %.4f | %lld | %lld |\n", it, OurDeviation(d.Points()),
+        st.MaxDisplacement, (long long)st.PutBack, (long long)st.Collisions);
+    }
     return 0;
   }
   const unsigned maxRes = argc > 1 ? static_cast<unsigned>(std::atoi(argv[1])) : 7;

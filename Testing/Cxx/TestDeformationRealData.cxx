@@ -14,10 +14,12 @@
 // fifth iteration, the centroid dual's radius ratio >= 0.1. Reported against issue 13's
 // targets (not yet met by the defaults): the volume and distance tables.
 // Usage: TestDeformationRealData <data dir> [dataset|all] [change|all] [--table]
-// (default: every dataset, changes 0 and +-1 voxel, the 30-slice TotalSegmentator pair (138k
-// vertices) as it is only; "all" runs every change, +-2 included, on every dataset). For tuning,
-// MM_ALPHA, MM_BETA, MM_GAMMA, MM_PRIOR, MM_CONTRAST, MM_CAPTURE, MM_SEARCH, MM_STEP and MM_MEMORY
-// in the environment override the defaults (ctest sets none).
+// (default: every dataset, changes 0, +-1 and +-2 voxels, the 30-slice TotalSegmentator pair
+// (138k vertices) 0 and +-1 only; "all" runs every change on every dataset; a change alone
+// with --table prints the per-structure tables). For tuning, MM_ALPHA, MM_BETA, MM_GAMMA,
+// MM_PRIOR, MM_CONTRAST, MM_CAPTURE, MM_SEARCH, MM_STEP, MM_MEMORY, MM_FORCE, MM_RDEPTH,
+// MM_RCONTRAST, MM_BAND and MM_DEADBAND in the environment override the defaults (ctest sets
+// none).
 #include "mmTestDeformationCases.h"
 #include "mmTestReaders.h"
 #ifdef MM_HAVE_CGAL
@@ -40,7 +42,7 @@ struct Dataset
   const char* Labels;
   const char* Image;
   std::vector<int> Chosen; // empty: every label
-  int MaxChange = 1;       // largest erosion/dilation run by default (CI time)
+  int MaxChange = 2;       // largest erosion/dilation run by default (CI time)
 };
 
 std::vector<int> LabelsOf(vtkImageData* img)
@@ -109,6 +111,21 @@ void Run(const std::string& dir, const Dataset& d, int change, bool table)
     v = f->GetStepLimit();
     env("MM_STEP", v);
     f->SetStepLimit(v);
+    v = f->GetImageForce();
+    env("MM_FORCE", v);
+    f->SetImageForce(static_cast<int>(v));
+    v = f->GetRegionDepth();
+    env("MM_RDEPTH", v);
+    f->SetRegionDepth(v);
+    v = f->GetRegionContrast();
+    env("MM_RCONTRAST", v);
+    f->SetRegionContrast(v);
+    v = f->GetConfirmBand();
+    env("MM_BAND", v);
+    f->SetConfirmBand(v);
+    v = f->GetDeadBand();
+    env("MM_DEADBAND", v);
+    f->SetDeadBand(v);
     v = f->GetShapeMemory();
     env("MM_MEMORY", v);
     f->SetShapeMemory(v != 0);
@@ -234,7 +251,7 @@ int main(int argc, char* argv[])
     { "aal", "brain_colin27_aal/aal.nii.gz", "brain_colin27_aal/ch2.nii.gz",
       { 37, 38, 41, 42, 71, 72, 73, 74, 75, 76, 77, 78 } },
     { "totalseg-slab", "ct_abdomen_totalsegmentator/example_seg.nii.gz",
-      "ct_abdomen_totalsegmentator/example_ct_sm.nii.gz", {}, 0 },
+      "ct_abdomen_totalsegmentator/example_ct_sm.nii.gz", {}, 1 },
     // The voxelized dragon toward its own mask (the only image it has).
     { "dragon", "stanford_dragon_decimated/dragon_binary_h1.mha",
       "stanford_dragon_decimated/dragon_binary_h1.mha", { 1 } },

@@ -247,6 +247,75 @@ int main()
     EXPECT(
       std::fabs(lo - 20) < 0.45 && std::fabs(hi - 20) < 0.45, "not converged: %.4f..%.4f", lo, hi);
   }
+  // The region force: a ball of radius 20 (intensity 100 inside, a smooth step of width 0.6 mm,
+  // seeded noise of 2 units) on a 1 mm grid. A sphere on the boundary is confirmed and does
+  // not move at all; one 1.5 mm inside or outside comes to the boundary; without contrast
+  // (a uniform image) nothing moves.
+  {
+    const int n = 64;
+    mm::WorldImage edges, intensity;
+    for (int a = 0; a < 3; ++a)
+    {
+      edges.Dims[a] = n;
+      edges.Origin[a] = centre[a] - 0.5 * (n - 1);
+    }
+    std::vector<double> ev(size_t(n) * n * n), iv(ev.size()), flat(ev.size(), 50.0);
+    uint32_t seed = 12345;
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+        {
+          const double x[3] = { edges.Origin[0] + i, edges.Origin[1] + j, edges.Origin[2] + k };
+          const double rr = std::sqrt((x[0] - centre[0]) * (x[0] - centre[0]) +
+            (x[1] - centre[1]) * (x[1] - centre[1]) + (x[2] - centre[2]) * (x[2] - centre[2]));
+          const double w = 0.6, e = std::exp((rr - 20.0) / w);
+          seed = seed * 1664525u + 1013904223u;
+          const size_t id = i + n * (j + n * size_t(k));
+          iv[id] = 100.0 / (1 + e) + 2.0 * (double(seed >> 8) / double(1u << 24) - 0.5);
+          ev[id] = 100.0 * e / (w * (1 + e) * (1 + e));
+        }
+    edges.Values = ev.data();
+    intensity = edges;
+    intensity.Values = iv.data();
+    mm::WorldImage uniform = edges;
+    uniform.Values = flat.data();
+    mm::DeformationParameters prm;
+    prm.Force = mm::ImageForce::Region;
+    prm.ShapeMemory = true;
+    prm.RegionDepth = 4.0;
+    prm.ConfirmBand = 0.7;
+    struct Case
+    {
+      const char* Name;
+      double Start;
+      const mm::WorldImage* Intensity;
+    };
+    const Case cases[] = { { "on the boundary", 20.0, &intensity },
+      { "1.5 mm inside", 18.5, &intensity }, { "1.5 mm outside", 21.5, &intensity },
+      { "no contrast", 18.5, &uniform } };
+    for (const Case& c : cases)
+    {
+      const auto d = SphereDual(3, c.Start, centre);
+      mm::SimplexDeformer def(d, &edges, prm, c.Intensity);
+      int it = 0;
+      for (; it < 100; ++it)
+        if (def.Step().MaxDisplacement < 0.01)
+          break;
+      double mean = 0, lo = 0, hi = 0, moved = 0;
+      Radii(def.Points(), centre, mean, lo, hi);
+      for (size_t i = 0; i < d.Points.size(); ++i)
+        moved = std::max(moved, std::fabs(def.Points()[i] - d.Points[i]));
+      std::printf("region force, sphere %s (r = %.1f): at rest after %d iterations, radius %.3f "
+                  "(%.3f..%.3f), largest coordinate change %.2g\n",
+        c.Name, c.Start, it + 1, mean, lo, hi, moved);
+      EXPECT(it < 100, "%s: no rest in 100 iterations", c.Name);
+      if (c.Intensity == &uniform || c.Start == 20.0)
+        EXPECT(moved < 1e-9, "%s: moved by %g", c.Name, moved);
+      else
+        EXPECT(std::fabs(mean - 20) < 0.3 && hi - lo < 0.6, "%s: radius %.3f (%.3f..%.3f)", c.Name,
+          mean, lo, hi);
+    }
+  }
   std::printf("%d failures\n", mmtest::Failures());
   return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }

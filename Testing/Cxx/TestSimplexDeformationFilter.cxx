@@ -21,13 +21,13 @@
 #include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
+#include <vtkInformation.h>
 #include <vtkIntArray.h>
 #include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkInformation.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkTable.h>
 #include <vtkXMLImageDataReader.h>
@@ -89,10 +89,10 @@ std::vector<double> PointsOf(vtkPolyData* pd)
 }
 
 // The bundled CIT168 atlas eroded by 2 voxels (2 mm), deformed toward its T1w template
-// (search and capture range 3 mm): per nucleus, the mean distance of the vertices to the
-// original atlas surface. The atlas is a probabilistic one (max-probability at 25 %), not
-// drawn on this image, so not every boundary has an edge; asserted: every nucleus that
-// survives the erosion gets closer by 25 %, all of them together by 50 %.
+// (search distance and region depth 3 voxels): per nucleus, the mean distance of the vertices
+// to the original atlas surface. The atlas is a probabilistic one (max-probability at 25 %),
+// not drawn on this image, so not every boundary has an edge; asserted: no nucleus that
+// survives the erosion ends farther from its surface, all of them together get closer by 40 %.
 void ErosionT1w(const std::string& data)
 {
   vtkNew<vtkXMLImageDataReader> lr, ir;
@@ -109,8 +109,9 @@ void ErosionT1w(const std::string& data)
     [](vtkMultiMaterialSimplexDeformation* d)
     {
       d->SetIterations(100); // to convergence (the step bound makes each step short)
+      // Set for an error of up to 2 voxels: levels measured 1.5..3 voxels either side.
       d->SetSearchDistance(3.0);
-      d->SetCaptureRange(3.0);
+      d->SetRegionDepth(3.0);
     },
     &seconds);
   std::printf("\nCIT168 on its T1w template, nuclei eroded by 2 voxels (2 mm), to convergence "
@@ -122,9 +123,9 @@ void ErosionT1w(const std::string& data)
   {
     std::printf("| %d | %lld | %.2f | %.2f | %.0f %% |\n", r.Label, (long long)r.Vertices, r.Before,
       r.After, 100 * r.Reduction());
-    // With the collision guard and the step bound (no crossing, no explosion) the recovery is
-    // 45 % overall, 19-25 % for the three weakest nuclei (it was 50 % and >= 25 % without).
-    EXPECT(r.Reduction() >= 0.15, "label %d: reduction %.2f", r.Label, r.Reduction());
+    // The region force (its default) recovers 45 % overall; the weakest nuclei, with little
+    // contrast to their neighbours, 4-14 %; none may end farther than it started.
+    EXPECT(r.Reduction() > 0, "label %d: reduction %.2f", r.Label, r.Reduction());
     sumBefore += r.Vertices * r.Before;
     sumAfter += r.Vertices * r.After;
     total += r.Vertices;
@@ -147,6 +148,9 @@ int main(int argc, char* argv[])
     def->SetInputData(0, mesh);
     def->SetInputData(1, image);
     def->SetIterations(60);
+    // The start is 6 voxels from the boundary, beyond the region force's level windows (it
+    // sees no contrast there): the edge force, whose edge map reaches that far.
+    def->SetImageForce(0);
     def->UpdateTimeStep(60);
     vtkPolyData* out = def->GetOutput();
     double lo = 1e300, hi = 0, mean = 0;
@@ -192,6 +196,7 @@ int main(int argc, char* argv[])
       straight->SetInputData(0, mesh);
       straight->SetInputData(1, image);
       straight->SetIterations(60);
+      straight->SetImageForce(0);
       straight->UpdateTimeStep(k);
       EXPECT(got == PointsOf(straight->GetOutput()), "time step %d differs from a straight run", k);
       const int ran = def->GetIterationsComputed() - before;
@@ -200,6 +205,18 @@ int main(int argc, char* argv[])
         vtkTable::SafeDownCast(def->GetOutputDataObject(1))->GetNumberOfRows() == std::min(k, conv),
         "table rows at step %d", k);
     }
+    // The table's port asked for alone (a chart, ParaView's Fetch): its own time step counts.
+    vtkNew<vtkMultiMaterialSimplexDeformation> alone;
+    alone->SetInputData(0, mesh);
+    alone->SetInputData(1, image);
+    alone->SetIterations(60);
+    alone->SetImageForce(0);
+    alone->UpdateInformation();
+    alone->GetOutputInformation(1)->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), 20.0);
+    alone->Update(1);
+    auto* rows = vtkTable::SafeDownCast(alone->GetOutputDataObject(1));
+    EXPECT(rows && rows->GetNumberOfRows() == std::min(20, conv),
+      "table alone at step 20: %lld rows", rows ? (long long)rows->GetNumberOfRows() : -1LL);
   }
   // Two materials (adjacent boxes of intensity 100 and 200): still a valid multi-material
   // simplex mesh after 30 iterations toward their own intensity image.

@@ -193,16 +193,22 @@ print("deformation over the T1w template: 12 iterations, mean move %.3f mm, max 
 # Each iteration moves a vertex at most Beta x SearchDistance (1 mm here) by the image force
 # plus the internal force and the inertia (at most doubling it with Gamma 0.5).
 check(np.all(np.isfinite(frames[12])) and moved.max() < 12 * 2.5, "deformation finite and bounded")
-# The options reach the filter and change the result: shape memory, rigidity, the direction
-# test off, a capture range; each run stays finite and the options give distinct meshes.
-variants = {}
-for name, props in (("memory", {"ShapeMemory": 1}), ("rigidity", {"Rigidity": 3}),
-                    ("no direction test", {"GradientDirectionTest": 0}), ("capture", {"CaptureRange": 0.5})):
+# The options reach the filter and change the result: each variant differs from its
+# reference (the defaults, or the variant it refines), and every run stays finite.
+variants = {"defaults": frames[12]}
+for name, props, ref in (
+        ("no memory", {"ShapeMemory": 0}, "defaults"),
+        ("rigidity", {"ShapeMemory": 0, "Rigidity": 3}, "no memory"),
+        ("region depth", {"RegionDepth": 4}, "defaults"),
+        ("confirm band", {"ConfirmBand": 0}, "defaults"),
+        ("edge force", {"ImageForce": "Edge"}, "defaults"),
+        ("no direction test", {"ImageForce": "Edge", "GradientDirectionTest": 0}, "edge force"),
+        ("capture", {"ImageForce": "Edge", "CaptureRange": 0.5}, "edge force")):
     d = MultiMaterialSimplexDeformation(Input=simplex, Image=t1, Iterations=12, **props)
     d.UpdatePipeline(time=12)
     variants[name] = vtk_to_numpy(sm.Fetch(d).GetPoints().GetData()).copy()
     check(np.all(np.isfinite(variants[name])), "%s: finite" % name)
-    check(not np.array_equal(variants[name], frames[12]), "%s: same as the defaults" % name)
+    check(not np.array_equal(variants[name], variants[ref]), "%s: same as %s" % (name, ref))
 
 # Bad input: an open mesh, a one-component BoundaryLabels; the output is empty.
 sphere = Sphere()
