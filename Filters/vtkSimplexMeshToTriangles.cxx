@@ -39,9 +39,15 @@ int vtkSimplexMeshToTriangles::RequestData(
   this->UpdateProgress(0.3);
   std::vector<double> points;
   std::vector<int64_t> tris;
+  // Automatic: the placement the mesh's geometry was guarded in, if it says so.
+  int placement = this->VertexPlacement;
+  if (placement == 2)
+  {
+    vtkDataArray* guarded = input->GetFieldData()->GetArray("GuardedPlacement");
+    placement = guarded && guarded->GetNumberOfTuples() == 1 && guarded->GetTuple1(0) == 0 ? 0 : 1;
+  }
   error = mm::SimplexMeshToTriangles(mesh, -1, points, tris,
-    this->VertexPlacement == 0 ? mm::SimplexPlacement::Centroid
-                               : mm::SimplexPlacement::ShapePreserving);
+    placement == 0 ? mm::SimplexPlacement::Centroid : mm::SimplexPlacement::ShapePreserving);
   if (!error.empty())
   {
     vtkErrorMacro(<< "The simplex mesh cannot be converted: " << error << ".");

@@ -12,9 +12,12 @@
  * vtkTrianglesToSimplexMesh gives the original triangles with the original point ids. Point
  * ids no face refers to any more (after topology operators) are dropped, keeping the order.
  *
- * VertexPlacement: ShapePreserving (default: the average of the face centroid and the
- * tangent-plane optimum of the face's vertices, then two refinements so that converting the
- * triangles again reproduces the simplex vertices) or Centroid (the face centroid).
+ * VertexPlacement: ShapePreserving (the average of the face centroid and the tangent-plane
+ * optimum of the face's vertices, then two refinements so that converting the triangles again
+ * reproduces the simplex vertices), Centroid (the face centroid), or Automatic (default):
+ * Centroid for a mesh whose field data says that geometry was guarded against crossings
+ * ("GuardedPlacement" = 0, written by vtkMultiMaterialSimplexDeformation), else
+ * ShapePreserving.
  *
  * @sa vtkTrianglesToSimplexMesh
  */
@@ -32,8 +35,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// 0 centroid, 1 shape-preserving (default).
-  vtkSetClampMacro(VertexPlacement, int, 0, 1);
+  /// 0 centroid, 1 shape-preserving, 2 automatic (default).
+  vtkSetClampMacro(VertexPlacement, int, 0, 2);
   vtkGetMacro(VertexPlacement, int);
   ///@}
 
@@ -48,7 +51,7 @@ protected:
   ~vtkSimplexMeshToTriangles() override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int VertexPlacement = 1;
+  int VertexPlacement = 2;
   double BackgroundLabel = 0;
 
 private:

@@ -30,16 +30,20 @@
         <Documentation>A simplex mesh with the point array BoundaryLabels.</Documentation>
       </InputProperty>
       <IntVectorProperty name="VertexPlacement" command="SetVertexPlacement"
-                         number_of_elements="1" default_values="1">
+                         number_of_elements="1" default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Centroid"/>
           <Entry value="1" text="Shape Preserving"/>
+          <Entry value="2" text="Automatic"/>
         </EnumerationDomain>
-        <Documentation>Where each triangle vertex goes. Shape Preserving (default): the
-        average of its faces' centroid and the point nearest to the tangent planes at the
-        faces' vertices (the plane through each vertex's three neighbours), then two
-        corrections so that converting the triangles again reproduces the simplex vertices.
-        Centroid: the centroid of its faces' vertices (shrinks curved shapes).</Documentation>
+        <Documentation>Where each triangle vertex goes. Shape Preserving: the average of its
+        faces' centroid and the point nearest to the tangent planes at the faces' vertices
+        (the plane through each vertex's three neighbours), then two corrections so that
+        converting the triangles again reproduces the simplex vertices. Centroid: the centroid
+        of its faces' vertices (shrinks curved shapes). Automatic (default): Centroid for the
+        output of Multi-Material Simplex Deformation with its collision guard on (the geometry
+        the guard keeps free of crossings; its field array GuardedPlacement says so), Shape
+        Preserving for every other mesh.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="BackgroundLabel" command="SetBackgroundLabel"
                             number_of_elements="1" default_values="0"

@@ -1,19 +1,23 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The deformation never makes its surfaces cross, checked with CGAL's exact predicates
 // (mmTestCGAL.h): the bundled CIT168 crop (32 nuclei, junctions between touching nuclei) on its
-// T1w template, the deformation's defaults, every 5 iterations up to 50: the union of the
-// triangle dual (centroid placement, the guarded geometry), the dual with the default
-// shape-preserving placement, and the simplex polygons (fans around their centroids) have no
-// crossing pair; the guard's own check agrees. With the guard off the same run crosses (the
-// oracle sees what the guard prevents).
+// T1w template, the deformation's defaults, every 5 iterations up to 50. Asserted: the union
+// of the triangle dual with centroid placement (the guarded geometry) has no crossing pair, the
+// guard's own check agrees, and Simplex Mesh To Triangles with its defaults (Automatic
+// placement: centroid for a guarded mesh) gives that geometry. Printed: the crossings of the
+// shape-preserving dual and of the simplex polygons (fans around their centroids), which the
+// guard does not cover. With the guard off the same run crosses (the oracle sees what the
+// guard prevents).
 #include "mmDualGuard.h"
 #include "mmTestCGAL.h"
 #include "mmTestMacros.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSimplexDeformation.h"
 #include "vtkSimplexMeshIO.h"
+#include "vtkSimplexMeshToTriangles.h"
 #include "vtkTrianglesToSimplexMesh.h"
 
+#include <vtkIdList.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -112,6 +116,33 @@ int main(int argc, char* argv[])
           "iteration %d: %lld crossing pairs (CGAL), %lld "
           "failing tests of the guard",
           k, (long long)c.Centroid, (long long)c.Guard);
+    }
+    if (guard)
+    {
+      // Simplex Mesh To Triangles with its defaults (Automatic placement) on the deformed
+      // mesh gives the guarded geometry: no crossing pair.
+      vtkNew<vtkSimplexMeshToTriangles> back;
+      back->SetInputConnection(deform->GetOutputPort());
+      back->UpdateTimeStep(50);
+      vtkPolyData* tri = back->GetOutput();
+      std::vector<double> pts(3 * tri->GetNumberOfPoints());
+      for (vtkIdType v = 0; v < tri->GetNumberOfPoints(); ++v)
+        tri->GetPoint(v, &pts[3 * v]);
+      std::vector<int64_t> tris;
+      vtkNew<vtkIdList> ids;
+      for (vtkIdType t = 0; t < tri->GetNumberOfCells(); ++t)
+      {
+        tri->GetCellPoints(t, ids);
+        for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+          tris.push_back(ids->GetId(k));
+      }
+      const int64_t crossing = mmtest::CrossingPairs(pts, tris);
+      std::printf("Simplex Mesh To Triangles (defaults) after 50 iterations: %lld triangles, "
+                  "%lld crossing pairs\n",
+        (long long)(tris.size() / 3), (long long)crossing);
+      EXPECT(
+        tri->GetNumberOfCells() == static_cast<vtkIdType>(mesh.NumberOfVertices()) && crossing == 0,
+        "the default conversion of the deformed mesh: %lld crossing pairs", (long long)crossing);
     }
     if (!guard)
       EXPECT(worst.Centroid > 0, "without the guard the run should cross (oracle sanity)");
