@@ -3,7 +3,7 @@ over the template -> per-iteration files, an animation and the convergence chart
 
     pvpython Examples/atlas_to_deformation.py <plugin .so> <Testing/Data> <output dir> [options]
 
-Options: --iterations N (default 30), --no-render (skip the pictures: no X server needed),
+Options: --iterations N (default 100: to rest with the defaults), --no-render (skip the pictures: no X server needed),
 --write-state FILE (save the pipeline as a ParaView state, file names relative to the data
 folder; Examples/atlas_pipeline.pvsm was written this way).
 
@@ -13,6 +13,7 @@ Writes into the output folder:
   convergence.csv          the per-iteration table (mean/max displacement, force norms)
   frames/deform.<k>.png    the animation frames (atlas colours over a T1w slice)
   convergence.png          the convergence chart (Line Chart view)
+and prints, per structure, the volume before and after and the mean distance moved.
 The structures: left/right subthalamic nucleus (31, 32), globus pallidus interna (11, 12) and
 externa (9, 10); GPi and GPe share an interface, which stays shared through every step.
 """
@@ -23,7 +24,7 @@ from paraview.simple import *
 
 plugin, data, out = sys.argv[1], sys.argv[2], sys.argv[3]
 args = sys.argv[4:]
-iterations = int(args[args.index("--iterations") + 1]) if "--iterations" in args else 30
+iterations = int(args[args.index("--iterations") + 1]) if "--iterations" in args else 100
 render = "--no-render" not in args
 state = args[args.index("--write-state") + 1] if "--write-state" in args else None
 os.makedirs(out, exist_ok=True)
@@ -45,8 +46,7 @@ smooth = MultiMaterialSurfaceSmoothing(registrationName="Smooth", Input=contour)
 simplex = TrianglesToSimplexMesh(registrationName="Simplex", Input=smooth)
 edges = ImageEdgeMap(registrationName="Edges", Input=t1, KeepDiffused=1)
 deform = MultiMaterialSimplexDeformation(registrationName="Deform", Input=simplex, Image=edges)
-deform.Iterations = iterations
-deform.CaptureRange = 3.0
+deform.Iterations = iterations  # the other settings: the defaults
 
 SaveData(os.path.join(out, "surfaces.vtp"), proxy=smooth)
 writer = CreateWriter(os.path.join(out, "deform.vtp"), deform)
@@ -56,6 +56,9 @@ deform.UpdatePipeline(iterations)
 deform.UpdatePipelineInformation()
 SaveData(os.path.join(out, "convergence.csv"), proxy=OutputPort(deform, 1))
 print("time steps: %d (0..%d)" % (len(deform.TimestepValues), iterations))
+# Per structure: volume before and after, mean distance moved.
+from mmreport import PrintStructureChanges
+PrintStructureChanges(simplex, deform)
 
 if render:
     view = CreateView("RenderView")
