@@ -2,7 +2,6 @@
 #include "mmSimplexDeformation.h"
 #include "mmDualGuard.h"
 
-#include <cstdlib>
 #include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
 
@@ -413,6 +412,9 @@ void SimplexDeformer::MeasureLevels()
   // noise: the robust spread (1.4826 x median absolute deviation) of the inside samples.
   const int64_t nv = this->Mesh.NumberOfVertices();
   const auto& p = this->Params;
+  const double voxel =
+    std::min(this->Edges->Spacing[0], std::min(this->Edges->Spacing[1], this->Edges->Spacing[2]));
+  this->RegionSteps = std::max(1, static_cast<int>(std::ceil(4.0 * p.SearchDistance / voxel)));
   constexpr int W = 5;
   std::vector<double> in(2 * nv, 0.0), out(2 * nv, 0.0), tmp(2 * nv, 0.0);
   std::vector<unsigned char> has(2 * nv, 0);
@@ -431,15 +433,11 @@ void SimplexDeformer::MeasureLevels()
         double xa[3], xb[3], ca[3], cb[3], va[2], vb[2];
         for (int c = 0; c < 3; ++c)
         {
-          xa[c] = this->P[3 * v + c] - d * fr.N[c] - this->Edges->Origin[c];
-          xb[c] = this->P[3 * v + c] + d * fr.N[c] - this->Edges->Origin[c];
+          xa[c] = this->P[3 * v + c] - d * fr.N[c];
+          xb[c] = this->P[3 * v + c] + d * fr.N[c];
         }
-        for (int c = 0; c < 3; ++c)
-        {
-          const double* M = this->ToIndex + 3 * c;
-          ca[c] = M[0] * xa[0] + M[1] * xa[1] + M[2] * xa[2];
-          cb[c] = M[0] * xb[0] + M[1] * xb[1] + M[2] * xb[2];
-        }
+        this->IndexOf(xa, ca);
+        this->IndexOf(xb, cb);
         sample(ca, va);
         sample(cb, vb);
         a[k] = va[1];
@@ -493,27 +491,18 @@ void SimplexDeformer::MeasureLevels()
 double SimplexDeformer::RegionOffset(
   int64_t v, int s, const double x[3], const double n[3], double& w) const
 {
-  // March from x along +-n in steps of at most 0.25 voxel to where the intensity crosses the
-  // threshold (linear between the samples); none within SearchDistance: the whole distance.
+  // March from x along +-n in RegionSteps steps (at most 0.25 voxel each) to where the
+  // intensity crosses the threshold (linear between the samples); none within SearchDistance:
+  // the whole distance.
   const int64_t i = 2 * v + s;
   w = this->RegionWeight[i];
   if (w <= 0 || this->RegionSign[i] == 0)
     return 0.0;
   const FieldSampler<2> sample(this->Field.data(), this->Edges->Dims);
-  const double* O = this->Edges->Origin;
-  const double rel[3] = { x[0] - O[0], x[1] - O[1], x[2] - O[2] };
-  const double voxel =
-    std::min(this->Edges->Spacing[0], std::min(this->Edges->Spacing[1], this->Edges->Spacing[2]));
-  const int steps =
-    std::max(1, static_cast<int>(std::ceil(4.0 * this->Params.SearchDistance / voxel)));
+  const int steps = this->RegionSteps;
   const double h = this->Params.SearchDistance / steps;
   double c0[3], dc[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    const double* M = this->ToIndex + 3 * a;
-    c0[a] = M[0] * rel[0] + M[1] * rel[1] + M[2] * rel[2];
-    dc[a] = h * (M[0] * n[0] + M[1] * n[1] + M[2] * n[2]);
-  }
+  this->IndexLine(x, n, h, c0, dc);
   const double T = this->Threshold[i];
   const int sign = this->RegionSign[i];
   auto g = [&](int k)
@@ -537,6 +526,28 @@ double SimplexDeformer::RegionOffset(
     prev = gk;
   }
   return dir * h * steps;
+}
+
+void SimplexDeformer::IndexOf(const double x[3], double c[3]) const
+{
+  const double* O = this->Edges->Origin;
+  const double rel[3] = { x[0] - O[0], x[1] - O[1], x[2] - O[2] };
+  for (int a = 0; a < 3; ++a)
+  {
+    const double* M = this->ToIndex + 3 * a;
+    c[a] = M[0] * rel[0] + M[1] * rel[1] + M[2] * rel[2];
+  }
+}
+
+void SimplexDeformer::IndexLine(
+  const double x[3], const double n[3], double h, double c0[3], double dc[3]) const
+{
+  this->IndexOf(x, c0);
+  for (int a = 0; a < 3; ++a)
+  {
+    const double* M = this->ToIndex + 3 * a;
+    dc[a] = h * (M[0] * n[0] + M[1] * n[1] + M[2] * n[2]);
+  }
 }
 
 void SimplexDeformer::SetState(
@@ -691,14 +702,16 @@ IterationStatistics SimplexDeformer::Step()
           const double height = std::max(-edge, std::min(edge, target * fr.R));
           for (int d = 0; d < 3; ++d)
             f[d] = tangent[d] + height * fr.N[d] - P[3 * v + d];
+          // The current offset from the initial position along the normal (capture range,
+          // confirmation).
+          const double* p0 = &this->Mesh.Points[3 * v];
+          const double offset = (P[3 * v] - p0[0]) * fr.N[0] + (P[3 * v + 1] - p0[1]) * fr.N[1] +
+            (P[3 * v + 2] - p0[2]) * fr.N[2];
           if (!this->RegionWeight.empty() && prm.Beta != 0)
           {
             // Where the transition lies within ConfirmBand of a vertex that has not left its
             // start, the image confirms the surface: no pull (hysteresis, so that a vertex
             // that moves goes all the way).
-            const double* p0 = &this->Mesh.Points[3 * v];
-            const double offset = (P[3 * v] - p0[0]) * fr.N[0] + (P[3 * v + 1] - p0[1]) * fr.N[1] +
-              (P[3 * v + 2] - p0[2]) * fr.N[2];
             double w = 0;
             const double target = this->RegionOffset(v, s, &P[3 * v], fr.N, w);
             const bool confirmed =
@@ -720,15 +733,8 @@ IterationStatistics SimplexDeformer::Step()
             uint32_t* stamps = scratch.Stamps.data();
             const uint32_t stamp = scratch.Stamp;
             // The search line in index space: c(k) = c0 + k dc.
-            const double* O = this->Edges->Origin;
-            const double rel[3] = { P[3 * v] - O[0], P[3 * v + 1] - O[1], P[3 * v + 2] - O[2] };
             double c0[3], dc[3];
-            for (int a = 0; a < 3; ++a)
-            {
-              const double* M = this->ToIndex + 3 * a;
-              c0[a] = M[0] * rel[0] + M[1] * rel[1] + M[2] * rel[2];
-              dc[a] = h * (M[0] * fr.N[0] + M[1] * fr.N[1] + M[2] * fr.N[2]);
-            }
+            this->IndexLine(&P[3 * v], fr.N, h, c0, dc);
             // A line wholly inside the grid needs no bounds checks per sample.
             const double lineA[3] = { c0[0] - ns * dc[0], c0[1] - ns * dc[1], c0[2] - ns * dc[2] };
             const double lineB[3] = { c0[0] + ns * dc[0], c0[1] + ns * dc[1], c0[2] + ns * dc[2] };
@@ -747,10 +753,6 @@ IterationStatistics SimplexDeformer::Step()
               ivals[k + ns] = out[1];
               stamps[k + ns] = stamp;
             };
-            // The current offset from the initial position along the normal (capture range).
-            const double* p0 = &this->Mesh.Points[3 * v];
-            const double offset = (P[3 * v] - p0[0]) * fr.N[0] + (P[3 * v + 1] - p0[1]) * fr.N[1] +
-              (P[3 * v + 2] - p0[2]) * fr.N[2];
             // Does the intensity fall outward (pol = +1) or rise (-1) between samples a < b?
             auto rightWay = [&](int a, int b)
             { return !pol || (ivals[a + ns] - ivals[b + ns]) * pol > 0; };

@@ -182,7 +182,11 @@ private:
   /// and the contrast weight in [0, 1].
   std::vector<double> Threshold, RegionWeight;
   std::vector<signed char> RegionSign;
+  int RegionSteps = 1; ///< samples each way of the region force's march
   void MeasureLevels();
+  /// Index-space coordinates of world point x, and the line x + k h n as c0 + k dc.
+  void IndexOf(const double x[3], double c[3]) const;
+  void IndexLine(const double x[3], const double n[3], double h, double c0[3], double dc[3]) const;
   /// The region force's offset along the normal n from position x (world units) and its
   /// weight w.
   double RegionOffset(int64_t v, int s, const double x[3], const double n[3], double& w) const;
