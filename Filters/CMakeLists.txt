@@ -20,7 +20,8 @@ set(core_sources
   Core/mmSimplexTopology.cxx
   Core/mmSimplexDeformation.cxx
   Core/mmDualGuard.cxx
-  Core/mmSurfaceSmoothing.cxx)
+  Core/mmSurfaceSmoothing.cxx
+  Core/mmTriangleGuard.cxx)
 set(core_headers
   Core/mmBoundaryFunction.h
   Core/mmCubeTables.h
@@ -34,6 +35,8 @@ set(core_headers
   Core/mmSimplexDeformation.h
   Core/mmDualGuard.h
   Core/mmSurfaceSmoothing.h
+  Core/mmTriangleGuard.h
+  Core/mmTriangleTests.h
   mmLabelList.h
   vtkLabelTableIO.h
   vtkMaterialMeshInput.h

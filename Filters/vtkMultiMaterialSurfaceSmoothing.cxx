@@ -13,6 +13,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
@@ -82,6 +83,8 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   p.Constraint = this->Constraint;
   p.MaxDistance = this->MaxDistance;
   p.SmoothJunctionCurves = this->SmoothJunctionCurves;
+  p.Guard = this->PreventIntersections;
+  p.MinRadiusRatio = this->MinRadiusRatio;
   // The label-sample grid (index -> world), needed by the Dual Cell constraint and by the
   // Label Voxels volume target.
   vtkDataArray* grid = input->GetFieldData()->GetArray("DualCellGrid");
@@ -183,9 +186,15 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   output->GetFieldData()->AddArray(labels);
   output->GetFieldData()->AddArray(before);
   output->GetFieldData()->AddArray(after);
+  vtkNew<vtkIdTypeArray> held;
+  held->SetName("SmoothingHeldBackVertices");
+  held->InsertNextValue(static_cast<vtkIdType>(result.HeldBackVertices));
+  output->GetFieldData()->AddArray(held);
   vtkDebugMacro(<< "interface " << result.InterfaceVertices << ", curve " << result.CurveVertices
                 << ", fixed " << result.FixedVertices << ", constrained "
-                << result.ConstrainedVertices << ", flipped " << result.FlippedTriangles);
+                << result.ConstrainedVertices << ", flipped " << result.FlippedTriangles
+                << ", guard faults " << result.GuardFaults << ", held back "
+                << result.HeldBackVertices);
   distributed.Share(output);
   this->UpdateProgress(1.0);
   return 1;
@@ -202,4 +211,6 @@ void vtkMultiMaterialSurfaceSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxDistance: " << this->MaxDistance << "\n";
   os << indent << "SmoothJunctionCurves: " << this->SmoothJunctionCurves << "\n";
   os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
+  os << indent << "PreventIntersections: " << this->PreventIntersections << "\n";
+  os << indent << "MinRadiusRatio: " << this->MinRadiusRatio << "\n";
 }

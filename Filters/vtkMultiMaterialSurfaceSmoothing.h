@@ -95,6 +95,21 @@ public:
   vtkBooleanMacro(SmoothJunctionCurves, bool);
   ///@}
   ///@{
+  /**
+   * Hold vertices back where their move would make two triangles cross, two vertices
+   * coincide or a triangle's radius ratio fall below min(MinRadiusRatio, its input ratio)
+   * (default on): an input without crossings gives an output without crossings.
+   */
+  vtkSetMacro(PreventIntersections, bool);
+  vtkGetMacro(PreventIntersections, bool);
+  vtkBooleanMacro(PreventIntersections, bool);
+  ///@}
+  ///@{
+  /// The radius ratio (2 r_in / r_circ) no triangle falls below (default 0.1; 0 to 0.5).
+  vtkSetMacro(MinRadiusRatio, double);
+  vtkGetMacro(MinRadiusRatio, double);
+  ///@}
+  ///@{
   /// The background label (default 0): its volume is not constrained.
   vtkSetMacro(BackgroundLabel, double);
   vtkGetMacro(BackgroundLabel, double);
@@ -113,6 +128,8 @@ protected:
   double MaxDistance = 0.5;
   bool SmoothJunctionCurves = true;
   double BackgroundLabel = 0;
+  bool PreventIntersections = true;
+  double MinRadiusRatio = 0.1;
 
 private:
   vtkMultiMaterialSurfaceSmoothing(const vtkMultiMaterialSurfaceSmoothing&) = delete;

@@ -25,8 +25,17 @@
         vertex is clamped to its dual cell (the cube between the 8 label samples that held
         it, read from the field array DualCellGrid the contouring writes), so the surface
         never leaves the voxels it came from, or to a ball of Max Distance around its input
-        position. Added arrays: point SmoothingDisplacement (distance moved); field
-        SmoothingLabels, SmoothingVolumeBefore, SmoothingVolumeAfter (per label).
+        position. (4) Prevent Intersections (default on): each vertex goes only as far
+        along its move as keeps the mesh valid: no two triangles cross (except along their
+        shared edges and corners), no two vertices coincide, no triangle's radius ratio falls
+        below Min Radius Ratio (or its input ratio, if lower); where vertices were held back,
+        the others restore the volumes again. A contouring output therefore stays free of
+        crossings (checked with CGAL's exact predicates on CIT168, TotalSegmentator, AAL and
+        the frog: 2,287 to 120,860 crossing pairs without it, 0 with it), and TetGen can mesh
+        the smoothed surfaces as one domain. It costs 3 to 5 times the smoothing alone. Added
+        arrays: point SmoothingDisplacement (distance moved); field SmoothingLabels,
+        SmoothingVolumeBefore, SmoothingVolumeAfter (per label), SmoothingHeldBackVertices
+        (vertices the guard did not let move all the way).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -107,6 +116,27 @@
         <Documentation>Smooth the curves where three or more materials meet along
         themselves (default on). Off keeps every junction vertex where it is.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PreventIntersections" command="SetPreventIntersections"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Hold vertices back where their move would make two triangles cross,
+        two vertices coincide or a triangle's radius ratio fall below Min Radius Ratio
+        (default on). Off: faster (3 to 5 times), but the staircase's thin parts fold:
+        thousands of crossing triangle pairs on a real atlas, which volume meshers such as
+        TetGen refuse.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinRadiusRatio" command="SetMinRadiusRatio"
+                            number_of_elements="1" default_values="0.1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="PreventIntersections" value="1"/>
+        </Hints>
+        <Documentation>The radius ratio 2 r_in / r_circ (1 for an equilateral triangle) that
+        no triangle falls below with Prevent Intersections (default 0.1; 0 to 0.5). A
+        triangle already below it in the input keeps at least its input ratio.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="BackgroundLabel" command="SetBackgroundLabel"
                             number_of_elements="1" default_values="0"
                             panel_visibility="advanced">
@@ -122,6 +152,8 @@
         <Property name="VolumeTarget"/>
         <Property name="Constraint"/>
         <Property name="MaxDistance"/>
+        <Property name="PreventIntersections"/>
+        <Property name="MinRadiusRatio"/>
         <Property name="SmoothJunctionCurves"/>
         <Property name="BackgroundLabel"/>
       </PropertyGroup>

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "mmSurfaceSmoothing.h"
 
+#include "mmTriangleGuard.h"
+
 #include <vtkSMPTools.h>
 
 #include <algorithm>
@@ -376,6 +378,195 @@ struct Clamp
     return false;
   }
 };
+// Newton steps toward the target volumes: every movable vertex (not frozen) moves by
+// d_v = sum_m p_m g_v^m / A_v, the pressures p solving G p = V_target - V (file comment).
+struct VolumeRestoration
+{
+  int64_t NumPts, NumTris;
+  const int64_t* Tris;
+  const int32_t* Mats;
+  int NumMaterials;
+  const Stencils& S;
+  const std::vector<double>& Target;
+  const Clamp& Constraint;
+  std::vector<int> Slot;
+  int NumSlots = 0;
+  // Per movable vertex the closed materials it lies on (CSR, fixed); gradients and areas are
+  // refilled every step.
+  std::vector<int64_t> GOff;
+  std::vector<int> GSlot;
+  std::vector<double> GVec, Mass, Vol, G, Rhs, Partial;
+  std::vector<double> Reach; // the most a vertex moves per step: half its mean input edge
+  static constexpr int64_t Chunk = 16384;
+
+  VolumeRestoration(int64_t np, int64_t nt, const int64_t* tris, const int32_t* mats, int nm,
+    const Stencils& s, const std::vector<char>& closed, const std::vector<double>& target,
+    const Clamp& clamp, const double* x0)
+    : NumPts(np)
+    , NumTris(nt)
+    , Tris(tris)
+    , Mats(mats)
+    , NumMaterials(nm)
+    , S(s)
+    , Target(target)
+    , Constraint(clamp)
+    , Slot(nm, -1)
+  {
+    for (int m = 0; m < nm; ++m)
+      if (closed[m])
+        this->Slot[m] = this->NumSlots++;
+    this->GOff.assign(np + 1, 0);
+    for (int64_t v = 0; v < np; ++v)
+    {
+      const size_t start = this->GSlot.size();
+      if (s.Kind[v] != 0)
+      {
+        for (int64_t i = s.TriOffsets[v]; i < s.TriOffsets[v + 1]; ++i)
+          for (int k = 0; k < 2; ++k)
+          {
+            const int32_t m = mats[2 * s.Tris[i] + k];
+            if (m >= 0 && this->Slot[m] >= 0 &&
+              std::find(this->GSlot.begin() + start, this->GSlot.end(), this->Slot[m]) ==
+                this->GSlot.end())
+              this->GSlot.push_back(this->Slot[m]);
+          }
+      }
+      this->GOff[v + 1] = static_cast<int64_t>(this->GSlot.size());
+    }
+    this->GVec.resize(3 * this->GSlot.size());
+    this->Mass.resize(np);
+    this->Reach.assign(np, 0.0);
+    for (int64_t v = 0; v < np; ++v)
+    {
+      double sum = 0;
+      for (int64_t i = s.Offsets[v]; i < s.Offsets[v + 1]; ++i)
+      {
+        const double* a = x0 + 3 * v;
+        const double* b = x0 + 3 * s.Ids[i];
+        sum += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+          (a[2] - b[2]) * (a[2] - b[2]));
+      }
+      const int64_t k = s.Offsets[v + 1] - s.Offsets[v];
+      this->Reach[v] = k ? 0.5 * sum / double(k) : 0.0;
+    }
+    const int64_t numChunks = (np + Chunk - 1) / Chunk;
+    this->Partial.resize(size_t(numChunks) * this->NumSlots * this->NumSlots);
+  }
+
+  /// One step on x; returns the worst relative volume error before it (no step below 1e-12).
+  double Step(std::vector<double>& x, const std::vector<char>* frozen)
+  {
+    const int numSlots = this->NumSlots;
+    Volumes(x.data(), this->NumTris, this->Tris, this->Mats, this->NumMaterials, this->Vol);
+    double worst = 0;
+    this->Rhs.assign(numSlots, 0);
+    for (int m = 0; m < this->NumMaterials; ++m)
+    {
+      if (this->Slot[m] >= 0)
+      {
+        this->Rhs[this->Slot[m]] = this->Target[m] - this->Vol[m];
+        worst = std::max(worst,
+          std::fabs(this->Rhs[this->Slot[m]]) / std::max(std::fabs(this->Target[m]), 1e-300));
+      }
+    }
+    if (worst < 1e-12)
+      return worst;
+    this->Gradients(x, frozen);
+    const int64_t numChunks = (this->NumPts + Chunk - 1) / Chunk;
+    this->G.assign(size_t(numSlots) * numSlots, 0);
+    for (int64_t c = 0; c < numChunks; ++c)
+      for (size_t k = 0; k < this->G.size(); ++k)
+        this->G[k] += this->Partial[size_t(c) * this->G.size() + k];
+    SolveSPD(this->G, this->Rhs, numSlots);
+    vtkSMPTools::For(0, this->NumPts, 4096,
+      [&](int64_t b, int64_t e)
+      {
+        for (int64_t v = b; v < e; ++v)
+        {
+          if (this->Mass[v] > 0)
+          {
+            double d[3] = { 0, 0, 0 };
+            for (int64_t i = this->GOff[v]; i < this->GOff[v + 1]; ++i)
+            {
+              const double f = this->Rhs[this->GSlot[i]] / this->Mass[v];
+              for (int a = 0; a < 3; ++a)
+                d[a] += f * this->GVec[3 * i + a];
+            }
+            // A step longer than the vertex's reach (only where a material has nearly
+            // vanished, without a constraint) is shortened: the restoration cannot explode.
+            const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            const double f = len > this->Reach[v] ? this->Reach[v] / len : 1.0;
+            for (int a = 0; a < 3; ++a)
+              x[3 * v + a] += f * d[a];
+          }
+          if (this->Mass[v] > 0 || !frozen)
+            this->Constraint.Apply(v, x.data() + 3 * v);
+        }
+      });
+    return worst;
+  }
+
+  // Gradients dV_m/dx_v = (1/3) sum of m's outward area vectors at v, areas (0 for frozen
+  // vertices), and the chunks' partial Gram matrices.
+  void Gradients(const std::vector<double>& x, const std::vector<char>* frozen)
+  {
+    const int numSlots = this->NumSlots;
+    const int64_t numChunks = (this->NumPts + Chunk - 1) / Chunk;
+    std::fill(this->Partial.begin(), this->Partial.end(), 0.0);
+    vtkSMPTools::For(0, numChunks, 1,
+      [&](int64_t cb, int64_t ce)
+      {
+        for (int64_t c = cb; c < ce; ++c)
+        {
+          double* Gc = this->Partial.data() + size_t(c) * numSlots * numSlots;
+          for (int64_t v = c * Chunk; v < std::min(this->NumPts, (c + 1) * Chunk); ++v)
+          {
+            const int64_t g0 = this->GOff[v], g1 = this->GOff[v + 1];
+            this->Mass[v] = 0;
+            if (g0 == g1 || (frozen && (*frozen)[v]))
+              continue;
+            std::fill(this->GVec.begin() + 3 * g0, this->GVec.begin() + 3 * g1, 0.0);
+            double area = 0;
+            for (int64_t i = this->S.TriOffsets[v]; i < this->S.TriOffsets[v + 1]; ++i)
+            {
+              const int64_t t = this->S.Tris[i];
+              const double* a = x.data() + 3 * this->Tris[3 * t];
+              const double* b = x.data() + 3 * this->Tris[3 * t + 1];
+              const double* cc = x.data() + 3 * this->Tris[3 * t + 2];
+              const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+              const double e2[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
+              const double A[3] = { 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]),
+                0.5 * (e1[2] * e2[0] - e1[0] * e2[2]), 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]) };
+              area += std::sqrt(A[0] * A[0] + A[1] * A[1] + A[2] * A[2]) / 3;
+              for (int k = 0; k < 2; ++k)
+              {
+                const int32_t m = this->Mats[2 * t + k];
+                if (m < 0 || this->Slot[m] < 0)
+                  continue;
+                int64_t j = g0;
+                while (this->GSlot[j] != this->Slot[m])
+                  ++j;
+                const double sign = k == 0 ? 1.0 / 3 : -1.0 / 3;
+                for (int a2 = 0; a2 < 3; ++a2)
+                  this->GVec[3 * j + a2] += sign * A[a2];
+              }
+            }
+            this->Mass[v] = area;
+            if (!(area > 0))
+              continue;
+            for (int64_t i = g0; i < g1; ++i)
+              for (int64_t j = g0; j < g1; ++j)
+              {
+                const double* gi = this->GVec.data() + 3 * i;
+                const double* gj = this->GVec.data() + 3 * j;
+                Gc[size_t(this->GSlot[i]) * numSlots + this->GSlot[j]] +=
+                  (gi[0] * gj[0] + gi[1] * gj[1] + gi[2] * gj[2]) / area;
+              }
+          }
+        }
+      });
+  }
+};
 }
 
 double WindowedSincCoefficients(int n, double passBand, std::vector<double>& c)
@@ -428,6 +619,8 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
     return "The maximum distance must be a non-negative number of world units.";
   if (p.Constraint < 0 || p.Constraint > 2)
     return "Unknown constraint.";
+  if (!(p.MinRadiusRatio >= 0 && p.MinRadiusRatio <= 0.5))
+    return "Min Radius Ratio must lie in [0, 0.5] (default 0.1; 1 is an equilateral triangle).";
   if (numPts < 0 || numTris < 0 || numMaterials < 0)
     return "Negative sizes.";
   auto report = [&](double f) { return !progress || progress(f); };
@@ -551,13 +744,6 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
   applyClamp();
 
   // 2. Volume restoration, one pressure per closed non-background material.
-  std::vector<int> slot(numMaterials, -1);
-  int numSlots = 0;
-  for (int m = 0; m < numMaterials; ++m)
-  {
-    if (closed[m])
-      slot[m] = numSlots++;
-  }
   std::vector<double> target(r.VolumeBefore);
   if (!p.TargetVolumes.empty())
   {
@@ -573,125 +759,50 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
       }
     }
   }
-  if (p.PreserveVolume && numSlots > 0)
+  VolumeRestoration restore(
+    numPts, numTris, tris, mats, numMaterials, s, closed, target, clamp, x0.data());
+  const bool restoring = p.PreserveVolume && restore.NumSlots > 0;
+  for (int it = 0; restoring && it < p.VolumeIterations; ++it)
   {
-    // Per movable vertex: the closed materials it lies on, in a CSR layout (fixed for the
-    // whole restoration); gradients and areas are refilled every iteration in parallel.
-    std::vector<int64_t> gOff(numPts + 1, 0);
-    std::vector<int> gSlot;
-    for (int64_t v = 0; v < numPts; ++v)
-    {
-      const size_t start = gSlot.size();
-      if (s.Kind[v] != 0)
-      {
-        for (int64_t i = s.TriOffsets[v]; i < s.TriOffsets[v + 1]; ++i)
-          for (int k = 0; k < 2; ++k)
-          {
-            const int32_t m = mats[2 * s.Tris[i] + k];
-            if (m >= 0 && slot[m] >= 0 &&
-              std::find(gSlot.begin() + start, gSlot.end(), slot[m]) == gSlot.end())
-              gSlot.push_back(slot[m]);
-          }
-      }
-      gOff[v + 1] = static_cast<int64_t>(gSlot.size());
-    }
-    std::vector<double> gVec(3 * gSlot.size()), mass(numPts);
-    const int64_t chunk = 16384;
-    const int64_t numChunks = (numPts + chunk - 1) / chunk;
-    std::vector<double> vol, G, rhs, partial(size_t(numChunks) * numSlots * numSlots);
-    for (int it = 0; it < p.VolumeIterations; ++it)
-    {
-      Volumes(x.data(), numTris, tris, mats, numMaterials, vol);
-      double worst = 0;
-      rhs.assign(numSlots, 0);
-      for (int m = 0; m < numMaterials; ++m)
-      {
-        if (slot[m] >= 0)
-        {
-          rhs[slot[m]] = target[m] - vol[m];
-          worst = std::max(worst, std::fabs(rhs[slot[m]]) / std::max(std::fabs(target[m]), 1e-300));
-        }
-      }
-      if (worst < 1e-12)
-        break;
-      // Gradients dV_m/dx_v = (1/3) sum of m's outward area vectors at v, areas, and the
-      // chunks' partial Gram matrices.
-      std::fill(partial.begin(), partial.end(), 0.0);
-      vtkSMPTools::For(0, numChunks, 1,
-        [&](int64_t cb, int64_t ce)
-        {
-          for (int64_t c = cb; c < ce; ++c)
-          {
-            double* Gc = partial.data() + size_t(c) * numSlots * numSlots;
-            for (int64_t v = c * chunk; v < std::min(numPts, (c + 1) * chunk); ++v)
-            {
-              const int64_t g0 = gOff[v], g1 = gOff[v + 1];
-              if (g0 == g1)
-                continue;
-              std::fill(gVec.begin() + 3 * g0, gVec.begin() + 3 * g1, 0.0);
-              double area = 0;
-              for (int64_t i = s.TriOffsets[v]; i < s.TriOffsets[v + 1]; ++i)
-              {
-                const int64_t t = s.Tris[i];
-                const double* a = x.data() + 3 * tris[3 * t];
-                const double* b = x.data() + 3 * tris[3 * t + 1];
-                const double* cc = x.data() + 3 * tris[3 * t + 2];
-                const double e1[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-                const double e2[3] = { cc[0] - a[0], cc[1] - a[1], cc[2] - a[2] };
-                const double A[3] = { 0.5 * (e1[1] * e2[2] - e1[2] * e2[1]),
-                  0.5 * (e1[2] * e2[0] - e1[0] * e2[2]), 0.5 * (e1[0] * e2[1] - e1[1] * e2[0]) };
-                area += std::sqrt(A[0] * A[0] + A[1] * A[1] + A[2] * A[2]) / 3;
-                for (int k = 0; k < 2; ++k)
-                {
-                  const int32_t m = mats[2 * t + k];
-                  if (m < 0 || slot[m] < 0)
-                    continue;
-                  int64_t j = g0;
-                  while (gSlot[j] != slot[m])
-                    ++j;
-                  const double sign = k == 0 ? 1.0 / 3 : -1.0 / 3;
-                  for (int a2 = 0; a2 < 3; ++a2)
-                    gVec[3 * j + a2] += sign * A[a2];
-                }
-              }
-              mass[v] = area;
-              if (!(area > 0))
-                continue;
-              for (int64_t i = g0; i < g1; ++i)
-                for (int64_t j = g0; j < g1; ++j)
-                {
-                  const double* gi = gVec.data() + 3 * i;
-                  const double* gj = gVec.data() + 3 * j;
-                  Gc[size_t(gSlot[i]) * numSlots + gSlot[j]] +=
-                    (gi[0] * gj[0] + gi[1] * gj[1] + gi[2] * gj[2]) / area;
-                }
-            }
-          }
-        });
-      G.assign(size_t(numSlots) * numSlots, 0);
-      for (int64_t c = 0; c < numChunks; ++c)
-        for (size_t k = 0; k < G.size(); ++k)
-          G[k] += partial[size_t(c) * G.size() + k];
-      SolveSPD(G, rhs, numSlots);
-      vtkSMPTools::For(0, numPts, 4096,
-        [&](int64_t b, int64_t e)
-        {
-          for (int64_t v = b; v < e; ++v)
-          {
-            if (mass[v] > 0)
-              for (int64_t i = gOff[v]; i < gOff[v + 1]; ++i)
-              {
-                const double f = rhs[gSlot[i]] / mass[v];
-                for (int a = 0; a < 3; ++a)
-                  x[3 * v + a] += f * gVec[3 * i + a];
-              }
-            clamp.Apply(v, x.data() + 3 * v);
-          }
-        });
-      if (!report(0.8 + 0.2 * (it + 1) / p.VolumeIterations))
-        return "aborted";
-    }
+    if (restore.Step(x, nullptr) < 1e-12)
+      break;
+    if (!report(0.8 + 0.15 * (it + 1) / p.VolumeIterations))
+      return "aborted";
   }
+
+  // 3. The guard: every vertex as far along its move as keeps the mesh free of crossings,
+  // coincident vertices and needles; where it held vertices back, the volumes are restored
+  // again by the others, each step guarded too.
+  if (p.Guard)
+  {
+    TriangleGuardParameters gp;
+    gp.MinRadiusRatio = p.MinRadiusRatio;
+    TriangleGuard guard(numPts, numTris, tris, mats, gp);
+    std::vector<double> guarded(3 * numPts), previous, fraction;
+    TriangleGuardCounts c = guard.Limit(x0.data(), x.data(), guarded.data(), &fraction);
+    x.swap(guarded);
+    r.GuardFaults = c.Total();
+    std::vector<char> held(numPts, 0);
+    for (int64_t v = 0; v < numPts; ++v)
+      held[v] = fraction[v] < 1;
+    // Each round restores the volumes unguarded from the guarded state, then guards that move
+    // (one whole test per round; the moves, and what the guard holds back, shrink fast).
+    for (int round = 0; restoring && c.HeldBack > 0 && round < 8; ++round)
+    {
+      previous = x;
+      int it = 0;
+      while (it < p.VolumeIterations && restore.Step(x, nullptr) >= 1e-12)
+        ++it;
+      if (it == 0)
+        break;
+      c = guard.Limit(previous.data(), x.data(), guarded.data(), &fraction);
+      x.swap(guarded);
+    }
+    for (int64_t v = 0; v < numPts; ++v)
+      r.HeldBackVertices += held[v] && s.Kind[v] != 0;
+  }
+  if (!report(0.98))
+    return "aborted";
 
   // Results.
   Volumes(x.data(), numTris, tris, mats, numMaterials, r.VolumeAfter);

@@ -31,6 +31,11 @@
  *    exact for any origin, spacing and direction; a vertex that lies on a cube face, as thin
  *    structures give, may use both cubes of that face) or to a ball of a given radius around
  *    its input position.
+ * 4. **Guard** (on by default; mmTriangleGuard.h): each vertex goes only as far along its move
+ *    as keeps every pair of triangles apart (except at shared corners and edges), distinct
+ *    vertices apart and every triangle's radius ratio at least min(MinRadiusRatio, its ratio
+ *    in the input). Where it held vertices back, the others restore the volumes again, each
+ *    step guarded the same way. An input without crossings gives an output without crossings.
  *
  * Deterministic: every per-vertex update reads fixed inputs; sums across vertices run in
  * index order, so the result does not depend on the thread count.
@@ -64,6 +69,10 @@ struct SmoothingParameters
   int VolumeIterations = 20;
   /// Per material: the volume to restore; empty, or NaN entries: the input mesh's volume.
   std::vector<double> TargetVolumes;
+  /// Hold vertices back where their move would make triangles cross, vertices coincide or a
+  /// triangle's radius ratio fall below min(MinRadiusRatio, its input ratio) (mmTriangleGuard).
+  bool Guard = true;
+  double MinRadiusRatio = 0.1;
 };
 
 struct SmoothingResult
@@ -71,6 +80,8 @@ struct SmoothingResult
   int64_t InterfaceVertices = 0, CurveVertices = 0, FixedVertices = 0;
   int64_t ConstrainedVertices = 0; ///< vertices the constraint held back at the end
   int64_t FlippedTriangles = 0;    ///< triangles whose normal turned by 90 degrees or more
+  int64_t GuardFaults = 0;         ///< failing tests of the unguarded result (Guard on)
+  int64_t HeldBackVertices = 0;    ///< vertices the guard did not let move all the way
   double MaxDisplacement = 0, RmsDisplacement = 0;
   double Sigma = 0; ///< the filter's cut-off offset
   /// Per material (index into the caller's numbering): closed (volume kept) and volumes.
