@@ -21,7 +21,8 @@ set(core_sources
   Core/mmSimplexDeformation.cxx
   Core/mmDualGuard.cxx
   Core/mmSurfaceSmoothing.cxx
-  Core/mmTriangleGuard.cxx)
+  Core/mmTriangleGuard.cxx
+  Core/mmIntersections.cxx)
 set(core_headers
   Core/mmBoundaryFunction.h
   Core/mmCubeTables.h
@@ -37,6 +38,8 @@ set(core_headers
   Core/mmSurfaceSmoothing.h
   Core/mmTriangleGuard.h
   Core/mmTriangleTests.h
+  Core/mmIntersections.h
+  Core/mmExactPredicates.h
   mmLabelList.h
   vtkLabelTableIO.h
   vtkMaterialMeshInput.h

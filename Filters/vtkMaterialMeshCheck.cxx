@@ -3,6 +3,7 @@
 // (Core/mmMeshCheck.h) and writes one table row per label.
 #include "vtkMaterialMeshCheck.h"
 
+#include "Core/mmIntersections.h"
 #include "Core/mmMeshCheck.h"
 #include "vtkMaterialMeshInput.h"
 #include "vtkMaterialMeshMPI.h"
@@ -24,6 +25,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 
 vtkStandardNewMacro(vtkMaterialMeshCheck);
 
@@ -88,6 +90,13 @@ int vtkMaterialMeshCheck::RequestData(
       tris.data(), numTris, pairs.data(), static_cast<int64_t>(this->BackgroundLabel));
   }
   const auto names = mmvtk::LabelNames(input);
+  std::map<int64_t, std::array<int64_t, 4>>
+    faults; // per label: self, others, zero area, coincident
+  if (report && this->CheckIntersections)
+  {
+    if (!this->CountIntersections(coords, tris, pairs, faults, output))
+      return 1; // aborted
+  }
 
   auto intColumn = [&](const char* name)
   { return AddColumn<vtkTypeInt64Array>(output, name, stats.size()); };
@@ -108,6 +117,12 @@ int vtkMaterialMeshCheck::RequestData(
   auto* area = realColumn("Area");
   auto* minRatio = realColumn("MinRadiusRatio");
   auto* poor = intColumn("PoorTriangles");
+  std::array<vtkTypeInt64Array*, 4> faultColumns = { nullptr, nullptr, nullptr, nullptr };
+  if (this->CheckIntersections)
+  {
+    faultColumns = { intColumn("SelfCrossingPairs"), intColumn("CrossingPairsWithOthers"),
+      intColumn("ZeroAreaTriangles"), intColumn("CoincidentVertices") };
+  }
   for (size_t r = 0; r < stats.size(); ++r)
   {
     const auto& s = stats[r];
@@ -128,9 +143,81 @@ int vtkMaterialMeshCheck::RequestData(
     area->SetValue(row, s.Area);
     minRatio->SetValue(row, s.MinRadiusRatio);
     poor->SetValue(row, s.PoorTriangles);
+    for (int c = 0; c < 4 && this->CheckIntersections; ++c)
+      faultColumns[c]->SetValue(row, faults[s.Label][c]);
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+// The exact search (Core/mmIntersections.h), attributed to labels: a crossing pair counts for
+// each label on a side of both triangles as a self crossing, for each label on a side of only
+// one of them as a crossing with others; a zero-area triangle counts for both its labels, a
+// coincident vertex for every label whose surface uses it. Totals go to field arrays.
+bool vtkMaterialMeshCheck::CountIntersections(const std::vector<double>& coords,
+  const std::vector<int64_t>& tris, const std::vector<int64_t>& pairs,
+  std::map<int64_t, std::array<int64_t, 4>>& faults, vtkTable* output)
+{
+  const int64_t numTris = static_cast<int64_t>(tris.size() / 3);
+  const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
+  const mm::IntersectionReport found = mm::FindIntersections(coords.data(),
+    static_cast<int64_t>(coords.size() / 3), tris.data(), numTris,
+    [this](double f)
+    {
+      this->UpdateProgress(0.3 + 0.6 * f);
+      return !this->CheckAbort();
+    });
+  if (this->CheckAbort())
+    return false;
+  auto has = [&](int64_t t, int64_t l) { return pairs[2 * t] == l || pairs[2 * t + 1] == l; };
+  for (const auto& c : found.Crossings)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      const int64_t t = side ? c.second : c.first, u = side ? c.first : c.second;
+      for (int k = 0; k < 2; ++k)
+      {
+        const int64_t l = pairs[2 * t + k];
+        if (l == bg || (side && has(u, l)))
+          continue; // a label on both sides is counted once, from the first
+        ++faults[l][has(u, l) ? 0 : 1];
+      }
+    }
+  }
+  for (int64_t t : found.ZeroArea)
+    for (int k = 0; k < 2; ++k)
+      ++faults[pairs[2 * t + k]][2];
+  if (!found.Coincident.empty())
+  {
+    std::vector<std::vector<int64_t>> labelsAt(coords.size() / 3);
+    std::vector<unsigned char> flagged(coords.size() / 3, 0);
+    for (int64_t p : found.Coincident)
+      flagged[p] = 1;
+    for (int64_t t = 0; t < numTris; ++t)
+      for (int i = 0; i < 3; ++i)
+        if (flagged[tris[3 * t + i]])
+          for (int k = 0; k < 2; ++k)
+            labelsAt[tris[3 * t + i]].push_back(pairs[2 * t + k]);
+    for (int64_t p : found.Coincident)
+    {
+      auto& l = labelsAt[p];
+      std::sort(l.begin(), l.end());
+      l.erase(std::unique(l.begin(), l.end()), l.end());
+      for (int64_t label : l)
+        ++faults[label][3];
+    }
+  }
+  const char* names[3] = { "CrossingPairs", "ZeroAreaTriangles", "CoincidentVertices" };
+  const size_t totals[3] = { found.Crossings.size(), found.ZeroArea.size(),
+    found.Coincident.size() };
+  for (int i = 0; i < 3; ++i)
+  {
+    vtkNew<vtkTypeInt64Array> a;
+    a->SetName(names[i]);
+    a->InsertNextValue(static_cast<vtkTypeInt64>(totals[i]));
+    output->GetFieldData()->AddArray(a);
+  }
+  return true;
 }
 
 int vtkMaterialMeshCheck::CheckSimplexMesh(vtkPolyData* input, vtkTable* output)
@@ -231,4 +318,5 @@ void vtkMaterialMeshCheck::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
+  os << indent << "CheckIntersections: " << this->CheckIntersections << "\n";
 }

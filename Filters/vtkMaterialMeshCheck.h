@@ -27,6 +27,11 @@
 #include "MultiMaterialMeshingFiltersModule.h"
 #include "vtkTableAlgorithm.h"
 
+#include <array>
+#include <cstdint>
+#include <map>
+#include <vector>
+
 class vtkPolyData;
 
 class MULTIMATERIALMESHINGFILTERS_EXPORT vtkMaterialMeshCheck : public vtkTableAlgorithm
@@ -41,6 +46,17 @@ public:
   vtkSetMacro(BackgroundLabel, double);
   vtkGetMacro(BackgroundLabel, double);
   ///@}
+  ///@{
+  /**
+   * Search the whole mesh for crossing triangle pairs, zero-area triangles and coincident
+   * vertices with exact predicates (default on): adds the columns SelfCrossingPairs,
+   * CrossingPairsWithOthers, ZeroAreaTriangles, CoincidentVertices and the field arrays
+   * CrossingPairs, ZeroAreaTriangles, CoincidentVertices (whole-mesh totals).
+   */
+  vtkSetMacro(CheckIntersections, bool);
+  vtkGetMacro(CheckIntersections, bool);
+  vtkBooleanMacro(CheckIntersections, bool);
+  ///@}
 
 protected:
   vtkMaterialMeshCheck();
@@ -48,8 +64,12 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int CheckSimplexMesh(vtkPolyData* input, vtkTable* output);
+  bool CountIntersections(const std::vector<double>& coords, const std::vector<int64_t>& tris,
+    const std::vector<int64_t>& pairs, std::map<int64_t, std::array<int64_t, 4>>& faults,
+    vtkTable* output);
 
   double BackgroundLabel = 0;
+  bool CheckIntersections = true;
 
 private:
   vtkMaterialMeshCheck(const vtkMaterialMeshCheck&) = delete;

@@ -17,7 +17,17 @@
         EulerCharacteristic (V - E + F); Genus ((2 Components - EulerCharacteristic) / 2);
         Volume (enclosed, positive for an outward surface, in world units cubed); Area;
         MinRadiusRatio and PoorTriangles (radius ratio 2 r_in / r_circ, 1 for an equilateral
-        triangle; poor below 0.2). A watertight, manifold label has zero boundary and
+        triangle; poor below 0.2). With Check Intersections (default on), four more columns
+        from an exact search of the whole mesh (exact orientation predicates, the rules of
+        CGAL's self_intersections on a soup; it agrees with CGAL pair for pair):
+        SelfCrossingPairs (pairs of the label's own triangles that meet other than at a
+        shared edge or corner), CrossingPairsWithOthers (pairs of one of its triangles and a
+        triangle of another label's surface), ZeroAreaTriangles (collinear corners) and
+        CoincidentVertices (vertices at exactly the position of another vertex); the whole
+        mesh's totals are the table's field arrays CrossingPairs, ZeroAreaTriangles and
+        CoincidentVertices. A mesh that a volume mesher such as TetGen accepts has all of
+        them 0. The search takes about 0.2 s for 64,000 triangles and 6 to 10 s for 1.9
+        million (two threads halve it). A watertight, manifold label has zero boundary and
         non-manifold counts and Oriented 1. Show the table in a Spreadsheet view.
         A simplex mesh (BoundaryLabels per point, from Triangles To Simplex Mesh) gets one
         row per label's sub-mesh instead: Vertices, Edges, Faces; VerticesNotDegree3
@@ -42,6 +52,14 @@
                             number_of_elements="1" default_values="0">
         <Documentation>The background label (default 0); it gets no row.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="CheckIntersections" command="SetCheckIntersections"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Search for crossing triangle pairs, zero-area triangles and
+        coincident vertices with exact predicates (default on; columns SelfCrossingPairs,
+        CrossingPairsWithOthers, ZeroAreaTriangles, CoincidentVertices). Off for a quicker
+        table of topology and quality only.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Multi-Material Meshing"/>
         <View type="SpreadSheetView"/>

@@ -6,6 +6,7 @@ set(core_sources "${core_dir}/mmCubeTables.cxx" "${core_dir}/mmMeshCheck.cxx"
   "${core_dir}/mmSimplexMesh.cxx" "${core_dir}/mmSimplexTopology.cxx"
   "${core_dir}/mmSimplexDeformation.cxx" "${core_dir}/mmDualGuard.cxx"
   "${core_dir}/mmSurfaceSmoothing.cxx" "${core_dir}/mmTriangleGuard.cxx"
+  "${core_dir}/mmIntersections.cxx"
   "${core_dir}/mmLabelTable.cxx")
 add_library(mm_core_objects OBJECT ${core_sources})
 target_include_directories(mm_core_objects PRIVATE "${core_dir}")
@@ -62,6 +63,10 @@ if (CGAL_FOUND)
     "${MM_SHARED_DATA_DIR}")
   target_link_libraries(TestSmoothingIntersections PRIVATE CGAL::CGAL)
   set_tests_properties(Filters.TestSmoothingIntersections PROPERTIES TIMEOUT 1200)
+  mm_add_vtk_test(TestIntersectionCheck "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${MM_SHARED_DATA_DIR}")
+  target_link_libraries(TestIntersectionCheck PRIVATE CGAL::CGAL)
+  set_tests_properties(Filters.TestIntersectionCheck PROPERTIES TIMEOUT 900)
   target_link_libraries(TestDeformationRealData PRIVATE CGAL::CGAL)
   target_compile_definitions(TestDeformationRealData PRIVATE MM_HAVE_CGAL)
 endif ()
