@@ -28,12 +28,14 @@ DualGuard::DualGuard(const SimplexMesh& mesh, const GuardParameters& p)
   : Mesh(mesh)
   , Params(p)
   , Cells(new Grid)
+  , Pieces(new SurfacePieces)
 {
   std::vector<double> unused;
   this->Problem = SimplexMeshToTriangles(mesh, -1, unused, this->Tris, SimplexPlacement::Centroid);
   if (!this->Problem.empty())
     return;
   this->NumCorners = static_cast<int64_t>(unused.size() / 3);
+  this->Pieces->Build(this->Tris.data(), mesh.NumberOfVertices(), mesh.Pairs.data());
   const int64_t nc = this->NumCorners, nv = mesh.NumberOfVertices(), nf = mesh.NumberOfFaces();
   // The simplex vertices that place each corner: the vertices of its faces, faces in index
   // order (the order SimplexMeshToTriangles sums them in, so positions agree bit for bit).
@@ -195,7 +197,10 @@ GuardCounts DualGuard::Test(const std::vector<double>& Qo, const std::vector<dou
         const double q = Ratio(At(Qn, c[0]), At(Qn, c[1]), At(Qn, c[2]));
         const double bound =
           absolute ? minRatio : std::min(minRatio, Ratio(At(Qo, c[0]), At(Qo, c[1]), At(Qo, c[2])));
-        if (!(q >= bound))
+        if (!(q >= bound) ||
+          (!absolute &&
+            !KeepsSide(
+              At(Qo, c[0]), At(Qo, c[1]), At(Qo, c[2]), At(Qn, c[0]), At(Qn, c[1]), At(Qn, c[2]))))
         {
           l.Bad.push_back(t);
           ++l.Counts.Quality;
@@ -279,6 +284,18 @@ GuardCounts DualGuard::Test(const std::vector<double>& Qo, const std::vector<dou
                 l.Bad.push_back(u);
             });
         }
+      });
+  }
+  // 5. Closed pieces that would turn inside out.
+  if (!absolute)
+  {
+    Local& l = local.Local();
+    InvertedPieces(*this->Pieces, tris.data(), Qo.data(), Qn.data(), movedList,
+      [&](int64_t t)
+      {
+        ++l.Counts.Quality;
+        if (moved[t])
+          l.Bad.push_back(t);
       });
   }
   GuardCounts total;

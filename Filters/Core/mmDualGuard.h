@@ -17,6 +17,9 @@
  *   more than a small angle). Around each triangle-mesh vertex, each label's fan of triangles
  *   is first tested as a whole: if it projects one-to-one onto the plane of its mean normal,
  *   no two of its triangles cross and its pairs need no test.
+ * - no triangle turns by 90 degrees or more, and no closed piece of a label's surface changes
+ *   the sign of its volume (a step that point-reflects a small pocket keeps every normal and
+ *   crosses nothing at its end).
  * Where a test fails, the simplex vertices that place the offending triangles' moved corners
  * are put back at their old positions, and the test is repeated on what changed, until none
  * fails (at worst everything is put back: the old state). The old state must pass the same
@@ -33,6 +36,10 @@
 
 namespace mm
 {
+namespace detail
+{
+struct SurfacePieces;
+}
 struct GuardParameters
 {
   double MinRadiusRatio = 0.1; ///< 2 r_in / r_circ of every dual triangle (1: equilateral)
@@ -89,6 +96,7 @@ private:
   std::vector<int64_t> CrossPairs; ///< adjacent triangle pairs in no common face (junctions)
   std::vector<double> Qold, Qnew;
   std::unique_ptr<Grid> Cells; ///< the broad phase, kept between calls (its buffers)
+  std::unique_ptr<detail::SurfacePieces> Pieces; ///< closed pieces of every label's dual
 };
 }
 

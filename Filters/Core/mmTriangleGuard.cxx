@@ -22,6 +22,7 @@ struct TriangleGuard::Impl
   TriangleGuardParameters Params;
   std::vector<int64_t> VertOffsets, VertTris; // triangles around each vertex
   TriangleGrid Grid;
+  SurfacePieces Pieces;
 
   Impl(int64_t np, int64_t nt, const int64_t* tris, const int32_t* mats,
     const TriangleGuardParameters& p)
@@ -40,6 +41,8 @@ struct TriangleGuard::Impl
     for (int64_t t = 0; t < nt; ++t)
       for (int k = 0; k < 3; ++k)
         this->VertTris[fill[tris[3 * t + k]]++] = t;
+    std::vector<int64_t> labels(mats, mats + 2 * nt);
+    this->Pieces.Build(tris, nt, labels.data());
   }
 
   double Gap(const double* X) const
@@ -120,7 +123,10 @@ struct TriangleGuard::Impl
           const double bound = absolute
             ? minRatio
             : std::min(minRatio, Ratio(At(X0, c[0]), At(X0, c[1]), At(X0, c[2])));
-          if (!(q >= bound) || !(q > 0))
+          if (!(q >= bound) || !(q > 0) ||
+            (!absolute &&
+              !KeepsSide(
+                At(X0, c[0]), At(X0, c[1]), At(X0, c[2]), At(X, c[0]), At(X, c[1]), At(X, c[2]))))
           {
             l.Bad.push_back(tested[i]);
             ++l.Counts.Quality;
@@ -232,6 +238,16 @@ struct TriangleGuard::Impl
     this->TestFans(X, testTri, verts, local);
     if (!tested.empty())
       this->TestSeparation(X, gap, testTri, tested, local);
+    if (!absolute)
+    {
+      Local& l = local.Local();
+      InvertedPieces(this->Pieces, this->Tris, X0, X, tested,
+        [&](int64_t t)
+        {
+          ++l.Counts.Quality;
+          l.Bad.push_back(t);
+        });
+    }
     TriangleGuardCounts total;
     badVerts.assign(this->NumPts, 0);
     for (auto it = local.begin(); it != local.end(); ++it)

@@ -13,6 +13,7 @@
 #include "mmMeshCheck.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -218,6 +219,14 @@ inline bool AdjacentApart(const int64_t* tris, const double* Q, int64_t t, int64
     At(Q, b[(ib[0] + 1) % 3]) - o, At(Q, b[(ib[0] + 2) % 3]) - o);
 }
 
+/// The triangle a b c keeps its side: its normal turned by less than 90 degrees from the one
+/// of A B C (a move that turns a whole small closed surface inside out passes every other
+/// test).
+inline bool KeepsSide(const V3& A, const V3& B, const V3& C, const V3& a, const V3& b, const V3& c)
+{
+  return Dot(Cross(B - A, C - A), Cross(b - a, c - a)) > 0;
+}
+
 /// Wedges around a common corner (side[i][0], side[i][1] relative to it, area[i] their cross
 /// product), given in any order, project one-to-one onto the plane of their mean normal: each
 /// faces that side, and their angles add up to one turn (less than 1.5 turns).
@@ -396,6 +405,131 @@ void SeparationFailures(const TriangleGrid& g, const double* X, const int64_t* t
       if (!Separated(p, r, gap))
         fail(u);
     });
+}
+
+/// The closed pieces of every label's surface (a label's triangles joined across the edges two
+/// of them share), each triangle with its orientation relative to the label. A move that keeps
+/// every triangle valid and apart can still turn a whole small piece inside out in one step (a
+/// point reflection keeps every normal): the sign of each piece's volume must not change.
+struct SurfacePieces
+{
+  std::vector<int64_t> Offsets{ 0 }, Items;        // per piece: 2 * triangle + (1 if flipped)
+  std::vector<int64_t> TriPieceOffsets, TriPieces; // pieces of each triangle
+
+  /// `labels`: 2 per triangle.
+  void Build(const int64_t* tris, int64_t nt, const int64_t* labels)
+  {
+    std::vector<std::pair<int64_t, int64_t>> inc; // (label, 2 t + side)
+    inc.reserve(2 * nt);
+    for (int64_t t = 0; t < nt; ++t)
+      for (int k = 0; k < 2; ++k)
+        inc.emplace_back(labels[2 * t + k], 2 * t + k);
+    std::sort(inc.begin(), inc.end());
+    std::vector<int64_t> parent, triPiece(2 * nt, -1);
+    std::vector<std::array<int64_t, 3>> edges;
+    for (size_t lo = 0; lo < inc.size();)
+    {
+      size_t hi = lo;
+      while (hi < inc.size() && inc[hi].first == inc[lo].first)
+        ++hi;
+      const int64_t n = static_cast<int64_t>(hi - lo);
+      parent.resize(n);
+      std::iota(parent.begin(), parent.end(), 0);
+      auto find = [&](int64_t i)
+      {
+        while (parent[i] != i)
+          i = parent[i] = parent[parent[i]];
+        return i;
+      };
+      edges.clear();
+      for (int64_t i = 0; i < n; ++i)
+      {
+        const int64_t* c = tris + 3 * (inc[lo + i].second / 2);
+        for (int k = 0; k < 3; ++k)
+          edges.push_back({ std::min(c[k], c[(k + 1) % 3]), std::max(c[k], c[(k + 1) % 3]), i });
+      }
+      std::sort(edges.begin(), edges.end());
+      for (size_t a = 0; a < edges.size();)
+      {
+        size_t b = a;
+        while (b < edges.size() && edges[b][0] == edges[a][0] && edges[b][1] == edges[a][1])
+          ++b;
+        if (b - a == 2)
+          parent[find(edges[a][2])] = find(edges[a + 1][2]);
+        a = b;
+      }
+      std::vector<int64_t> root(n), piece(n, -1);
+      for (int64_t i = 0; i < n; ++i)
+        root[i] = find(i);
+      const int64_t first = static_cast<int64_t>(this->Offsets.size()) - 1;
+      int64_t count = 0;
+      for (int64_t i = 0; i < n; ++i)
+        if (piece[root[i]] < 0)
+          piece[root[i]] = first + count++;
+      std::vector<int64_t> sizes(count, 0);
+      for (int64_t i = 0; i < n; ++i)
+        ++sizes[piece[root[i]] - first];
+      for (int64_t c = 0; c < count; ++c)
+        this->Offsets.push_back(this->Offsets.back() + sizes[c]);
+      this->Items.resize(this->Offsets.back());
+      std::vector<int64_t> fill(this->Offsets.begin() + first, this->Offsets.end() - 1);
+      for (int64_t i = 0; i < n; ++i)
+      {
+        const int64_t p = piece[root[i]];
+        const int64_t ts = inc[lo + i].second;
+        this->Items[fill[p - first]++] = 2 * (ts / 2) + (ts % 2);
+        triPiece[ts] = p;
+      }
+      lo = hi;
+    }
+    this->TriPieceOffsets.assign(nt + 1, 0);
+    this->TriPieces.clear();
+    for (int64_t t = 0; t < nt; ++t)
+    {
+      for (int k = 0; k < 2; ++k)
+        this->TriPieces.push_back(triPiece[2 * t + k]);
+      this->TriPieceOffsets[t + 1] = static_cast<int64_t>(this->TriPieces.size());
+    }
+  }
+  int64_t Size() const { return static_cast<int64_t>(this->Offsets.size()) - 1; }
+  /// The piece's volume at X (relative to its first corner, so exact for a translation).
+  double Volume(const double* X, const int64_t* tris, int64_t piece) const
+  {
+    const int64_t first = this->Items[this->Offsets[piece]] / 2;
+    const V3 r = At(X, tris[3 * first]);
+    double v = 0;
+    for (int64_t i = this->Offsets[piece]; i < this->Offsets[piece + 1]; ++i)
+    {
+      const int64_t* c = tris + 3 * (this->Items[i] / 2);
+      const double d = Dot(At(X, c[0]) - r, Cross(At(X, c[1]) - r, At(X, c[2]) - r));
+      v += this->Items[i] % 2 ? -d : d;
+    }
+    return v / 6;
+  }
+};
+
+/// The pieces with a tested triangle whose volume changes sign (or vanishes) from Xo to Xn:
+/// calls fail(t) for each of their triangles.
+template <typename Fail>
+void InvertedPieces(const SurfacePieces& pieces, const int64_t* tris, const double* Xo,
+  const double* Xn, const std::vector<int64_t>& tested, Fail&& fail)
+{
+  std::vector<unsigned char> seen(pieces.Size(), 0);
+  std::vector<int64_t> touched;
+  for (int64_t t : tested)
+    for (int64_t i = pieces.TriPieceOffsets[t]; i < pieces.TriPieceOffsets[t + 1]; ++i)
+      if (!seen[pieces.TriPieces[i]])
+      {
+        seen[pieces.TriPieces[i]] = 1;
+        touched.push_back(pieces.TriPieces[i]);
+      }
+  for (int64_t p : touched)
+  {
+    const double vo = pieces.Volume(Xo, tris, p), vn = pieces.Volume(Xn, tris, p);
+    if (!(vn != 0) || (vo > 0) != (vn > 0))
+      for (int64_t i = pieces.Offsets[p]; i < pieces.Offsets[p + 1]; ++i)
+        fail(pieces.Items[i] / 2);
+  }
 }
 }
 }
