@@ -9,6 +9,8 @@ set(classes
   vtkSimplexMeshToTriangles
   vtkSimplexResolutionControl
   vtkSimplexTopologyOperator
+  vtkTetGenReader
+  vtkTetGenWriter
   vtkTrianglesToSimplexMesh)
 # The pure C++ core (no pipeline code) is compiled into the module; its unit tests compile
 # the same sources directly (see Testing/Cxx).
@@ -22,7 +24,8 @@ set(core_sources
   Core/mmDualGuard.cxx
   Core/mmSurfaceSmoothing.cxx
   Core/mmTriangleGuard.cxx
-  Core/mmIntersections.cxx)
+  Core/mmIntersections.cxx
+  Core/mmRegionPoints.cxx)
 set(core_headers
   Core/mmBoundaryFunction.h
   Core/mmCubeTables.h
@@ -40,6 +43,7 @@ set(core_headers
   Core/mmTriangleTests.h
   Core/mmIntersections.h
   Core/mmExactPredicates.h
+  Core/mmRegionPoints.h
   mmLabelList.h
   vtkLabelTableIO.h
   vtkMaterialMeshInput.h

@@ -9,7 +9,9 @@ set(xmls
   ../XML/ImageEdgeMap.xml
   ../XML/MultiMaterialSimplexDeformation.xml
   ../XML/MultiMaterialSurfaceSmoothing.xml
-  ../XML/NIfTIWorldReader.xml)
+  ../XML/NIfTIWorldReader.xml
+  ../XML/TetGenReader.xml
+  ../XML/TetGenWriter.xml)
 set(interfaces)
 set(sources)
 set(documentation OFF)

@@ -9,8 +9,9 @@ packages=(paraview paraview-dev python3-paraview python3-numpy
   cmake g++ make xvfb xauth x11-utils imagemagick
   qtbase5-dev qttools5-dev qtxmlpatterns5-dev-tools libqt5opengl5-dev
   libglew-dev libhdf5-dev libnetcdf-dev libxml2-dev libx11-dev libboost-dev
-  libcgal-dev)
-# libcgal-dev (header-only) is for the tests only: an exact oracle of crossing triangles.
+  libcgal-dev tetgen)
+# libcgal-dev (header-only) and tetgen are for the tests only: an exact oracle of crossing
+# triangles, and the volume mesher users run on the exported surfaces.
 # The Qt and the second-row -dev packages are for the GUI parts (label picker widget, Help):
 # ParaView's pqComponents links VTK modules whose third-party CMake packages they provide.
 missing=()

@@ -53,6 +53,13 @@ target_link_libraries(TestRealData PRIVATE VTK::IOPLY VTK::FiltersCore)
 set_tests_properties(Filters.TestRealData PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 mm_add_vtk_test(TestDeformationRealData "${MM_SHARED_DATA_DIR}")
 target_link_libraries(TestDeformationRealData PRIVATE VTK::FiltersCore)
+# TetGen (Debian tetgen) is the volume mesher users run on the exported surfaces.
+find_program(MM_TETGEN_EXECUTABLE tetgen)
+if (MM_TETGEN_EXECUTABLE)
+  mm_add_vtk_test(TestTetGen "${PROJECT_SOURCE_DIR}/Testing/Data" "${MM_TETGEN_EXECUTABLE}"
+    "${CMAKE_CURRENT_BINARY_DIR}/tetgen-work" "${MM_SHARED_DATA_DIR}")
+  set_tests_properties(Filters.TestTetGen PROPERTIES TIMEOUT 1200)
+endif ()
 # CGAL (Debian libcgal-dev, header-only) is a test-only oracle of crossing triangles.
 find_package(CGAL QUIET)
 if (CGAL_FOUND)

@@ -97,5 +97,38 @@ check(len(counts) == 32 and worst_v < 1e-5, "Label Voxels volumes (worst %g)" % 
 print("smoothing: worst volume change %.1e, max displacement %.3f mm, Label Voxels worst %.1e"
       % (worst, move.max(), worst_v))
 
+# The smoothed atlas is crossing-free (Material Mesh Check's exact columns) and goes to TetGen
+# through SaveData(".smesh"); its tetrahedra come back through OpenDataFile(".1.ele") with
+# their labels, each label's tetrahedra adding up to its surface volume.
+for r in rows_s:
+    for c in ("SelfCrossingPairs", "CrossingPairsWithOthers", "ZeroAreaTriangles", "CoincidentVertices"):
+        check(r[c] == 0, "smoothed label %d: %s = %d" % (r["Label"], c, r[c]))
+import shutil
+import subprocess
+import tempfile
+out_dir = tempfile.mkdtemp(prefix="mm-tetgen-")
+smesh = os.path.join(out_dir, "atlas.smesh")
+SaveData(smesh, proxy=smooth)
+check(os.path.exists(smesh), "SaveData wrote %s" % smesh)
+tetgen = shutil.which("tetgen")
+check(tetgen is not None, "tetgen is installed (Testing/setup-debian.sh)")
+if tetgen and os.path.exists(smesh):
+    rc = subprocess.call([tetgen, "-pq1.4AYQ", smesh])
+    check(rc == 0, "tetgen -pq1.4AY returned %d" % rc)
+    tets = OpenDataFile(os.path.join(out_dir, "atlas.1.ele"))
+    check(tets is not None and tets.GetXMLName() == "TetGenReader", "OpenDataFile picks the TetGen reader")
+    grid = sm.Fetch(tets)
+    lab = vtk_to_numpy(grid.GetCellData().GetArray("Label"))
+    from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
+    sizes = vtkCellSizeFilter()
+    sizes.SetInputData(grid)
+    sizes.Update()
+    vol = vtk_to_numpy(sizes.GetOutput().GetCellData().GetArray("Volume"))
+    surface = {r["Label"]: r["Volume"] for r in rows_s}
+    worst_t = max(abs(vol[lab == l].sum() / v - 1) for l, v in surface.items())
+    check(worst_t < 1e-8 and vol.min() > 0, "tetrahedra per label (worst %g)" % worst_t)
+    print("TetGen: %d tetrahedra, worst label volume difference %.1e" % (len(lab), worst_t))
+shutil.rmtree(out_dir, ignore_errors=True)
+
 print("%d passed, %d failed" % (0 if failures else 1, len(failures)))
 sys.exit(1 if failures else 0)

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkTetGenWriter.h"
+
+#include "Core/mmIntersections.h"
+#include "Core/mmRegionPoints.h"
+#include "vtkMaterialMeshInput.h"
+#include "vtkSimplexMeshIO.h"
+
+#include <vtkErrorCode.h>
+#include <vtkInformation.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtksys/SystemTools.hxx>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkTetGenWriter);
+
+vtkTetGenWriter::vtkTetGenWriter() = default;
+
+vtkTetGenWriter::~vtkTetGenWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+int vtkTetGenWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+namespace
+{
+struct FileCloser
+{
+  void operator()(FILE* f) const
+  {
+    if (f)
+      std::fclose(f);
+  }
+};
+}
+
+void vtkTetGenWriter::WriteData()
+{
+  this->NumberOfRegions = 0;
+  vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInput());
+  const std::string name = this->FileName ? this->FileName : "";
+  const std::string ext =
+    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(name));
+  if (ext != ".smesh" && ext != ".poly")
+  {
+    vtkErrorMacro(<< "The file name '" << name
+                  << "' must end in .smesh or .poly (TetGen's piecewise linear complex).");
+    return;
+  }
+  std::vector<int64_t> tris, pairs;
+  const std::string error = mmvtk::ReadLabeledTriangles(input, tris, pairs);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return;
+  }
+  std::vector<double> P;
+  mmvtk::ReadPoints(input, P);
+  const int64_t nt = static_cast<int64_t>(tris.size() / 3);
+  const int64_t np = static_cast<int64_t>(P.size() / 3);
+  const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
+  this->UpdateProgress(0.05);
+  if (this->CheckIntersections)
+  {
+    const mm::IntersectionReport r = mm::FindIntersections(P.data(), np, tris.data(), nt);
+    if (!r.Crossings.empty() || !r.ZeroArea.empty() || !r.Coincident.empty())
+    {
+      vtkWarningMacro(<< "The mesh has " << r.Crossings.size() << " crossing triangle pairs, "
+                      << r.ZeroArea.size() << " zero-area triangles and " << r.Coincident.size()
+                      << " coincident vertices; TetGen will refuse it. Smooth with Prevent "
+                         "Intersections on, or check it with Material Mesh Check.");
+    }
+  }
+  this->UpdateProgress(0.5);
+  std::vector<mm::RegionPoint> regions;
+  const std::string regionError =
+    mm::FindRegionPoints(P.data(), np, tris.data(), nt, pairs.data(), bg, regions);
+  if (!regionError.empty())
+  {
+    vtkErrorMacro(<< regionError);
+    return;
+  }
+  // Nodes: the used points, from 1.
+  std::vector<int64_t> node(np, 0);
+  int64_t used = 0;
+  for (int64_t id : tris)
+    if (!node[id])
+      node[id] = 1;
+  for (int64_t p = 0; p < np; ++p)
+    if (node[p])
+      node[p] = ++used;
+  // Boundary markers: the label pairs, from 1.
+  std::map<std::pair<int64_t, int64_t>, int> marker;
+  for (int64_t t = 0; t < nt; ++t)
+    marker.emplace(std::minmax(pairs[2 * t], pairs[2 * t + 1]), 0);
+  int nextMarker = 0;
+  for (auto& m : marker)
+    m.second = ++nextMarker;
+
+  std::unique_ptr<FILE, FileCloser> f(std::fopen(name.c_str(), "w"));
+  if (!f)
+  {
+    vtkErrorMacro(<< "Cannot open '" << name << "' for writing.");
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    return;
+  }
+  FILE* out = f.get();
+  std::fprintf(out, "# TetGen piecewise linear complex written by MultiMaterialMeshing\n");
+  std::fprintf(out, "# %lld triangles; facet markers (label pairs):\n", (long long)nt);
+  for (const auto& m : marker)
+    std::fprintf(
+      out, "#   %d: %lld | %lld\n", m.second, (long long)m.first.first, (long long)m.first.second);
+  std::fprintf(out, "# Part 1 - nodes\n%lld 3 0 0\n", (long long)used);
+  for (int64_t p = 0; p < np; ++p)
+    if (node[p])
+      std::fprintf(
+        out, "%lld %.17g %.17g %.17g\n", (long long)node[p], P[3 * p], P[3 * p + 1], P[3 * p + 2]);
+  std::fprintf(out, "# Part 2 - facets\n%lld 1\n", (long long)nt);
+  const bool poly = ext == ".poly";
+  for (int64_t t = 0; t < nt; ++t)
+  {
+    const int m = marker[std::minmax(pairs[2 * t], pairs[2 * t + 1])];
+    const long long a = node[tris[3 * t]], b = node[tris[3 * t + 1]], c = node[tris[3 * t + 2]];
+    if (poly)
+      std::fprintf(out, "1 0 %d\n3 %lld %lld %lld\n", m, a, b, c);
+    else
+      std::fprintf(out, "3 %lld %lld %lld %d\n", a, b, c, m);
+  }
+  std::fprintf(
+    out, "# Part 3 - holes\n0\n# Part 4 - regions (point, label)\n%zu\n", regions.size());
+  for (size_t i = 0; i < regions.size(); ++i)
+    std::fprintf(out, "%zu %.17g %.17g %.17g %lld\n", i + 1, regions[i].X[0], regions[i].X[1],
+      regions[i].X[2], (long long)regions[i].Label);
+  if (std::ferror(out))
+  {
+    vtkErrorMacro(<< "Writing '" << name << "' failed (disk full?).");
+    this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
+    return;
+  }
+  this->NumberOfRegions = static_cast<vtkIdType>(regions.size());
+  this->UpdateProgress(1.0);
+}
+
+void vtkTetGenWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
+  os << indent << "CheckIntersections: " << this->CheckIntersections << "\n";
+}
