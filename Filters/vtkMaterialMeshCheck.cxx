@@ -117,6 +117,11 @@ int vtkMaterialMeshCheck::RequestData(
   auto* area = realColumn("Area");
   auto* minRatio = realColumn("MinRadiusRatio");
   auto* poor = intColumn("PoorTriangles");
+  auto* ratioP05 = realColumn("RadiusRatioP05");
+  auto* ratioMedian = realColumn("MedianRadiusRatio");
+  auto* dihedralMin = realColumn("MinDihedralAngle");
+  auto* dihedralP05 = realColumn("DihedralAngleP05");
+  auto* dihedralMax = realColumn("MaxDihedralAngle");
   std::array<vtkTypeInt64Array*, 4> faultColumns = { nullptr, nullptr, nullptr, nullptr };
   if (this->CheckIntersections)
   {
@@ -143,6 +148,11 @@ int vtkMaterialMeshCheck::RequestData(
     area->SetValue(row, s.Area);
     minRatio->SetValue(row, s.MinRadiusRatio);
     poor->SetValue(row, s.PoorTriangles);
+    ratioP05->SetValue(row, s.RadiusRatioP05);
+    ratioMedian->SetValue(row, s.MedianRadiusRatio);
+    dihedralMin->SetValue(row, s.MinDihedralAngle);
+    dihedralP05->SetValue(row, s.DihedralAngleP05);
+    dihedralMax->SetValue(row, s.MaxDihedralAngle);
     for (int c = 0; c < 4 && this->CheckIntersections; ++c)
       faultColumns[c]->SetValue(row, faults[s.Label][c]);
   }

@@ -17,7 +17,10 @@
         EulerCharacteristic (V - E + F); Genus ((2 Components - EulerCharacteristic) / 2);
         Volume (enclosed, positive for an outward surface, in world units cubed); Area;
         MinRadiusRatio and PoorTriangles (radius ratio 2 r_in / r_circ, 1 for an equilateral
-        triangle; poor below 0.2). With Check Intersections (default on), four more columns
+        triangle; poor below 0.2); RadiusRatioP05 and MedianRadiusRatio (its 5th percentile and
+        median); MinDihedralAngle, DihedralAngleP05 and MaxDihedralAngle (the interior angle
+        between neighbouring triangles in degrees: 180 where flat, below at convex and above
+        at concave edges; the quality a volume mesher sees at the surface). With Check Intersections (default on), four more columns
         from an exact search of the whole mesh (exact orientation predicates, the rules of
         CGAL's self_intersections on a soup; it agrees with CGAL pair for pair):
         SelfCrossingPairs (pairs of the label's own triangles that meet other than at a

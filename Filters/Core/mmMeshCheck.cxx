@@ -91,6 +91,57 @@ bool LinkIsDiskOrHalfDisk(std::vector<std::array<int64_t, 2>>& link)
   return true;
 }
 
+// The q-quantile (nearest rank) of v, or `empty` for none; reorders v.
+double Quantile(std::vector<double>& v, double q, double empty)
+{
+  if (v.empty())
+    return empty;
+  const size_t k = std::min(v.size() - 1, static_cast<size_t>(q * double(v.size())));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+// Interior dihedral angle in degrees between two consistently oriented (outward) triangles
+// sharing an edge: 180 flat, below 180 at a convex edge, above at a concave one.
+template <typename PointT>
+double DihedralAngle(
+  const PointT* points, const std::array<int64_t, 3>& t1, const std::array<int64_t, 3>& t2)
+{
+  double p[2][3][3];
+  const std::array<int64_t, 3>* tt[2] = { &t1, &t2 };
+  double n[2][3];
+  for (int k = 0; k < 2; ++k)
+  {
+    for (int c = 0; c < 3; ++c)
+      for (int d = 0; d < 3; ++d)
+        p[k][c][d] = static_cast<double>(points[3 * (*tt[k])[c] + d]);
+    const double u[3] = { p[k][1][0] - p[k][0][0], p[k][1][1] - p[k][0][1],
+      p[k][1][2] - p[k][0][2] };
+    const double v[3] = { p[k][2][0] - p[k][0][0], p[k][2][1] - p[k][0][1],
+      p[k][2][2] - p[k][0][2] };
+    n[k][0] = u[1] * v[2] - u[2] * v[1];
+    n[k][1] = u[2] * v[0] - u[0] * v[2];
+    n[k][2] = u[0] * v[1] - u[1] * v[0];
+    const double len = std::sqrt(n[k][0] * n[k][0] + n[k][1] * n[k][1] + n[k][2] * n[k][2]);
+    if (!(len > 0))
+      return 0;
+    for (int d = 0; d < 3; ++d)
+      n[k][d] /= len;
+  }
+  const double c =
+    std::max(-1.0, std::min(1.0, n[0][0] * n[1][0] + n[0][1] * n[1][1] + n[0][2] * n[1][2]));
+  // The second triangle's corner off the shared edge, against the first one's plane.
+  int64_t off = t2[0];
+  for (int k = 0; k < 3; ++k)
+    if (t2[k] != t1[0] && t2[k] != t1[1] && t2[k] != t1[2])
+      off = t2[k];
+  double h = 0;
+  for (int d = 0; d < 3; ++d)
+    h += n[0][d] * (static_cast<double>(points[3 * off + d]) - p[0][0][d]);
+  const double turn = std::acos(c) * 180.0 / 3.14159265358979323846;
+  return h <= 0 ? 180.0 - turn : 180.0 + turn;
+}
+
 template <typename PointT>
 void AnalyzeOne(const PointT* points, const int64_t* tris, const std::vector<int64_t>& triIds,
   const std::vector<int8_t>& flips, LabelSurfaceStats& s)
@@ -121,11 +172,13 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const std::vector<int
   {
     int64_t A, B;
     int Dir;
+    int64_t Tri;
   };
   std::vector<E> edges;
   edges.reserve(3 * nt);
-  for (const auto& tri : t)
+  for (int64_t n = 0; n < nt; ++n)
   {
+    const auto& tri = t[n];
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
     {
       ++s.DegenerateTriangles;
@@ -133,9 +186,10 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const std::vector<int
     for (int c = 0; c < 3; ++c)
     {
       const int64_t a = tri[c], b = tri[(c + 1) % 3];
-      edges.push_back(a < b ? E{ a, b, 1 } : E{ b, a, -1 });
+      edges.push_back(a < b ? E{ a, b, 1, n } : E{ b, a, -1, n });
     }
   }
+  std::vector<double> dihedral;
   std::sort(edges.begin(), edges.end(),
     [](const E& x, const E& y) { return x.A < y.A || (x.A == y.A && x.B < y.B); });
   for (size_t a = 0; a < edges.size();)
@@ -160,6 +214,10 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const std::vector<int
     else if (dirSum != 0)
     {
       ++s.MisorientedEdges;
+    }
+    else
+    {
+      dihedral.push_back(DihedralAngle(points, t[edges[a].Tri], t[edges[a + 1].Tri]));
     }
     a = b;
   }
@@ -208,6 +266,8 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const std::vector<int
   }
   // Geometry.
   double volume = 0, area = 0;
+  std::vector<double> ratios;
+  ratios.reserve(nt);
   for (const auto& tri : t)
   {
     double p[3][3];
@@ -230,9 +290,18 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const std::vector<int
     const double q = RadiusRatio(p[0], p[1], p[2]);
     s.MinRadiusRatio = std::min(s.MinRadiusRatio, q);
     s.PoorTriangles += q < 0.2 ? 1 : 0;
+    ratios.push_back(q);
   }
   s.Volume = volume;
   s.Area = area;
+  s.RadiusRatioP05 = Quantile(ratios, 0.05, 1.0);
+  s.MedianRadiusRatio = Quantile(ratios, 0.5, 1.0);
+  s.DihedralAngleP05 = Quantile(dihedral, 0.05, 180.0);
+  if (!dihedral.empty())
+  {
+    s.MinDihedralAngle = *std::min_element(dihedral.begin(), dihedral.end());
+    s.MaxDihedralAngle = *std::max_element(dihedral.begin(), dihedral.end());
+  }
 }
 }
 

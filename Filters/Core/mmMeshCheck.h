@@ -11,8 +11,9 @@
  * Checks per label: boundary edges (used once), non-manifold edges (used 3+ times),
  * non-manifold vertices (link not a single cycle or path), orientation (every 2-use edge
  * traversed once each way), vertex-connected components, Euler characteristic V - E + F,
- * genus (2C - chi) / 2, enclosed volume (divergence theorem), area, and the radius ratio
- * 2 r_in / r_circ (1 for equilateral; "poor" below 0.2).
+ * genus (2C - chi) / 2, enclosed volume (divergence theorem), area, the radius ratio
+ * 2 r_in / r_circ (1 for equilateral; "poor" below 0.2; minimum, 5th percentile, median) and
+ * the interior dihedral angle at the edges (minimum, 5th percentile, maximum).
  */
 #ifndef mmMeshCheck_h
 #define mmMeshCheck_h
@@ -41,6 +42,11 @@ struct LabelSurfaceStats
   double MinRadiusRatio = 1;
   int64_t PoorTriangles = 0;
   int64_t DegenerateTriangles = 0; ///< triangles using a vertex twice
+  /// Distributions for simulation meshing: the radius ratio's 5th percentile and median, and
+  /// the interior dihedral angle (degrees, 180 flat, below at convex and above at concave
+  /// edges) at the 2-use oriented edges: its minimum, 5th percentile and maximum.
+  double RadiusRatioP05 = 1, MedianRadiusRatio = 1;
+  double MinDihedralAngle = 180, DihedralAngleP05 = 180, MaxDihedralAngle = 180;
 
   bool ClosedManifold() const
   {

@@ -22,13 +22,18 @@
 #include "vtkMultiMaterialSurfaceSmoothing.h"
 #include "vtkSimplexMeshIO.h"
 
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTable.h>
 #include <vtkTimerLog.h>
+#include <vtkVariant.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtksys/SystemTools.hxx>
 
@@ -230,8 +235,64 @@ void Real(vtkImageData* labels, const char* name, bool table)
 }
 }
 
+// The quality columns on a unit cube (12 right isosceles triangles, outward) and on the same
+// cube with one corner pushed in (three concave edges).
+void QualityColumns()
+{
+  const double P[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+    { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+  const vtkIdType T[12][3] = { { 0, 2, 1 }, { 0, 3, 2 }, { 4, 5, 6 }, { 4, 6, 7 }, { 0, 1, 5 },
+    { 0, 5, 4 }, { 1, 2, 6 }, { 1, 6, 5 }, { 2, 3, 7 }, { 2, 7, 6 }, { 3, 0, 4 }, { 3, 4, 7 } };
+  for (int dent = 0; dent < 2; ++dent)
+  {
+    vtkNew<vtkPoints> points;
+    for (const auto& p : P)
+      points->InsertNextPoint(p);
+    if (dent)
+      points->SetPoint(6, 0.6, 0.6, 0.6); // corner (1,1,1) pushed inside
+    vtkNew<vtkCellArray> cells;
+    vtkNew<vtkIntArray> labels;
+    labels->SetName("BoundaryLabels");
+    labels->SetNumberOfComponents(2);
+    for (const auto& t : T)
+    {
+      cells->InsertNextCell(3, t);
+      labels->InsertNextTuple2(1, 0);
+    }
+    vtkNew<vtkPolyData> cube;
+    cube->SetPoints(points);
+    cube->SetPolys(cells);
+    cube->GetCellData()->AddArray(labels);
+    vtkNew<vtkMaterialMeshCheck> check;
+    check->SetInputData(cube);
+    check->Update();
+    vtkTable* table = check->GetOutput();
+    auto value = [&](const char* c) { return table->GetValueByName(0, c).ToDouble(); };
+    const double ratio = 2 * (2 - std::sqrt(2.0)) / 2 / (std::sqrt(2.0) / 2); // 0.828
+    if (!dent)
+    {
+      EXPECT(std::fabs(value("MedianRadiusRatio") - ratio) < 1e-12 &&
+          std::fabs(value("RadiusRatioP05") - ratio) < 1e-12,
+        "cube: radius ratio median %g, 5th percentile %g, expected %g", value("MedianRadiusRatio"),
+        value("RadiusRatioP05"), ratio);
+      EXPECT(std::fabs(value("MinDihedralAngle") - 90) < 1e-9 &&
+          std::fabs(value("MaxDihedralAngle") - 180) < 1e-9,
+        "cube: dihedral %g..%g, expected 90..180", value("MinDihedralAngle"),
+        value("MaxDihedralAngle"));
+    }
+    else
+      EXPECT(value("MaxDihedralAngle") > 180 + 1 && value("Volume") < 1 && value("Volume") > 0.5,
+        "dented cube: max dihedral %g (concave: above 180), volume %g", value("MaxDihedralAngle"),
+        value("Volume"));
+    EXPECT(
+      value("SelfCrossingPairs") == 0 && value("ZeroAreaTriangles") == 0, "cube %d: faults", dent);
+  }
+  std::printf("quality columns: cube and dented cube as expected\n");
+}
+
 int main(int argc, char* argv[])
 {
+  QualityColumns();
   if (argc < 2)
   {
     std::printf("usage: TestIntersectionCheck <Testing/Data> [<shared data>]\n");

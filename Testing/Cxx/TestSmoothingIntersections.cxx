@@ -40,6 +40,7 @@ struct Faults
 {
   int64_t Crossing = 0, ZeroArea = 0, Duplicate = 0, Coincident = 0, Open = 0, Needles = 0;
   double VolumeError = 0, MinRatio = 1;
+  double RatioP05 = 1, DihedralMin = 360, DihedralP05 = 360, DihedralMax = 0;
 };
 
 int64_t ZeroArea(const std::vector<double>& P, const std::vector<int64_t>& T)
@@ -91,6 +92,10 @@ Faults Measure(vtkPolyData* mesh, const std::vector<mm::LabelSurfaceStats>& refe
     f.VolumeError = std::max(
       f.VolumeError, std::fabs(s.Volume - reference[i].Volume) / std::fabs(reference[i].Volume));
     f.MinRatio = std::min(f.MinRatio, s.MinRadiusRatio);
+    f.RatioP05 = std::min(f.RatioP05, s.RadiusRatioP05);
+    f.DihedralMin = std::min(f.DihedralMin, s.MinDihedralAngle);
+    f.DihedralP05 = std::min(f.DihedralP05, s.DihedralAngleP05);
+    f.DihedralMax = std::max(f.DihedralMax, s.MaxDihedralAngle);
   }
   for (int64_t t = 0; t < nt && !referenceRatio.empty(); ++t)
   {
@@ -154,6 +159,11 @@ void Run(const std::string& name, vtkImageData* labels)
     (long long)s[1].ZeroArea, (long long)s[1].Duplicate, (long long)s[1].Coincident,
     (long long)s[1].Open, (long long)s[1].Needles, s[1].VolumeError, s[0].VolumeError,
     s[1].MinRatio, (long long)held, seconds[1], seconds[0]);
+  std::printf("| %s quality, raw / smoothed | radius ratio min %.3f / %.3f, worst label's 5th "
+              "percentile %.3f / %.3f | dihedral min %.1f / %.1f, worst label's 5th percentile "
+              "%.1f / %.1f, max %.1f / %.1f degrees |\n",
+    name.c_str(), r.MinRatio, s[1].MinRatio, r.RatioP05, s[1].RatioP05, r.DihedralMin,
+    s[1].DihedralMin, r.DihedralP05, s[1].DihedralP05, r.DihedralMax, s[1].DihedralMax);
   std::fflush(stdout);
   EXPECT(r.Crossing == 0 && r.ZeroArea == 0 && r.Duplicate == 0 && r.Coincident == 0, "%s",
     name.c_str());
@@ -163,6 +173,7 @@ void Run(const std::string& name, vtkImageData* labels)
   EXPECT(s[1].Coincident == 0, "%s", name.c_str());
   EXPECT(s[1].Open == 0, "%s", name.c_str());
   EXPECT(s[1].Needles == 0, "%s", name.c_str());
+  EXPECT(s[1].MinRatio >= 0.1 - 1e-3, "%s: min radius ratio %g", name.c_str(), s[1].MinRatio);
   EXPECT(s[1].VolumeError <= 1e-5, "%s", name.c_str());
 }
 
