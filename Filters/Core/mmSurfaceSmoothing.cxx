@@ -787,8 +787,11 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
       held[v] = fraction[v] < 1;
     // Each round restores the volumes unguarded from the guarded state, then guards that move
     // (one whole test per round; the moves, and what the guard holds back, shrink fast).
-    for (int round = 0; restoring && c.HeldBack > 0 && round < 8; ++round)
+    for (int round = 0, before = -1; restoring && c.HeldBack > 0 && round < 8; ++round)
     {
+      if (before >= 0 && c.HeldBack >= before)
+        break; // the same vertices held again: the others cannot do better
+      before = static_cast<int>(c.HeldBack);
       previous = x;
       int it = 0;
       while (it < p.VolumeIterations && restore.Step(x, nullptr) >= 1e-12)

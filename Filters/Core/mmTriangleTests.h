@@ -415,6 +415,7 @@ struct SurfacePieces
 {
   std::vector<int64_t> Offsets{ 0 }, Items;        // per piece: 2 * triangle + (1 if flipped)
   std::vector<int64_t> TriPieceOffsets, TriPieces; // pieces of each triangle
+  std::vector<unsigned char> Closed;               // per piece: every edge in two triangles
 
   /// `labels`: 2 per triangle.
   void Build(const int64_t* tris, int64_t nt, const int64_t* labels)
@@ -461,6 +462,30 @@ struct SurfacePieces
       std::vector<int64_t> root(n), piece(n, -1);
       for (int64_t i = 0; i < n; ++i)
         root[i] = find(i);
+      // A piece with an edge used an odd number of times by its own triangles is not closed
+      // (a pocket touching the outside along a non-manifold edge still is).
+      std::vector<unsigned char> open(n, 0);
+      std::vector<int64_t> roots;
+      for (size_t a = 0; a < edges.size();)
+      {
+        size_t b = a;
+        while (b < edges.size() && edges[b][0] == edges[a][0] && edges[b][1] == edges[a][1])
+          ++b;
+        roots.clear();
+        for (size_t e = a; e < b; ++e)
+          roots.push_back(root[edges[e][2]]);
+        std::sort(roots.begin(), roots.end());
+        for (size_t i = 0; i < roots.size();)
+        {
+          size_t j = i;
+          while (j < roots.size() && roots[j] == roots[i])
+            ++j;
+          if ((j - i) % 2)
+            open[roots[i]] = 1;
+          i = j;
+        }
+        a = b;
+      }
       const int64_t first = static_cast<int64_t>(this->Offsets.size()) - 1;
       int64_t count = 0;
       for (int64_t i = 0; i < n; ++i)
@@ -471,6 +496,10 @@ struct SurfacePieces
         ++sizes[piece[root[i]] - first];
       for (int64_t c = 0; c < count; ++c)
         this->Offsets.push_back(this->Offsets.back() + sizes[c]);
+      this->Closed.resize(first + count, 1);
+      for (int64_t i = 0; i < n; ++i)
+        if (open[root[i]])
+          this->Closed[piece[root[i]]] = 0;
       this->Items.resize(this->Offsets.back());
       std::vector<int64_t> fill(this->Offsets.begin() + first, this->Offsets.end() - 1);
       for (int64_t i = 0; i < n; ++i)
@@ -508,8 +537,8 @@ struct SurfacePieces
   }
 };
 
-/// The pieces with a tested triangle whose volume changes sign (or vanishes) from Xo to Xn:
-/// calls fail(t) for each of their triangles.
+/// The closed pieces with a tested triangle whose volume changes sign (or vanishes) from Xo to
+/// Xn: calls fail(t) for each of their triangles. (An open piece has no volume to keep.)
 template <typename Fail>
 void InvertedPieces(const SurfacePieces& pieces, const int64_t* tris, const double* Xo,
   const double* Xn, const std::vector<int64_t>& tested, Fail&& fail)
@@ -518,7 +547,7 @@ void InvertedPieces(const SurfacePieces& pieces, const int64_t* tris, const doub
   std::vector<int64_t> touched;
   for (int64_t t : tested)
     for (int64_t i = pieces.TriPieceOffsets[t]; i < pieces.TriPieceOffsets[t + 1]; ++i)
-      if (!seen[pieces.TriPieces[i]])
+      if (!seen[pieces.TriPieces[i]] && pieces.Closed[pieces.TriPieces[i]])
       {
         seen[pieces.TriPieces[i]] = 1;
         touched.push_back(pieces.TriPieces[i]);
