@@ -68,7 +68,9 @@ int vtkMultiMaterialSimplexDeformation::FillOutputPortInformation(int port, vtkI
 int vtkMultiMaterialSimplexDeformation::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  const int n = std::max(this->Iterations, 0);
+  // Out of range (RequestData says so): one time step, not billions.
+  const int n =
+    this->Iterations >= 1 && this->Iterations <= MaximumIterations ? this->Iterations : 0;
   std::vector<double> steps(n + 1);
   for (int k = 0; k <= n; ++k)
     steps[k] = k;
@@ -117,8 +119,9 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
   table->Initialize();
   // Parameters.
   std::ostringstream bad;
-  if (this->Iterations < 1)
-    bad << "Iterations must be at least 1 (it is " << this->Iterations << ").";
+  if (this->Iterations < 1 || this->Iterations > MaximumIterations)
+    bad << "Iterations must be at least 1 and at most " << MaximumIterations << " (it is "
+        << this->Iterations << "); each is a time step, and the defaults come to rest within 100.";
   else if (!(this->Alpha >= 0 && this->Alpha <= 1))
     bad << "Alpha (internal force weight) must be in [0, 1] (it is " << this->Alpha << ").";
   else if (!(this->Beta >= 0 && this->Beta <= 1))

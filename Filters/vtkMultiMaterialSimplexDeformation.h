@@ -44,6 +44,8 @@ public:
 
   void SetImageConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
+  /// The largest Iterations accepted (each iteration is a time step of the output).
+  static constexpr int MaximumIterations = 10000;
   vtkSetMacro(Iterations, int);
   vtkGetMacro(Iterations, int);
   vtkSetMacro(Alpha, double);

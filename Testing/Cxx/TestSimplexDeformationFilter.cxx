@@ -299,6 +299,12 @@ int main(int argc, char* argv[])
     auto r2 = run(mesh, image, 0, 0.3);
     EXPECT(r2.first.find("Iterations must be at least 1") != std::string::npos, "iterations: '%s'",
       r2.first.c_str());
+    for (int huge : { 10001, 100000000, 2147483647 })
+    {
+      auto r = run(mesh, image, huge, 0.3);
+      EXPECT(r.first.find("at most 10000") != std::string::npos && r.second == 0,
+        "iterations %d: '%s'", huge, r.first.c_str());
+    }
     auto r3 = run(mesh, image, 10, 2.0);
     EXPECT(r3.first.find("Alpha") != std::string::npos, "alpha: '%s'", r3.first.c_str());
     vtkNew<vtkImageData> nan;
