@@ -13,6 +13,7 @@
 #include "mmMeshCheck.h"
 #include "mmTestMacros.h"
 #include "mmTestReaders.h"
+#include "mmTestVTK.h"
 #include "vtkMaterialMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSimplexDeformation.h"
@@ -23,7 +24,9 @@
 #include "vtkTetGenWriter.h"
 #include "vtkTrianglesToSimplexMesh.h"
 
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -123,6 +126,50 @@ void Mesh(const std::string& name, vtkPolyData* surface, const char* ext = ".sme
     name.c_str(), sum, total);
 }
 
+// Bad input: a clear error, nothing written or read.
+void BadInput(vtkPolyData* surface)
+{
+  auto errorsOf = [](vtkObject* o, vtkSmartPointer<mmtest::ErrorText>& text)
+  {
+    text = vtkSmartPointer<mmtest::ErrorText>::New();
+    o->AddObserver(vtkCommand::ErrorEvent, text);
+  };
+  vtkSmartPointer<mmtest::ErrorText> text;
+  {
+    vtkNew<vtkTetGenWriter> w;
+    errorsOf(w, text);
+    w->SetInputData(surface);
+    w->SetFileName((work + "/wrong.txt").c_str());
+    w->Write();
+    EXPECT(text->Text.find("must end in .smesh or .poly") != std::string::npos &&
+        !vtksys::SystemTools::FileExists(work + "/wrong.txt"),
+      "wrong extension: '%s'", text->Text.c_str());
+  }
+  {
+    vtkNew<vtkPolyData> bare;
+    bare->SetPoints(surface->GetPoints());
+    bare->SetPolys(surface->GetPolys());
+    vtkNew<vtkTetGenWriter> w;
+    errorsOf(w, text);
+    w->SetInputData(bare);
+    w->SetFileName((work + "/bare.smesh").c_str());
+    w->Write();
+    EXPECT(text->Text.find("BoundaryLabels") != std::string::npos &&
+        !vtksys::SystemTools::FileExists(work + "/bare.smesh"),
+      "no labels: '%s'", text->Text.c_str());
+  }
+  {
+    vtkNew<vtkTetGenReader> r;
+    errorsOf(r, text);
+    r->SetFileName((work + "/missing.1.ele").c_str());
+    r->Update();
+    EXPECT(text->Text.find("Cannot open") != std::string::npos &&
+        r->GetOutput()->GetNumberOfCells() == 0,
+      "missing file: '%s'", text->Text.c_str());
+  }
+  std::printf("bad input: 3 cases refused with a clear error\n");
+}
+
 vtkSmartPointer<vtkPolyData> Copy(vtkAlgorithm* a)
 {
   a->Update();
@@ -163,6 +210,7 @@ int main(int argc, char* argv[])
   dc->SetInputConnection(labels->GetOutputPort());
   vtkNew<vtkMultiMaterialSurfaceSmoothing> sm;
   sm->SetInputConnection(dc->GetOutputPort());
+  BadInput(Copy(dc));
   Mesh("cit168-raw", Copy(dc));
   Mesh("cit168-smoothed", Copy(sm));
   Mesh("cit168-smoothed-poly", Copy(sm), ".poly");
