@@ -29,8 +29,8 @@
         CoincidentVertices (vertices at exactly the position of another vertex); the whole
         mesh's totals are the table's field arrays CrossingPairs, ZeroAreaTriangles and
         CoincidentVertices. A mesh that a volume mesher such as TetGen accepts has all of
-        them 0. The search takes about 0.2 s for 64,000 triangles and 6 to 10 s for 1.9
-        million (two threads halve it). A watertight, manifold label has zero boundary and
+        them 0. The search takes 0.1 to 0.2 s for 64,000 triangles and 4 to 9 s for 1.9
+        million (one thread; a raw staircase is the slow case). A watertight, manifold label has zero boundary and
         non-manifold counts and Oriented 1. Show the table in a Spreadsheet view.
         A simplex mesh (BoundaryLabels per point, from Triangles To Simplex Mesh) gets one
         row per label's sub-mesh instead: Vertices, Edges, Faces; VerticesNotDegree3

@@ -32,7 +32,8 @@
         the others restore the volumes again. A contouring output therefore stays free of
         crossings (checked with CGAL's exact predicates on CIT168, TotalSegmentator, AAL and
         the frog: 2,287 to 120,860 crossing pairs without it, 0 with it), and TetGen can mesh
-        the smoothed surfaces as one domain. It costs 3 to 5 times the smoothing alone. Added
+        the smoothed surfaces as one domain. It costs 4 to 9 times the smoothing alone (0.5 s for
+        64,000 triangles, 19 s for 1.9 million). Added
         arrays: point SmoothingDisplacement (distance moved); field SmoothingLabels,
         SmoothingVolumeBefore, SmoothingVolumeAfter (per label), SmoothingHeldBackVertices
         (vertices the guard did not let move all the way).
@@ -121,7 +122,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>Hold vertices back where their move would make two triangles cross,
         two vertices coincide or a triangle's radius ratio fall below Min Radius Ratio
-        (default on). Off: faster (3 to 5 times), but the staircase's thin parts fold:
+        (default on). Off: 4 to 9 times faster, but the staircase's thin parts fold:
         thousands of crossing triangle pairs on a real atlas, which volume meshers such as
         TetGen refuse.</Documentation>
       </IntVectorProperty>

@@ -2,13 +2,18 @@
 // Multi-Material Surface Smoothing against vtkWindowedSincPolyDataFilter (Slicer's settings:
 // 20 iterations, pass band 0.01, non-manifold smoothing, normalized coordinates) on the same
 // dual-contouring meshes, in the same process: median of 5 runs after a warm-up.
-// Ours runs with its defaults (40 iterations, volume restoration, dual-cell constraint).
+// Ours runs with its defaults (40 iterations, volume restoration, dual-cell constraint, the
+// crossing guard) and with the guard off; the exact crossing search (Material Mesh Check's
+// columns, mmIntersections) is timed on the smoothed mesh.
 // Usage: BenchmarkSmoothing <Testing/Data> [<../shared/data>]
 #include "mmBenchmarkTiming.h"
+#include "mmIntersections.h"
 #include "mmTestReaders.h"
 #include "mmTestSlicer.h"
+#include "vtkMaterialMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSurfaceSmoothing.h"
+#include "vtkSimplexMeshIO.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -34,8 +39,10 @@ void Run(const char* name, vtkImageData* labels)
   dc->Update();
   vtkNew<vtkPolyData> mesh;
   mesh->ShallowCopy(dc->GetOutput());
-  vtkNew<vtkMultiMaterialSurfaceSmoothing> ours;
+  vtkNew<vtkMultiMaterialSurfaceSmoothing> ours, unguarded;
   ours->SetInputData(mesh);
+  unguarded->SetInputData(mesh);
+  unguarded->PreventIntersectionsOff();
   vtkNew<vtkWindowedSincPolyDataFilter> ws;
   ws->SetInputData(mesh);
   mmtest::SlicerSmoothing(ws);
@@ -51,8 +58,24 @@ void Run(const char* name, vtkImageData* labels)
       ws->Modified();
       ws->Update();
     });
-  std::printf("| %s | %lld | %.3f | %.3f | %.2f |\n", name, (long long)mesh->GetNumberOfCells(), to,
-    tw, tw / to);
+  const double tu = mmbench::Median(5, nullptr,
+    [&]()
+    {
+      unguarded->Modified();
+      unguarded->Update();
+    });
+  std::vector<double> P;
+  std::vector<int64_t> T, pairs;
+  mmvtk::ReadPoints(ours->GetOutput(), P);
+  mmvtk::ReadLabeledTriangles(ours->GetOutput(), T, pairs);
+  const double tc = mmbench::Median(5, nullptr,
+    [&]()
+    {
+      mm::FindIntersections(
+        P.data(), static_cast<int64_t>(P.size() / 3), T.data(), static_cast<int64_t>(T.size() / 3));
+    });
+  std::printf("| %s | %lld | %.3f | %.3f | %.2f | %.3f | %.2f | %.3f |\n", name,
+    (long long)mesh->GetNumberOfCells(), to, tw, tw / to, tu, to / tu, tc);
 }
 }
 
@@ -65,8 +88,9 @@ int main(int argc, char* argv[])
   }
   std::printf("SMP backend %s, %d threads; median of 5 runs\n", vtkSMPTools::GetBackend(),
     vtkSMPTools::GetEstimatedNumberOfThreads());
-  std::printf("| labels | triangles | ours s | windowed sinc s | windowed sinc / ours |\n"
-              "|---|---|---|---|---|\n");
+  std::printf("| labels | triangles | ours s | windowed sinc s | windowed sinc / ours | ours, "
+              "guard off s | guard cost (on / off) | exact crossing check s |\n"
+              "|---|---|---|---|---|---|---|---|\n");
   vtkNew<vtkXMLImageDataReader> reader;
   reader->SetFileName((std::string(argv[1]) + "/cit168_labels.vti").c_str());
   reader->Update();

@@ -6,7 +6,8 @@ target_link_libraries(BenchmarkContouring PRIVATE MultiMaterialMeshing::Filters 
 
 # Surface smoothing against VTK's windowed sinc (Slicer's settings).
 add_executable(BenchmarkSmoothing BenchmarkSmoothing.cxx)
-target_include_directories(BenchmarkSmoothing PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_include_directories(BenchmarkSmoothing PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx"
+  "${PROJECT_SOURCE_DIR}/Filters/Core" "${PROJECT_SOURCE_DIR}/Filters")
 target_link_libraries(BenchmarkSmoothing PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
   VTK::CommonDataModel VTK::FiltersCore VTK::IOImage VTK::IOXML)
 
