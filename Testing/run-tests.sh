@@ -7,6 +7,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/setup-debian.sh"
 ASAN_DIR="${BUILD_DIR}-asan"
 cmake -S "$SRC_DIR" -B "$ASAN_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMM_ENABLE_SANITIZERS=ON
 cmake --build "$ASAN_DIR" -j"$(nproc)" --target TestDualContouringExhaustive TestDualContouringCases TestSimplexMesh \
-  TestSimplexTopology TestSimplexDeformation TestDualGuard TestSurfaceSmoothing TestLabelTable
+  TestSimplexTopology TestSimplexDeformation TestDualGuard TestSurfaceSmoothing TestIntersections \
+  TestLabelTable
 ctest --test-dir "$ASAN_DIR" --output-on-failure -j2 -R '^Core\.'
 ctest --test-dir "$BUILD_DIR" --output-on-failure -j2
