@@ -2,6 +2,7 @@
 // vtkNIfTIWorldReader: vtkNIFTIImageReader for the voxels, its sform/qform for the placement.
 #include "vtkNIfTIWorldReader.h"
 
+#include "Core/mmNiftiHeader.h"
 #include "vtkLabelTableIO.h"
 
 #include <vtkCallbackCommand.h>
@@ -17,9 +18,62 @@
 #include <vtkPointData.h>
 #include <vtkSMPTools.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
+#include <vtk_zlib.h>
+#include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <unistd.h>
+
+namespace
+{
+bool EndsWith(const std::string& s, const char* tail)
+{
+  const std::size_t n = std::strlen(tail);
+  return s.size() >= n && vtksys::SystemTools::LowerCase(s.substr(s.size() - n)) == tail;
+}
+
+/// The first bytes of a file, through gzip when it is compressed (zlib reads plain files too).
+std::size_t ReadHead(const std::string& name, unsigned char* bytes, std::size_t n)
+{
+  gzFile f = gzopen(name.c_str(), "rb");
+  if (!f)
+  {
+    return 0;
+  }
+  const int got = gzread(f, bytes, static_cast<unsigned>(n));
+  gzclose(f);
+  return got > 0 ? static_cast<std::size_t>(got) : 0;
+}
+
+/// The file that holds the voxels: the .nii itself, or the .img (.img.gz) of a .hdr.
+std::string DataFileOf(const std::string& name)
+{
+  for (const char* ext : { ".hdr", ".hdr.gz" })
+  {
+    if (EndsWith(name, ext))
+    {
+      const std::string stem = name.substr(0, name.size() - std::strlen(ext));
+      for (const char* img : { ".img", ".img.gz", ".IMG", ".IMG.gz" })
+      {
+        if (vtksys::SystemTools::FileExists(stem + img, true))
+        {
+          return stem + img;
+        }
+      }
+      return stem + ".img";
+    }
+  }
+  return name;
+}
+
+uint64_t PhysicalMemory()
+{
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<uint64_t>(pages) * static_cast<uint64_t>(page) : 0;
+}
+}
 
 vtkStandardNewMacro(vtkNIfTIWorldReader);
 
@@ -165,6 +219,36 @@ bool vtkNIfTIWorldReader::Placed(double origin[3], double spacing[3], double dir
   return true;
 }
 
+bool vtkNIfTIWorldReader::HeaderChecked()
+{
+  // VTK's reader trusts the header: it allocates what the dimensions say, and it does not
+  // return from some corrupt placements. Check it here first.
+  unsigned char head[mm::NiftiHeaderBytes];
+  const std::size_t got = ReadHead(this->FileName, head, sizeof(head));
+  mm::NiftiHeader header;
+  std::string error = mm::CheckNiftiHeader(head, got, header);
+  if (error.empty())
+  {
+    const std::string data = DataFileOf(this->FileName);
+    const bool separate = data != this->FileName;
+    if (separate && !vtksys::SystemTools::FileExists(data, true))
+    {
+      error = "The header has no image file beside it (" + data + ").";
+    }
+    else
+    {
+      error = mm::CheckNiftiSize(header, vtksys::SystemTools::FileLength(data),
+        EndsWith(data, ".gz"), separate, PhysicalMemory());
+    }
+  }
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< "'" << this->FileName << "': " << error);
+    return false;
+  }
+  return true;
+}
+
 int vtkNIfTIWorldReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -179,6 +263,10 @@ int vtkNIfTIWorldReader::RequestInformation(
     vtkErrorMacro(<< "'" << this->FileName
                   << "' is not a readable NIfTI file (missing, or no NIfTI-1/NIfTI-2 header). "
                      "Give a .nii or .nii.gz file.");
+    return 0;
+  }
+  if (!this->HeaderChecked())
+  {
     return 0;
   }
   this->Reader->SetFileName(this->FileName.c_str());

@@ -82,6 +82,7 @@ protected:
 private:
   vtkNIfTIWorldReader(const vtkNIfTIWorldReader&) = delete;
   void operator=(const vtkNIfTIWorldReader&) = delete;
+  bool HeaderChecked();
   bool Placed(double origin[3], double spacing[3], double direction[9]);
 
   vtkNIFTIImageReader* Reader;
