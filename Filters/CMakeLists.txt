@@ -25,7 +25,8 @@ set(core_sources
   Core/mmSurfaceSmoothing.cxx
   Core/mmTriangleGuard.cxx
   Core/mmIntersections.cxx
-  Core/mmRegionPoints.cxx)
+  Core/mmRegionPoints.cxx
+  Core/mmNiftiHeader.cxx)
 set(core_headers
   Core/mmBoundaryFunction.h
   Core/mmCubeTables.h
@@ -44,7 +45,9 @@ set(core_headers
   Core/mmIntersections.h
   Core/mmExactPredicates.h
   Core/mmRegionPoints.h
+  Core/mmNiftiHeader.h
   mmLabelList.h
+  vtkInputChecks.h
   vtkLabelTableIO.h
   vtkMaterialMeshInput.h
   vtkSimplexMeshIO.h)

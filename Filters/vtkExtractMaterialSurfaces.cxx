@@ -4,6 +4,7 @@
 // result as block "L" (or the label's name) of a multiblock.
 #include "vtkExtractMaterialSurfaces.h"
 
+#include "vtkInputChecks.h"
 #include "vtkLabelTableIO.h"
 #include "vtkMaterialMeshInput.h"
 #include "vtkMaterialMeshMPI.h"
@@ -82,6 +83,13 @@ int vtkExtractMaterialSurfaces::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
   output->Initialize();
+  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
+  check.Labels("Labels", this->Labels.Values).Label("BackgroundLabel", this->BackgroundLabel);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return 0;
+  }
   // Distributed: the whole mesh on every rank (collective, before any early return); each
   // block is then cut to this rank's share, so that a simplex mesh (not valid in pieces) works
   // too and every rank has every block.

@@ -3,6 +3,8 @@
 // vtkImageGradient, then the gradient rotated into world coordinates and its magnitude.
 #include "vtkImageEdgeMap.h"
 
+#include "vtkInputChecks.h"
+
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkImageAnisotropicDiffusion3D.h>
@@ -35,6 +37,15 @@ int vtkImageEdgeMap::RequestData(
   vtkImageData* input = vtkImageData::GetData(inputVector[0], 0);
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->Initialize();
+  mmvtk::PropertyCheck check;
+  check.Range("DiffusionFactor", this->DiffusionFactor, 0, 1)
+    .AtLeast("DiffusionThreshold", this->DiffusionThreshold, 0)
+    .Range("DiffusionIterations", this->DiffusionIterations, 0, 100);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return 0;
+  }
   vtkDataArray* values = this->GetInputArrayToProcess(0, inputVector);
   vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
   const char* requested = arrayInfo && arrayInfo->Has(vtkDataObject::FIELD_NAME())
@@ -71,6 +82,12 @@ int vtkImageEdgeMap::RequestData(
     vtkErrorMacro(<< "The array to process must be point data (one value per voxel).");
     return 0;
   }
+  const std::string geometryError = mmvtk::CheckImageGeometry(input);
+  if (!geometryError.empty())
+  {
+    vtkErrorMacro(<< geometryError);
+    return 0;
+  }
   // Double copy of the values; NaN refused.
   vtkNew<vtkDoubleArray> scalars;
   scalars->SetName("Diffused");
@@ -84,8 +101,11 @@ int vtkImageEdgeMap::RequestData(
         const double v = values->GetComponent(i, 0);
         if (std::isnan(v))
         {
-          vtkIdType expected = -1;
-          firstNaN.compare_exchange_strong(expected, i);
+          // The smallest index, whatever the threads' order.
+          vtkIdType seen = firstNaN.load();
+          while ((seen < 0 || i < seen) && !firstNaN.compare_exchange_weak(seen, i))
+          {
+          }
         }
         scalars->SetValue(i, v);
       }

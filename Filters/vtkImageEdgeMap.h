@@ -30,17 +30,17 @@ public:
 
   ///@{
   /// Diffusion factor (default 0.2): the fraction of each neighbour difference applied per step.
-  vtkSetClampMacro(DiffusionFactor, double, 0.0, 1.0);
+  vtkSetMacro(DiffusionFactor, double);
   vtkGetMacro(DiffusionFactor, double);
   ///@}
   ///@{
   /// Intensity step above which no diffusion happens across a neighbour pair (default 50).
-  vtkSetClampMacro(DiffusionThreshold, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(DiffusionThreshold, double);
   vtkGetMacro(DiffusionThreshold, double);
   ///@}
   ///@{
   /// Diffusion iterations (default 4; 0 = gradient of the raw image).
-  vtkSetClampMacro(DiffusionIterations, int, 0, 1000);
+  vtkSetMacro(DiffusionIterations, int);
   vtkGetMacro(DiffusionIterations, int);
   ///@}
   ///@{

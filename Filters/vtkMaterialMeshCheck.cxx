@@ -5,6 +5,7 @@
 
 #include "Core/mmIntersections.h"
 #include "Core/mmMeshCheck.h"
+#include "vtkInputChecks.h"
 #include "vtkMaterialMeshInput.h"
 #include "vtkMaterialMeshMPI.h"
 #include "vtkSimplexMeshIO.h"
@@ -55,6 +56,13 @@ int vtkMaterialMeshCheck::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkTable* output = vtkTable::GetData(outputVector, 0);
   output->Initialize();
+  mmvtk::PropertyCheck check;
+  check.Label("BackgroundLabel", this->BackgroundLabel);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return 0;
+  }
   // A piece of a distributed mesh is open along its seams: the whole mesh is judged, and
   // reported once, on rank 0.
   const mmvtk::DistributedMesh distributed(input);
@@ -244,6 +252,16 @@ int vtkMaterialMeshCheck::CheckSimplexMesh(vtkPolyData* input, vtkTable* output)
   {
     vtkErrorMacro(
       << "The input has vertex, line or strip cells; a simplex mesh has polygons only.");
+    return 0;
+  }
+  std::string bad = mmvtk::CheckPointsFinite(input->GetPoints());
+  if (bad.empty())
+  {
+    bad = mmvtk::CheckLabelValues(labels);
+  }
+  if (!bad.empty())
+  {
+    vtkErrorMacro(<< bad);
     return 0;
   }
   const vtkIdType nv = input->GetNumberOfPoints();

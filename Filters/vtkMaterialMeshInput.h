@@ -3,6 +3,9 @@
 #ifndef vtkMaterialMeshInput_h
 #define vtkMaterialMeshInput_h
 
+#include "Core/mmMeshCheck.h"
+#include "vtkInputChecks.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -10,8 +13,11 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
+#include <vtkTypeInt64Array.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <sstream>
@@ -47,6 +53,15 @@ inline std::string ReadLabeledTriangles(
     return "The input has vertex, line or strip cells; only triangles are accepted. Apply "
            "Triangulate and Extract Surface first.";
   }
+  std::string bad = CheckPointsFinite(mesh->GetPoints());
+  if (bad.empty())
+  {
+    bad = CheckLabelValues(labels);
+  }
+  if (!bad.empty())
+  {
+    return bad;
+  }
   vtkCellArray* polys = mesh->GetPolys();
   const vtkIdType n = polys->GetNumberOfCells();
   tris.reserve(3 * n);
@@ -62,6 +77,16 @@ inline std::string ReadLabeledTriangles(
       os << "Cell " << cell << " has " << npts << " points; only triangles are accepted. Apply "
          << "Triangulate first.";
       return os.str();
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      if (pts[c] < 0 || pts[c] >= mesh->GetNumberOfPoints())
+      {
+        std::ostringstream os;
+        os << "Cell " << cell << " refers to point " << pts[c] << ", but the mesh has "
+           << mesh->GetNumberOfPoints() << " points.";
+        return os.str();
+      }
     }
     tris.insert(tris.end(), pts, pts + 3);
     pairs[2 * cell] = static_cast<int64_t>(labels->GetComponent(cell, 0));
@@ -94,6 +119,74 @@ inline std::string ReadLabeledTrianglesOrOne(
   copy->ShallowCopy(mesh);
   copy->GetCellData()->AddArray(one);
   return ReadLabeledTriangles(copy, tris, pairs);
+}
+
+/**
+ * Outward winding: when every closed label surface of the triangles `tris` (as read by
+ * ReadLabeledTriangles) encloses a negative volume, reverse them all and set `warning`; when
+ * some are inward and others outward, return an error. Open surfaces have no inside and are
+ * left as they are.
+ */
+inline std::string OrientOutward(vtkPolyData* mesh, int64_t bg, std::vector<int64_t>& tris,
+  const std::vector<int64_t>& pairs, std::string& warning)
+{
+  warning.clear();
+  const vtkIdType np = mesh->GetNumberOfPoints();
+  std::vector<double> xyz(3 * np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    mesh->GetPoint(i, xyz.data() + 3 * i);
+  }
+  const int64_t nt = static_cast<int64_t>(pairs.size() / 2);
+  std::ostringstream inward, outward;
+  int numIn = 0, numOut = 0;
+  for (const mm::LabelWinding& w : mm::LabelWindings(xyz.data(), nt, tris.data(), pairs.data(), bg))
+  {
+    if (w.Closed && w.Volume < 0)
+    {
+      inward << (numIn++ ? ", " : "") << w.Label;
+    }
+    else if (w.Closed && w.Volume > 0)
+    {
+      outward << (numOut++ ? ", " : "") << w.Label;
+    }
+  }
+  if (numIn && numOut)
+  {
+    return "The surfaces of labels " + inward.str() + " are wound inward while labels " +
+      outward.str() +
+      " are wound outward: the winding and BoundaryLabels disagree. Each triangle's normal "
+      "must leave the label in component 0; reverse those labels' triangles (or swap their "
+      "label pairs) first.";
+  }
+  if (numIn)
+  {
+    for (int64_t t = 0; t < nt; ++t)
+    {
+      std::swap(tris[3 * t + 1], tris[3 * t + 2]);
+    }
+    warning = "The input is wound inward (negative volume); its triangles were reversed, so "
+              "that the normals point out of the label in BoundaryLabels component 0 (labels " +
+      inward.str() + "). Reverse them in the input (e.g. Reverse Cells) to silence this.";
+  }
+  return std::string();
+}
+
+/// `tris` as the polygons of a new cell array (to replace a mesh's after OrientOutward).
+inline vtkSmartPointer<vtkCellArray> TrianglesAsCells(const std::vector<int64_t>& tris)
+{
+  vtkNew<vtkTypeInt64Array> conn, offsets;
+  conn->SetNumberOfValues(static_cast<vtkIdType>(tris.size()));
+  std::copy(tris.begin(), tris.end(), conn->GetPointer(0));
+  const vtkIdType nt = static_cast<vtkIdType>(tris.size() / 3);
+  offsets->SetNumberOfValues(nt + 1);
+  for (vtkIdType t = 0; t <= nt; ++t)
+  {
+    offsets->SetValue(t, 3 * t);
+  }
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, conn);
+  return cells;
 }
 
 /// Label names from the field arrays "LabelValues" (numeric) and "LabelNames" (strings).

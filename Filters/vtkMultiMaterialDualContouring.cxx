@@ -18,6 +18,7 @@
 #include "Core/mmBoundaryFunction.h"
 #include "Core/mmDualContouring.h"
 #include "Core/mmMemory.h"
+#include "vtkInputChecks.h"
 #include "vtkLabelTableIO.h"
 #include "vtkMaterialMeshInput.h"
 #include "vtkMaterialMeshMPI.h"
@@ -315,11 +316,28 @@ void FillOffsets(I* off, vtkIdType numTris)
     });
 }
 
+// Reverse every triangle (a mirroring index-to-world map turns the core's outward winding in).
+template <typename I>
+void ReverseTriangles(I* conn, vtkIdType numTris)
+{
+  vtkSMPTools::For(0, numTris,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        std::swap(conn[3 * t + 1], conn[3 * t + 2]);
+      }
+    });
+}
+
 // Run the core on a block of type B and write the output polydata.
 template <typename B>
 bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::Placement placement,
   const double world[12], int outLabelType, const mm::GlobalIdSpace& space, vtkPolyData* output)
 {
+  const double det = world[0] * (world[5] * world[10] - world[6] * world[9]) -
+    world[1] * (world[4] * world[10] - world[6] * world[8]) +
+    world[2] * (world[4] * world[9] - world[5] * world[8]);
   mm::DualContouring<B> dc;
   PipelineProgress buildProgress(self, 0.1, 0.9);
   if (!dc.Build(grid, placement, world, &buildProgress))
@@ -397,6 +415,17 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   if (used < 0)
   {
     return false;
+  }
+  if (det < 0)
+  {
+    if (small)
+    {
+      ReverseTriangles(static_cast<int32_t*>(conn->GetVoidPointer(0)), numTris);
+    }
+    else
+    {
+      ReverseTriangles(static_cast<int64_t*>(conn->GetVoidPointer(0)), numTris);
+    }
   }
   coords->SetNumberOfTuples(used);
   nodeTypes->SetNumberOfValues(used);
@@ -691,6 +720,17 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
                      "Resample the data to an image first (e.g. Resample To Image).");
     return 0;
   }
+  mmvtk::PropertyCheck check;
+  check.Choice("ContourMode", this->ContourMode, { "Labels", "Iso-Value" })
+    .Choice("VertexPlacement", this->VertexPlacement, { "Mass Point", "QEF" })
+    .Finite("IsoValue", this->IsoValue)
+    .Labels("Labels", this->Labels.Values)
+    .Label("BackgroundLabel", this->BackgroundLabel);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return 0;
+  }
   std::vector<mm::LabelEntry> labelTable;
   if (!this->LabelNamesFile.empty())
   {
@@ -716,6 +756,12 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
     vtkErrorMacro(<< "The input image has an empty extent (" << ext[0] << " " << ext[1] << " "
                   << ext[2] << " " << ext[3] << " " << ext[4] << " " << ext[5]
                   << "): there are no voxels to contour.");
+    return 0;
+  }
+  const std::string geometryError = mmvtk::CheckImageGeometry(input);
+  if (!geometryError.empty())
+  {
+    vtkErrorMacro(<< geometryError);
     return 0;
   }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
@@ -1009,6 +1055,15 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
     {
       vtkTemplateMacro(ValueRange(
         static_cast<const VTK_TT*>(array->GetVoidPointer(0)), array->GetNumberOfValues(), range));
+    }
+    if (!(range[0] > -mmvtk::LabelLimit && range[1] < mmvtk::LabelLimit))
+    {
+      const std::string labelError = mmvtk::CheckLabelValues(array);
+      if (!labelError.empty())
+      {
+        vtkErrorMacro(<< labelError);
+        return 0;
+      }
     }
     const double bg = this->BackgroundLabel;
     const double lo = std::min(range[0], bg), hi = std::max(range[1], bg);

@@ -96,7 +96,7 @@ public:
   };
   ///@{
   /// LABELS (default): the array holds labels. ISO_VALUE: contour value >= IsoValue.
-  vtkSetClampMacro(ContourMode, int, LABELS, ISO_VALUE);
+  vtkSetMacro(ContourMode, int);
   vtkGetMacro(ContourMode, int);
   vtkSetMacro(IsoValue, double);
   vtkGetMacro(IsoValue, double);
@@ -110,7 +110,7 @@ public:
   ///@{
   /// Where a cube's dual vertex goes: mean of its edge crossings (default) or the QEF
   /// minimiser of the crossing tangent planes, clamped to the cube.
-  vtkSetClampMacro(VertexPlacement, int, MASS_POINT, QEF);
+  vtkSetMacro(VertexPlacement, int);
   vtkGetMacro(VertexPlacement, int);
   ///@}
 

@@ -6,6 +6,7 @@
 
 #include "Core/mmSimplexDeformation.h"
 #include "vtkImageEdgeMap.h"
+#include "vtkInputChecks.h"
 #include "vtkMaterialMeshMPI.h"
 #include "vtkSimplexMeshIO.h"
 
@@ -122,48 +123,39 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
   if (this->Iterations < 1 || this->Iterations > MaximumIterations)
     bad << "Iterations must be at least 1 and at most " << MaximumIterations << " (it is "
         << this->Iterations << "); each is a time step, and the defaults come to rest within 100.";
-  else if (!(this->Alpha >= 0 && this->Alpha <= 1))
-    bad << "Alpha (internal force weight) must be in [0, 1] (it is " << this->Alpha << ").";
-  else if (!(this->Beta >= 0 && this->Beta <= 1))
-    bad << "Beta (external force weight) must be in [0, 1] (it is " << this->Beta << ").";
-  else if (!(this->Gamma >= 0 && this->Gamma <= 1))
-    bad << "Gamma (damping) must be in [0, 1] (it is " << this->Gamma << ").";
-  else if (!(this->SearchDistance >= 0))
-    bad << "SearchDistance must be 0 (automatic) or positive (it is " << this->SearchDistance
-        << ").";
-  else if (this->SearchSamples < 1)
-    bad << "SearchSamples must be at least 1 (it is " << this->SearchSamples << ").";
-  else if (!(this->Tolerance >= 0))
-    bad << "Tolerance must be 0 (off) or positive (it is " << this->Tolerance << ").";
-  else if (this->CheckpointInterval < 1)
-    bad << "CheckpointInterval must be at least 1.";
-  else if (!(this->EdgePrior >= 0 && this->EdgePrior <= 100))
-    bad << "EdgePrior must be in [0, 100] voxels (it is " << this->EdgePrior << ").";
-  else if (!(this->EdgeContrast >= 0 && this->EdgeContrast <= 100))
-    bad << "EdgeContrast must be in [0, 100] (it is " << this->EdgeContrast << ").";
-  else if (this->ImageForce < 0 || this->ImageForce > 1)
-    bad << "ImageForce must be 0 (Edge) or 1 (Region) (it is " << this->ImageForce << ").";
-  else if (!(this->RegionDepth >= 0.5 && this->RegionDepth <= 20))
-    bad << "RegionDepth must be in [0.5, 20] voxels (it is " << this->RegionDepth << ").";
-  else if (!(this->RegionContrast >= 0 && this->RegionContrast <= 100))
-    bad << "RegionContrast must be in [0, 100] (it is " << this->RegionContrast << ").";
-  else if (!(this->ConfirmBand >= 0 && this->ConfirmBand <= 10))
-    bad << "ConfirmBand must be in [0, 10] voxels (it is " << this->ConfirmBand << ").";
-  else if (!(this->DeadBand >= 0 && this->DeadBand <= 10))
-    bad << "DeadBand must be in [0, 10] voxels (it is " << this->DeadBand << ").";
-  else if (this->ForceSmoothing < 0 || this->ForceSmoothing > 100)
-    bad << "ForceSmoothing must be in [0, 100] (it is " << this->ForceSmoothing << ").";
-  else if (!(this->StepLimit > 0 && this->StepLimit <= 1))
-    bad << "StepLimit must be in (0, 1] (it is " << this->StepLimit << ").";
-  else if (this->CoolingStart < 0)
-    bad << "CoolingStart must be 0 (never) or positive (it is " << this->CoolingStart << ").";
-  else if (!(this->MinRadiusRatio >= 0 && this->MinRadiusRatio < 1))
-    bad << "MinRadiusRatio must be in [0, 1) (it is " << this->MinRadiusRatio << ").";
   else if (!image)
     bad << "No Image input: connect an image (raw, or the output of Image Edge Map).";
-  if (!bad.str().empty())
+  mmvtk::PropertyCheck check;
+  check.Require(bad.str().empty(), bad.str())
+    .Range("Alpha", this->Alpha, 0, 1)
+    .Range("Beta", this->Beta, 0, 1)
+    .Range("Gamma", this->Gamma, 0, 1)
+    .Range("Rigidity", this->Rigidity, 1, 100)
+    .AtLeast("SearchDistance", this->SearchDistance, 0)
+    .Range("SearchSamples", this->SearchSamples, 1, 1000)
+    .AtLeast("CaptureRange", this->CaptureRange, 0)
+    .Range("EdgePrior", this->EdgePrior, 0, 100)
+    .Choice("ImageForce", this->ImageForce, { "Edge", "Region" })
+    .Range("RegionDepth", this->RegionDepth, 0.5, 20)
+    .Range("RegionContrast", this->RegionContrast, 0, 100)
+    .Range("ConfirmBand", this->ConfirmBand, 0, 10)
+    .Range("EdgeContrast", this->EdgeContrast, 0, 100)
+    .Range("DeadBand", this->DeadBand, 0, 10)
+    .Range("ForceSmoothing", this->ForceSmoothing, 0, 100)
+    .AtLeast("Tolerance", this->Tolerance, 0)
+    .Range("StepLimit", this->StepLimit, 0.001, 1)
+    .Range("CoolingStart", this->CoolingStart, 0, MaximumIterations)
+    .Range("MinRadiusRatio", this->MinRadiusRatio, 0, 0.99)
+    .Range("CheckpointInterval", this->CheckpointInterval, 1, MaximumIterations)
+    .Label("BackgroundLabel", this->BackgroundLabel);
+  if (image && !check.Failed())
   {
-    vtkErrorMacro(<< bad.str());
+    const std::string geometry = mmvtk::CheckImageGeometry(image);
+    check.Require(geometry.empty(), geometry);
+  }
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
     return 0;
   }
   Cache& c = *this->State;

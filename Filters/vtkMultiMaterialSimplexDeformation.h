@@ -86,7 +86,7 @@ public:
    * Rigidity (default 1, at least 1): the normal internal force continues the mean simplex
    * angle over this many rings of neighbours; larger is stiffer (smoother at a larger scale).
    */
-  vtkSetClampMacro(Rigidity, int, 1, 100);
+  vtkSetMacro(Rigidity, int);
   vtkGetMacro(Rigidity, int);
   ///@}
   ///@{

@@ -5,6 +5,7 @@
 #include "vtkMultiMaterialSurfaceSmoothing.h"
 
 #include "Core/mmSurfaceSmoothing.h"
+#include "vtkInputChecks.h"
 #include "vtkMaterialMeshInput.h"
 #include "vtkMaterialMeshMPI.h"
 #include "vtkSimplexMeshIO.h"
@@ -36,11 +37,24 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
+  check.Range("NumberOfIterations", this->NumberOfIterations, 1, 200)
+    .Range("PassBand", this->PassBand, 0.001, 1)
+    .Choice("VolumeTarget", this->VolumeTarget, { "Input Mesh", "Label Voxels" })
+    .Choice("Constraint", this->Constraint, { "None", "Dual Cell", "Distance" })
+    .AtLeast("MaxDistance", this->MaxDistance, 0)
+    .Range("MinRadiusRatio", this->MinRadiusRatio, 0, 0.5)
+    .Label("BackgroundLabel", this->BackgroundLabel);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return 0;
+  }
   // Distributed: the whole mesh on every rank (collective, so before any early return).
   const mmvtk::DistributedMesh distributed(input);
   input = distributed.Input(input);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->Initialize();
   if (!input || input->GetNumberOfPolys() == 0)
   {
     vtkErrorMacro(<< "The input has no triangles. Give it the output of Multi-Material Dual "
@@ -57,10 +71,19 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   std::vector<int64_t> tris, pairs;
   const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
   std::string error = mmvtk::ReadLabeledTrianglesOrOne(input, bg, tris, pairs);
+  std::string warning;
+  if (error.empty())
+  {
+    error = mmvtk::OrientOutward(input, bg, tris, pairs, warning);
+  }
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
     return 0;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
   }
   // Dense material indices; the background is -1.
   std::vector<int64_t> values(pairs);
@@ -158,6 +181,10 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   }
 
   output->ShallowCopy(input);
+  if (!warning.empty())
+  {
+    output->SetPolys(mmvtk::TrianglesAsCells(tris));
+  }
   vtkNew<vtkPoints> points;
   points->SetDataType(input->GetPoints()->GetDataType());
   points->SetNumberOfPoints(input->GetNumberOfPoints());

@@ -75,12 +75,12 @@ public:
    * DualCellGrid of vtkMultiMaterialDualContouring: corrects the contour's corner cutting, an
    * unbiased estimate for large smooth structures, but grows thin ones).
    */
-  vtkSetClampMacro(VolumeTarget, int, INPUT_MESH, LABEL_VOXELS);
+  vtkSetMacro(VolumeTarget, int);
   vtkGetMacro(VolumeTarget, int);
   ///@}
   ///@{
   /// Where a vertex may go (default DUAL_CELL).
-  vtkSetClampMacro(Constraint, int, NONE, DISTANCE);
+  vtkSetMacro(Constraint, int);
   vtkGetMacro(Constraint, int);
   ///@}
   ///@{

@@ -11,6 +11,8 @@
 
 #include "Core/mmSimplexMesh.h"
 
+#include "vtkInputChecks.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -84,6 +86,11 @@ inline std::string ReadSimplexMesh(vtkPolyData* mesh, int64_t background, mm::Si
   if (!labels && mesh->GetCellData()->GetArray("BoundaryLabels"))
     return "The input carries BoundaryLabels per cell: it is a labelled triangle mesh, not a "
            "simplex mesh. Apply Triangles To Simplex Mesh first.";
+  std::string bad = CheckPointsFinite(mesh->GetPoints());
+  if (bad.empty() && labels)
+    bad = CheckLabelValues(labels);
+  if (!bad.empty())
+    return bad;
   out.Pairs.resize(2 * nv);
   for (vtkIdType v = 0; v < nv; ++v)
   {

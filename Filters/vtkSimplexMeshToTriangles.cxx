@@ -23,11 +23,21 @@ int vtkSimplexMeshToTriangles::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
+  check
+    .Choice(
+      "VertexPlacement", this->VertexPlacement, { "Centroid", "Shape Preserving", "Automatic" })
+    .Label("BackgroundLabel", this->BackgroundLabel);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return 0;
+  }
   // Distributed: the whole mesh on every rank (collective, so before any early return).
   const mmvtk::DistributedMesh distributed(input);
   input = distributed.Input(input);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->Initialize();
   mm::SimplexMesh mesh;
   std::string error =
     mmvtk::ReadSimplexMesh(input, static_cast<int64_t>(this->BackgroundLabel), mesh);

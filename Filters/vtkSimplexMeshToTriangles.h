@@ -36,7 +36,7 @@ public:
 
   ///@{
   /// 0 centroid, 1 shape-preserving, 2 automatic (default).
-  vtkSetClampMacro(VertexPlacement, int, 0, 2);
+  vtkSetMacro(VertexPlacement, int);
   vtkGetMacro(VertexPlacement, int);
   ///@}
 

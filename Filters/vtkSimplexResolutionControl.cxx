@@ -36,13 +36,23 @@ int vtkSimplexResolutionControl::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  // Distributed: the whole mesh on every rank (collective, so before any early return).
-  const mmvtk::DistributedMesh distributed(input);
-  input = distributed.Input(input);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
   output->Initialize();
   table->Initialize();
+  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
+  check.Choice("TargetMode", this->TargetMode, { "Cell Count", "Cell Area" })
+    .AtLeast("TargetCellArea", this->TargetCellArea, 0)
+    .Range("MaximumPasses", this->MaximumPasses, 1, 1000)
+    .Label("BackgroundLabel", this->BackgroundLabel);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return 0;
+  }
+  // Distributed: the whole mesh on every rank (collective, so before any early return).
+  const mmvtk::DistributedMesh distributed(input);
+  input = distributed.Input(input);
   mm::SimplexMesh mesh;
   std::string error =
     mmvtk::ReadSimplexMesh(input, static_cast<int64_t>(this->BackgroundLabel), mesh);
@@ -51,17 +61,36 @@ int vtkSimplexResolutionControl::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  if (this->TargetMode == CELL_COUNT && this->TargetCellCount <= 0)
+  // Bounded work and memory: at most MaximumRefinement times the input's cells.
+  const double limit = MaximumRefinement * static_cast<double>(mesh.NumberOfFaces());
+  if (this->TargetMode == CELL_COUNT)
   {
-    vtkErrorMacro(<< "TargetCellCount must be positive in the cell-count mode (the mesh has "
-                  << mesh.NumberOfFaces() << " cells).");
-    return 0;
+    std::ostringstream os;
+    os << "TargetCellCount is " << this->TargetCellCount << "; it must be in [1, "
+       << mmvtk::Num(limit) << "] (at most " << MaximumRefinement << " times the input's "
+       << mesh.NumberOfFaces() << " cells).";
+    check.Require(this->TargetCellCount >= 1 && this->TargetCellCount <= limit, os.str());
   }
   mm::SimplexEditor editor(mesh);
   mm::ResolutionResult r;
   double area = this->TargetMode == CELL_AREA ? this->TargetCellArea : 0.0;
   if (this->TargetMode == CELL_AREA && area <= 0)
     area = mm::ComputeCellStatistics(editor).MeanArea;
+  if (this->TargetMode == CELL_AREA)
+  {
+    const double total = mm::ComputeCellStatistics(editor).TotalArea;
+    std::ostringstream os;
+    os << "TargetCellArea is " << mmvtk::Num(this->TargetCellArea) << "; it asks for about "
+       << mmvtk::Num(std::round(total / area)) << " cells, more than " << MaximumRefinement
+       << " times the input's " << mesh.NumberOfFaces() << ": give at least "
+       << mmvtk::Num(total / limit) << ".";
+    check.Require(total / area <= limit, os.str());
+  }
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return 0;
+  }
   error = mm::ControlResolution(editor, area,
     this->TargetMode == CELL_COUNT ? static_cast<int64_t>(this->TargetCellCount) : 0,
     this->MaximumPasses, r,

@@ -38,13 +38,17 @@ public:
     CELL_COUNT = 0,
     CELL_AREA = 1
   };
-  vtkSetClampMacro(TargetMode, int, CELL_COUNT, CELL_AREA);
+  /// The most cells a target may ask for, as a multiple of the input's (bounded time and
+  /// memory: TargetCellCount, and the count TargetCellArea implies, must stay within it).
+  static constexpr int MaximumRefinement = 64;
+
+  vtkSetMacro(TargetMode, int);
   vtkGetMacro(TargetMode, int);
-  vtkSetClampMacro(TargetCellCount, vtkIdType, 0, VTK_ID_MAX);
+  vtkSetMacro(TargetCellCount, vtkIdType);
   vtkGetMacro(TargetCellCount, vtkIdType);
-  vtkSetClampMacro(TargetCellArea, double, 0.0, VTK_DOUBLE_MAX);
+  vtkSetMacro(TargetCellArea, double);
   vtkGetMacro(TargetCellArea, double);
-  vtkSetClampMacro(MaximumPasses, int, 1, 1000);
+  vtkSetMacro(MaximumPasses, int);
   vtkGetMacro(MaximumPasses, int);
   vtkSetMacro(BackgroundLabel, double);
   vtkGetMacro(BackgroundLabel, double);

@@ -189,6 +189,16 @@ int vtkSimplexTopologyOperator::Operate(vtkPolyData* input, vtkSelection* select
   vtkPolyData* output, const std::vector<vtkIdType>* picked)
 {
   output->ShallowCopy(input); // replaced on success; kept on any error
+  mmvtk::PropertyCheck check;
+  check.Choice("Operator", this->Operator, { "TO1", "TO2", "TO3", "TO4" })
+    .AtLeast("EdgeIndices[0]", this->EdgeIndices[0], -1)
+    .AtLeast("EdgeIndices[1]", this->EdgeIndices[1], -1)
+    .Label("BackgroundLabel", this->BackgroundLabel);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage() << " The output is the input unchanged.");
+    return 1;
+  }
   const char* names[] = { "TO1 (merge two cells)", "TO2 (split a cell)", "TO3 (handle or bridge)",
     "TO4 (cut a tube)" };
   mm::SimplexMesh mesh;

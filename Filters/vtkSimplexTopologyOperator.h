@@ -54,7 +54,7 @@ public:
   };
   ///@{
   /// The operator (default TO1).
-  vtkSetClampMacro(Operator, int, TO1, TO4);
+  vtkSetMacro(Operator, int);
   vtkGetMacro(Operator, int);
   ///@}
 

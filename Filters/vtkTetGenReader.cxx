@@ -79,6 +79,7 @@ bool NextLine(std::ifstream& in, std::istringstream& line)
 int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out)
 {
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(out, 0);
+  output->Initialize();
   const std::string stem = this->Stem();
   std::ifstream nodes(stem + ".node"), eles(stem + ".ele");
   if (!nodes || !eles)
@@ -96,6 +97,16 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
     return 0;
   }
   line >> nodeAttrs >> nodeMarkers;
+  // Each point line holds at least 4 numbers ("1 0 0 0\n", 8 bytes): a count the file cannot
+  // hold is refused before anything is allocated.
+  const unsigned long long nodeBytes = vtksys::SystemTools::FileLength(stem + ".node");
+  if (static_cast<unsigned long long>(numNodes) > nodeBytes / 8 + 1)
+  {
+    vtkErrorMacro(<< stem << ".node: the header announces " << numNodes
+                  << " points, but the file has " << nodeBytes
+                  << " bytes (at least 8 per point): it is truncated or corrupt.");
+    return 0;
+  }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(numNodes);
@@ -107,6 +118,11 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
     if (!NextLine(nodes, line) || !(line >> id >> x[0] >> x[1] >> x[2]))
     {
       vtkErrorMacro(<< stem << ".node ends early or is malformed at point " << i << ".");
+      return 0;
+    }
+    if (!(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2])))
+    {
+      vtkErrorMacro(<< stem << ".node: point " << id << " is not finite.");
       return 0;
     }
     if (i == 0)
@@ -126,6 +142,14 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
     return 0;
   }
   line >> tetAttrs;
+  const unsigned long long eleBytes = vtksys::SystemTools::FileLength(stem + ".ele");
+  if (static_cast<unsigned long long>(numTets) > eleBytes / (2 * (perTet + 1)) + 1)
+  {
+    vtkErrorMacro(<< stem << ".ele: the header announces " << numTets
+                  << " tetrahedra, but the file has " << eleBytes << " bytes (at least "
+                  << 2 * (perTet + 1) << " per tetrahedron): it is truncated or corrupt.");
+    return 0;
+  }
   if (tetAttrs < 1)
   {
     vtkWarningMacro(<< stem << ".ele has no region attribute: run tetgen with -A to get each "
@@ -138,6 +162,15 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
   labels->SetNumberOfValues(tetAttrs >= 1 ? numTets : 0);
   for (long long t = 0; t < numTets; ++t)
   {
+    if (t % 65536 == 0)
+    {
+      this->UpdateProgress(static_cast<double>(t) / static_cast<double>(numTets));
+      if (this->CheckAbort())
+      {
+        output->Initialize();
+        return 1;
+      }
+    }
     long long id, n[10];
     if (!NextLine(eles, line) || !(line >> id))
     {
@@ -173,8 +206,6 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
       line >> a;
       labels->SetValue(t, static_cast<int>(std::lround(a)));
     }
-    if (t % 65536 == 0)
-      this->UpdateProgress(double(t) / double(numTets));
   }
   output->SetPoints(points);
   output->SetCells(VTK_TETRA, cells);

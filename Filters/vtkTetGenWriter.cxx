@@ -59,12 +59,29 @@ void vtkTetGenWriter::WriteData()
                   << "' must end in .smesh or .poly (TetGen's piecewise linear complex).");
     return;
   }
+  mmvtk::PropertyCheck check;
+  check.Label("BackgroundLabel", this->BackgroundLabel);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return;
+  }
   std::vector<int64_t> tris, pairs;
-  const std::string error = mmvtk::ReadLabeledTriangles(input, tris, pairs);
+  std::string warning;
+  std::string error = mmvtk::ReadLabeledTriangles(input, tris, pairs);
+  if (error.empty())
+  {
+    error = mmvtk::OrientOutward(
+      input, static_cast<int64_t>(this->BackgroundLabel), tris, pairs, warning);
+  }
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
     return;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
   }
   std::vector<double> P;
   mmvtk::ReadPoints(input, P);
@@ -74,7 +91,16 @@ void vtkTetGenWriter::WriteData()
   this->UpdateProgress(0.05);
   if (this->CheckIntersections)
   {
-    const mm::IntersectionReport r = mm::FindIntersections(P.data(), np, tris.data(), nt);
+    const mm::IntersectionReport r = mm::FindIntersections(P.data(), np, tris.data(), nt,
+      [this](double f)
+      {
+        this->UpdateProgress(0.05 + 0.45 * f);
+        return !this->CheckAbort();
+      });
+    if (this->CheckAbort())
+    {
+      return; // aborted: nothing written
+    }
     if (!r.Crossings.empty() || !r.ZeroArea.empty() || !r.Coincident.empty())
     {
       vtkWarningMacro(<< "The mesh has " << r.Crossings.size() << " crossing triangle pairs, "

@@ -23,11 +23,19 @@ int vtkTrianglesToSimplexMesh::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
+  check.Choice("VertexPlacement", this->VertexPlacement, { "Centroid", "Shape Preserving" })
+    .Label("BackgroundLabel", this->BackgroundLabel);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return 0;
+  }
   // Distributed: the whole mesh on every rank (collective, so before any early return).
   const mmvtk::DistributedMesh distributed(input);
   input = distributed.Input(input);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->Initialize();
   if (!input || input->GetNumberOfPolys() == 0)
   {
     vtkErrorMacro(<< "The input has no triangles. Give it a closed triangle mesh, e.g. the "
@@ -38,10 +46,19 @@ int vtkTrianglesToSimplexMesh::RequestData(
   vtkDataArray* labelArray = input->GetCellData()->GetArray("BoundaryLabels");
   std::vector<int64_t> tris, pairs;
   std::string error = mmvtk::ReadLabeledTrianglesOrOne(input, bg, tris, pairs);
+  std::string warning;
+  if (error.empty())
+  {
+    error = mmvtk::OrientOutward(input, bg, tris, pairs, warning);
+  }
   if (!error.empty())
   {
     vtkErrorMacro(<< error);
     return 0;
+  }
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
   }
   this->UpdateProgress(0.1);
   std::vector<double> coords;

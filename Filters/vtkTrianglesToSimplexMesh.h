@@ -43,7 +43,7 @@ public:
   };
   ///@{
   /// Where the simplex vertices go (default SHAPE_PRESERVING).
-  vtkSetClampMacro(VertexPlacement, int, CENTROID, SHAPE_PRESERVING);
+  vtkSetMacro(VertexPlacement, int);
   vtkGetMacro(VertexPlacement, int);
   ///@}
 

@@ -13,7 +13,8 @@
         Label; Name (when the input carries label names); Triangles; Points; BoundaryEdges
         (edges used once: holes); NonManifoldEdges (edges used 3 or more times);
         NonManifoldVertices (vertices whose surrounding triangles do not form one fan);
-        Oriented (1 when every edge is traversed once in each direction); Components;
+        Oriented (1 when every edge is traversed once in each direction and, for a closed
+        surface, the normals point outward: a positive Volume); Components;
         EulerCharacteristic (V - E + F); Genus ((2 Components - EulerCharacteristic) / 2);
         Volume (enclosed, positive for an outward surface, in world units cubed); Area;
         MinRadiusRatio and PoorTriangles (radius ratio 2 r_in / r_circ, 1 for an equilateral

@@ -40,7 +40,9 @@
       </IntVectorProperty>
       <IdTypeVectorProperty name="TargetCellCount" command="SetTargetCellCount"
                             number_of_elements="1" default_values="1000">
-        <Documentation>The number of cells to aim at (Cell Count mode).</Documentation>
+        <Documentation>The number of cells to aim at (Cell Count mode): 1 to 64 times the
+        input's cells (a larger target is refused, so that the work and memory stay
+        bounded).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="TargetMode" value="0"/>
@@ -49,7 +51,8 @@
       <DoubleVectorProperty name="TargetCellArea" command="SetTargetCellArea"
                             number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>The cell area to aim at, in world units squared (Cell Area mode); 0
+        <Documentation>The cell area to aim at, in world units squared (Cell Area mode; an area
+        that asks for more than 64 times the input's cells is refused); 0
         (default) means the input's mean cell area: the cells become uniform at the current
         resolution.</Documentation>
         <Hints>

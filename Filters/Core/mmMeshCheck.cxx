@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numeric>
 
 namespace mm
@@ -294,6 +295,9 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const std::vector<int
   }
   s.Volume = volume;
   s.Area = area;
+  // Oriented means outward: a closed surface wound consistently but inward encloses a
+  // negative volume.
+  s.Oriented = s.Oriented && (s.BoundaryEdges > 0 || volume > 0);
   s.RadiusRatioP05 = Quantile(ratios, 0.05, 1.0);
   s.MedianRadiusRatio = Quantile(ratios, 0.5, 1.0);
   s.DihedralAngleP05 = Quantile(dihedral, 0.05, 180.0);
@@ -388,4 +392,63 @@ template std::vector<LabelSurfaceStats> AnalyzeLabelSurfaces<float>(
   const float*, int64_t, const int64_t*, int64_t, const int64_t*, int64_t);
 template std::vector<LabelSurfaceStats> AnalyzeLabelSurfaces<double>(
   const double*, int64_t, const int64_t*, int64_t, const int64_t*, int64_t);
+
+std::vector<LabelWinding> LabelWindings(const double* points, int64_t numTris, const int64_t* tris,
+  const int64_t* pairs, int64_t background)
+{
+  // (label, edge a, edge b) for every side of every triangle, and the signed volumes.
+  std::vector<std::array<int64_t, 3>> uses;
+  uses.reserve(6 * numTris);
+  std::map<int64_t, double> volume;
+  for (int64_t t = 0; t < numTris; ++t)
+  {
+    const int64_t* c = tris + 3 * t;
+    const double* p0 = points + 3 * c[0];
+    const double* p1 = points + 3 * c[1];
+    const double* p2 = points + 3 * c[2];
+    const double v =
+      (p0[0] * (p1[1] * p2[2] - p1[2] * p2[1]) - p0[1] * (p1[0] * p2[2] - p1[2] * p2[0]) +
+        p0[2] * (p1[0] * p2[1] - p1[1] * p2[0])) /
+      6.0;
+    for (int side = 0; side < 2; ++side)
+    {
+      const int64_t label = pairs[2 * t + side];
+      if (label == background || (side == 1 && label == pairs[2 * t]))
+      {
+        continue;
+      }
+      volume[label] += side == 0 ? v : -v;
+      for (int e = 0; e < 3; ++e)
+      {
+        const int64_t a = c[e], b = c[(e + 1) % 3];
+        uses.push_back({ label, std::min(a, b), std::max(a, b) });
+      }
+    }
+  }
+  std::sort(uses.begin(), uses.end());
+  std::map<int64_t, bool> closed;
+  for (const auto& kv : volume)
+  {
+    closed[kv.first] = true;
+  }
+  for (size_t i = 0; i < uses.size();)
+  {
+    size_t j = i;
+    while (j < uses.size() && uses[j] == uses[i])
+    {
+      ++j;
+    }
+    if ((j - i) % 2)
+    {
+      closed[uses[i][0]] = false;
+    }
+    i = j;
+  }
+  std::vector<LabelWinding> out;
+  for (const auto& kv : volume)
+  {
+    out.push_back({ kv.first, kv.second, closed[kv.first] });
+  }
+  return out;
+}
 }

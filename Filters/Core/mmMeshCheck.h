@@ -67,6 +67,22 @@ std::vector<LabelSurfaceStats> AnalyzeLabelSurfaces(const PointT* points, int64_
 /// Radius ratio 2 r_in / r_circ of a triangle; 0 for a degenerate one.
 double RadiusRatio(const double a[3], const double b[3], const double c[3]);
 
+/// The enclosed volume of one label's surface (positive when outward) and whether it is closed
+/// (every edge used an even number of times by the label's triangles).
+struct LabelWinding
+{
+  int64_t Label;
+  double Volume;
+  bool Closed;
+};
+
+/**
+ * The winding of every label but `background`: triangle t (corners tris[3t..3t+2], points
+ * x,y,z) separates pairs[2t] (the side its normal leaves) from pairs[2t+1]. Sorted by label.
+ */
+std::vector<LabelWinding> LabelWindings(const double* points, int64_t numTris, const int64_t* tris,
+  const int64_t* pairs, int64_t background);
+
 /// Number of triangles that appear more than once (same vertex set, any order).
 int64_t CountDuplicateTriangles(const int64_t* tris, int64_t numTris);
 }

@@ -369,15 +369,17 @@ void BadInput()
   smooth->SetInputData(sphere);
   smooth->SetPassBand(3);
   smooth->Update();
-  EXPECT(errors.GetPointer()->Text.find("pass band") != std::string::npos &&
+  EXPECT(errors.GetPointer()->Text.find("PassBand is 3; it must be in [0.001, 1].") !=
+        std::string::npos &&
       smooth->GetOutput()->GetNumberOfPoints() == 0,
     "pass band: %s", errors.GetPointer()->Text.c_str());
   errors.GetPointer()->Text.clear();
   smooth->SetPassBand(0.01);
   smooth->SetNumberOfIterations(0);
   smooth->Update();
-  EXPECT(errors.GetPointer()->Text.find("iterations") != std::string::npos, "iterations: %s",
-    errors.GetPointer()->Text.c_str());
+  EXPECT(errors.GetPointer()->Text.find("NumberOfIterations is 0; it must be in [1, 200].") !=
+      std::string::npos,
+    "iterations: %s", errors.GetPointer()->Text.c_str());
   errors.GetPointer()->Text.clear();
   // No triangles.
   vtkNew<vtkPolyData> empty;

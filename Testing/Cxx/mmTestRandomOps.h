@@ -64,13 +64,15 @@ inline bool InverseValid(const mm::SimplexMesh& m, std::string& why)
   for (size_t i = 0; i < stats.size(); ++i)
   {
     const auto& s = stats[i];
-    if (s.BoundaryEdges || s.NonManifoldEdges || s.NonManifoldVertices || !s.Oriented ||
+    // Random operators tangle the geometry: the winding must be consistent (the volume's sign
+    // says nothing here).
+    if (s.BoundaryEdges || s.NonManifoldEdges || s.NonManifoldVertices || s.MisorientedEdges ||
       s.EulerCharacteristic != subs[i].Euler())
     {
       why = "label " + std::to_string(s.Label) + " of the inverse: boundary edges " +
         std::to_string(s.BoundaryEdges) + ", non-manifold edges " +
         std::to_string(s.NonManifoldEdges) + ", vertices " + std::to_string(s.NonManifoldVertices) +
-        ", oriented " + std::to_string(s.Oriented) + ", chi " +
+        ", misoriented edges " + std::to_string(s.MisorientedEdges) + ", chi " +
         std::to_string(s.EulerCharacteristic) + " vs " + std::to_string(subs[i].Euler());
       return false;
     }
