@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -1280,6 +1281,77 @@ CellStatistics ComputeCellStatistics(const SimplexEditor& e)
   return st;
 }
 
+namespace
+{
+/**
+ * The area band of ControlResolution leaves the count a few percent off its target: merge the
+ * pairs with the smallest merged area (too many cells) or split the largest cells (too few),
+ * as many as the difference, until the count is within 1 % (or no operator is accepted).
+ */
+template <typename Unique>
+void TrimToCount(SimplexEditor& e, int64_t target, const Unique& unique, ResolutionResult& r)
+{
+  for (int round = 0; round < 32; ++round)
+  {
+    const int64_t diff = ComputeCellStatistics(e).Faces - target;
+    if (std::llabs(diff) * 100 <= target)
+      break;
+    int64_t done = 0;
+    if (diff < 0)
+    {
+      std::vector<std::pair<double, int64_t>> large;
+      for (int64_t f = 0; f < e.NumberOfEditorFaces(); ++f)
+        if (unique(f))
+          large.emplace_back(-e.FaceArea(f), f);
+      std::sort(large.begin(), large.end());
+      for (size_t i = 0; i < large.size() && done < -diff; ++i)
+      {
+        if (!e.FaceAlive(large[i].second))
+          continue;
+        const bool ok = e.TO2(large[i].second).empty();
+        (ok ? r.Splits : r.Refused) += 1;
+        done += ok ? 1 : 0;
+      }
+    }
+    else
+    {
+      struct Pair
+      {
+        double Area;
+        int64_t U, W, F, G;
+      };
+      std::vector<Pair> pairs;
+      for (int64_t f = 0; f < e.NumberOfEditorFaces(); ++f)
+      {
+        if (!unique(f))
+          continue;
+        const auto& c = e.FaceVertices(f);
+        for (size_t i = 0; i < c.size(); ++i)
+        {
+          const int64_t u = c[i], w = c[(i + 1) % c.size()];
+          const int64_t g = e.FaceAcross(f, u, w);
+          if (g > f && e.FaceAlive(g))
+            pairs.push_back({ e.FaceArea(f) + e.FaceArea(g), u, w, f, g });
+        }
+      }
+      std::sort(
+        pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.Area < b.Area; });
+      for (size_t i = 0; i < pairs.size() && done < diff; ++i)
+      {
+        const Pair& c = pairs[i];
+        if (!e.FaceAlive(c.F) || !e.FaceAlive(c.G) || !e.VertexAlive(c.U) || !e.VertexAlive(c.W))
+          continue;
+        const bool ok = e.TO1Edge(c.U, c.W).empty();
+        (ok ? r.Merges : r.Refused) += 1;
+        done += ok ? 1 : 0;
+      }
+    }
+    if (!done)
+      break;
+  }
+}
+}
+
 std::string ControlResolution(SimplexEditor& e, double targetArea, int64_t targetCount,
   int maxPasses, ResolutionResult& r, const std::function<bool(double)>& progress)
 {
@@ -1430,6 +1502,8 @@ std::string ControlResolution(SimplexEditor& e, double targetArea, int64_t targe
     if (!changed)
       break;
   }
+  if (targetCount > 0)
+    TrimToCount(e, targetCount, unique, r);
   r.After = ComputeCellStatistics(e);
   return std::string();
 }

@@ -157,7 +157,9 @@ struct ResolutionResult
  * split (TO2, the most even cut), pairs of adjacent faces whose areas sum to less than 1.2x the
  * target merged (TO1, smallest first, preferring merged faces near 6 sides), then exchanges
  * that bring the four faces around an edge closer to 6 sides; until a pass changes nothing or
- * maxPasses. Topology and every sub-mesh stay valid (the operators refuse
+ * maxPasses. With a target count, the count is then trimmed to within 1 % of it (merging the
+ * smallest pairs or splitting the largest cells; ResolutionResult::After says how close it
+ * came when the operators refuse). Topology and every sub-mesh stay valid (the operators refuse
  * anything else). progress(fraction) returning false aborts between operations.
  */
 std::string ControlResolution(SimplexEditor& editor, double targetArea, int64_t targetCount,

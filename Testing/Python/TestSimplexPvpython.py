@@ -16,7 +16,7 @@ from vtkmodules.vtkCommonCore import vtkIntArray
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mmtesting import table_rows
+from mmtesting import table_rows, bad_labels
 
 plugin, data = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
@@ -167,6 +167,14 @@ check(len(stats) == 2 and stats[0]["Stage"] == "Before" and stats[1]["Cells"] < 
       "resolution control statistics %s" % stats)
 for L in c0:
     check(rcrows[L][0] - rcrows[L][1] + rcrows[L][2] == c0[L][0] - c0[L][1] + c0[L][2], "resolution control keeps chi of %d" % L)
+# The count reaches its target within 1 %, coarser and finer, and the triangle inverse is valid.
+for target in (sx.GetNumberOfCells() // 4, sx.GetNumberOfCells() - 14, 2 * sx.GetNumberOfCells()):
+    rc2 = SimplexResolutionControl(Input=simplex, TargetMode="Cell Count", TargetCellCount=target)
+    got = sm.Fetch(rc2).GetNumberOfCells()
+    back = table_rows(sm.Fetch(MaterialMeshCheck(Input=SimplexMeshToTriangles(Input=rc2))))
+    check(abs(got - target) <= 0.01 * target and not bad_labels(back),
+          "resolution control to %d cells gave %d (or an invalid inverse)" % (target, got))
+    print("resolution control: target %d cells, got %d (%+.2f %%)" % (target, got, 100.0 * (got - target) / target))
 print("resolution control: cells %d -> %d, hexagons %.2f -> %.2f" %
       (stats[0]["Cells"], stats[1]["Cells"], stats[0]["HexagonFraction"], stats[1]["HexagonFraction"]))
 
