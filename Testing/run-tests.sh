@@ -8,6 +8,6 @@ ASAN_DIR="${BUILD_DIR}-asan"
 cmake -S "$SRC_DIR" -B "$ASAN_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMM_ENABLE_SANITIZERS=ON
 cmake --build "$ASAN_DIR" -j"$(nproc)" --target TestDualContouringExhaustive TestDualContouringCases TestSimplexMesh \
   TestSimplexTopology TestSimplexDeformation TestDualGuard TestSurfaceSmoothing TestIntersections \
-  TestLabelTable
+  TestInputChecks TestLabelTable
 ctest --test-dir "$ASAN_DIR" --output-on-failure -j2 -R '^Core\.'
 ctest --test-dir "$BUILD_DIR" --output-on-failure -j2

@@ -7,7 +7,7 @@ set(core_sources "${core_dir}/mmCubeTables.cxx" "${core_dir}/mmMeshCheck.cxx"
   "${core_dir}/mmSimplexDeformation.cxx" "${core_dir}/mmDualGuard.cxx"
   "${core_dir}/mmSurfaceSmoothing.cxx" "${core_dir}/mmTriangleGuard.cxx"
   "${core_dir}/mmIntersections.cxx" "${core_dir}/mmRegionPoints.cxx"
-  "${core_dir}/mmLabelTable.cxx")
+  "${core_dir}/mmLabelTable.cxx" "${core_dir}/mmNiftiHeader.cxx")
 add_library(mm_core_objects OBJECT ${core_sources})
 target_include_directories(mm_core_objects PRIVATE "${core_dir}")
 target_link_libraries(mm_core_objects PRIVATE VTK::CommonCore)
@@ -32,6 +32,7 @@ mm_add_core_test(TestSimplexDeformation)
 mm_add_core_test(TestDualGuard)
 mm_add_core_test(TestSurfaceSmoothing)
 mm_add_core_test(TestIntersections)
+mm_add_core_test(TestInputChecks)
 mm_add_core_test(TestLabelTable "${PROJECT_SOURCE_DIR}/Testing/Data")
 
 # Tests of the VTK filters (link the plugin's module).

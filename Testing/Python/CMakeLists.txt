@@ -16,6 +16,17 @@ add_test(NAME Python.TestSimplexPvpython
   COMMAND ParaView::pvpython --force-offscreen-rendering "${here}/TestSimplexPvpython.py" "${plugin_file}" "${data_dir}")
 set_tests_properties(Python.TestSimplexPvpython PROPERTIES TIMEOUT 300)
 
+# Bad and edge-case input through every proxy, each case in its own process (a crash or hang
+# fails that case only); 3 cases under mpirun -np 2 pvbatch.
+set(bad_input_mpi)
+if (MM_MPIEXEC)
+  set(bad_input_mpi --mpiexec "${MM_MPIEXEC}" --pvbatch "$<TARGET_FILE:ParaView::pvbatch>")
+endif ()
+add_test(NAME Filters.TestBadInput
+  COMMAND ParaView::pvpython "${here}/TestBadInput.py" "${plugin_file}" "${data_dir}" --jobs 2
+          --pvpython "$<TARGET_FILE:ParaView::pvpython>" ${bad_input_mpi})
+set_tests_properties(Filters.TestBadInput PROPERTIES TIMEOUT 900 RESOURCE_LOCK mpi)
+
 # Every proxy and property documented (and, with the Qt parts, present in the built Help).
 set(help_dir)
 if (TARGET ParaView::pqComponents)
