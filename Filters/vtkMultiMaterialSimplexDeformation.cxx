@@ -7,6 +7,7 @@
 #include "Core/mmSimplexDeformation.h"
 #include "vtkImageEdgeMap.h"
 #include "vtkInputChecks.h"
+#include "vtkMaterialMeshInput.h"
 #include "vtkMaterialMeshMPI.h"
 #include "vtkSimplexMeshIO.h"
 
@@ -23,7 +24,9 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
+#include <string>
 
 vtkStandardNewMacro(vtkMultiMaterialSimplexDeformation);
 
@@ -49,7 +52,7 @@ vtkMultiMaterialSimplexDeformation::vtkMultiMaterialSimplexDeformation()
   : State(new Cache)
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
 }
 
 vtkMultiMaterialSimplexDeformation::~vtkMultiMaterialSimplexDeformation() = default;
@@ -76,7 +79,7 @@ int vtkMultiMaterialSimplexDeformation::RequestInformation(
   for (int k = 0; k <= n; ++k)
     steps[k] = k;
   const double range[2] = { 0.0, double(n) };
-  for (int port = 0; port < 2; ++port)
+  for (int port = 0; port < 3; ++port)
   {
     vtkInformation* outInfo = outputVector->GetInformationObject(port);
     outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(), n + 1);
@@ -116,8 +119,10 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
   vtkImageData* image = vtkImageData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
+  vtkTable* meshTable = vtkTable::GetData(outputVector, 2);
   output->Initialize();
   table->Initialize();
+  meshTable->Initialize();
   // Parameters.
   std::ostringstream bad;
   if (this->Iterations < 1 || this->Iterations > MaximumIterations)
@@ -447,34 +452,7 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     output->SetFieldData(fd);
   }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
-  // Output 1: one row per iteration up to the shown step.
-  auto column = [&](const char* name)
-  {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfValues(c.Current);
-    table->AddColumn(a);
-    return a.GetPointer();
-  };
-  auto* it = column("Iteration");
-  auto* mean = column("MeanDisplacement");
-  auto* max = column("MaxDisplacement");
-  auto* fi = column("MeanInternalForce");
-  auto* fe = column("MeanExternalForce");
-  std::vector<vtkDoubleArray*> perLabel;
-  for (int64_t l : c.Labels)
-    perLabel.push_back(column(("MeanDisplacement_" + std::to_string(l)).c_str()));
-  for (int r = 0; r < c.Current; ++r)
-  {
-    it->SetValue(r, r + 1);
-    mean->SetValue(r, c.Stats[r].MeanDisplacement);
-    max->SetValue(r, c.Stats[r].MaxDisplacement);
-    fi->SetValue(r, c.Stats[r].MeanInternal);
-    fe->SetValue(r, c.Stats[r].MeanExternal);
-    for (size_t i = 0; i < perLabel.size(); ++i)
-      perLabel[i]->SetValue(r, c.LabelMeans[r][i]);
-  }
-  table->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
+  this->WriteTables(input, table, meshTable);
   if (controller)
   {
     // This rank's share of the mesh; the table (of the whole mesh) once, on rank 0.
@@ -485,12 +463,66 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
     if (controller->GetLocalProcessId() != 0)
     {
-      table->Initialize();
-      table->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
+      for (vtkTable* t : { table, meshTable })
+      {
+        t->Initialize();
+        t->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
+      }
     }
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+
+void vtkMultiMaterialSimplexDeformation::WriteTables(
+  vtkPolyData* input, vtkTable* table, vtkTable* meshTable)
+{
+  // One row per iteration up to the shown step. The column "Time" (the iteration, which is the
+  // time step) is what ParaView's line chart takes as x and does not plot; Convergence has one
+  // series per structure, named by it, and Mesh Statistics the whole mesh's.
+  const Cache& c = *this->State;
+  auto column = [&](vtkTable* t, const std::string& name)
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name.c_str());
+    a->SetNumberOfValues(c.Current);
+    t->AddColumn(a);
+    return a.GetPointer();
+  };
+  vtkDoubleArray* time[2] = { column(table, "Time"), column(meshTable, "Time") };
+  const std::map<int64_t, std::string> names = mmvtk::LabelNames(input);
+  std::vector<vtkDoubleArray*> perLabel;
+  std::set<std::string> used;
+  for (int64_t l : c.Labels)
+  {
+    auto it = names.find(l);
+    std::string name =
+      it != names.end() && !it->second.empty() ? it->second : "Label " + std::to_string(l);
+    if (!used.insert(name).second)
+    {
+      name += " (" + std::to_string(l) + ")";
+    }
+    perLabel.push_back(column(table, name));
+  }
+  auto* mean = column(meshTable, "MeanDisplacement");
+  auto* max = column(meshTable, "MaxDisplacement");
+  auto* fi = column(meshTable, "MeanInternalForce");
+  auto* fe = column(meshTable, "MeanExternalForce");
+  for (int r = 0; r < c.Current; ++r)
+  {
+    time[0]->SetValue(r, r + 1);
+    time[1]->SetValue(r, r + 1);
+    mean->SetValue(r, c.Stats[r].MeanDisplacement);
+    max->SetValue(r, c.Stats[r].MaxDisplacement);
+    fi->SetValue(r, c.Stats[r].MeanInternal);
+    fe->SetValue(r, c.Stats[r].MeanExternal);
+    for (size_t i = 0; i < perLabel.size(); ++i)
+      perLabel[i]->SetValue(r, c.LabelMeans[r][i]);
+  }
+  for (vtkTable* t : { table, meshTable })
+  {
+    t->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
+  }
 }
 
 int vtkMultiMaterialSimplexDeformation::GetConvergedIteration()

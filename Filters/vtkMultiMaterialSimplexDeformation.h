@@ -22,9 +22,11 @@
  * (Iterations / CheckpointInterval + 2) x 2 x 24 bytes per vertex.
  *
  * Output 0: the mesh at the requested step (topology and arrays of the input; point array
- * "Displacement" from the start). Output 1: a table with one row per iteration up to the
- * requested step: Iteration, MeanDisplacement, MaxDisplacement, MeanInternalForce,
- * MeanExternalForce, and MeanDisplacement_<label> per material.
+ * "Displacement" from the start). Outputs 1 and 2: tables with one row per iteration up to
+ * the requested step. 1 (Convergence): "Time" (the iteration) and the mean displacement of each
+ * structure, in a column named by its label name ("Label <value>" without names). 2 (Mesh
+ * Statistics): "Time", MeanDisplacement, MaxDisplacement, MeanInternalForce, MeanExternalForce.
+ * ParaView's line chart takes a column "Time" as x and does not plot it.
  */
 #ifndef vtkMultiMaterialSimplexDeformation_h
 #define vtkMultiMaterialSimplexDeformation_h
@@ -33,6 +35,8 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory>
+
+class vtkTable;
 
 class MULTIMATERIALMESHINGFILTERS_EXPORT vtkMultiMaterialSimplexDeformation
   : public vtkPolyDataAlgorithm
@@ -244,6 +248,8 @@ private:
   void operator=(const vtkMultiMaterialSimplexDeformation&) = delete;
   struct Cache;
   std::unique_ptr<Cache> State;
+  /// Output 1 (Convergence: per structure) and 2 (Mesh Statistics) up to the current step.
+  void WriteTables(vtkPolyData* input, vtkTable* table, vtkTable* meshTable);
 };
 
 #endif

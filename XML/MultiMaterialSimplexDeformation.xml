@@ -25,10 +25,12 @@
         displacement falls below Tolerance voxels. Every iteration is a time step:
         scrub or play the time toolbar to watch the evolution (step 0 is the input). Step k
         is computed from the nearest cached step at or below k (checkpoints every Checkpoint
-        Interval iterations), never from scratch per frame. The second output is a table, one
-        row per iteration up to the shown step (Iteration, MeanDisplacement, MaxDisplacement,
-        MeanInternalForce, MeanExternalForce, MeanDisplacement per material) to show in a
-        Line Chart view. The output mesh keeps the input's topology and arrays and adds the
+        Interval iterations), never from scratch per frame. Two tables have one row per
+        iteration up to the shown step: Convergence (Time, the iteration, then one column per
+        structure, named by its label name, holding the mean displacement of its vertices) and
+        Mesh Statistics (Time, MeanDisplacement, MaxDisplacement, MeanInternalForce,
+        MeanExternalForce of the whole mesh). Shown in a Line Chart view, each draws with
+        Time as x and one series per column. The output mesh keeps the input's topology and arrays and adds the
         point array Displacement (from step 0).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
@@ -253,6 +255,7 @@
       </DoubleVectorProperty>
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Convergence" index="1"/>
+      <OutputPort name="Mesh Statistics" index="2"/>
       <PropertyGroup label="Iterations">
         <Property name="Iterations"/>
         <Property name="Tolerance"/>

@@ -173,10 +173,12 @@ int main(int argc, char* argv[])
     const int conv = def->GetConvergedIteration();
     std::printf("filter: converged at iteration %d\n", conv);
     EXPECT(conv > 0 && conv < 60, "no convergence within 60 iterations (%d)", conv);
-    vtkTable* t = vtkTable::SafeDownCast(def->GetOutputDataObject(1));
-    EXPECT(t && t->GetNumberOfRows() == conv && t->GetColumnByName("MeanDisplacement") &&
-        t->GetColumnByName("MeanDisplacement_1"),
-      "convergence table");
+    vtkTable* perLabel = vtkTable::SafeDownCast(def->GetOutputDataObject(1));
+    vtkTable* t = vtkTable::SafeDownCast(def->GetOutputDataObject(2));
+    EXPECT(perLabel && perLabel->GetNumberOfRows() == conv && perLabel->GetColumnByName("Time") &&
+        perLabel->GetColumnByName("Label 1") && t && t->GetNumberOfRows() == conv &&
+        t->GetColumnByName("Time") && t->GetColumnByName("MeanDisplacement"),
+      "convergence tables");
     auto* maxd = t ? vtkDoubleArray::SafeDownCast(t->GetColumnByName("MaxDisplacement")) : nullptr;
     const double voxel =
       std::min(image->GetSpacing()[0], std::min(image->GetSpacing()[1], image->GetSpacing()[2]));

@@ -46,7 +46,7 @@ moved = [float(abs(vtk_to_numpy(meshes[k].GetPoints().GetData()) - vtk_to_numpy(
 check(min(moved) > 0, "a step did not move the mesh: %s" % moved)
 check(len(glob.glob(os.path.join(out, "deform_*.vtp"))) == n + 1, "not %d mesh files" % (n + 1))
 
-with open(os.path.join(out, "convergence.csv")) as f:
+with open(os.path.join(out, "mesh_statistics.csv")) as f:
     rows = list(csv.DictReader(f))
 check(len(rows) == n, "%d convergence rows" % len(rows))
 mean = [float(r["MeanDisplacement"]) for r in rows]

@@ -181,10 +181,7 @@ try:
     scene.UpdateAnimationUsingDataTimeSteps()
     scene.AnimationTime = 6
     chart = CreateView("XYChartView")
-    c = Show(OutputPort(deform, 1), chart)
-    c.UseIndexForXAxis = 0
-    c.XArrayName = "Iteration"
-    c.SeriesVisibility = ["MeanDisplacement", "MaxDisplacement"]
+    c = Show(OutputPort(deform, 1), chart)  # the defaults: x = Time, one series per structure
     chart_png = out.replace(".png", "-chart.png")
     SaveScreenshot(chart_png, chart, ImageResolution=[600, 300])
     r.SetFileName(chart_png)

@@ -193,8 +193,23 @@ for k in (3, 7, 12):
           "time step %d differs from a straight run" % k)
 check(np.array_equal(frames[0], vtk_to_numpy(sx.GetPoints().GetData())), "time step 0 is the input")
 conv = sm.Fetch(deform, idx=1)
-check(conv.GetNumberOfRows() == 12 and conv.GetColumnByName("MeanDisplacement") is not None,
-      "convergence table rows %d" % conv.GetNumberOfRows())
+stats = sm.Fetch(deform, idx=2)
+structures = [conv.GetColumnName(c) for c in range(1, conv.GetNumberOfColumns())]
+check(conv.GetNumberOfRows() == 12 and conv.GetColumnName(0) == "Time" and
+      stats.GetNumberOfRows() == 12 and stats.GetColumnByName("MeanDisplacement") is not None,
+      "convergence tables rows %d, %d" % (conv.GetNumberOfRows(), stats.GetNumberOfRows()))
+check(structures == ["Label %d" % l for l in sorted(c0)],
+      "Convergence columns (no label names here) %s, labels %s" % (structures, sorted(c0)))
+# The default Line Chart: x = Time (not plotted), one series per structure, distinct colours.
+chartview = CreateView("XYChartView")
+chartview.ViewTime = 12
+cr = Show(OutputPort(deform, 1), chartview)
+shown = sorted(cr.SeriesVisibility)
+colors = list(cr.SeriesColor)
+palette = {tuple(colors[i + 1:i + 4]) for i in range(0, len(colors), 4) if colors[i] in structures}
+check(cr.UseIndexForXAxis == 0 and cr.XArrayName == "Time" and shown == sorted(structures) and
+      len(palette) == len(structures),
+      "default chart: index %d, x %s, series %s, %d colours" % (cr.UseIndexForXAxis, cr.XArrayName, shown, len(palette)))
 moved = np.linalg.norm(frames[12] - frames[0], axis=1)
 print("deformation over the T1w template: 12 iterations, mean move %.3f mm, max %.3f mm" %
       (moved.mean(), moved.max()))
