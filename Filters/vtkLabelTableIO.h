@@ -6,13 +6,17 @@
 
 #include "Core/mmLabelTable.h"
 
+#include <vtkCellData.h>
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -114,6 +118,47 @@ inline std::map<int64_t, std::array<double, 3>> LabelColors(vtkDataObject* obj)
     }
   }
   return out;
+}
+
+/**
+ * The cell array "LabelRGB" (bytes) of a labelled triangle mesh: each triangle in the colour of
+ * the structure its normal leaves (BoundaryLabels component 0), from "LabelColors", else
+ * DefaultLabelColor of the label value (the same in every piece). It becomes the active cell
+ * scalars, so that ParaView shows the mesh in the atlas colours (Map Scalars off).
+ */
+inline void AddLabelRGB(vtkPolyData* mesh)
+{
+  vtkDataArray* pairs = mesh->GetCellData()->GetArray("BoundaryLabels");
+  if (!pairs || pairs->GetNumberOfComponents() != 2)
+  {
+    return;
+  }
+  const std::map<int64_t, std::array<double, 3>> colors = LabelColors(mesh);
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("LabelRGB");
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(pairs->GetNumberOfTuples());
+  int64_t last = 0;
+  unsigned char bytes[3] = { 0, 0, 0 };
+  for (vtkIdType t = 0; t < pairs->GetNumberOfTuples(); ++t)
+  {
+    const int64_t label = static_cast<int64_t>(pairs->GetComponent(t, 0));
+    if (t == 0 || label != last)
+    {
+      const auto it = colors.find(label);
+      const std::array<double, 3> c = it != colors.end()
+        ? it->second
+        : DefaultLabelColor(static_cast<size_t>(label < 0 ? -label : label));
+      for (int k = 0; k < 3; ++k)
+      {
+        bytes[k] =
+          static_cast<unsigned char>(std::lround(255 * std::max(0.0, std::min(1.0, c[k]))));
+      }
+      last = label;
+    }
+    rgb->SetTypedTuple(t, bytes);
+  }
+  mesh->GetCellData()->SetScalars(rgb);
 }
 
 /// Names and colours of parsed entries, as SetLabelTable stores them (entries without a colour

@@ -1181,6 +1181,10 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
   {
     mmvtk::PassLabelTable(input->GetFieldData(), output->GetFieldData());
   }
+  if (!isoMode)
+  {
+    mmvtk::AddLabelRGB(output); // shown in the atlas colours by default
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -1245,7 +1249,12 @@ const char* vtkMultiMaterialDualContouring::GetLabelInventory()
   {
     voxels[static_cast<int64_t>(kv.first)] += kv.second;
   }
-  this->Inventory = mmvtk::LabelInventory(voxels, names, colors, nullptr);
+  // The volume of one voxel (the direction matrix is orthonormal): the picker shows mm^3.
+  const double* sp = input->GetSpacing();
+  std::ostringstream head;
+  head.precision(17);
+  head << "Voxels\t" << std::fabs(sp[0] * sp[1] * sp[2]);
+  this->Inventory = mmvtk::LabelInventory(voxels, names, colors, head.str().c_str());
   return this->Inventory.c_str();
 }
 

@@ -25,6 +25,13 @@ if (TARGET ParaView::pqComponents)
     SOURCES picker_sources)
   list(APPEND interfaces ${picker_interfaces})
   list(APPEND sources ${picker_sources} pqLabelPickerWidget.cxx pqLabelPickerWidget.h)
+  # Labelled meshes show in their atlas colours (LabelRGB, Map Scalars off) when shown.
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqLabelColorsBehavior
+    INTERFACES colors_interfaces
+    SOURCES colors_sources)
+  list(APPEND interfaces ${colors_interfaces})
+  list(APPEND sources ${colors_sources} pqLabelColorsBehavior.cxx pqLabelColorsBehavior.h)
   # Every <Documentation> of the XML becomes the plugin's Help (.qch) in the GUI.
   set(documentation ON)
 else ()
