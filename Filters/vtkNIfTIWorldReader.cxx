@@ -15,6 +15,7 @@
 #include <vtkNIFTIImageReader.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkSMPTools.h>
 #include <vtkStreamingDemandDrivenPipeline.h>
@@ -25,6 +26,7 @@
 #include <cmath>
 #include <cstring>
 #include <unistd.h>
+#include <vector>
 
 namespace
 {
@@ -249,6 +251,46 @@ bool vtkNIfTIWorldReader::HeaderChecked()
   return true;
 }
 
+std::string vtkNIfTIWorldReader::LabelNamesBeside()
+{
+  // The image's stem (x.nii.gz -> x) with a label description's extension, then a FreeSurfer
+  // LUT in the same folder. The first that parses is used, and the reader says which.
+  std::string stem = this->FileName;
+  for (const char* ext : { ".nii.gz", ".nii", ".hdr.gz", ".hdr" })
+  {
+    if (EndsWith(stem, ext))
+    {
+      stem = stem.substr(0, stem.size() - std::strlen(ext));
+      break;
+    }
+  }
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(this->FileName);
+  std::vector<std::string> candidates;
+  for (const char* ext : { ".tsv", ".txt", ".ctbl", ".label", ".lut" })
+  {
+    candidates.push_back(stem + ext);
+  }
+  candidates.push_back((folder.empty() ? "" : folder + "/") + "FreeSurferColorLUT.txt");
+  for (const std::string& c : candidates)
+  {
+    std::vector<mm::LabelEntry> entries;
+    if (vtksys::SystemTools::FileExists(c, true) && mm::ReadLabelTable(c, entries).empty() &&
+      !entries.empty())
+    {
+      if (c != this->FoundLabelNames)
+      {
+        this->FoundLabelNames = c;
+        vtkOutputWindowDisplayText(("NIfTI World Reader: label names from " + c +
+          " (beside the image; set Label Names File to use another).\n")
+                                     .c_str());
+      }
+      return c;
+    }
+  }
+  this->FoundLabelNames.clear();
+  return std::string();
+}
+
 int vtkNIfTIWorldReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -387,9 +429,11 @@ int vtkNIfTIWorldReader::RequestData(
     values = scaled;
   }
   values->SetName(this->ArrayName.c_str());
-  if (!this->LabelNamesFile.empty())
+  const std::string names =
+    this->LabelNamesFile.empty() ? this->LabelNamesBeside() : this->LabelNamesFile;
+  if (!names.empty())
   {
-    const std::string e = mmvtk::AttachLabelTable(this->LabelNamesFile, output->GetFieldData());
+    const std::string e = mmvtk::AttachLabelTable(names, output->GetFieldData());
     if (!e.empty())
     {
       vtkErrorMacro(<< "Label names: " << e

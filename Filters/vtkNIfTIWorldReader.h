@@ -18,7 +18,9 @@
  *
  * LabelNamesFile: optional label description (TSV, ITK-SNAP, 3D Slicer colour table,
  * FreeSurfer LUT; see mmLabelTable.h) stored as field arrays LabelValues / LabelNames /
- * LabelColors, which every filter of the plugin passes on.
+ * LabelColors, which every filter of the plugin passes on. Empty: a description beside the
+ * image is used if there is one (the image's stem with .tsv, .txt, .ctbl, .label or .lut, then
+ * FreeSurferColorLUT.txt in its folder), and the reader says which file it read.
  *
  * The reader produces sub-extents (for parallel runs) by reading only the requested slices.
  */
@@ -83,10 +85,12 @@ private:
   vtkNIfTIWorldReader(const vtkNIfTIWorldReader&) = delete;
   void operator=(const vtkNIfTIWorldReader&) = delete;
   bool HeaderChecked();
+  std::string LabelNamesBeside();
   bool Placed(double origin[3], double spacing[3], double direction[9]);
 
   vtkNIFTIImageReader* Reader;
   std::string Placement;
+  std::string FoundLabelNames;
   double Origin[3] = { 0, 0, 0 }, Spacing[3] = { 1, 1, 1 };
   double Direction[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
 };

@@ -32,7 +32,10 @@
         <Hints>
           <FileChooser extensions="tsv txt ctbl lut" file_description="Label names (TSV, ITK-SNAP, Slicer colour table, FreeSurfer LUT)"/>
         </Hints>
-        <Documentation>Optional label names and colours (empty = none). Formats, recognised
+        <Documentation>Optional label names and colours. Empty (default): a description
+        beside the image is used if there is one (the image's name with .tsv, .txt, .ctbl,
+        .label or .lut instead of .nii/.nii.gz, then FreeSurferColorLUT.txt in its folder), and
+        the reader says in the Output Messages which file it read. Formats, recognised
         from the text: a TSV (value, name[, r, g, b]; an optional header row naming the
         columns, other columns ignored), an ITK-SNAP label description (IDX R G B A VIS MSH
         "LABEL"), a 3D Slicer colour table or a FreeSurfer LUT (value name r g b a). Lines
