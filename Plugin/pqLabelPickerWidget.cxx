@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqLabelPickerWidget.h"
 
+#include "pqApplicationCore.h"
 #include "pqCoreUtilities.h"
+#include "pqSettings.h"
 
 #include <vtkCommand.h>
 #include <vtkSMProperty.h>
@@ -27,8 +29,11 @@ enum Column
 {
   ValueColumn = 0,
   NameColumn = 1,
-  VoxelsColumn = 2
+  VoxelsColumn = 2,
+  VolumeColumn = 3
 };
+
+const char* const HeaderKey = "MultiMaterialMeshing/LabelPickerColumns";
 
 QIcon Swatch(double r, double g, double b)
 {
@@ -87,9 +92,38 @@ pqLabelPickerWidget::pqLabelPickerWidget(
   this->Tree->setObjectName("LabelTree");
   this->Tree->setRootIsDecorated(false);
   this->Tree->setUniformRowHeights(true);
-  this->Tree->setHeaderLabels({ "Value", "Name", "Voxels" });
-  this->Tree->header()->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
-  this->Tree->header()->setStretchLastSection(false);
+  // Fits the default panel: the name column takes what the value, count and volume columns
+  // leave (long names are elided, the full name is the tooltip); those three start compact and
+  // keep the widths the user gives them, across sessions.
+  this->Tree->setHeaderLabels({ "Value", "Name", "Voxels", "mm\u00b3" });
+  this->Tree->setTextElideMode(Qt::ElideRight);
+  QHeaderView* header = this->Tree->header();
+  header->setMinimumSectionSize(24);
+  header->setStretchLastSection(false);
+  header->setSectionResizeMode(QHeaderView::Interactive);
+  header->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
+  header->resizeSection(ValueColumn, 58);
+  header->resizeSection(VoxelsColumn, 60);
+  header->resizeSection(VolumeColumn, 62);
+  if (pqApplicationCore* core = pqApplicationCore::instance())
+  {
+    const QByteArray saved = core->settings()->value(HeaderKey).toByteArray();
+    if (!saved.isEmpty())
+    {
+      header->restoreState(saved); // the widths; the modes stay ours
+      header->setStretchLastSection(false);
+      header->setSectionResizeMode(QHeaderView::Interactive);
+      header->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
+    }
+  }
+  QObject::connect(header, &QHeaderView::sectionResized, this,
+    [header](int, int, int)
+    {
+      if (pqApplicationCore* core = pqApplicationCore::instance())
+      {
+        core->settings()->setValue(HeaderKey, header->saveState());
+      }
+    });
   this->Tree->setSortingEnabled(true);
   this->Tree->sortByColumn(ValueColumn, Qt::AscendingOrder);
   this->Tree->setMinimumHeight(160);
@@ -194,12 +228,16 @@ void pqLabelPickerWidget::refresh()
     const char* text = vtkSMPropertyHelper(info).GetAsString();
     const QStringList lines = QString(text ? text : "").split('\n', Qt::SkipEmptyParts);
     this->Tree->headerItem()->setText(VoxelsColumn, "Voxels");
+    double unit = 0; // the volume of one counted item (a voxel), 0: no volume column
     for (const QString& line : lines)
     {
       if (line.startsWith('#'))
       {
-        // What the count column counts (e.g. "#Triangles" for a mesh input).
-        this->Tree->headerItem()->setText(VoxelsColumn, line.mid(1).trimmed());
+        // What the count column counts ("#Triangles" for a mesh input), and for voxels the
+        // volume of one ("#Voxels<TAB>0.125").
+        const QStringList head = line.mid(1).split('\t');
+        this->Tree->headerItem()->setText(VoxelsColumn, head[0].trimmed());
+        unit = head.size() > 1 ? head[1].toDouble() : 0.0;
         continue;
       }
       const QStringList f = line.split('\t');
@@ -212,9 +250,14 @@ void pqLabelPickerWidget::refresh()
       it->setText(ValueColumn, f[0]);
       it->setData(ValueColumn, Qt::UserRole, f[0].toDouble());
       it->setText(NameColumn, f[2]);
+      it->setToolTip(NameColumn, f[2]);
       it->setText(VoxelsColumn, f[1]);
       it->setData(VoxelsColumn, Qt::UserRole, f[1].toDouble());
       it->setTextAlignment(VoxelsColumn, Qt::AlignRight | Qt::AlignVCenter);
+      const double volume = unit * f[1].toDouble();
+      it->setText(VolumeColumn, unit > 0 ? QString::number(volume, 'f', 1) : QString());
+      it->setData(VolumeColumn, Qt::UserRole, volume);
+      it->setTextAlignment(VolumeColumn, Qt::AlignRight | Qt::AlignVCenter);
       if (rgb.size() == 3)
       {
         it->setIcon(NameColumn, Swatch(rgb[0].toDouble(), rgb[1].toDouble(), rgb[2].toDouble()));
@@ -226,13 +269,12 @@ void pqLabelPickerWidget::refresh()
   this->Tree->setSortingEnabled(true);
   this->Updating = false;
   this->setLabels(checked);
-  for (int c = 0; c < 3; ++c)
+  bool volumes = false;
+  for (int i = 0; i < this->Tree->topLevelItemCount() && !volumes; ++i)
   {
-    if (c != NameColumn)
-    {
-      this->Tree->resizeColumnToContents(c);
-    }
+    volumes = !this->Tree->topLevelItem(i)->text(VolumeColumn).isEmpty();
   }
+  this->Tree->setColumnHidden(VolumeColumn, !volumes);
   this->filter(this->Search->text());
 }
 

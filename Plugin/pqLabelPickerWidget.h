@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class pqLabelPickerWidget
- * @brief property widget for a "Labels" list: the labels of the input with name, colour swatch
- * and voxel count, check boxes, select all / none and a search box.
+ * @brief property widget for a "Labels" list: the labels of the input with name, colour swatch,
+ * voxel count and volume in mm^3, check boxes, select all / none and a search box.
  *
  * Used through `panel_widget="mm_label_picker"` on a repeatable double property. The list of
  * labels comes from the proxy's information property `LabelInventory` (one line per label:
- * "value<TAB>count<TAB>name<TAB>r g b", after an optional "#<what is counted>" line; voxels by
- * default), pulled when the widget is built, shown, or its
+ * "value<TAB>count<TAB>name<TAB>r g b", after an optional "#<what is counted>[<TAB>volume of
+ * one]" line; voxels by default), pulled when the widget is built, shown, or its
  * Refresh button is pressed. Checked values become the property's elements; none checked is an
  * empty list, which the filters read as "every label". Values in the property that the input
  * does not have stay listed (count 0) so that nothing is lost silently.

@@ -15,6 +15,7 @@
 #include <pqPipelineSource.h>
 #include <pqServer.h>
 #include <pqServerResource.h>
+#include <pqSettings.h>
 #include <vtkAlgorithm.h>
 #include <vtkDataArray.h>
 #include <vtkPVArrayInformation.h>
@@ -27,11 +28,13 @@
 #include <vtkTable.h>
 
 #include <QApplication>
+#include <QHeaderView>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QStringList>
 #include <QTreeWidget>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -64,6 +67,9 @@ int main(int argc, char* argv[])
   vtkSMPropertyHelper(proxy, "LabelNamesFile").Set((data + "/cit168_labels_colors.tsv").c_str());
   proxy->UpdateVTKObjects();
 
+  // The picker remembers its column widths in the user's settings: start from none.
+  const char* const widthsKey = "MultiMaterialMeshing/LabelPickerColumns";
+  core.settings()->remove(widthsKey);
   pqLabelPickerWidget widget(proxy, proxy->GetProperty("Labels"));
   auto* tree = widget.findChild<QTreeWidget*>("LabelTree");
   auto* search = widget.findChild<QLineEdit*>("Search");
@@ -108,6 +114,50 @@ int main(int argc, char* argv[])
   }
   EXPECT(right == 32, "%d rows right", right);
   EXPECT(!tree->topLevelItem(0)->icon(1).isNull(), "colour swatch");
+  // Volumes in mm^3 beside the voxels (the crop's voxel volume), names in full as tooltips,
+  // and every column within the widget at a narrow panel width (names elided, not cut off).
+  vtkSMSourceProxy* readerProxy = vtkSMSourceProxy::SafeDownCast(reader->getProxy());
+  double bounds[6];
+  readerProxy->GetDataInformation()->GetBounds(bounds);
+  int extent[6];
+  readerProxy->GetDataInformation()->GetExtent(extent);
+  double voxel = 1;
+  for (int a = 0; a < 3; ++a)
+    voxel *= (bounds[2 * a + 1] - bounds[2 * a]) / (extent[2 * a + 1] - extent[2 * a]);
+  int volumes = 0, tips = 0;
+  for (int i = 0; i < tree->topLevelItemCount(); ++i)
+  {
+    const QTreeWidgetItem* it = tree->topLevelItem(i);
+    const double expectedVolume = it->text(2).toDouble() * voxel;
+    volumes += std::fabs(it->text(3).toDouble() - expectedVolume) <= 0.05 + 1e-9 * expectedVolume;
+    tips += it->toolTip(1) == it->text(1);
+  }
+  EXPECT(!tree->isColumnHidden(3) && tree->headerItem()->text(3) == QString::fromUtf8("mm\u00b3") &&
+      volumes == 32 && tips == 32,
+    "volume column: %d of 32 right (voxel %g mm3), %d tooltips", volumes, voxel, tips);
+  widget.resize(300, 400);
+  widget.show();
+  app.processEvents();
+  int right3 = 0;
+  for (int c = 0; c < 4; ++c)
+    right3 =
+      std::max(right3, tree->header()->sectionViewportPosition(c) + tree->header()->sectionSize(c));
+  EXPECT(right3 <= tree->viewport()->width() + 1,
+    "at 300 px the columns end at %d px, beyond the %d px view (sections %d %d %d %d)", right3,
+    tree->viewport()->width(), tree->header()->sectionSize(0), tree->header()->sectionSize(1),
+    tree->header()->sectionSize(2), tree->header()->sectionSize(3));
+  // A width the user gives is there again in the next picker (and the next session).
+  tree->header()->resizeSection(2, 77);
+  {
+    pqLabelPickerWidget again(proxy, proxy->GetProperty("Labels"));
+    auto* tree2 = again.findChild<QTreeWidget*>("LabelTree");
+    EXPECT(tree2 && tree2->header()->sectionSize(2) == 77 &&
+        tree2->header()->sectionResizeMode(1) == QHeaderView::Stretch,
+      "the voxel column's width is not remembered (%d)",
+      tree2 ? tree2->header()->sectionSize(2) : -1);
+  }
+  core.settings()->remove(widthsKey);
+  widget.hide();
 
   // Search, then All: only the two subthalamic nuclei.
   search->setText("subthalamic");
