@@ -10,7 +10,8 @@ folder; Examples/atlas_pipeline.pvsm was written this way).
 Writes into the output folder:
   surfaces.vtp             the contoured and smoothed structures (BoundaryLabels per triangle)
   deform_<k>.vtp           the simplex model after iteration k = 0..N (BoundaryLabels per vertex)
-  convergence.csv          the per-iteration table (mean/max displacement, force norms)
+  convergence.csv          per iteration (Time), each structure's mean displacement
+  mesh_statistics.csv      per iteration, the whole mesh's mean/max displacement, force norms
   frames/deform.<k>.png    the animation frames (atlas colours over a T1w slice)
   convergence.png          the convergence chart (Line Chart view)
 and prints, per structure, the volume before and after and the mean distance moved.
@@ -55,6 +56,7 @@ writer.UpdatePipeline()
 deform.UpdatePipeline(iterations)
 deform.UpdatePipelineInformation()
 SaveData(os.path.join(out, "convergence.csv"), proxy=OutputPort(deform, 1))
+SaveData(os.path.join(out, "mesh_statistics.csv"), proxy=OutputPort(deform, 2))
 print("time steps: %d (0..%d)" % (len(deform.TimestepValues), iterations))
 # Per structure: volume before and after, mean distance moved.
 from mmreport import PrintStructureChanges
@@ -94,11 +96,13 @@ if render:
     chart.ViewSize = [800, 400]
     chart.LeftAxisTitle = "displacement (mm)"
     chart.BottomAxisTitle = "iteration"
-    c = Show(OutputPort(deform, 1), chart)
-    c.UseIndexForXAxis = 0
-    c.XArrayName = "Iteration"
-    c.SeriesVisibility = ["MeanDisplacement", "MaxDisplacement"]
+    Show(OutputPort(deform, 1), chart)  # the defaults: x = Time, one series per structure
     SaveScreenshot(os.path.join(out, "convergence.png"), chart, ImageResolution=[800, 400])
+    # One layout with both views, so that the state opens into them in the GUI.
+    layout = CreateLayout("Atlas pipeline")
+    layout.SplitVertical(0, 0.62)
+    layout.AssignView(1, view)
+    layout.AssignView(2, chart)
     print("frames and chart in", out)
 
 if state:
