@@ -8,6 +8,7 @@
 
 #include "vtkExtractMaterialSurfaces.h"
 #include "vtkImageEdgeMap.h"
+#include "vtkMaterialMeshCheck.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSimplexDeformation.h"
 #include "vtkMultiMaterialSurfaceSmoothing.h"
@@ -24,6 +25,7 @@
 #include <vtkNIFTIImageWriter.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkTable.h>
 #include <vtkXMLImageDataReader.h>
 
 #include <functional>
@@ -60,6 +62,8 @@ vtkIdType Size(vtkDataObject* d)
 {
   if (auto* ds = vtkDataSet::SafeDownCast(d))
     return ds->GetNumberOfPoints() + ds->GetNumberOfCells();
+  if (auto* t = vtkTable::SafeDownCast(d))
+    return t->GetNumberOfRows() * t->GetNumberOfColumns();
   if (auto* mb = vtkMultiBlockDataSet::SafeDownCast(d))
   {
     vtkIdType n = 0;
@@ -116,8 +120,8 @@ void Check(const char* name, vtkAlgorithm* filter, const std::function<void()>& 
   EXPECT(again == full, "%s: after the abort %lld, before %lld", name, (long long)again,
     (long long)full);
   filter->RemoveObserver(tag);
-  std::printf("%-36s progress events %zu, after the abort %d, output %lld -> %lld -> %lld\n",
-    name, fullEvents, afterAbort, (long long)full, (long long)aborted, (long long)again);
+  std::printf("%-36s progress events %zu, after the abort %d, output %lld -> %lld -> %lld\n", name,
+    fullEvents, afterAbort, (long long)full, (long long)aborted, (long long)again);
 }
 }
 
@@ -177,6 +181,11 @@ int main(int argc, char* argv[])
   def->SetIterations(10);
   def->Update();
   Check("Multi-Material Simplex Deformation", def, [&] { def->UpdateTimeStep(10); });
+
+  vtkNew<vtkMaterialMeshCheck> check; // the exact crossing search is its long part
+  check->SetInputConnection(smooth->GetOutputPort());
+  check->Update();
+  Check("Material Mesh Check", check, [&] { check->Update(); });
 
   vtkNew<vtkExtractMaterialSurfaces> blocks;
   blocks->SetInputConnection(dc->GetOutputPort());

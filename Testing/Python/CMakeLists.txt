@@ -48,6 +48,13 @@ if (MM_XVFB)
   set_tests_properties(Python.RunSample PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
     ENVIRONMENT "DISPLAY=:${xvfb_display}" TIMEOUT 300)
 
+  # Every python snippet of the README, as written, from the clone (writes output/).
+  add_test(NAME Python.TestReadme
+    COMMAND ParaView::pvpython "${here}/TestReadme.py" "${PROJECT_SOURCE_DIR}/README.md"
+            "${plugin_file}" "$<TARGET_FILE:ParaView::pvpython>")
+  set_tests_properties(Python.TestReadme PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
+    ENVIRONMENT "DISPLAY=:${xvfb_display}" TIMEOUT 900)
+
   # The examples: the whole pipeline (pictures under Xvfb), then its outputs and the state.
   set(examples_out "${CMAKE_BINARY_DIR}/examples-output")
   add_test(NAME Examples.AtlasToDeformation
@@ -75,6 +82,16 @@ if (MM_XVFB)
     set_tests_properties(GUI.TestGUIDeformation PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
       TIMEOUT 180
       ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/deformation-frame")
+    # Atlas colours and names with no user action.
+    add_test(NAME GUI.TestGUIColors COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUIColors.py")
+    set_tests_properties(GUI.TestGUIColors PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
+      TIMEOUT 180
+      ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/gui-colors.png")
+    # The example state opens into its layout: the render view and the convergence chart.
+    add_test(NAME GUI.TestGUIState COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUIState.py")
+    set_tests_properties(GUI.TestGUIState PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
+      TIMEOUT 180
+      ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_STATE=${PROJECT_SOURCE_DIR}/Examples/atlas_pipeline.pvsm;MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/gui-state.png")
     add_test(NAME GUI.TestGUISimplex COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUISimplex.py")
     set_tests_properties(GUI.TestGUISimplex PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
       TIMEOUT 180 PASS_REGULAR_EXPRESSION "GUI TO2 on the picked cell"
