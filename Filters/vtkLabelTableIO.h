@@ -120,6 +120,27 @@ inline std::map<int64_t, std::array<double, 3>> LabelColors(vtkDataObject* obj)
   return out;
 }
 
+namespace detail
+{
+/// LabelRGB bytes of triangles whose first label is pairs[2t] (typed: no virtual call per cell).
+template <typename T, typename ColourOf>
+void FillLabelRGB(const T* pairs, vtkIdType n, const ColourOf& colourOf, unsigned char* rgb)
+{
+  T last = T();
+  unsigned char bytes[3] = { 0, 0, 0 };
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    const T label = pairs[2 * t];
+    if (t == 0 || label != last)
+    {
+      colourOf(static_cast<int64_t>(label), bytes);
+      last = label;
+    }
+    std::copy(bytes, bytes + 3, rgb + 3 * t);
+  }
+}
+}
+
 /**
  * The cell array "LabelRGB" (bytes) of a labelled triangle mesh: each triangle in the colour of
  * the structure its normal leaves (BoundaryLabels component 0), from "LabelColors", else
@@ -134,29 +155,25 @@ inline void AddLabelRGB(vtkPolyData* mesh)
     return;
   }
   const std::map<int64_t, std::array<double, 3>> colors = LabelColors(mesh);
+  auto colourOf = [&colors](int64_t label, unsigned char bytes[3])
+  {
+    const auto it = colors.find(label);
+    const std::array<double, 3> c = it != colors.end()
+      ? it->second
+      : DefaultLabelColor(static_cast<size_t>(label < 0 ? -label : label));
+    for (int k = 0; k < 3; ++k)
+    {
+      bytes[k] = static_cast<unsigned char>(std::lround(255 * std::max(0.0, std::min(1.0, c[k]))));
+    }
+  };
   vtkNew<vtkUnsignedCharArray> rgb;
   rgb->SetName("LabelRGB");
   rgb->SetNumberOfComponents(3);
   rgb->SetNumberOfTuples(pairs->GetNumberOfTuples());
-  int64_t last = 0;
-  unsigned char bytes[3] = { 0, 0, 0 };
-  for (vtkIdType t = 0; t < pairs->GetNumberOfTuples(); ++t)
+  switch (pairs->GetDataType())
   {
-    const int64_t label = static_cast<int64_t>(pairs->GetComponent(t, 0));
-    if (t == 0 || label != last)
-    {
-      const auto it = colors.find(label);
-      const std::array<double, 3> c = it != colors.end()
-        ? it->second
-        : DefaultLabelColor(static_cast<size_t>(label < 0 ? -label : label));
-      for (int k = 0; k < 3; ++k)
-      {
-        bytes[k] =
-          static_cast<unsigned char>(std::lround(255 * std::max(0.0, std::min(1.0, c[k]))));
-      }
-      last = label;
-    }
-    rgb->SetTypedTuple(t, bytes);
+    vtkTemplateMacro(detail::FillLabelRGB(static_cast<const VTK_TT*>(pairs->GetVoidPointer(0)),
+      pairs->GetNumberOfTuples(), colourOf, rgb->GetPointer(0)));
   }
   mesh->GetCellData()->SetScalars(rgb);
 }
