@@ -6,21 +6,30 @@
       <Documentation
         long_help="Splits a multi-material mesh into one closed, outward-oriented surface per label, one block each."
         short_help="One closed surface per label.">
-        Input: a triangle mesh with the 2-component cell array BoundaryLabels (for example
-        the output of Multi-Material Dual Contouring). Output: a multiblock dataset with one
-        block per chosen label, named after the label ("Label 31", or its name when the input
-        carries label names). Block L holds every triangle that borders L, flipped where
-        needed so all normals point out of L, and its BoundaryLabels are reordered to
-        (L, neighbour). Shared interface triangles appear in both neighbours' blocks, with
-        opposite orientations. Point arrays (such as NodeTypes) are carried over. Colour by
-        block to see each structure; each block can be saved as its own closed surface.
-        A simplex mesh (the output of Triangles To Simplex Mesh, with BoundaryLabels per
-        point) is split the same way: block L holds the faces of L's sub-mesh, wound outward
-        from L, with their FaceLabels reordered to (L, neighbour); each block is a pure
-        2-simplex mesh. With label names (a Label Names File on the reader or the contouring), the
-        blocks are named after the structures and carry their atlas colour: the field array
-        LabelColor, and the cell array LabelRGB (bytes). Colour by LabelRGB and uncheck Map
-        Scalars (an advanced display property) to see every structure in its atlas colour.
+        Splits a multi-material mesh into one closed, outward surface per label, each in its own block.
+
+        Input: a triangle mesh with the 2-component cell array BoundaryLabels (for example the output
+        of Multi-Material Dual Contouring), or a simplex mesh (the output of Triangles To Simplex Mesh,
+        with BoundaryLabels per point).
+
+        Output: a multiblock dataset with one block per chosen label, named after the label ("Label
+        31", or its name when the input carries label names).
+        - Block L holds every triangle that borders L, flipped where needed so all normals point out of
+        L; its BoundaryLabels are reordered to (L, neighbour). Shared interface triangles appear in
+        both neighbours' blocks, with opposite orientations. Point arrays (such as NodeTypes) are
+        carried over.
+        - For a simplex mesh, block L holds the faces of L's sub-mesh, wound outward from L, with their
+        FaceLabels reordered to (L, neighbour); each block is a pure 2-simplex mesh.
+        - With label names, each block carries its atlas colour: the field array LabelColor and the
+        cell array LabelRGB (bytes).
+
+        Key properties:
+        - Labels: the labels to extract (empty: all but the background).
+        - Background Label: the label that gets no block.
+
+        Typical pipeline: Multi-Material Dual Contouring → Extract Material Surfaces; colour by block
+        (or by LabelRGB with Map Scalars off) to see each structure, and save each block as its own
+        closed surface.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

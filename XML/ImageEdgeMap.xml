@@ -5,20 +5,31 @@
       <Documentation
         long_help="Edge-preserving anisotropic diffusion of an image, then its gradient vector and magnitude in world units: the edge map that simplex deformation follows."
         short_help="Anisotropic diffusion, then gradient and its magnitude.">
-        Input: an image with a one-component point array (a T1w MR, a CT in HU, any origin,
-        spacing and direction; NaN is refused). The image is first smoothed by
-        edge-preserving anisotropic diffusion (VTK's vtkImageAnisotropicDiffusion3D, over the
-        26 neighbours of each voxel; ParaView has no other proxy for it): at each iteration
-        every voxel moves by Diffusion Factor times its differences to the neighbours whose
-        difference is below Diffusion Threshold, so noise inside a structure is averaged while
-        steps larger than the threshold (the edges) are kept. Then central differences (one-
-        sided at the border) give the gradient, expressed in world coordinates using the
-        image's spacing and direction matrix. Output: the same grid with the point arrays
-        EdgeMagnitude (the gradient magnitude, in intensity units per world unit; the active
-        scalars), EdgeGradient (the 3-component gradient vector in world coordinates, pointing
-        toward brighter values) and, with Keep Diffused, Diffused (the smoothed image). The
-        input's arrays are passed through. Use it as the Image input of Multi-Material Simplex
-        Deformation, or to look at the edges a deformation will see.
+        Computes the edges a deformation is pulled toward: the gradient of an edge-preserving smoothed
+        copy of the image.
+
+        Input: an image with a one-component point array (a T1w MR, a CT in HU; any origin, spacing and
+        direction; NaN is refused).
+
+        Output: the same grid with the point arrays
+        - EdgeMagnitude: the gradient magnitude, in intensity units per world unit (the active scalars);
+        - EdgeGradient: the 3-component gradient vector in world coordinates, toward brighter values;
+        - Diffused: the smoothed image (with Keep Diffused).
+        The input's arrays are passed through.
+
+        Method: edge-preserving anisotropic diffusion (VTK's vtkImageAnisotropicDiffusion3D over the 26
+        neighbours of each voxel; ParaView has no other proxy for it): at each iteration every voxel
+        moves by Diffusion Factor times its differences to the neighbours whose difference is below
+        Diffusion Threshold, so noise inside a structure is averaged while steps larger than the
+        threshold (the edges) are kept. Then central differences (one-sided at the border) give the
+        gradient, expressed in world coordinates using the image's spacing and direction matrix.
+
+        Key properties:
+        - Diffusion Threshold: differences above it are edges and are kept.
+        - Diffusion Iterations and Diffusion Factor: how much the image is smoothed.
+
+        Typical pipeline: NIfTI World Reader (the template) → Image Edge Map → the Image input of
+        Multi-Material Simplex Deformation; or look at EdgeMagnitude to see what the deformation will see.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -69,6 +80,8 @@
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Multi-Material Meshing"/>
+        <!-- A filter made in Python before its input ran gets the array the GUI would pick. -->
+        <InitializationHelper class="vtkSMInputArrayInitializationHelper" property="Scalars"/>
       </Hints>
     </SourceProxy>
     <!-- End ImageEdgeMap -->

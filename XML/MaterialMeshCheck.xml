@@ -5,41 +5,47 @@
       <Documentation
         long_help="Tabulates, per label, whether its surface is closed, 2-manifold and oriented, with its topology, volume, area and triangle quality."
         short_help="Per-label topology and quality table.">
+        Checks a multi-material mesh, one table row per label: closed, manifold, oriented, crossings,
+        topology, volume and triangle quality.
+
         Input: a triangle mesh with the 2-component cell array BoundaryLabels (the output of
-        Multi-Material Dual Contouring, or any mesh in the same convention: each triangle's
-        normal points from the region of component 0 into that of component 1). The surface
-        of a label L is every triangle whose BoundaryLabels hold L, flipped where L is
-        component 1. Output: a table with one row per label other than the background:
-        Label; Name (when the input carries label names); Triangles; Points; BoundaryEdges
-        (edges used once: holes); NonManifoldEdges (edges used 3 or more times);
-        NonManifoldVertices (vertices whose surrounding triangles do not form one fan);
-        Oriented (1 when every edge is traversed once in each direction and, for a closed
-        surface, the normals point outward: a positive Volume); Components;
-        EulerCharacteristic (V - E + F); Genus ((2 Components - EulerCharacteristic) / 2);
-        Volume (enclosed, positive for an outward surface, in world units cubed); Area;
-        MinRadiusRatio and PoorTriangles (radius ratio 2 r_in / r_circ, 1 for an equilateral
-        triangle; poor below 0.2); RadiusRatioP05 and MedianRadiusRatio (its 5th percentile and
-        median); MinDihedralAngle, DihedralAngleP05 and MaxDihedralAngle (the interior angle
-        between neighbouring triangles in degrees: 180 where flat, below at convex and above
-        at concave edges; the quality a volume mesher sees at the surface). With Check Intersections (default on), four more columns
-        from an exact search of the whole mesh (exact orientation predicates, the rules of
-        CGAL's self_intersections on a soup; it agrees with CGAL pair for pair):
-        SelfCrossingPairs (pairs of the label's own triangles that meet other than at a
-        shared edge or corner), CrossingPairsWithOthers (pairs of one of its triangles and a
-        triangle of another label's surface), ZeroAreaTriangles (collinear corners) and
-        CoincidentVertices (vertices at exactly the position of another vertex); the whole
-        mesh's totals are the table's field arrays CrossingPairs, ZeroAreaTriangles and
-        CoincidentVertices. A mesh that a volume mesher such as TetGen accepts has all of
-        them 0. The search takes 0.1 to 0.2 s for 64,000 triangles and 4 to 9 s for 1.9
-        million (one thread; a raw staircase is the slow case). A watertight, manifold label has zero boundary and
-        non-manifold counts and Oriented 1. Show the table in a Spreadsheet view.
-        A simplex mesh (BoundaryLabels per point, from Triangles To Simplex Mesh) gets one
-        row per label's sub-mesh instead: Vertices, Edges, Faces; VerticesNotDegree3
-        (vertices without exactly 3 neighbours in the sub-mesh); NonSimpleFaces (faces that
-        are not simple cycles of at least 3 of the label's vertices); EdgesNotInTwoFaces;
-        Components; EulerCharacteristic; Genus; Area; Valid (1 when the sub-mesh is a pure
-        2-simplex mesh). The table's field array SimplexMeshValidation names the first broken
-        invariant of the whole multi-material mesh, or says it is valid.
+        Multi-Material Dual Contouring, or any mesh in the same convention: each triangle's normal
+        points from the region of component 0 into that of component 1). The surface of a label L is
+        every triangle whose BoundaryLabels hold L, flipped where L is component 1. A simplex mesh
+        (BoundaryLabels per point) is checked as one.
+
+        Output: a table with one row per label other than the background:
+        - Label; Name (when the input carries label names); Triangles; Points.
+        - BoundaryEdges (edges used once: holes); NonManifoldEdges (edges used 3 or more times);
+        NonManifoldVertices (vertices whose triangles do not form one fan).
+        - Oriented: 1 when every edge is traversed once in each direction and, for a closed surface,
+        the normals point outward (a positive Volume).
+        - Components; EulerCharacteristic (V - E + F); Genus ((2 Components - EulerCharacteristic) / 2).
+        - Volume (enclosed, positive for an outward surface, in world units cubed); Area.
+        - MinRadiusRatio and PoorTriangles (radius ratio 2 r_in / r_circ, 1 for an equilateral triangle;
+        poor below 0.2); RadiusRatioP05 and MedianRadiusRatio (its 5th percentile and median).
+        - MinDihedralAngle, DihedralAngleP05 and MaxDihedralAngle: the interior angle between
+        neighbouring triangles in degrees (180 where flat), the quality a volume mesher sees.
+        - With Check Intersections: SelfCrossingPairs (pairs of the label's own triangles that meet other
+        than at a shared edge or corner), CrossingPairsWithOthers (with another label's triangles),
+        ZeroAreaTriangles and CoincidentVertices; the whole mesh's totals are the field arrays
+        CrossingPairs, ZeroAreaTriangles and CoincidentVertices.
+        For a simplex mesh the row holds Vertices, Edges, Faces, VerticesNotDegree3, NonSimpleFaces,
+        EdgesNotInTwoFaces, Components, EulerCharacteristic, Genus, Area and Valid (1 for a pure
+        2-simplex mesh); the field array SimplexMeshValidation names the first broken invariant.
+
+        Key properties:
+        - Check Intersections (default on): an exact search of the whole mesh (exact orientation
+        predicates, the rules of CGAL's self_intersections on a soup; it agrees with CGAL pair for pair).
+        It takes 0.1 to 0.2 s for 64,000 triangles and 4 to 9 s for 1.9 million (one thread).
+        - Background Label: the label that gets no row.
+
+        A watertight, manifold label has zero boundary and non-manifold counts and Oriented 1; a mesh
+        that a volume mesher such as TetGen accepts also has zero crossings, zero-area triangles and
+        coincident vertices.
+
+        Typical pipeline: Multi-Material Dual Contouring (or Surface Smoothing, or Simplex Mesh To
+        Triangles) → Material Mesh Check, shown in a Spreadsheet view.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

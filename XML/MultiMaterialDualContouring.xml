@@ -7,30 +7,49 @@
       <Documentation
         long_help="Turns a label image into one triangle mesh in which every label's surface is closed, 2-manifold and outward oriented, and every interface is a single set of shared triangles."
         short_help="Watertight, manifold multi-label surfaces.">
-        Input: an image (vtkImageData) with an integer label array, either as point data
-        (one label per voxel centre) or as cell data (one label per voxel), with any origin,
-        spacing and direction. Output: triangles in world coordinates with the cell array
-        BoundaryLabels (2 components): the two labels each triangle separates. The
-        background label is always component 1, otherwise the smaller label is component 0,
-        and each triangle's normal points from the region of component 0 into the region of
-        component 1. The triangles whose BoundaryLabels hold a label L (flipped where L is
-        component 1) form L's closed outward surface; Extract Material Surfaces gives them
-        one block each, and Material Mesh Check counts their boundary and non-manifold
-        edges (always 0). The point array NodeTypes tells how many labels meet at each
-        vertex: 2 on an interface, 3 on a junction curve, 4 or more at a junction point.
-        Method: dual contouring in which every grid cube that one dual vertex cannot
-        represent manifoldly is split into 12 tetrahedra (Rashid, Sultana and Audette,
-        "Watertight and 2-Manifold Surface Meshes Using Dual Contouring With Tetrahedral
-        Decomposition of Grid Cubes", IMR 2016). Unlike Contour or discrete marching cubes,
-        interfaces between structures are not duplicated and no surface has gaps.
-        A scalar image (for example CT) can be contoured instead by choosing Contour Mode
-        "Iso-Value": inside is value &gt;= Iso Value.
-        Threads: set VTK_SMP_BACKEND_IN_USE=STDThread before starting ParaView to use all
-        cores; the result does not depend on the number of threads. Under mpirun pvbatch the
-        filter requests ghost layers and its pieces join without seams: the point array
-        GlobalPointIds and the cell array GlobalCellIds (computed from global cube indices)
-        name each vertex and triangle the same way in every split, ascending in the
-        one-process order, and the other filters of this plugin gather by them.
+        Turns a label image into one triangle mesh: every label's surface is closed, 2-manifold and
+        outward, and the interface between two labels is one set of shared triangles. Unlike Contour
+        or discrete marching cubes, interfaces are not duplicated and no surface has gaps.
+
+        Input: an image (vtkImageData) with an integer label array, as point data (one label per
+        voxel centre) or cell data (one label per voxel), with any origin, spacing and direction.
+        A scalar image (for example CT) can be contoured instead with Contour Mode "Iso-Value":
+        inside is value &gt;= Iso Value.
+
+        Output: triangles in world coordinates.
+        - Cell array BoundaryLabels (2 components): the two labels each triangle separates. The
+        background is always component 1, otherwise the smaller label is component 0; the normal
+        points from the region of component 0 into that of component 1.
+        - The triangles whose BoundaryLabels hold a label L (flipped where L is component 1) form L's
+        closed outward surface.
+        - Cell array LabelRGB: the atlas colour of each triangle's structure (with label names), shown
+        by default with Map Scalars off.
+        - Point array NodeTypes: how many labels meet at each vertex (2 on an interface, 3 on a
+        junction curve, 4 or more at a junction point).
+
+        Key properties:
+        - Labels: the structures to mesh (empty: every label in the image). The label picker lists each
+        label's name, voxel count and volume in mm³.
+        - Background Label: the label outside every structure.
+        - Pad Boundary: closes structures that touch the image border.
+        - Label Names File: names and colours for the labels (usually set on the reader).
+
+        Method: dual contouring in which every grid cube that one dual vertex cannot represent
+        manifoldly is split into 12 tetrahedra (Rashid, Sultana and Audette, "Watertight and
+        2-Manifold Surface Meshes Using Dual Contouring With Tetrahedral Decomposition of Grid
+        Cubes", IMR 2016). Material Mesh Check confirms the result: boundary and non-manifold edges
+        are always 0.
+
+        Threads and MPI: set VTK_SMP_BACKEND_IN_USE=STDThread before starting ParaView to use all
+        cores; the result does not depend on the number of threads. Under mpirun pvbatch the filter
+        requests ghost layers and its pieces join without seams: the point array GlobalPointIds and
+        the cell array GlobalCellIds (computed from global cube indices) name each vertex and
+        triangle the same way in every split, ascending in the one-process order, and the other
+        filters of this plugin gather by them.
+
+        Typical pipeline: NIfTI World Reader (the label map, with its Label Names File) → Multi-Material
+        Dual Contouring → Multi-Material Surface Smoothing → Material Mesh Check, or Extract Material
+        Surfaces for one block per structure.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -186,6 +205,11 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Multi-Material Meshing"/>
+        <!-- A filter made in Python before its input ran gets the array the GUI would pick. -->
+        <InitializationHelper class="vtkSMInputArrayInitializationHelper" property="Scalars"/>
+        <!-- The Help page's picture (doc/), written by Plugin/HelpPages.py. -->
+        <HelpPicture file="cit168.png"
+                     caption="The CIT168 sample's 16 deep-brain structures, contoured and smoothed, in their atlas colours."/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
       </Hints>
     </SourceProxy>

@@ -6,32 +6,50 @@
       <Documentation
         long_help="Deforms a multi-material 2-simplex mesh toward the edges of an image; each material's sub-mesh is deformed and shared vertices re-synchronised every iteration; iteration k is time step k."
         short_help="Simplex deformation toward image boundaries, one time step per iteration.">
+        Deforms a multi-material simplex mesh toward the edges of an image; every iteration is a time
+        step, shared vertices stay shared and surfaces never pass through each other.
+
         Input: a simplex mesh (Triangles To Simplex Mesh), for example an atlas's nuclei.
-        Image: the image to fit (a T1w template, a CT), raw or already passed through Image
-        Edge Map (its EdgeMagnitude array is then used; a raw image goes through Image Edge
-        Map with its default settings). Mesh and image may have any origin, spacing and
-        direction, but must overlap in world coordinates. Each iteration computes, for every
-        vertex and every material it belongs to, Delingette's internal force (by default with
-        Shape Memory: toward the vertex's initial position relative to its three neighbours,
-        so an atlas nucleus keeps its shape) and an external force along the normal (by
-        default Image Force Region: toward where the intensity crosses the midpoint between
-        the structure's inside and outside levels there, only where that contrast stands out
-        of the structure's noise and the crossing is not already within Confirm Band; or Edge:
-        toward the strongest edge within Search Distance); the vertex moves by P(t+1) = P(t) + (1 - Gamma) (P(t) - P(t-1)) + Alpha
-        F_int + Beta F_ext, and a vertex on an interface gets the average of its two
-        materials' results, so shared vertices stay shared. Every step is bounded (Step Limit,
-        cooling from Cooling Start) and guarded: a move that would make two triangles cross or
-        a triangle degenerate is undone (Collision Guard). The run stops when the largest
-        displacement falls below Tolerance voxels. Every iteration is a time step:
-        scrub or play the time toolbar to watch the evolution (step 0 is the input). Step k
-        is computed from the nearest cached step at or below k (checkpoints every Checkpoint
-        Interval iterations), never from scratch per frame. Two tables have one row per
-        iteration up to the shown step: Convergence (Time, the iteration, then one column per
-        structure, named by its label name, holding the mean displacement of its vertices) and
-        Mesh Statistics (Time, MeanDisplacement, MaxDisplacement, MeanInternalForce,
-        MeanExternalForce of the whole mesh). Shown in a Line Chart view, each draws with
-        Time as x and one series per column. The output mesh keeps the input's topology and arrays and adds the
-        point array Displacement (from step 0).
+
+        Image: the image to fit (a T1w template, a CT), raw or already passed through Image Edge Map
+        (its EdgeMagnitude array is then used; a raw image goes through Image Edge Map with its default
+        settings). Mesh and image may have any origin, spacing and direction, but must overlap in world
+        coordinates.
+
+        Method: each iteration computes, for every vertex and every material it belongs to:
+        - Delingette's internal force, by default with Shape Memory: toward the vertex's initial
+        position relative to its three neighbours, so an atlas nucleus keeps its shape;
+        - an external force along the normal. Image Force Region (default): toward where the intensity
+        crosses the midpoint between the structure's inside and outside levels there, only where that
+        contrast stands out of the structure's noise and the crossing is not already within Confirm
+        Band. Edge: toward the strongest edge within Search Distance.
+        The vertex moves by P(t+1) = P(t) + (1 - Gamma) (P(t) - P(t-1)) + Alpha F_int + Beta F_ext, and a
+        vertex on an interface gets the average of its two materials' results, so shared vertices stay
+        shared. Every step is bounded (Step Limit, cooling from Cooling Start) and guarded: a move that
+        would make two triangles cross or a triangle degenerate is undone (Collision Guard). The run
+        stops when the largest displacement falls below Tolerance voxels.
+
+        Time: every iteration is a time step. Scrub or play the time toolbar to watch the evolution
+        (step 0 is the input). Step k is computed from the nearest cached step at or below k
+        (checkpoints every Checkpoint Interval iterations), never from scratch per frame.
+
+        Output: the mesh with the input's topology and arrays, and the point array Displacement (from
+        step 0). Two tables have one row per iteration up to the shown step:
+        - Convergence: Time, then one column per structure, named by its label name, holding the mean
+        displacement of its vertices;
+        - Mesh Statistics: Time, MeanDisplacement, MaxDisplacement, MeanInternalForce,
+        MeanExternalForce of the whole mesh.
+        Shown in a Line Chart view, each draws with Time as x and one series per column.
+
+        Key properties:
+        - Iterations and Tolerance: the most time steps, and the displacement (in voxels) that ends the run.
+        - Alpha, Beta: the weights of the internal and external forces.
+        - Image Force: Region (default) or Edge; Search Distance: how far along the normal to look.
+        - Collision Guard (default on): no crossing triangles, ever.
+
+        Typical pipeline: Multi-Material Dual Contouring → Triangles To Simplex Mesh → Multi-Material
+        Simplex Deformation (Image: the T1w template) → Simplex Mesh To Triangles → Material Mesh Check;
+        the Convergence output in a Line Chart view.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -291,6 +309,9 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Multi-Material Meshing"/>
+        <!-- The Help page's picture (doc/), written by Plugin/HelpPages.py. -->
+        <HelpPicture file="convergence.png"
+                     caption="The Convergence output in a Line Chart view: one series per structure, named by its label."/>
       </Hints>
     </SourceProxy>
     <!-- End MultiMaterialSimplexDeformation -->

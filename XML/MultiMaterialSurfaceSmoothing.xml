@@ -6,37 +6,47 @@
       <Documentation
         long_help="Removes the staircase of a multi-material contour: interfaces stay shared, junction curves stay curves, every material keeps its volume and every vertex stays in its dual cell."
         short_help="Staircase smoothing that keeps interfaces, junctions and volumes.">
-        Input: the output of Multi-Material Dual Contouring (or any closed triangle mesh,
-        with or without the cell array BoundaryLabels). Output: the same triangles and
-        arrays with new point positions. Only positions change, so every material's surface
-        stays closed, 2-manifold and oriented, and the interface between two materials stays
-        one set of shared triangles. Three steps. (1) A windowed-sinc low-pass filter
-        (Taubin, Zhang and Golub 1996) of degree Number Of Iterations and pass band Pass
-        Band (defaults 40 and 0.01; 3D Slicer uses 20 and 0.01). On a voxelized sphere of
-        radius 17.3 mm (voxels 1 x 0.9 x 1.4 mm, 16 positions) the worst vertex ends 0.41 mm
-        off the sphere with 40, 0.45 mm with 30; Slicer's smoothing leaves 0.51 mm. An interface vertex
-        averages its neighbours; a vertex on a junction curve (where three or more materials
-        meet) averages only its two neighbours along the curve, so the curve is smoothed as a
-        curve; junction points stay fixed. (2) Preserve Volume: each material's enclosed
-        volume is restored exactly by moving its surface along the normals (one pressure per
-        material, shared vertices feel the difference of their two materials). Thin
-        structures therefore keep their volume: a voxelized cylinder of radius 1.2 voxels
-        keeps it exactly, where Slicer's smoothing removes 97 %. (3) Constraint: every
-        vertex is clamped to its dual cell (the cube between the 8 label samples that held
-        it, read from the field array DualCellGrid the contouring writes), so the surface
-        never leaves the voxels it came from, or to a ball of Max Distance around its input
-        position. (4) Prevent Intersections (default on): each vertex goes only as far
-        along its move as keeps the mesh valid: no two triangles cross (except along their
-        shared edges and corners), no two vertices coincide, no triangle's radius ratio falls
-        below Min Radius Ratio (or its input ratio, if lower); where vertices were held back,
-        the others restore the volumes again. A contouring output therefore stays free of
-        crossings (checked with CGAL's exact predicates on CIT168, TotalSegmentator, AAL and
-        the frog: 2,287 to 120,860 crossing pairs without it, 0 with it), and TetGen can mesh
-        the smoothed surfaces as one domain. It costs 4 to 9 times the smoothing alone (0.5 s for
-        64,000 triangles, 19 s for 1.9 million). Added
-        arrays: point SmoothingDisplacement (distance moved); field SmoothingLabels,
-        SmoothingVolumeBefore, SmoothingVolumeAfter (per label), SmoothingHeldBackVertices
-        (vertices the guard did not let move all the way).
+        Smooths the staircase of a contoured label image while every material's surface stays closed,
+        2-manifold, oriented and free of crossings, its volume is kept, and interfaces and junctions
+        stay shared.
+
+        Input: the output of Multi-Material Dual Contouring (or any closed triangle mesh, with or
+        without the cell array BoundaryLabels).
+
+        Output: the same triangles and arrays with new point positions. Added arrays: point
+        SmoothingDisplacement (distance moved); field SmoothingLabels, SmoothingVolumeBefore,
+        SmoothingVolumeAfter (per label), SmoothingHeldBackVertices (vertices the guard did not let move
+        all the way).
+
+        Method, four steps:
+        - (1) A windowed-sinc low-pass filter (Taubin, Zhang and Golub 1996) of degree Number Of
+        Iterations and pass band Pass Band (defaults 40 and 0.01; 3D Slicer uses 20 and 0.01). An
+        interface vertex averages its neighbours; a vertex on a junction curve (where three or more
+        materials meet) averages only its two neighbours along the curve; junction points stay fixed.
+        On a voxelized sphere of radius 17.3 mm (voxels 1 x 0.9 x 1.4 mm) the worst vertex ends 0.41 mm
+        off the sphere; Slicer's smoothing leaves 0.51 mm.
+        - (2) Preserve Volume: each material's enclosed volume is restored exactly by moving its surface
+        along the normals (one pressure per material). A voxelized cylinder of radius 1.2 voxels keeps
+        its volume exactly, where Slicer's smoothing removes 97 %.
+        - (3) Constraint: every vertex is clamped to its dual cell (the cube between the 8 label samples
+        that held it, from the field array DualCellGrid the contouring writes), so the surface never
+        leaves the voxels it came from, or to a ball of Max Distance around its input position.
+        - (4) Prevent Intersections (default on): each vertex goes only as far along its move as keeps
+        the mesh valid: no two triangles cross, no two vertices coincide, no triangle's radius ratio falls
+        below Min Radius Ratio (or its input ratio, if lower); the others then restore the volumes again.
+
+        A contouring output therefore stays free of crossings (checked with CGAL's exact predicates on
+        CIT168, TotalSegmentator, AAL and the frog: 2,287 to 120,860 crossing pairs without it, 0 with
+        it), and TetGen can mesh the smoothed surfaces as one domain. Prevent Intersections costs 4 to 9
+        times the smoothing alone (0.5 s for 64,000 triangles, 19 s for 1.9 million).
+
+        Key properties:
+        - Number Of Iterations and Pass Band: how smooth (more iterations or a lower pass band: smoother).
+        - Preserve Volume, Constraint and Prevent Intersections: keep all three on for a mesh that goes
+        to simulation.
+
+        Typical pipeline: Multi-Material Dual Contouring → Multi-Material Surface Smoothing → Material
+        Mesh Check (crossings 0) → TetGen PLC Writer.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

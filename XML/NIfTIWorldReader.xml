@@ -5,21 +5,34 @@
       <Documentation
         long_help="Reads a NIfTI image (.nii, .nii.gz) at its true world position: origin, spacing and direction from the header's sform (else qform)."
         short_help="NIfTI image in world coordinates.">
-        ParaView's own NIfTI reader puts every image at the origin with axis-aligned axes and
-        ignores the header's placement, so a cropped atlas and its template do not overlap. This
-        reader applies the header's sform (when its code is non-zero), else its qform, else only
-        the voxel sizes (pixdim): the output image has the header's world origin, spacing and
-        direction matrix, in NIfTI's RAS+ world (+x right, +y anterior, +z superior; the file's
-        units, usually mm). Label maps and images of the same subject or template therefore
-        overlap as loaded, whatever their crops. An sform with shear cannot be represented by an
-        image grid: its axes are made orthogonal with a warning giving the largest position
-        error. The point array holds the first volume of a 4D file. With Apply Rescale, a header
-        scl_slope other than 0 or 1, or a non-zero scl_inter, converts the values to float
-        (value = slope x stored + intercept; CT in HU). A Label Names File attaches names and
-        colours (field arrays LabelValues, LabelNames, LabelColors), which every filter of this
-        plugin passes on: Extract Material Surfaces names its blocks by them and Material Mesh
-        Check fills its Name column. Example: load CIT168_maxprob_thr25_on_T1w_grid.nii.gz with
-        labels.tsv and the T1w template, then apply Multi-Material Dual Contouring.
+        Reads a NIfTI image (.nii, .nii.gz, .hdr/.img) where its header places it in the world, with
+        label names and colours.
+
+        Why: ParaView's own NIfTI reader puts every image at the origin with axis-aligned axes and
+        ignores the header's placement, so a cropped atlas and its template do not overlap. This reader
+        applies the header's sform (when its code is non-zero), else its qform, else only the voxel sizes
+        (pixdim). Label maps and images of the same subject or template therefore overlap as loaded,
+        whatever their crops.
+
+        Output: an image with the header's world origin, spacing and direction matrix, in NIfTI's RAS+
+        world (+x right, +y anterior, +z superior; the file's units, usually mm).
+        - The point array holds the first volume of a 4D file.
+        - An sform with shear cannot be represented by an image grid: its axes are made orthogonal with
+        a warning giving the largest position error.
+        - With label names: the field arrays LabelValues, LabelNames and LabelColors, which every filter
+        of this plugin passes on (Extract Material Surfaces names its blocks by them, Material Mesh Check
+        fills its Name column, the contouring writes LabelRGB).
+        - A corrupt or truncated file is refused with a message naming the bad header field.
+
+        Key properties:
+        - Label Names File: names and colours (.tsv, .txt, .ctbl, .label, .lut or a FreeSurfer LUT).
+        Left empty, a file beside the image with the same stem (or FreeSurferColorLUT.txt) is used, and
+        the reader says which.
+        - Apply Rescale: a header scl_slope other than 0 or 1, or a non-zero scl_inter, converts the
+        values to float (value = slope x stored + intercept; CT in HU).
+
+        Typical pipeline: open CIT168_maxprob_thr25_on_T1w_grid.nii.gz (with labels.tsv) and the T1w
+        template, then apply Multi-Material Dual Contouring to the label map.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
                             animateable="0" panel_visibility="never">

@@ -6,17 +6,28 @@
       <Documentation
         long_help="Converts a (multi-material) 2-simplex mesh back into its dual labelled triangle mesh, keeping the original point ids."
         short_help="Multi-material 2-simplex mesh to triangle mesh.">
-        Input: a simplex mesh from Triangles To Simplex Mesh (possibly deformed or edited by
-        Simplex Topology Operator or Simplex Resolution Control): polygons, the point array
-        BoundaryLabels, the cell arrays FaceLabels and SourcePointIds (derived from the
-        faces when missing, where the junctions allow). Output: one triangle per simplex
-        vertex (same index), with the cell array BoundaryLabels (the vertex's label pair;
-        the normal points from the region of component 0 into that of component 1), and one
-        point per triangle-mesh vertex, numbered by SourcePointIds: converting an unedited
-        simplex mesh back gives the original triangles with the original point ids. Point
-        ids that no face refers to any more (removed by topology operators) are dropped,
-        keeping the order of the others. The result is again a valid multi-material mesh
-        (every label closed and 2-manifold).
+        Converts a multi-material 2-simplex mesh back to a triangle mesh (the dual), every label closed
+        and 2-manifold.
+
+        Input: a simplex mesh from Triangles To Simplex Mesh (possibly deformed, or edited by Simplex
+        Topology Operator or Simplex Resolution Control): polygons, the point array BoundaryLabels, the
+        cell arrays FaceLabels and SourcePointIds (derived from the faces when missing, where the
+        junctions allow).
+
+        Output: one triangle per simplex vertex (same index), with the cell array BoundaryLabels (the
+        vertex's label pair; the normal points from the region of component 0 into that of component 1),
+        and one point per triangle-mesh vertex, numbered by SourcePointIds.
+        - Converting an unedited simplex mesh back gives the original triangles with the original point ids.
+        - Point ids that no face refers to any more (removed by topology operators) are dropped, keeping
+        the order of the others.
+        - The result is again a valid multi-material mesh (every label closed and 2-manifold).
+
+        Key properties:
+        - Vertex Placement: where each triangle-mesh vertex goes. Automatic (default): Centroid for a
+        guarded deformation's output (kept free of crossings), Shape Preserving for every other mesh.
+
+        Typical pipeline: Multi-Material Simplex Deformation → Simplex Mesh To Triangles → Material Mesh
+        Check or TetGen PLC Writer.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -6,17 +6,29 @@
       <Documentation
         long_help="Refines or coarsens a (multi-material) 2-simplex mesh toward a target cell size or count with TO1/TO2, keeping its topology, making cells uniform and mostly hexagonal."
         short_help="Automatic TO1/TO2 toward a target cell size.">
-        Input: a simplex mesh. Each pass splits cells larger than 1.5 times the target area
-        (TO2, the most even cut), merges adjacent cells whose areas sum to less than 1.2
-        times the target (TO1, smallest first, preferring merged cells near 6 sides) and
-        exchanges edges where that brings the four cells around them closer to 6 sides; it
-        stops when a pass changes nothing or after Maximum Passes. The topology (every
-        material's Euler characteristic) is kept, every sub-mesh stays a pure 2-simplex
-        mesh, shared cells stay shared. Output 0: the mesh. Output 1: a table with rows
-        Before and After: Cells, Vertices, TotalArea, MeanCellArea, CellAreaCV (standard
-        deviation over mean), HexagonFraction, MeanSides, MinSides, MaxSides, and the
-        numbers of TO1, TO2, exchanges and refused operations, the passes and the target
-        cell area used.
+        Refines or coarsens a simplex mesh toward a target cell size with Delingette's topology operators,
+        keeping every material's topology.
+
+        Input: a simplex mesh.
+
+        Method: each pass splits cells larger than 1.5 times the target area (TO2, the most even cut),
+        merges adjacent cells whose areas sum to less than 1.2 times the target (TO1, smallest first,
+        preferring merged cells near 6 sides) and exchanges edges where that brings the four cells around
+        them closer to 6 sides; it stops when a pass changes nothing or after Maximum Passes. With a target
+        count, the count is then trimmed to it (within 1 %). The topology (every material's Euler characteristic) is kept,
+        every sub-mesh stays a pure 2-simplex mesh, shared cells stay shared.
+
+        Output: port 0 is the mesh; port 1 is a table with rows Before and After: Cells, Vertices, TotalArea,
+        MeanCellArea, CellAreaCV (standard deviation over mean), HexagonFraction, MeanSides, MinSides,
+        MaxSides, and the numbers of TO1, TO2, exchanges and refused operations, the passes and the
+        target cell area used.
+
+        Key properties:
+        - Target Mode: by cell count or by cell area.
+        - Target Cell Count / Target Cell Area: the target, at most 64 times the input's cells.
+
+        Typical pipeline: Triangles To Simplex Mesh → Simplex Resolution Control → Multi-Material Simplex
+        Deformation.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -6,28 +6,42 @@
       <Documentation
         long_help="Applies one of Delingette's topology operators TO1-TO4 to picked cells of a (multi-material) 2-simplex mesh."
         short_help="Delingette's TO1-TO4 on a simplex mesh.">
-        Input: a simplex mesh (from Triangles To Simplex Mesh or another simplex filter).
-        Targets: the cells selected in the render view (select cells on the input, then
-        apply: the selection is copied into the Selection input), else Cell Ids. On a mesh
-        distributed over several server ranks the selection is applied to each rank's piece
-        and the picked cells are found in the whole mesh; Cell Ids count the cells of the
-        whole mesh as one process would.
-        TO1 merges two adjacent cells (their common edge and its two vertices go; vertices
-        -2, edges -3, cells -1). TO2 splits one cell in two (a new vertex on each of two of
-        its edges, joined by a new edge; +2, +3, +1); Edge Indices choose the two edges,
-        -1 -1 the cut that halves it most evenly. TO3 removes two cells with the same number
-        k of vertices and joins their surroundings by a tube (a handle on one component, or
-        a bridge joining two; -2k, -3k, -(k+2)). TO4 cuts the tube that a ring of k cells
-        goes around (consecutive cells share one edge; any order of the picked cells) and
-        caps both sides (+2k, +3k, +(k+2)). TO1 and TO2 keep the topology; TO3 lowers the
-        Euler characteristic by 2 and TO4 raises it by 2. On a multi-material mesh the
-        operation is applied in every material's sub-mesh that holds the target, so shared
-        cells and edges stay shared and every sub-mesh stays a pure 2-simplex mesh. An
-        illegal target (cells not adjacent, a cell that would fall below 3 sides, a junction
-        between materials that the operation would break, unequal sizes for TO3, not a ring
-        for TO4, a mesh with a vertex of degree other than 3) is reported in the Output
-        Messages with the reason, and the output is then the input unchanged. The field
-        array TopologyOperation records what was done.
+        Applies one of Delingette's topology operators TO1 to TO4 to the picked cells of a simplex mesh,
+        in every material that holds them.
+
+        Input: a simplex mesh (from Triangles To Simplex Mesh or another simplex filter). Targets: the
+        cells selected in the render view (select cells on the input, then apply: the selection is copied
+        into the Selection input), else Cell Ids.
+
+        Operators (vertices, edges, cells changed):
+        - TO1 merges two adjacent cells: their common edge and its two vertices go (-2, -3, -1).
+        - TO2 splits one cell in two: a new vertex on each of two of its edges, joined by a new edge
+        (+2, +3, +1). Edge Indices choose the two edges; -1 -1 the cut that halves it most evenly.
+        - TO3 removes two cells with the same number k of vertices and joins their surroundings by a tube:
+        a handle on one component, or a bridge joining two (-2k, -3k, -(k+2)).
+        - TO4 cuts the tube that a ring of k cells goes around (consecutive cells share one edge; any
+        order of the picked cells) and caps both sides (+2k, +3k, +(k+2)).
+        TO1 and TO2 keep the topology; TO3 lowers the Euler characteristic by 2 and TO4 raises it by 2.
+
+        Output: the edited mesh; the field array TopologyOperation records what was done. On a
+        multi-material mesh the operation is applied in every material's sub-mesh that holds the target,
+        so shared cells and edges stay shared and every sub-mesh stays a pure 2-simplex mesh.
+
+        Refusals: an illegal target (cells not adjacent, a cell that would fall below 3 sides, a junction
+        between materials that the operation would break, unequal sizes for TO3, not a ring for TO4, a mesh
+        with a vertex of degree other than 3) is reported in the Output Messages with the reason, and the
+        output is then the input unchanged.
+
+        MPI: on a mesh distributed over several server ranks the selection is applied to each rank's piece
+        and the picked cells are found in the whole mesh; Cell Ids count the cells of the whole mesh as one
+        process would.
+
+        Key properties:
+        - Operator: TO1, TO2, TO3 or TO4.
+        - Cell Ids and Edge Indices: the targets when nothing is selected.
+
+        Typical pipeline: Triangles To Simplex Mesh → select cells in the render view → Simplex Topology
+        Operator → Material Mesh Check (the Valid column and the Euler characteristic).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

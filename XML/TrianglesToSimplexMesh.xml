@@ -6,21 +6,34 @@
       <Documentation
         long_help="Converts a closed (multi-material) triangle mesh into its dual 2-simplex mesh: every vertex has exactly 3 neighbours in each material's sub-mesh, interface faces are shared."
         short_help="Triangle mesh to multi-material 2-simplex mesh.">
-        Input: a closed triangle mesh. Multi-material: the 2-component cell array
-        BoundaryLabels (for example the output of Multi-Material Dual Contouring), every
-        label's surface closed and 2-manifold. One material: no BoundaryLabels; the mesh is
-        label 1 against background 0 and must be closed and 2-manifold. Output: polygons.
-        One simplex vertex per triangle (same index; point array BoundaryLabels = the
-        triangle's label pair). One face per triangle-mesh vertex and material: the cycle of
-        that material's triangles around the vertex, wound counter-clockwise seen from
-        outside the material; a face on an interface between two materials is stored once.
-        Cell arrays: FaceLabels ((m, n) for a face shared by materials m and n, (m, 0) for a
-        face of m alone) and SourcePointIds (the triangle-mesh vertex each face is dual to,
-        used by Simplex Mesh To Triangles). Each material's sub-mesh is a pure 2-simplex mesh
-        with as many vertices as the material's surface has triangles, as many faces as it
-        has points, as many edges as it has edges, and the same Euler characteristic. At a
-        junction of three or more materials each material has its own face, so a simplex
-        vertex next to a junction curve has 3 neighbours in each of its sub-meshes.
+        Converts a closed multi-material triangle mesh into its dual multi-material 2-simplex mesh, the
+        model the deformation and the topology operators work on.
+
+        Input: a closed triangle mesh. Multi-material: the 2-component cell array BoundaryLabels (for
+        example the output of Multi-Material Dual Contouring), every label's surface closed and
+        2-manifold. One material: no BoundaryLabels; the mesh is label 1 against background 0 and must be
+        closed and 2-manifold.
+
+        Output: polygons.
+        - One simplex vertex per triangle (same index; point array BoundaryLabels = the triangle's label
+        pair).
+        - One face per triangle-mesh vertex and material: the cycle of that material's triangles around the
+        vertex, wound counter-clockwise seen from outside the material; a face on an interface between two
+        materials is stored once.
+        - Cell arrays FaceLabels ((m, n) for a face shared by materials m and n, (m, 0) for a face of m
+        alone) and SourcePointIds (the triangle-mesh vertex each face is dual to, used by Simplex Mesh To
+        Triangles).
+        Each material's sub-mesh is a pure 2-simplex mesh with as many vertices as the material's surface
+        has triangles, as many faces as it has points, as many edges as it has edges, and the same Euler
+        characteristic. At a junction of three or more materials each material has its own face, so a
+        simplex vertex next to a junction curve has 3 neighbours in each of its sub-meshes.
+
+        Key properties:
+        - Vertex Placement: Shape Preserving (default) keeps a round trip within 3.3 % of the edge length;
+        Centroid shrinks curved shapes.
+
+        Typical pipeline: Multi-Material Dual Contouring → Triangles To Simplex Mesh → Simplex Resolution
+        Control or Multi-Material Simplex Deformation → Simplex Mesh To Triangles.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

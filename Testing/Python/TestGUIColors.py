@@ -28,11 +28,14 @@ try:
     data, out = os.environ["MM_TEST_DATA"], os.environ["MM_TEST_OUTPUT"]
     labels = NIfTIWorldReader(FileName=os.path.join(data, "cit168_labels.nii.gz"))
     dc = MultiMaterialDualContouring(Input=labels, Labels=[11, 12, 31, 32])
+    # Made from Python before the reader ran: the Label Array combo is not blank.
+    say("GUI colours: Label Array %s" % list(dc.LabelArray))
+    label_array_ok = list(dc.LabelArray) == ["POINTS", "NIFTI"]
     view = GetActiveViewOrCreate("RenderView")
     view.OrientationAxesVisibility = 0
     d = Show(dc, view)
     say("GUI colours: colour by %s, Map Scalars %d" % (list(d.ColorArrayName), d.MapScalars))
-    ok = list(d.ColorArrayName) == ["CELLS", "LabelRGB"] and d.MapScalars == 0
+    ok = list(d.ColorArrayName) == ["CELLS", "LabelRGB"] and d.MapScalars == 0 and label_array_ok
     d.Ambient, d.Diffuse, d.Specular = 1.0, 0.0, 0.0
     view.ResetCamera()
     SaveScreenshot(out, view, ImageResolution=[600, 450])

@@ -25,8 +25,18 @@ def check(cond, what):
 
 
 labels = XMLImageDataReader(FileName=[os.path.join(data, "cit168_labels.vti")])
+# Made before the reader ran, the filter still gets the array the GUI would pick (the
+# vtkSMInputArrayInitializationHelper); a caller's choice is kept.
 dc = MultiMaterialDualContouring(Input=labels)
-dc.LabelArray = ["POINTS", "labels"]
+check(list(dc.LabelArray) == ["POINTS", "labels"], "Label Array of a new filter: %s" % list(dc.LabelArray))
+chosen = MultiMaterialDualContouring(Input=labels, LabelArray=["CELLS", "other"])
+check(list(chosen.LabelArray) == ["CELLS", "other"], "Label Array set by the caller: %s" % list(chosen.LabelArray))
+Delete(chosen)
+t1_new = XMLImageDataReader(FileName=[os.path.join(data, "cit168_t1w.vti")])
+em_new = ImageEdgeMap(Input=t1_new)
+check(list(em_new.ImageArray) == ["POINTS", "T1w"], "Image Array of a new edge map: %s" % list(em_new.ImageArray))
+Delete(em_new)
+Delete(t1_new)
 mesh = sm.Fetch(dc)
 check(mesh.GetNumberOfCells() > 50000, "triangles %d" % mesh.GetNumberOfCells())
 bl = vtk_to_numpy(mesh.GetCellData().GetArray("BoundaryLabels")).reshape(-1, 2)

@@ -12,8 +12,16 @@ Checks, for every server-manager XML file:
   property that names a file has a FileListDomain;
 - when a proxy groups its properties, every shown property (inputs excepted) is in a group,
   and none is in two;
-- with a help directory: one HTML page per proxy that mentions every visible property's label.
+- the proxy's Documentation is in short paragraphs (blank lines between them, none over 900
+  characters) with an Input and an Output paragraph (readers: Output) and a Typical pipeline;
+- with a help directory: one HTML page per proxy, written by Plugin/HelpPages.py, that mentions
+  every visible property's label, has the headings Input/Output/Typical pipeline (and Key
+  properties when it has properties), no paragraph over 900 characters, restrictions in words
+  (none of ParaView's "any-except-field" or "component(s)"), pictures that are in the Help
+  and no link out of it; and the compiled .qch holds exactly these pages, index.html first.
 """
+import sqlite3
+import zlib
 import glob
 import os
 import re
@@ -41,6 +49,79 @@ def label_of(prop):
     return re.sub(r"(?<=[a-z0-9])(?=[A-Z])", " ", prop.get("name"))
 
 
+def check_paragraphs(name, doc, reader):
+    """Short paragraphs with the headings a user looks for."""
+    chunks = [" ".join(c.split()) for c in re.split(r"\n\s*\n", (doc.text or "") if doc is not None else "")]
+    chunks = [c for c in chunks if c]
+    heads = [re.match(r"^([A-Z][A-Za-z ,/()-]{0,50}):", c) for c in chunks]
+    heads = [h.group(1) for h in heads if h]
+    if len(chunks) < 4:
+        fail("%s: documentation in %d paragraph(s) (want at least 4, blank lines between)" % (name, len(chunks)))
+    for c in chunks:
+        # A list's items may add up; a paragraph of prose may not.
+        longest = max(len(x) for x in re.split(r"(?:^| )- ", c))
+        if longest > 900:
+            fail("%s: a paragraph of %d characters: '%s...'" % (name, longest, c[:60]))
+    wanted = ["Output", "Typical pipeline"] + ([] if reader else ["Input"])
+    for w in wanted:
+        if not any(h.startswith(w) for h in heads):
+            fail("%s: no '%s:' paragraph (headings: %s)" % (name, w, heads))
+
+
+def check_page(name, page, visible_labels):
+    if not os.path.exists(page):
+        fail("%s: no help page %s" % (name, page))
+        return
+    raw = open(page, encoding="utf-8").read()
+    html = " ".join(raw.split())
+    if "HelpPages.py" not in html:
+        fail("%s: %s is ParaView's generated page, not the plugin's" % (name, page))
+    for lab, pname in visible_labels:
+        if lab not in html and ">%s<" % pname not in html:
+            fail("%s: help page does not mention property '%s'" % (name, lab))
+    heads = re.findall(r"<h3>([^<]*)</h3>", html)
+    for w in ["Output", "Typical pipeline"]:
+        if not any(h.startswith(w) for h in heads):
+            fail("%s: help page has no heading '%s' (%s)" % (name, w, heads))
+    if len(visible_labels) > 1 and "Key properties" not in heads:
+        fail("%s: help page has no 'Key properties'" % name)
+    for p in re.findall(r"<p>(.*?)</p>", html):
+        text = re.sub(r"<[^>]*>", "", p)
+        if len(text) > 900:
+            fail("%s: a help paragraph of %d characters" % (name, len(text)))
+    for bad in ("any-except-field", "component(s)", "(Scalars)", "attribute_type"):
+        if bad in html:
+            fail("%s: help page shows the XML term '%s'" % (name, bad))
+    for src in re.findall(r'<img src="([^"]*)"', html):
+        if not os.path.exists(os.path.join(os.path.dirname(page), src)) or ":" in src:
+            fail("%s: picture %s is not in the Help" % (name, src))
+        pictures.add(src)
+    for href in re.findall(r'href="([^"]*)"', html):
+        if ":" in href:
+            fail("%s: a link out of the Help: %s" % (name, href))
+
+
+def check_qch(expected):
+    qch = os.path.join(help_dir, "MultiMaterialMeshing.qch")
+    db = sqlite3.connect(qch)
+    stored = {}
+    for fname, fid in db.execute("select Name, FileId from FileNameTable"):
+        data = db.execute("select Data from FileDataTable where Id=?", (fid,)).fetchone()
+        if data and data[0]:
+            stored[fname] = zlib.decompress(bytes(data[0])[4:])  # qCompress: length, then zlib
+    for f in expected + sorted(pictures):
+        on_disk = open(os.path.join(help_dir, f), "rb").read()
+        if stored.get(f) != on_disk:
+            fail("%s: not in %s as written" % (f, qch))
+    toc = db.execute("select Data from ContentsTable").fetchone()[0]
+    first = re.search(r"\.html", bytes(toc).decode("utf-16-be", "ignore"))
+    if "index.html" not in bytes(toc).decode("utf-16-be", "ignore")[:first.end() + 2 if first else 0]:
+        fail("the Help's first page is not index.html")
+    print("Help: %d pages and %d pictures in %s" % (len(expected), len(pictures), qch))
+
+
+pages = []
+pictures = set()
 files = sorted(glob.glob(os.path.join(xml_dir, "*.xml")))
 if not files:
     fail("no XML files in %s" % xml_dir)
@@ -95,15 +176,13 @@ for path in files:
                 fail("%s: a file name without a FileListDomain" % pname)
         if p.tag == "InputProperty" and "DataTypeDomain" not in domains:
             fail("%s: an input without a DataTypeDomain" % pname)
+    check_paragraphs(name, doc, group == "sources" and "Reader" in name)
     if help_dir:
-        page = os.path.join(help_dir, "%s.%s.html" % (group, name))
-        if not os.path.exists(page):
-            fail("%s: no help page %s" % (name, page))
-        else:
-            html = " ".join(open(page, encoding="utf-8").read().split())
-            for lab, pname in visible_labels:
-                if lab not in html and ">%s<" % pname not in html:
-                    fail("%s: help page does not mention property '%s'" % (name, lab))
+        check_page(name, os.path.join(help_dir, "%s.%s.html" % (group, name)), visible_labels)
+        pages.append("%s.%s.html" % (group, name))
+
+if help_dir:
+    check_qch(pages + ["index.html"])
 
 print("XML documentation: %d proxies, %d properties checked, %d failure(s)"
       % (proxies, properties, len(failures)))
