@@ -6,6 +6,11 @@
 // child's resident size at the fork).
 //
 // Usage: BenchmarkContouring <shared data dir> [runs=5] [--quick]
+//        BenchmarkContouring <shared data dir> --callgrind [ours]
+// The second form runs itself under valgrind's callgrind (Sequential) and prints the
+// instructions of one Update() of ours and of DFE (only ours with "ours") on every volume,
+// per voxel and per output triangle, beside vtkSurfaceNets3D's counts (VTK 9.3, measured once
+// on this machine; VTK 9.2 has no such class).
 #include "mmTestReaders.h"
 #include "vtkMultiMaterialDualContouring.h"
 
@@ -22,7 +27,10 @@
 #include <vtkSmartPointer.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnsignedShortArray.h>
+#include <vtkXMLImageDataReader.h>
 #include <vtksys/SystemTools.hxx>
+
+#include <valgrind/callgrind.h>
 
 #include <malloc.h>
 #include <sys/resource.h>
@@ -35,6 +43,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -206,8 +215,179 @@ vtkIdType RunDiscrete(vtkImageData* img, const std::vector<double>& labels)
 }
 }
 
+// The volumes of the callgrind mode, with vtkSurfaceNets3D's instructions for one Update()
+// (VTK v9.3.0 at -O3 against this VTK 9.2, smoothing off, triangles, all labels in one call,
+// Sequential); 0 where it was not measured.
+struct CallgrindVolume
+{
+  const char* Name;
+  const char* File; // under the shared data dir; "@sample" is the repository's sample
+  double SurfaceNetsG;
+};
+const CallgrindVolume CallgrindVolumes[] = {
+  { "CIT168 sample", "@sample", 0.055 },
+  { "CIT168 full T1w grid", "brain_cit168_subcortical/CIT168_maxprob_thr25_on_T1w_grid.mha",
+    0.158 },
+  { "AAL (116)", "brain_colin27_aal/aal.nii.gz", 0.896 },
+  { "TotalSegmentator (61)", "ct_abdomen_totalsegmentator/example_seg_fast_force_split.nii.gz",
+    0.367 },
+  { "TotalSegmentator (41)", "ct_abdomen_totalsegmentator/example_seg.nii.gz", 0.123 },
+  { "frog (25)", "frog_tissue_labels/frogtissue.mhd", 2.145 },
+  { "frog body mask (1)", "frog_tissue_labels/frogtissue.mhd", 0 },
+};
+
+vtkSmartPointer<vtkImageData> BodyMask(vtkImageData* frog)
+{
+  auto mask = vtkSmartPointer<vtkImageData>::New();
+  mask->DeepCopy(frog);
+  auto* u = vtkUnsignedCharArray::SafeDownCast(mask->GetPointData()->GetScalars());
+  for (vtkIdType i = 0; u && i < u->GetNumberOfValues(); ++i)
+    u->SetValue(i, u->GetValue(i) ? 1 : 0);
+  return mask;
+}
+
+// Under callgrind: each measured Update() is collected alone and dumped with its name; the
+// triangle and voxel counts go to stdout for the parent.
+int CallgrindChild(const std::string& dir, bool oursOnly)
+{
+  vtkSMPTools::SetBackend("Sequential");
+  const char* only = std::getenv("MM_CALLGRIND_ONLY"); // a part of one volume's name
+  for (const auto& v : CallgrindVolumes)
+  {
+    if (only && !std::strstr(v.Name, only))
+      continue;
+    const std::string path = std::string(v.File) == "@sample"
+      ? std::string(MM_SOURCE_DIR) + "/Testing/Data/cit168_labels.vti"
+      : dir + "/" + v.File;
+    if (!vtksys::SystemTools::FileExists(path))
+      continue;
+    vtkSmartPointer<vtkImageData> img;
+    if (path.size() > 4 && path.substr(path.size() - 4) == ".vti")
+    {
+      vtkNew<vtkXMLImageDataReader> r;
+      r->SetFileName(path.c_str());
+      r->Update();
+      img = r->GetOutput();
+    }
+    else
+      img = Read(path);
+    if (std::string(v.Name).find("mask") != std::string::npos)
+      img = BodyMask(img);
+    const auto labels = PresentLabels(img);
+    for (int which = 0; which < (oursOnly ? 1 : 2); ++which)
+    {
+      const std::string tag = std::string(which ? "dfe|" : "ours|") + v.Name;
+      CALLGRIND_ZERO_STATS;
+      CALLGRIND_TOGGLE_COLLECT;
+      const vtkIdType tris =
+        which ? RunDiscrete<vtkDiscreteFlyingEdges3D>(img, labels) : RunOurs(img);
+      CALLGRIND_TOGGLE_COLLECT;
+      CALLGRIND_DUMP_STATS_AT(tag.c_str());
+      std::printf(
+        "COUNT|%s|%lld|%lld\n", tag.c_str(), (long long)img->GetNumberOfPoints(), (long long)tris);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+// Runs the child under callgrind, reads its dumps and prints the table.
+int CallgrindParent(const char* self, const std::string& dir, bool oursOnly)
+{
+  const std::string out = "/tmp/mm-callgrind-" + std::to_string(getpid());
+  const std::string cmd =
+    "valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file=" + out + " '" + self +
+    "' '" + dir + "' --callgrind" + (oursOnly ? " ours" : "") + " 2>/dev/null";
+  std::printf("running: %s\n", cmd.c_str());
+  std::fflush(stdout);
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p)
+    return 1;
+  std::map<std::string, std::pair<long long, long long>> counts; // tag -> voxels, triangles
+  char line[1024];
+  while (std::fgets(line, sizeof(line), p))
+  {
+    // COUNT|ours or dfe|volume name|voxels|triangles
+    std::vector<std::string> f;
+    std::string l(line), cur;
+    for (char ch : l)
+    {
+      if (ch == '|' || ch == '\n')
+      {
+        f.push_back(cur);
+        cur.clear();
+      }
+      else
+        cur += ch;
+    }
+    if (f.size() >= 5 && f[0] == "COUNT")
+      counts[f[1] + "|" + f[2]] = { std::atoll(f[3].c_str()), std::atoll(f[4].c_str()) };
+  }
+  if (pclose(p) != 0)
+  {
+    std::printf("valgrind failed (apt-get install valgrind)\n");
+    return 1;
+  }
+  // Dump files: <out>.1, <out>.2, ...: "desc: Trigger: Client Request: <tag>" and "summary: N".
+  std::map<std::string, long long> instructions;
+  for (int n = 1;; ++n)
+  {
+    const std::string f = out + "." + std::to_string(n);
+    FILE* d = std::fopen(f.c_str(), "r");
+    if (!d)
+      break;
+    std::string tag;
+    long long total = -1;
+    while (std::fgets(line, sizeof(line), d))
+    {
+      const std::string l(line);
+      const std::string trig = "desc: Trigger: Client Request: ";
+      if (l.rfind(trig, 0) == 0)
+        tag = l.substr(trig.size(), l.find_last_not_of("\r\n") + 1 - trig.size());
+      else if (l.rfind("summary: ", 0) == 0 || (total < 0 && l.rfind("totals: ", 0) == 0))
+        total = std::atoll(l.c_str() + l.find(' ') + 1);
+    }
+    std::fclose(d);
+    std::remove(f.c_str());
+    if (!tag.empty() && total >= 0)
+      instructions[tag] = total;
+  }
+  std::remove(out.c_str());
+  std::printf("\n| volume | voxels | ours G | ours / voxel | ours / triangle | triangles ours | "
+              "DFE G | DFE / voxel | DFE / triangle | SurfaceNets G | ours / SurfaceNets |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& v : CallgrindVolumes)
+  {
+    const std::string ours = std::string("ours|") + v.Name, dfe = std::string("dfe|") + v.Name;
+    if (!counts.count(ours) || !instructions.count(ours))
+      continue;
+    const double vox = double(counts[ours].first), tri = double(counts[ours].second);
+    const double io = double(instructions[ours]);
+    char dfeCols[128] = "- | - | -";
+    if (instructions.count(dfe))
+    {
+      const double id = double(instructions[dfe]);
+      std::snprintf(dfeCols, sizeof(dfeCols), "%.3f | %.0f | %.0f", id / 1e9, id / vox,
+        id / std::max(1.0, double(counts[dfe].second)));
+    }
+    char sn[64] = "- | -";
+    if (v.SurfaceNetsG > 0)
+      std::snprintf(sn, sizeof(sn), "%.3f | **%.2f**", v.SurfaceNetsG, io / 1e9 / v.SurfaceNetsG);
+    std::printf("| %s | %.0f | %.3f | %.1f | %.0f | %.0f | %s | %s |\n", v.Name, vox, io / 1e9,
+      io / vox, io / std::max(1.0, tri), tri, dfeCols, sn);
+  }
+  return 0;
+}
+
 int main(int argc, char* argv[])
 {
+  if (argc > 2 && std::string(argv[2]) == "--callgrind")
+  {
+    const bool oursOnly = argc > 3 && std::string(argv[3]) == "ours";
+    return RUNNING_ON_VALGRIND ? CallgrindChild(argv[1], oursOnly)
+                               : CallgrindParent(argv[0], argv[1], oursOnly);
+  }
+
   const std::string dir = argc > 1 ? argv[1] : "../shared/data";
   const int runs = argc > 2 ? std::atoi(argv[2]) : 5;
   const bool once = argc > 3 && std::string(argv[3]) == "--once";

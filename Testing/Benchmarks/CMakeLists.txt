@@ -1,8 +1,9 @@
 # Benchmarks are built but not run by ctest; see BENCHMARKS.md for how to run them.
 add_executable(BenchmarkContouring BenchmarkContouring.cxx)
 target_include_directories(BenchmarkContouring PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_compile_definitions(BenchmarkContouring PRIVATE "MM_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_link_libraries(BenchmarkContouring PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
-  VTK::CommonDataModel VTK::FiltersGeneral VTK::IOImage)
+  VTK::CommonDataModel VTK::FiltersGeneral VTK::IOImage VTK::IOXML)
 
 # Surface smoothing against VTK's windowed sinc (Slicer's settings).
 add_executable(BenchmarkSmoothing BenchmarkSmoothing.cxx)
