@@ -330,10 +330,45 @@ void ReverseTriangles(I* conn, vtkIdType numTris)
     });
 }
 
-// Run the core on a block of type B and write the output polydata.
+// The label histogram of the block-local box of points, from the core's runs of labels.
+template <typename B>
+void CountFromRuns(
+  const mm::DualContouring<B>& dc, const int box[6], std::map<double, int64_t>& out)
+{
+  out.clear();
+  if (sizeof(B) <= 2 && std::is_unsigned<B>::value)
+  {
+    std::vector<int64_t> hist(size_t(1) << (8 * sizeof(B)), 0);
+    dc.ForEachRun(box, [&](B v, int64_t n) { hist[static_cast<size_t>(v)] += n; });
+    for (size_t v = 0; v < hist.size(); ++v)
+    {
+      if (hist[v])
+      {
+        out[static_cast<double>(v)] = hist[v];
+      }
+    }
+    return;
+  }
+  B last = B();
+  int64_t* slot = nullptr;
+  dc.ForEachRun(box,
+    [&](B v, int64_t n)
+    {
+      if (!slot || v != last)
+      {
+        last = v;
+        slot = &out[static_cast<double>(v)];
+      }
+      *slot += n;
+    });
+}
+
+// Run the core on a block of type B and write the output polydata. With countBox (block-local
+// points, inclusive), counts receives the histogram of the block's labels there.
 template <typename B>
 bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::Placement placement,
-  const double world[12], int outLabelType, const mm::GlobalIdSpace& space, vtkPolyData* output)
+  const double world[12], int outLabelType, const mm::GlobalIdSpace& space, vtkPolyData* output,
+  const int* countBox = nullptr, std::map<double, int64_t>* counts = nullptr)
 {
   const double det = world[0] * (world[5] * world[10] - world[6] * world[9]) -
     world[1] * (world[4] * world[10] - world[6] * world[8]) +
@@ -349,6 +384,10 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
                                        "MPI) or crop it.");
     }
     return false;
+  }
+  if (countBox && counts)
+  {
+    CountFromRuns(dc, countBox, *counts);
   }
   const vtkIdType numPts = dc.GetNumberOfPoints(), numTris = dc.GetNumberOfTriangles();
   vtkNew<vtkFloatArray> coords;
@@ -703,6 +742,35 @@ int vtkMultiMaterialDualContouring::RequestData(
   return result;
 }
 
+// Everything ContourPiece decides about this process's piece before the core runs.
+struct vtkMultiMaterialDualContouring::PieceSetup
+{
+  vtkDataArray* Array = nullptr;
+  bool CellLabels = false; // labels per voxel (cell data) rather than per voxel centre
+  int Ext[6];              // the piece's extent (ghosts included)
+  int ArrayLo[3], WholeLo[3], WholeHi[3];
+  BlockLayout Layout;
+  int Valid[6], Owned[6]; // block-local cube ranges, inclusive
+  int CountBox[6];        // the label samples this piece counts (array indices, inclusive)
+  /// CountBox in block point indices (past the pad layers).
+  void BlockCountBox(int box[6]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      box[2 * a] = this->CountBox[2 * a] + this->Layout.Pad[a][0];
+      box[2 * a + 1] = this->CountBox[2 * a + 1] + this->Layout.Pad[a][0];
+    }
+  }
+  double World[12]; // global grid index -> physical point
+  mm::GlobalIdSpace Space;
+};
+
+// ContourPiece, like Flying Edges' passes, is a sequence of named steps:
+//  1. CheckProperties, FindLabelArray: the properties, the input and its label array;
+//  2. LayOutBlock: the block (piece plus pad layers) and the global id space;
+//  3. DecideOwnership: the cubes this piece owns (non-ghost cells) and may use;
+//  4. RunIsoValue or RunLabels: build the block and run the core into the output;
+//  5. AddPieceArrays: the field arrays (dual cell grid, voxel counts, names, colours).
 int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVector,
   vtkInformationVector* outputVector, std::map<double, int64_t>& rawCounts, bool& counted)
 {
@@ -710,8 +778,6 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
   vtkDataObject* inObj = inInfo->Get(vtkDataObject::DATA_OBJECT());
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
-
-  // 1. The input and its label array.
   vtkImageData* input = vtkImageData::SafeDownCast(inObj);
   if (!input)
   {
@@ -720,32 +786,14 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
                      "Resample the data to an image first (e.g. Resample To Image).");
     return 0;
   }
-  mmvtk::PropertyCheck check;
-  check.Choice("ContourMode", this->ContourMode, { "Labels", "Iso-Value" })
-    .Choice("VertexPlacement", this->VertexPlacement, { "Mass Point", "QEF" })
-    .Finite("IsoValue", this->IsoValue)
-    .Labels("Labels", this->Labels.Values)
-    .Label("BackgroundLabel", this->BackgroundLabel);
-  if (check.Failed())
+  std::vector<mm::LabelEntry> labelTable;
+  if (!this->CheckProperties(labelTable))
   {
-    vtkErrorMacro(<< check.GetMessage());
     return 0;
   }
-  std::vector<mm::LabelEntry> labelTable;
-  if (!this->LabelNamesFile.empty())
-  {
-    const std::string e = mm::ReadLabelTable(this->LabelNamesFile, labelTable);
-    if (!e.empty())
-    {
-      vtkErrorMacro(<< "Label names: " << e
-                    << ". Give a TSV (value, name[, r, g, b]), an "
-                       "ITK-SNAP label description, a 3D Slicer colour table or a FreeSurfer LUT, "
-                       "or clear Label Names File.");
-      return 0;
-    }
-  }
-  int ext[6];
-  input->GetExtent(ext);
+  PieceSetup piece;
+  input->GetExtent(piece.Ext);
+  const int* ext = piece.Ext;
   if (ext[1] < ext[0] || ext[3] < ext[2] || ext[5] < ext[4])
   {
     if (this->GetNumberOfInputConnections(0) > 0 &&
@@ -764,6 +812,66 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
     vtkErrorMacro(<< geometryError);
     return 0;
   }
+  piece.Array = this->FindLabelArray(input, piece.CellLabels);
+  if (!piece.Array || !this->LayOutBlock(inInfo, piece.Array, piece))
+  {
+    return 0;
+  }
+  if (!this->DecideOwnership(input, piece))
+  {
+    return 1; // every cell is a ghost: this piece owns nothing
+  }
+  this->UpdateProgress(0.0);
+  bool countedOnTheWay = this->ContourMode == ISO_VALUE;
+  const bool ok = this->ContourMode == ISO_VALUE
+    ? this->RunIsoValue(piece, output, rawCounts)
+    : this->RunLabels(inInfo, piece, output, rawCounts, countedOnTheWay);
+  if (!ok)
+  {
+    output->Initialize();
+    return this->CheckAbort() ? 1 : 0;
+  }
+  this->AddPieceArrays(input, piece, labelTable, rawCounts, countedOnTheWay, output);
+  counted = true;
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+// Step 1a: every property in range, and the label names file read.
+bool vtkMultiMaterialDualContouring::CheckProperties(std::vector<mm::LabelEntry>& labelTable)
+{
+  mmvtk::PropertyCheck check;
+  check.Choice("ContourMode", this->ContourMode, { "Labels", "Iso-Value" })
+    .Choice("VertexPlacement", this->VertexPlacement, { "Mass Point", "QEF" })
+    .Finite("IsoValue", this->IsoValue)
+    .Labels("Labels", this->Labels.Values)
+    .Label("BackgroundLabel", this->BackgroundLabel);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return false;
+  }
+  if (!this->LabelNamesFile.empty())
+  {
+    const std::string e = mm::ReadLabelTable(this->LabelNamesFile, labelTable);
+    if (!e.empty())
+    {
+      vtkErrorMacro(<< "Label names: " << e
+                    << ". Give a TSV (value, name[, r, g, b]), an "
+                       "ITK-SNAP label description, a 3D Slicer colour table or a FreeSurfer LUT, "
+                       "or clear Label Names File.");
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Step 1b: the array to contour (the one named, else the active point, then cell scalars),
+// one component of a type that can hold labels.
+vtkDataArray* vtkMultiMaterialDualContouring::FindLabelArray(vtkImageData* input, bool& cellLabels)
+{
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkInformation* arrayInfo = this->GetInputArrayInformation(0);
   const char* requested = arrayInfo->Has(vtkDataObject::FIELD_NAME())
@@ -809,7 +917,7 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
       vtkErrorMacro(<< "The input image has no label array to contour: select a point or cell "
                        "array (the Label Array property), or give the image point scalars.");
     }
-    return 0;
+    return nullptr;
   }
   if (missingNamed)
   {
@@ -824,38 +932,45 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
                   << array->GetNumberOfComponents()
                   << " components; labels need one. Extract one component first "
                      "(e.g. Extract Component, or Calculator).");
-    return 0;
+    return nullptr;
   }
-  const bool cellLabels = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
-  const bool isoMode = this->ContourMode == ISO_VALUE;
-  if (!isoMode && !IsIntegralType(array->GetDataType()) && array->GetDataType() != VTK_FLOAT &&
-    array->GetDataType() != VTK_DOUBLE)
+  if (this->ContourMode != ISO_VALUE && !IsIntegralType(array->GetDataType()) &&
+    array->GetDataType() != VTK_FLOAT && array->GetDataType() != VTK_DOUBLE)
   {
     vtkErrorMacro(<< "The label array '" << array->GetName() << "' has type "
                   << array->GetDataTypeAsString() << ", which cannot hold labels.");
-    return 0;
+    return nullptr;
   }
+  cellLabels = association == vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  return array;
+}
 
-  // 2. The block layout.
+//------------------------------------------------------------------------------
+// Step 2: the block is the piece plus one background layer on every side where the piece
+// touches the whole extent; global cube indices run from -1 (that pad) to the top.
+bool vtkMultiMaterialDualContouring::LayOutBlock(
+  vtkInformation* inInfo, vtkDataArray* array, PieceSetup& piece)
+{
+  const int* ext = piece.Ext;
   int wext[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wext);
   if (wext[1] < wext[0])
   {
     std::copy(ext, ext + 6, wext);
   }
-  BlockLayout layout;
-  int arrayLo[3], wholeLo[3], wholeHi[3];
+  BlockLayout& layout = piece.Layout;
+  const bool cellLabels = piece.CellLabels;
   for (int a = 0; a < 3; ++a)
   {
     const int shrink = cellLabels ? 1 : 0;
-    arrayLo[a] = ext[2 * a];
+    piece.ArrayLo[a] = ext[2 * a];
     layout.ArrayDims[a] = std::max(ext[2 * a + 1] - ext[2 * a] + 1 - shrink, cellLabels ? 1 : 0);
-    wholeLo[a] = wext[2 * a];
-    wholeHi[a] = wext[2 * a + 1] - shrink;
+    piece.WholeLo[a] = wext[2 * a];
+    piece.WholeHi[a] = wext[2 * a + 1] - shrink;
     if (cellLabels && ext[2 * a + 1] == ext[2 * a])
     {
       layout.ArrayDims[a] = 1; // a single layer of voxels
-      wholeHi[a] = wholeLo[a];
+      piece.WholeHi[a] = piece.WholeLo[a];
     }
   }
   const vtkIdType expected =
@@ -865,314 +980,353 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
     vtkErrorMacro(<< "The array '" << array->GetName() << "' has " << array->GetNumberOfTuples()
                   << " values, but the image has " << expected
                   << (cellLabels ? " cells." : " points."));
-    return 0;
+    return false;
   }
   const char* axisName[3] = { "X", "Y", "Z" };
   for (int a = 0; a < 3; ++a)
   {
-    if (wholeHi[a] - wholeLo[a] + 1 < 2)
+    if (piece.WholeHi[a] - piece.WholeLo[a] + 1 < 2)
     {
       vtkErrorMacro(<< "The image is only one voxel thick along " << axisName[a]
                     << "; dual contouring needs a 3D image with at least 2 voxels per axis. "
                        "Pad or resample the image first.");
-      return 0;
+      return false;
     }
-    const int hi = arrayLo[a] + layout.ArrayDims[a] - 1;
-    layout.Pad[a][0] = arrayLo[a] == wholeLo[a] ? 1 : 0;
-    layout.Pad[a][1] = hi == wholeHi[a] ? 1 : 0;
+    const int hi = piece.ArrayLo[a] + layout.ArrayDims[a] - 1;
+    layout.Pad[a][0] = piece.ArrayLo[a] == piece.WholeLo[a] ? 1 : 0;
+    layout.Pad[a][1] = hi == piece.WholeHi[a] ? 1 : 0;
     layout.Dims[a] = layout.ArrayDims[a] + layout.Pad[a][0] + layout.Pad[a][1];
-    layout.Offset[a] = arrayLo[a] - layout.Pad[a][0];
+    layout.Offset[a] = piece.ArrayLo[a] - layout.Pad[a][0];
+    piece.Space.Lo[a] = piece.WholeLo[a] - 1;
+    piece.Space.Dims[a] = int64_t(piece.WholeHi[a]) - piece.WholeLo[a] + 3;
   }
+  return true;
+}
 
-  // 3. Owned and valid cubes (block-local, inclusive).
-  int valid[6], owned[6];
+//------------------------------------------------------------------------------
+namespace
+{
+// The box of non-ghost cells of an image piece (cell indices), or hi[0] < 0 if none.
+void OwnedCellBox(const unsigned char* g, const int cdims[3], int lo[3], int hi[3])
+{
   for (int a = 0; a < 3; ++a)
   {
-    valid[2 * a] = this->PadBoundary ? 0 : layout.Pad[a][0];
-    valid[2 * a + 1] = layout.Dims[a] - 2 - (this->PadBoundary ? 0 : layout.Pad[a][1]);
-    owned[2 * a] = 0;
-    owned[2 * a + 1] = layout.Dims[a] - 2;
+    lo[a] = std::numeric_limits<int>::max();
+    hi[a] = -1;
   }
-  // The label samples this piece counts (array indices, inclusive): the voxels of its owned
-  // cells, or the points starting them (the last point goes with the last cell), so that the
-  // pieces' counts add up to the whole image's.
-  int countBox[6];
+  auto ghost = [&](const int c[3])
+  {
+    return (g[c[0] + cdims[0] * (c[1] + int64_t(cdims[1]) * c[2])] &
+             vtkDataSetAttributes::DUPLICATECELL) != 0;
+  };
+  const int mid[3] = { cdims[0] / 2, cdims[1] / 2, cdims[2] / 2 };
+  if (!ghost(mid))
+  {
+    // Ghost layers wrap the owned box: walk from the middle cell along each axis.
+    for (int a = 0; a < 3; ++a)
+    {
+      int c[3] = { mid[0], mid[1], mid[2] };
+      for (c[a] = mid[a]; c[a] > 0; --c[a])
+      {
+        c[a] -= 1;
+        const bool out = ghost(c);
+        c[a] += 1;
+        if (out)
+          break;
+      }
+      lo[a] = c[a];
+      for (c[a] = mid[a]; c[a] < cdims[a] - 1; ++c[a])
+      {
+        c[a] += 1;
+        const bool out = ghost(c);
+        c[a] -= 1;
+        if (out)
+          break;
+      }
+      hi[a] = c[a];
+    }
+    return;
+  }
+  // A piece whose middle is a ghost (thin pieces): the bounding box of its owned cells.
+  for (int k = 0; k < cdims[2]; ++k)
+    for (int j = 0; j < cdims[1]; ++j)
+      for (int i = 0; i < cdims[0]; ++i)
+      {
+        const int c[3] = { i, j, k };
+        if (ghost(c))
+          continue;
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::min(lo[a], c[a]);
+          hi[a] = std::max(hi[a], c[a]);
+        }
+      }
+}
+
+// Global grid index -> physical point (3 rows of 4); label samples at cell centres for cell
+// labels.
+void WorldPlacement(vtkImageData* input, bool cellLabels, double world[12])
+{
+  vtkMatrix4x4* m = input->GetIndexToPhysicalMatrix();
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      world[4 * r + c] = m->GetElement(r, c);
+    }
+    if (cellLabels)
+    {
+      world[4 * r + 3] += 0.5 * (world[4 * r] + world[4 * r + 1] + world[4 * r + 2]);
+    }
+  }
+}
+}
+
+//------------------------------------------------------------------------------
+// Step 3: the cubes this piece emits (its non-ghost cells, plus the pad cubes at the whole
+// extent's border) and those its polygons may use; the samples it counts, so that the pieces'
+// counts add up to the whole image's. False when every cell is a ghost.
+bool vtkMultiMaterialDualContouring::DecideOwnership(vtkImageData* input, PieceSetup& piece)
+{
+  const BlockLayout& layout = piece.Layout;
   for (int a = 0; a < 3; ++a)
   {
-    countBox[2 * a] = 0;
-    countBox[2 * a + 1] = layout.ArrayDims[a] - 1;
+    piece.Valid[2 * a] = this->PadBoundary ? 0 : layout.Pad[a][0];
+    piece.Valid[2 * a + 1] = layout.Dims[a] - 2 - (this->PadBoundary ? 0 : layout.Pad[a][1]);
+    piece.Owned[2 * a] = 0;
+    piece.Owned[2 * a + 1] = layout.Dims[a] - 2;
+    piece.CountBox[2 * a] = 0;
+    piece.CountBox[2 * a + 1] = layout.ArrayDims[a] - 1;
   }
-  if (vtkUnsignedCharArray* ghosts = input->GetCellGhostArray())
+  WorldPlacement(input, piece.CellLabels, piece.World);
+  vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
+  if (!ghosts)
   {
-    // The cells of an image are exactly the dual-contouring cubes (point labels) or the
-    // voxels (cell labels); the non-ghost ones form a box.
-    int cdims[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      cdims[a] = std::max(ext[2 * a + 1] - ext[2 * a], 1);
-    }
-    int lo[3] = { std::numeric_limits<int>::max(), std::numeric_limits<int>::max(),
-      std::numeric_limits<int>::max() };
-    int hi[3] = { -1, -1, -1 };
-    const unsigned char* g = ghosts->GetPointer(0);
-    auto ghost = [&](const int c[3])
-    {
-      return (g[c[0] + cdims[0] * (c[1] + int64_t(cdims[1]) * c[2])] &
-               vtkDataSetAttributes::DUPLICATECELL) != 0;
-    };
-    const int mid[3] = { cdims[0] / 2, cdims[1] / 2, cdims[2] / 2 };
-    if (!ghost(mid))
-    {
-      // Ghost layers wrap the owned box: walk from the middle cell along each axis.
-      for (int a = 0; a < 3; ++a)
-      {
-        int c[3] = { mid[0], mid[1], mid[2] };
-        for (c[a] = mid[a]; c[a] > 0; --c[a])
-        {
-          c[a] -= 1;
-          const bool out = ghost(c);
-          c[a] += 1;
-          if (out)
-            break;
-        }
-        lo[a] = c[a];
-        for (c[a] = mid[a]; c[a] < cdims[a] - 1; ++c[a])
-        {
-          c[a] += 1;
-          const bool out = ghost(c);
-          c[a] -= 1;
-          if (out)
-            break;
-        }
-        hi[a] = c[a];
-      }
-    }
-    else
-    {
-      // A piece whose middle is a ghost (thin pieces): the bounding box of its owned cells.
-      for (int k = 0; k < cdims[2]; ++k)
-        for (int j = 0; j < cdims[1]; ++j)
-          for (int i = 0; i < cdims[0]; ++i)
-          {
-            const int c[3] = { i, j, k };
-            if (ghost(c))
-              continue;
-            for (int a = 0; a < 3; ++a)
-            {
-              lo[a] = std::min(lo[a], c[a]);
-              hi[a] = std::max(hi[a], c[a]);
-            }
-          }
-    }
-    if (hi[0] < 0)
-    {
-      return 1; // every cell is a ghost: this piece owns nothing
-    }
-    for (int a = 0; a < 3; ++a)
-    {
-      int glo = arrayLo[a] + lo[a], ghi = arrayLo[a] + hi[a];
-      if (ext[2 * a + 1] > ext[2 * a])
-      {
-        countBox[2 * a] = lo[a];
-        countBox[2 * a + 1] = hi[a] + (!cellLabels && ghi == wholeHi[a] - 1 ? 1 : 0);
-      }
-      if (glo == wholeLo[a])
-      {
-        glo -= 1; // the pad cube below the image
-      }
-      if (!cellLabels && ghi == wholeHi[a] - 1)
-      {
-        ghi += 1; // the pad cube above the image
-      }
-      owned[2 * a] = std::max(glo - layout.Offset[a], 0);
-      owned[2 * a + 1] = std::min(ghi - layout.Offset[a], layout.Dims[a] - 2);
-    }
+    return true;
   }
+  // The cells of an image are exactly the dual-contouring cubes (point labels) or the voxels
+  // (cell labels); the non-ghost ones form a box.
+  const int* ext = piece.Ext;
+  int cdims[3], lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    cdims[a] = std::max(ext[2 * a + 1] - ext[2 * a], 1);
+  }
+  OwnedCellBox(ghosts->GetPointer(0), cdims, lo, hi);
+  if (hi[0] < 0)
+  {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    int glo = piece.ArrayLo[a] + lo[a], ghi = piece.ArrayLo[a] + hi[a];
+    const bool lastCell = !piece.CellLabels && ghi == piece.WholeHi[a] - 1;
+    if (ext[2 * a + 1] > ext[2 * a])
+    {
+      piece.CountBox[2 * a] = lo[a];
+      piece.CountBox[2 * a + 1] = hi[a] + (lastCell ? 1 : 0); // the last point, with the last cell
+    }
+    if (glo == piece.WholeLo[a])
+    {
+      glo -= 1; // the pad cube below the image
+    }
+    if (lastCell)
+    {
+      ghi += 1; // the pad cube above the image
+    }
+    piece.Owned[2 * a] = std::max(glo - layout.Offset[a], 0);
+    piece.Owned[2 * a + 1] = std::min(ghi - layout.Offset[a], layout.Dims[a] - 2);
+  }
+  return true;
+}
 
-  // World placement: global grid index -> physical point.
-  double world[12];
+//------------------------------------------------------------------------------
+namespace
+{
+template <typename B, typename Labels>
+void SetUpGrid(mm::LabelGrid<B>& grid, const Labels& labels, const BlockLayout& layout,
+  const int valid[6], const int owned[6])
+{
+  grid.Labels = labels.data();
+  for (int a = 0; a < 3; ++a)
   {
-    vtkMatrix4x4* m = input->GetIndexToPhysicalMatrix();
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        world[4 * r + c] = m->GetElement(r, c);
-      }
-      if (cellLabels) // grid points are cell centres
-      {
-        world[4 * r + 3] += 0.5 * (world[4 * r] + world[4 * r + 1] + world[4 * r + 2]);
-      }
-    }
+    grid.Dims[a] = layout.Dims[a];
+    grid.Offset[a] = layout.Offset[a];
   }
+  std::copy(valid, valid + 6, grid.Valid);
+  std::copy(owned, owned + 6, grid.Owned);
+}
+}
+
+//------------------------------------------------------------------------------
+// Step 4, Iso-Value mode: binary labels, signed values and crossing weights, then the core;
+// rawCounts gets the numbers of inside (1) and outside (0) samples.
+bool vtkMultiMaterialDualContouring::RunIsoValue(
+  const PieceSetup& piece, vtkPolyData* output, std::map<double, int64_t>& rawCounts)
+{
+  std::vector<uint8_t> labels;
+  std::vector<float> signedValues, weights;
+  vtkDataArray* array = piece.Array;
+  switch (array->GetDataType())
+  {
+    vtkTemplateMacro(FillIsoBlock(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
+      piece.Layout, this->IsoValue, labels, signedValues, weights));
+    default:
+      vtkErrorMacro(<< "Unsupported array type " << array->GetDataTypeAsString());
+      return false;
+  }
+  mm::LabelGrid<uint8_t> grid;
+  SetUpGrid(grid, labels, piece.Layout, piece.Valid, piece.Owned);
+  grid.Background = 0;
+  grid.Weights = weights.data();
+  grid.Signed = signedValues.data();
   const mm::Placement placement =
     this->VertexPlacement == QEF ? mm::Placement::QEF : mm::Placement::MassPoint;
-  // Global ids: cube indices from -1 (the pad below) to the whole extent's top.
-  mm::GlobalIdSpace space;
-  for (int a = 0; a < 3; ++a)
-  {
-    space.Lo[a] = wholeLo[a] - 1;
-    space.Dims[a] = int64_t(wholeHi[a]) - wholeLo[a] + 3;
-  }
-  this->UpdateProgress(0.0);
+  int box[6];
+  piece.BlockCountBox(box);
+  return RunCore(
+    this, grid, placement, piece.World, VTK_UNSIGNED_CHAR, piece.Space, output, box, &rawCounts);
+}
 
-  // 4. Build the block and run.
-  auto setup = [&](auto& grid, const auto& labels)
+//------------------------------------------------------------------------------
+// Step 4, Labels mode: the labels checked, copied into the block in the smallest type that
+// holds them (unselected labels become background), then the core. With every label kept,
+// rawCounts gets the voxel counts on the way (counted); a selection hides the others' counts.
+bool vtkMultiMaterialDualContouring::RunLabels(vtkInformation* inInfo, const PieceSetup& piece,
+  vtkPolyData* output, std::map<double, int64_t>& rawCounts, bool& counted)
+{
+  vtkDataArray* array = piece.Array;
+  double range[2] = { 0, 0 };
+  switch (array->GetDataType())
   {
-    grid.Labels = labels.data();
-    for (int a = 0; a < 3; ++a)
+    vtkTemplateMacro(ValueRange(
+      static_cast<const VTK_TT*>(array->GetVoidPointer(0)), array->GetNumberOfValues(), range));
+  }
+  if (!(range[0] > -mmvtk::LabelLimit && range[1] < mmvtk::LabelLimit))
+  {
+    const std::string labelError = mmvtk::CheckLabelValues(array);
+    if (!labelError.empty())
     {
-      grid.Dims[a] = layout.Dims[a];
-      grid.Offset[a] = layout.Offset[a];
+      vtkErrorMacro(<< labelError);
+      return false;
     }
-    std::copy(valid, valid + 6, grid.Valid);
-    std::copy(owned, owned + 6, grid.Owned);
+  }
+  const double bg = this->BackgroundLabel;
+  const double lo = std::min(range[0], bg), hi = std::max(range[1], bg);
+  const int outType = IsIntegralType(array->GetDataType()) ? array->GetDataType() : VTK_TYPE_INT64;
+  Selection sel;
+  sel.Sorted = this->Labels.Values;
+  std::sort(sel.Sorted.begin(), sel.Sorted.end());
+  sel.Sorted.erase(std::unique(sel.Sorted.begin(), sel.Sorted.end()), sel.Sorted.end());
+  sel.Sorted.erase(std::remove(sel.Sorted.begin(), sel.Sorted.end(), bg), sel.Sorted.end());
+  std::vector<std::atomic<unsigned char>> seen(sel.Sorted.size());
+  for (auto& s : seen)
+  {
+    s = 0;
+  }
+  sel.Seen = &seen;
+  const mm::Placement placement =
+    this->VertexPlacement == QEF ? mm::Placement::QEF : mm::Placement::MassPoint;
+
+  auto runWith = [&](auto tag) -> bool
+  {
+    using B = decltype(tag);
+    RawBuffer<B> labels;
+    bool integral = true;
+    switch (array->GetDataType())
+    {
+      vtkTemplateMacro(
+        integral = FillLabelBlock(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
+          piece.Layout, static_cast<B>(bg), sel, labels));
+    }
+    if (!integral)
+    {
+      vtkErrorMacro(<< "The label array '" << array->GetName()
+                    << "' holds fractional (or non-finite) values, so it is not a label map. "
+                       "Round it to integers, or contour it by value (ContourMode = Iso-Value).");
+      return false;
+    }
+    if (this->CheckAbort())
+    {
+      return false;
+    }
+    std::vector<float> weights;
+    mm::LabelGrid<B> grid;
+    SetUpGrid(grid, labels, piece.Layout, piece.Valid, piece.Owned);
+    grid.Background = static_cast<B>(bg);
+    grid.JoinDiagonals = this->JoinDiagonals;
+    if (this->BoundarySmoothing)
+    {
+      weights.resize(labels.size());
+      mm::ComputeBoundaryFunction(labels.data(), piece.Layout.Dims, weights.data());
+      grid.Weights = weights.data();
+    }
+    this->UpdateProgress(0.1);
+    int box[6];
+    piece.BlockCountBox(box);
+    counted = sel.Sorted.empty();
+    return RunCore(this, grid, placement, piece.World, outType, piece.Space, output, box,
+      counted ? &rawCounts : nullptr);
   };
-  bool ok = true;
-  if (isoMode)
-  {
-    std::vector<uint8_t> labels;
-    std::vector<float> signedValues, weights;
-    switch (array->GetDataType())
-    {
-      vtkTemplateMacro(FillIsoBlock(static_cast<const VTK_TT*>(array->GetVoidPointer(0)), layout,
-        this->IsoValue, labels, signedValues, weights));
-      default:
-        vtkErrorMacro(<< "Unsupported array type " << array->GetDataTypeAsString());
-        return 0;
-    }
-    mm::LabelGrid<uint8_t> grid;
-    setup(grid, labels);
-    grid.Background = 0;
-    grid.Weights = weights.data();
-    grid.Signed = signedValues.data();
-    ok = RunCore(this, grid, placement, world, VTK_UNSIGNED_CHAR, space, output);
-  }
+  bool ok;
+  if (lo >= 0 && hi <= 255)
+    ok = runWith(uint8_t());
+  else if (lo >= 0 && hi <= 65535)
+    ok = runWith(uint16_t());
+  else if (lo >= std::numeric_limits<int32_t>::min() && hi <= std::numeric_limits<int32_t>::max())
+    ok = runWith(int32_t());
   else
-  {
-    double range[2] = { 0, 0 };
-    switch (array->GetDataType())
-    {
-      vtkTemplateMacro(ValueRange(
-        static_cast<const VTK_TT*>(array->GetVoidPointer(0)), array->GetNumberOfValues(), range));
-    }
-    if (!(range[0] > -mmvtk::LabelLimit && range[1] < mmvtk::LabelLimit))
-    {
-      const std::string labelError = mmvtk::CheckLabelValues(array);
-      if (!labelError.empty())
-      {
-        vtkErrorMacro(<< labelError);
-        return 0;
-      }
-    }
-    const double bg = this->BackgroundLabel;
-    const double lo = std::min(range[0], bg), hi = std::max(range[1], bg);
-    const int outType =
-      IsIntegralType(array->GetDataType()) ? array->GetDataType() : VTK_TYPE_INT64;
-    Selection sel;
-    sel.Sorted = this->Labels.Values;
-    std::sort(sel.Sorted.begin(), sel.Sorted.end());
-    sel.Sorted.erase(std::unique(sel.Sorted.begin(), sel.Sorted.end()), sel.Sorted.end());
-    sel.Sorted.erase(std::remove(sel.Sorted.begin(), sel.Sorted.end(), bg), sel.Sorted.end());
-    std::vector<std::atomic<unsigned char>> seen(sel.Sorted.size());
-    for (auto& s : seen)
-    {
-      s = 0;
-    }
-    sel.Seen = &seen;
-
-    auto runWith = [&](auto tag) -> bool
-    {
-      using B = decltype(tag);
-      RawBuffer<B> labels;
-      bool integral = true;
-      switch (array->GetDataType())
-      {
-        vtkTemplateMacro(
-          integral = FillLabelBlock(static_cast<const VTK_TT*>(array->GetVoidPointer(0)), layout,
-            static_cast<B>(bg), sel, labels));
-      }
-      if (!integral)
-      {
-        vtkErrorMacro(<< "The label array '" << array->GetName()
-                      << "' holds fractional (or non-finite) values, so it is not a label map. "
-                         "Round it to integers, or contour it by value (ContourMode = Iso-Value).");
-        return false;
-      }
-      if (this->CheckAbort())
-      {
-        return false;
-      }
-      std::vector<float> weights;
-      mm::LabelGrid<B> grid;
-      setup(grid, labels);
-      grid.Background = static_cast<B>(bg);
-      grid.JoinDiagonals = this->JoinDiagonals;
-      if (this->BoundarySmoothing)
-      {
-        weights.resize(labels.size());
-        mm::ComputeBoundaryFunction(labels.data(), layout.Dims, weights.data());
-        grid.Weights = weights.data();
-      }
-      this->UpdateProgress(0.1);
-      return RunCore(this, grid, placement, world, outType, space, output);
-    };
-    if (lo >= 0 && hi <= 255)
-      ok = runWith(uint8_t());
-    else if (lo >= 0 && hi <= 65535)
-      ok = runWith(uint16_t());
-    else if (lo >= std::numeric_limits<int32_t>::min() && hi <= std::numeric_limits<int32_t>::max())
-      ok = runWith(int32_t());
-    else
-      ok = runWith(int64_t());
-
-    if (ok)
-    {
-      std::ostringstream absent;
-      int numAbsent = 0;
-      for (size_t n = 0; n < seen.size(); ++n)
-      {
-        if (!seen[n])
-        {
-          absent << (numAbsent++ ? ", " : "") << sel.Sorted[n];
-        }
-      }
-      if (numAbsent &&
-        inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) <= 1)
-      {
-        vtkWarningMacro(<< "Label" << (numAbsent > 1 ? "s " : " ") << absent.str()
-                        << (numAbsent > 1 ? " do" : " does")
-                        << " not occur in the input and produce no surface.");
-      }
-    }
-  }
+    ok = runWith(int64_t());
   if (!ok)
   {
-    output->Initialize();
-    return this->CheckAbort() ? 1 : 0;
+    return false;
   }
-  // The label-sample grid (index -> world, 3 rows of 4): its cubes are the dual cells that
-  // Multi-Material Surface Smoothing keeps each vertex in.
+  std::ostringstream absent;
+  int numAbsent = 0;
+  for (size_t n = 0; n < seen.size(); ++n)
+  {
+    if (!seen[n])
+    {
+      absent << (numAbsent++ ? ", " : "") << sel.Sorted[n];
+    }
+  }
+  if (numAbsent && inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) <= 1)
+  {
+    vtkWarningMacro(<< "Label" << (numAbsent > 1 ? "s " : " ") << absent.str()
+                    << (numAbsent > 1 ? " do" : " does")
+                    << " not occur in the input and produce no surface.");
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Step 5: the label-sample grid (the dual cells Multi-Material Surface Smoothing keeps each
+// vertex in), the voxel counts per label (its Label Voxels volume target), label names and
+// colours (from the file, else from the input) and LabelRGB.
+void vtkMultiMaterialDualContouring::AddPieceArrays(vtkImageData* input, const PieceSetup& piece,
+  const std::vector<mm::LabelEntry>& labelTable, std::map<double, int64_t>& rawCounts, bool counted,
+  vtkPolyData* output)
+{
   vtkNew<vtkDoubleArray> dualCells;
   dualCells->SetName("DualCellGrid");
   dualCells->SetNumberOfValues(12);
   for (int i = 0; i < 12; ++i)
   {
-    dualCells->SetValue(i, world[i]);
+    dualCells->SetValue(i, piece.World[i]);
   }
   output->GetFieldData()->AddArray(dualCells);
-  // Voxel counts per label (Multi-Material Surface Smoothing's Label Voxels volume target).
+  const bool isoMode = this->ContourMode == ISO_VALUE;
+  vtkDataArray* array = piece.Array;
+  if (!counted) // a selection: count every label of the array, for the label picker
   {
     switch (array->GetDataType())
     {
       vtkTemplateMacro(RawVoxelCounts(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
-        layout.ArrayDims, countBox, isoMode, this->IsoValue, rawCounts));
+        piece.Layout.ArrayDims, piece.CountBox, isoMode, this->IsoValue, rawCounts));
     }
-    counted = true;
-    SetVoxelCountArrays(output->GetFieldData(),
-      ContouredCounts(rawCounts, isoMode, this->BackgroundLabel, this->SelectedLabels()));
   }
-  // Label names and colours: from the file, else from the input.
+  SetVoxelCountArrays(output->GetFieldData(),
+    ContouredCounts(rawCounts, isoMode, this->BackgroundLabel, this->SelectedLabels()));
   if (!this->LabelNamesFile.empty())
   {
     mmvtk::SetLabelTable(labelTable, output->GetFieldData());
@@ -1185,8 +1339,6 @@ int vtkMultiMaterialDualContouring::ContourPiece(vtkInformationVector** inputVec
   {
     mmvtk::AddLabelRGB(output); // shown in the atlas colours by default
   }
-  this->UpdateProgress(1.0);
-  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -45,6 +45,13 @@
 
 #include <vector>
 
+class vtkDataArray;
+class vtkImageData;
+namespace mm
+{
+struct LabelEntry;
+}
+
 class MULTIMATERIALMESHINGFILTERS_EXPORT vtkMultiMaterialDualContouring
   : public vtkPolyDataAlgorithm
 {
@@ -185,6 +192,22 @@ protected:
   int ContourPiece(vtkInformationVector** inputVector, vtkInformationVector* outputVector,
     std::map<double, int64_t>& rawCounts, bool& counted);
   std::vector<double> SelectedLabels() const;
+
+  ///@{
+  /// The steps of ContourPiece, in order (see the .cxx). Each reports its own errors.
+  struct PieceSetup;
+  bool CheckProperties(std::vector<mm::LabelEntry>& labelTable);
+  vtkDataArray* FindLabelArray(vtkImageData* input, bool& cellLabels);
+  bool LayOutBlock(vtkInformation* inInfo, vtkDataArray* array, PieceSetup& piece);
+  bool DecideOwnership(vtkImageData* input, PieceSetup& piece);
+  bool RunIsoValue(
+    const PieceSetup& piece, vtkPolyData* output, std::map<double, int64_t>& rawCounts);
+  bool RunLabels(vtkInformation* inInfo, const PieceSetup& piece, vtkPolyData* output,
+    std::map<double, int64_t>& rawCounts, bool& counted);
+  void AddPieceArrays(vtkImageData* input, const PieceSetup& piece,
+    const std::vector<mm::LabelEntry>& labelTable, std::map<double, int64_t>& rawCounts,
+    bool counted, vtkPolyData* output);
+  ///@}
 
   mmvtk::LabelList Labels;
   double BackgroundLabel = 0;

@@ -37,9 +37,12 @@
  *    the smaller label. In iso-value mode the mean of the 8 values.
  *
  * Passes (each parallel over cube rows; allocations sized by prefix sums):
- *  0. mark point rows that hold a single label (most rows of a label map);
- *  1. per cube row: count the active cubes (corners not all equal), then classify them
- *     (simple or decomposed, with face diagonals and active tetrahedra);
+ *  0. every point row as runs of one label (start and label of each run; the one pass that
+ *     reads every voxel, 32 samples per test). Runs also give the label histogram (ForEachRun);
+ *  1. per cube row: the active cubes (corners not all equal) are where the four point rows'
+ *     runs do not agree, found by merging their run starts, so the work is proportional to the
+ *     runs, not the voxels; count them, then classify them (simple or decomposed, with face
+ *     diagonals and active tetrahedra);
  *  2. per active cube: count its dual vertices; prefix sums number them;
  *  3. place every dual vertex (mass point of its crossings, or clamped QEF);
  *  4. per fixed block of cube rows: the triangles of the crossing edges each cube owns (its
@@ -153,6 +156,13 @@ public:
   int64_t Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes, ProgressSink* progress,
     int64_t* globalIds = nullptr, const GlobalIdSpace* space = nullptr, int64_t* cellIds = nullptr);
   const ContourStats& GetStats() const { return this->Stats; }
+  /**
+   * After Build(): f(label, count) for every run of equal labels of the grid's point rows
+   * within the block-local box of points {ilo, ihi, jlo, jhi, klo, khi} (inclusive), row by
+   * row: the label histogram without another pass over the volume.
+   */
+  template <typename F>
+  void ForEachRun(const int box[6], F&& f) const;
   /// True when Build() failed because one z-slice holds more than 2^31 vertices.
   bool GetTooLarge() const { return this->TooLarge; }
 
@@ -181,10 +191,12 @@ private:
   struct Cube
   {
     int32_t X;
-    uint8_t Kind; // 1 simple, 2 decomposed
-    uint8_t Diag; // bit f: diagonal of face f (decomposed only)
-    uint16_t TetMask;
+    uint8_t Kind;     // 1 simple, 2 decomposed
+    uint8_t Diag;     // bit f: diagonal of face f (decomposed only)
+    uint16_t TetMask; // bits 0-11: active tetrahedra (decomposed); bits 12-15: corner labels
   };
+  /// NeedsDecomposition, and the number of distinct corner labels; simple: SimpleMaskTable().
+  static bool Partition(const T c[8], T background, const bool* simple, int& distinct);
   struct Ring
   {
     int N = 0;
@@ -196,8 +208,11 @@ private:
   Placement Place = Placement::MassPoint;
   int64_t Nx = 0, Ny = 0, Nz = 0, CubeRowsY = 0, NumRows = 0;
   std::vector<int64_t> RowStart;
-  std::vector<uint8_t> PointRowUniform; // point row (j,k) holds a single label
-  std::vector<int32_t> RowTrim;         // first active cube of each cube row
+  // Runs of point row r = j + Ny k: RunX[RowRuns[r] .. RowRuns[r + 1]) are the x of their
+  // first points (ascending, the first is 0), RunV the labels.
+  std::vector<int64_t> RowRuns;
+  std::vector<int32_t> RunX;
+  std::vector<T> RunV;
   // Large per-cube arrays are written before they are read: no zero-initialisation pass.
   template <typename V>
   struct Buffer
@@ -219,6 +234,35 @@ private:
     const V* data() const { return this->Data.get(); }
     int64_t size() const { return this->Size; }
   };
+  /// A growable array whose writers reserve room once per polygon and then store unchecked
+  /// (std::vector::push_back checks capacity on every element, a fifth of the emission).
+  template <typename V>
+  struct GrowBuffer
+  {
+    std::unique_ptr<V[]> Data;
+    size_t Size = 0, Capacity = 0;
+    void clear() { this->Size = 0; }
+    size_t size() const { return this->Size; }
+    const V* begin() const { return this->Data.get(); }
+    const V* end() const { return this->Data.get() + this->Size; }
+    const V& operator[](size_t i) const { return this->Data[i]; }
+    /// Room for k more elements.
+    void Reserve(size_t k)
+    {
+      if (this->Size + k <= this->Capacity)
+      {
+        return;
+      }
+      const size_t cap =
+        std::max<size_t>(2 * this->Capacity, std::max<size_t>(this->Size + k, 256));
+      std::unique_ptr<V[]> bigger(new V[cap]);
+      std::copy(this->Data.get(), this->Data.get() + this->Size, bigger.get());
+      this->Data = std::move(bigger);
+      this->Capacity = cap;
+    }
+    /// Only after Reserve() made room.
+    void Put(V v) { this->Data[this->Size++] = v; }
+  };
   Buffer<Cube> Cubes;
   Buffer<int64_t> VertOffset;
   Buffer<float> Positions;   // world coordinates of the cube and tetrahedron vertices
@@ -228,10 +272,10 @@ private:
   static constexpr int64_t RowsPerBlock = 64;
   struct EmitBlock
   {
-    std::vector<int32_t> Tris; // VertBase + id; ids < 0: the block's own extra points, -1 first
+    GrowBuffer<int32_t> Tris; // VertBase + id; ids < 0: the block's own extra points, -1 first
     int64_t VertBase = 0;
-    std::vector<T> Labels;
-    std::vector<float> ExtraPoints;
+    GrowBuffer<T> Labels;
+    GrowBuffer<float> ExtraPoints;
     /// Per cube that emitted (for the global ids): its index in Cubes from the block's first
     /// row's first cube, and its numbers of triangles (< 1024) and extra points (< 16).
     struct Mark
@@ -292,11 +336,16 @@ private:
   Neighbours RowNeighbours(int64_t j, int64_t k) const;
   bool RunChunked(int64_t n, double p0, double p1, ProgressSink* progress,
     const std::function<void(int64_t, int64_t)>& fn);
+  void FindRuns();
+  /// Calls f(i) for every active cube of cube row (j, k), in increasing i; returns their number.
+  template <typename F>
+  int64_t ForEachActiveCube(int64_t j, int64_t k, F&& f) const;
   void ClassifyRow(int64_t row, bool fill, int64_t& count);
   bool PlaceVertices(const double indexToWorld[12], ProgressSink* progress);
   bool EmitTriangles(const double indexToWorld[12], ProgressSink* progress);
   // Rings: return the number of cells (0 if the polygon is not emitted here).
-  int GridEdgeRing(const Neighbours& nb, int i, int j, int k, int axis, Ring* ring) const;
+  int GridEdgeRing(
+    const Neighbours& nb, int64_t self, int i, int j, int k, int axis, Ring* ring) const;
   int InteriorEdgeRing(int64_t c, int i, int j, int k, int corner, Ring* ring) const;
   int DiagonalRing(
     int64_t c, int64_t rc, int i, int j, int k, int axis, int diagA, int diagB, Ring* ring) const;

@@ -96,8 +96,16 @@ inline bool Solve3(const double A[9], const double b[3], double x[3])
 template <typename T>
 bool DualContouring<T>::NeedsDecomposition(const T c[8], T background)
 {
-  const auto& simple = SimpleMaskTable();
+  int distinct;
+  return Partition(c, background, SimpleMaskTable().data(), distinct);
+}
+
+template <typename T>
+bool DualContouring<T>::Partition(const T c[8], T background, const bool* simple, int& distinct)
+{
   unsigned done = 0;
+  bool decompose = false;
+  distinct = 0;
   for (int a = 0; a < 8; ++a)
   {
     if (done & (1u << a))
@@ -110,12 +118,10 @@ bool DualContouring<T>::NeedsDecomposition(const T c[8], T background)
       mask |= (c[b] == c[a]) ? (1u << b) : 0u;
     }
     done |= mask;
-    if (c[a] != background && mask != 0xffu && !simple[mask])
-    {
-      return true;
-    }
+    ++distinct;
+    decompose = decompose || (c[a] != background && mask != 0xffu && !simple[mask]);
   }
-  return false;
+  return decompose;
 }
 
 //------------------------------------------------------------------------------
@@ -278,71 +284,184 @@ bool DualContouring<T>::RunChunked(int64_t n, double p0, double p1, ProgressSink
 
 //------------------------------------------------------------------------------
 template <typename T>
+void DualContouring<T>::FindRuns()
+{
+  const int64_t rows = this->Ny * this->Nz, nx = this->Nx;
+  // Fixed chunks of rows, each with its own buffers, concatenated in row order: the runs do
+  // not depend on the thread count.
+  constexpr int64_t RowsPerChunk = 256;
+  const int64_t chunks = (rows + RowsPerChunk - 1) / RowsPerChunk;
+  std::vector<std::vector<int32_t>> xs(chunks);
+  std::vector<std::vector<T>> vs(chunks);
+  this->RowRuns.assign(rows + 1, 0);
+  vtkSMPTools::For(0, chunks,
+    [&](int64_t cb, int64_t ce)
+    {
+      for (int64_t c = cb; c < ce; ++c)
+      {
+        std::vector<int32_t>& x = xs[c];
+        std::vector<T>& v = vs[c];
+        const int64_t re = std::min(rows, (c + 1) * RowsPerChunk);
+        for (int64_t r = c * RowsPerChunk; r < re; ++r)
+        {
+          const T* row = this->G.Labels + nx * r;
+          const size_t before = x.size();
+          for (int64_t i = 0; i < nx;)
+          {
+            const T value = row[i];
+            x.push_back(static_cast<int32_t>(i));
+            v.push_back(value);
+            int64_t e = i + 1;
+            // Long runs (most of a label map): 32 samples per test, vectorised.
+            while (e + 32 <= nx)
+            {
+              unsigned differ = 0;
+              for (int u = 0; u < 32; ++u)
+              {
+                differ |= row[e + u] != value ? 1u : 0u;
+              }
+              if (differ)
+              {
+                break;
+              }
+              e += 32;
+            }
+            while (e < nx && row[e] == value)
+            {
+              ++e;
+            }
+            i = e;
+          }
+          this->RowRuns[r + 1] = static_cast<int64_t>(x.size() - before);
+        }
+      }
+    });
+  for (int64_t r = 0; r < rows; ++r)
+  {
+    this->RowRuns[r + 1] += this->RowRuns[r];
+  }
+  this->RunX.resize(static_cast<size_t>(this->RowRuns[rows]));
+  this->RunV.resize(static_cast<size_t>(this->RowRuns[rows]));
+  vtkSMPTools::For(0, chunks,
+    [&](int64_t cb, int64_t ce)
+    {
+      for (int64_t c = cb; c < ce; ++c)
+      {
+        const int64_t at = this->RowRuns[c * RowsPerChunk];
+        std::copy(xs[c].begin(), xs[c].end(), this->RunX.begin() + at);
+        std::copy(vs[c].begin(), vs[c].end(), this->RunV.begin() + at);
+      }
+    });
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+template <typename F>
+int64_t DualContouring<T>::ForEachActiveCube(int64_t j, int64_t k, F&& f) const
+{
+  // Between consecutive run starts of the four point rows around the cube row, each row holds
+  // one label. Where the four agree, the cubes inside are uniform; where they do not, every
+  // cube is active; the cube across each run start is active.
+  const int32_t* x[4];
+  const int32_t* xe[4];
+  const T* v[4];
+  const int64_t rows[4] = { j + this->Ny * k, j + 1 + this->Ny * k, j + this->Ny * (k + 1),
+    j + 1 + this->Ny * (k + 1) };
+  for (int q = 0; q < 4; ++q)
+  {
+    x[q] = this->RunX.data() + this->RowRuns[rows[q]];
+    xe[q] = this->RunX.data() + this->RowRuns[rows[q] + 1];
+    v[q] = this->RunV.data() + this->RowRuns[rows[q]];
+  }
+  const int64_t nx = this->Nx, cubes = this->Nx - 1;
+  int64_t count = 0;
+  for (int64_t x0 = 0; x0 < nx;)
+  {
+    int64_t x1 = nx;
+    for (int q = 0; q < 4; ++q)
+    {
+      if (x[q] + 1 < xe[q])
+      {
+        x1 = std::min<int64_t>(x1, x[q][1]);
+      }
+    }
+    const T a = *v[0];
+    if (!(*v[1] == a && *v[2] == a && *v[3] == a))
+    {
+      const int64_t hi = std::min(x1, cubes);
+      for (int64_t i = x0; i < hi; ++i)
+      {
+        f(i);
+      }
+      count += hi - x0;
+    }
+    else if (x1 < nx)
+    {
+      f(x1 - 1);
+      ++count;
+    }
+    for (int q = 0; q < 4; ++q)
+    {
+      if (x[q] + 1 < xe[q] && x[q][1] == x1)
+      {
+        ++x[q];
+        ++v[q];
+      }
+    }
+    x0 = x1;
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+template <typename F>
+void DualContouring<T>::ForEachRun(const int box[6], F&& f) const
+{
+  for (int64_t k = box[4]; k <= box[5]; ++k)
+  {
+    for (int64_t j = box[2]; j <= box[3]; ++j)
+    {
+      const int64_t r = j + this->Ny * k, b = this->RowRuns[r], e = this->RowRuns[r + 1];
+      for (int64_t n = b; n < e; ++n)
+      {
+        const int64_t x0 = std::max<int64_t>(this->RunX[n], box[0]);
+        const int64_t x1 = std::min<int64_t>(n + 1 < e ? this->RunX[n + 1] : this->Nx, box[1] + 1);
+        if (x1 > x0)
+        {
+          f(this->RunV[n], x1 - x0);
+        }
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
 void DualContouring<T>::ClassifyRow(int64_t row, bool fill, int64_t& count)
 {
   const int64_t j = row % this->CubeRowsY, k = row / this->CubeRowsY;
+  if (!fill)
+  {
+    count = ForEachActiveCube(j, k, [](int64_t) {});
+    return;
+  }
   const T* r00 = this->G.Labels + PointIndex(0, j, k);
   const T* r10 = r00 + this->Nx;
   const T* r01 = r00 + this->Nx * this->Ny;
   const T* r11 = r01 + this->Nx;
-  const uint8_t* uni = this->PointRowUniform.data();
-  if (uni[j + this->Ny * k] && uni[j + 1 + this->Ny * k] && uni[j + this->Ny * (k + 1)] &&
-    uni[j + 1 + this->Ny * (k + 1)] && r00[0] == r10[0] && r00[0] == r01[0] && r00[0] == r11[0])
-  {
-    count = 0; // four constant point rows of one label: no active cube
-    return;
-  }
-  const int64_t n = this->Nx - 1;
-  if (!fill)
-  {
-    // Branch-free count (vectorises), remembering the first active cube.
-    int64_t found = 0, first = n;
-    {
-      unsigned local = 0;
-      for (int64_t i = 0; i < n; ++i)
-      {
-        const T v = r00[i];
-        local += ((r00[i + 1] != v) | (r10[i] != v) | (r10[i + 1] != v) | (r01[i] != v) |
-                   (r01[i + 1] != v) | (r11[i] != v) | (r11[i + 1] != v))
-          ? 1u
-          : 0u;
-      }
-      found = local;
-    }
-    if (found)
-    {
-      for (first = 0; first < n; ++first)
-      {
-        const T v = r00[first];
-        if (!((r00[first + 1] == v) & (r10[first] == v) & (r10[first + 1] == v) &
-              (r01[first] == v) & (r01[first + 1] == v) & (r11[first] == v) &
-              (r11[first + 1] == v)))
-          break;
-      }
-    }
-    this->RowTrim[row] = static_cast<int32_t>(first);
-    count = found;
-    return;
-  }
   Cube* out = this->Cubes.data() + this->RowStart[row];
-  int64_t found = 0;
-  for (int64_t i = this->RowTrim[row]; i < n; ++i)
-  {
-    const T v = r00[i];
-    const bool uniform = (r00[i + 1] == v) & (r10[i] == v) & (r10[i + 1] == v) & (r01[i] == v) &
-      (r01[i + 1] == v) & (r11[i] == v) & (r11[i + 1] == v);
-    if (uniform)
-    {
-      continue;
-    }
-    if (fill)
+  const bool* simple = SimpleMaskTable().data();
+  count = ForEachActiveCube(j, k,
+    [&](int64_t i)
     {
       T c[8] = { r00[i], r00[i + 1], r10[i], r10[i + 1], r01[i], r01[i + 1], r11[i], r11[i + 1] };
-      Cube& cube = out[found];
+      Cube& cube = *out++;
+      int distinct;
       cube.X = static_cast<int32_t>(i);
       cube.Diag = 0;
-      cube.TetMask = 0;
-      cube.Kind = NeedsDecomposition(c, this->G.Background) ? 2 : 1;
+      cube.Kind = Partition(c, this->G.Background, simple, distinct) ? 2 : 1;
+      cube.TetMask = static_cast<uint16_t>(distinct << 12); // the corner labels' count
       if (cube.Kind == 2)
       {
         const int ii = static_cast<int>(i), jj = static_cast<int>(j), kk = static_cast<int>(k);
@@ -361,10 +480,7 @@ void DualContouring<T>::ClassifyRow(int64_t row, bool fill, int64_t& count)
           }
         }
       }
-    }
-    ++found;
-  }
-  count = found;
+    });
 }
 
 //------------------------------------------------------------------------------
@@ -388,27 +504,11 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   this->CubeRowsY = this->Ny - 1;
   this->NumRows = (this->Ny - 1) * (this->Nz - 1);
 
-  // Pass 0: which point rows hold a single label (most rows of a label map do).
-  this->PointRowUniform.assign(this->Ny * this->Nz, 0);
-  vtkSMPTools::For(0, this->Ny * this->Nz,
-    [&](int64_t b, int64_t e)
-    {
-      for (int64_t r = b; r < e; ++r)
-      {
-        const T* row = this->G.Labels + this->Nx * r;
-        const T v = row[0];
-        bool same = true;
-        for (int64_t i = 1; i < this->Nx; ++i)
-        {
-          same &= row[i] == v;
-        }
-        this->PointRowUniform[r] = same ? 1 : 0;
-      }
-    });
+  // Pass 0: every point row as runs of one label.
+  FindRuns();
 
   // Pass 1: active cubes per row, then their classification.
   std::vector<int64_t> counts(this->NumRows + 1, 0);
-  this->RowTrim.assign(this->NumRows, 0);
   if (!RunChunked(this->NumRows, 0.0, 0.15, progress,
         [&](int64_t b, int64_t e)
         {
@@ -456,7 +556,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
         for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
         {
           const Cube& cube = this->Cubes[c];
-          const int64_t nv = cube.Kind == 1 ? 1 : dc_detail::Popcount16(cube.TetMask);
+          const int64_t nv = cube.Kind == 1 ? 1 : dc_detail::Popcount16(cube.TetMask & 0xfffu);
           this->VertOffset[c] = nv;
           sum[0] += nv;
           sum[1] += cube.Kind == 2 ? 1 : 0;
@@ -598,19 +698,14 @@ inline void SortRing(int n, int64_t* ids, double* angle)
 //------------------------------------------------------------------------------
 template <typename T>
 int DualContouring<T>::GridEdgeRing(
-  const Neighbours& nb, int i, int j, int k, int axis, Ring* ring) const
+  const Neighbours& nb, int64_t self, int i, int j, int k, int axis, Ring* ring) const
 {
+  // The edge from corner 0 of cube (i, j, k) along +axis is inside the grid; the caller has
+  // checked that it crosses.
   int e[3] = { 0, 0, 0 };
   e[axis] = 1;
-  if (i + e[0] >= this->Nx || j + e[1] >= this->Ny || k + e[2] >= this->Nz)
-  {
-    return 0;
-  }
-  if (Label(i, j, k) == Label(i + e[0], j + e[1], k + e[2]))
-  {
-    return 0;
-  }
-  const int b = (axis + 1) % 3, c = (axis + 2) % 3; // right-handed (axis, b, c)
+  static const int next[3][2] = { { 1, 2 }, { 2, 0 }, { 0, 1 } };
+  const int b = next[axis][0], c = next[axis][1]; // right-handed (axis, b, c)
   static const int order[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
   int64_t cells[4];
   int cc[4][3];
@@ -621,11 +716,11 @@ int DualContouring<T>::GridEdgeRing(
     int idx[3] = { i, j, k };
     idx[b] -= order[q][0];
     idx[c] -= order[q][1];
-    if (!InRange(this->G.Valid, idx[0], idx[1], idx[2]))
+    if (q > 0 && !InRange(this->G.Valid, idx[0], idx[1], idx[2]))
     {
       return 0;
     }
-    cells[q] = nb.At(idx[0], idx[1] - j, idx[2] - k);
+    cells[q] = q == 0 ? self : nb.At(idx[0], idx[1] - j, idx[2] - k);
     if (cells[q] < 0)
     {
       return 0; // cannot happen for a crossing edge inside the block
@@ -789,7 +884,7 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
             pos[0][1] + sum[1] / (2.0 * count), pos[0][2] + sum[2] / (2.0 * count) };
           const int64_t id = this->VertOffset[c];
           dc_detail::ToWorld(m, v, this->Positions.data() + 3 * id);
-          this->VertTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(lab, 8));
+          this->VertTypes[id] = static_cast<uint8_t>(cube.TetMask >> 12);
         }
         else if (cube.Kind == 1)
         {
@@ -878,7 +973,7 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
           }
           const int64_t id = this->VertOffset[c];
           dc_detail::ToWorld(m, v, this->Positions.data() + 3 * id);
-          this->VertTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(lab, 8));
+          this->VertTypes[id] = static_cast<uint8_t>(cube.TetMask >> 12);
         }
         else
         {
@@ -987,13 +1082,15 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
             {
               std::reverse(ring.Ids, ring.Ids + n);
             }
+            out.Tris.Reserve(3 * static_cast<size_t>(n));
+            out.Labels.Reserve(2 * static_cast<size_t>(n));
             auto put = [&](int64_t a, int64_t b, int64_t cc)
             {
-              out.Tris.push_back(static_cast<int32_t>(a < 0 ? a : a - out.VertBase));
-              out.Tris.push_back(static_cast<int32_t>(b < 0 ? b : b - out.VertBase));
-              out.Tris.push_back(static_cast<int32_t>(cc < 0 ? cc : cc - out.VertBase));
-              out.Labels.push_back(l0);
-              out.Labels.push_back(l1);
+              out.Tris.Put(static_cast<int32_t>(a < 0 ? a : a - out.VertBase));
+              out.Tris.Put(static_cast<int32_t>(b < 0 ? b : b - out.VertBase));
+              out.Tris.Put(static_cast<int32_t>(cc < 0 ? cc : cc - out.VertBase));
+              out.Labels.Put(l0);
+              out.Labels.Put(l1);
             };
             const int64_t* v = ring.Ids;
             if (n == 3)
@@ -1030,7 +1127,10 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
               Crossing(P, wP, Q, wQ, x);
               float wx[3];
               dc_detail::ToWorld(m, x, wx);
-              out.ExtraPoints.insert(out.ExtraPoints.end(), wx, wx + 3);
+              out.ExtraPoints.Reserve(3);
+              out.ExtraPoints.Put(wx[0]);
+              out.ExtraPoints.Put(wx[1]);
+              out.ExtraPoints.Put(wx[2]);
               const int64_t extra = -static_cast<int64_t>(out.ExtraPoints.size() / 3);
               for (int a = 0; a < n; ++a)
               {
@@ -1039,9 +1139,12 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
             }
           };
           double P[3], Q[3];
+          const int64_t p0 = PointIndex(i, j, k);
+          const int64_t strides[3] = { 1, this->Nx, this->Nx * this->Ny };
           for (int axis = 0; axis < 3; ++axis)
           {
-            if (GridEdgeRing(nb, i, j, k, axis, &ring) > 0)
+            if (this->G.Labels[p0] != this->G.Labels[p0 + strides[axis]] &&
+              GridEdgeRing(nb, c, i, j, k, axis, &ring) > 0)
             {
               int e[3] = { 0, 0, 0 };
               e[axis] = 1;
