@@ -51,6 +51,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <memory>
@@ -156,12 +157,19 @@ bool FillLabelBlock(
           std::fill(row + L.Pad[0][0] + ax, row + bx, background);
           const InT* src = in + ax * j + axy * k;
           B* dst = row + L.Pad[0][0];
+          if (all && std::is_same<InT, B>::value)
+          {
+            std::memcpy(dst, src, sizeof(B) * static_cast<size_t>(ax)); // every label kept
+            continue;
+          }
           if (all && std::is_integral<InT>::value)
           {
-            // Every label kept: a plain (vectorisable) copy.
+            // Every label kept, into a narrower type: a plain (vectorisable) copy.
+            const InT* __restrict s = src;
+            B* __restrict d = dst;
             for (int64_t i = 0; i < ax; ++i)
             {
-              dst[i] = static_cast<B>(src[i]);
+              d[i] = static_cast<B>(s[i]);
             }
             continue;
           }

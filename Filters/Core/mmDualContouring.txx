@@ -7,14 +7,25 @@ namespace mm
 {
 namespace dc_detail
 {
+// Bit counts of 12-bit masks (edges, tetrahedra) by table: the portable x86-64 build has no
+// popcount instruction, and libgcc's replacement is a call.
+struct PopcountTable
+{
+  uint8_t N[4096];
+  constexpr PopcountTable()
+    : N()
+  {
+    for (int v = 1; v < 4096; ++v)
+    {
+      N[v] = static_cast<uint8_t>(N[v >> 1] + (v & 1));
+    }
+  }
+};
+constexpr PopcountTable Popcounts{};
+
 inline int Popcount16(unsigned v)
 {
-  int n = 0;
-  for (; v; v &= v - 1)
-  {
-    ++n;
-  }
-  return n;
+  return Popcounts.N[v & 0xfffu] + Popcounts.N[(v >> 12) & 0xfu];
 }
 
 // The two axes other than `axis`, ascending; face corner cycle is (0,0),(1,0),(1,1),(0,1).
@@ -842,16 +853,55 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
   this->Positions.Allocate(3 * this->NumCubeVerts);
   this->VertTypes.Allocate(this->NumCubeVerts);
   // Pass 3a: dual vertex positions and node types.
+  // The simple cubes' mass points with mid-point crossings from a 12-bit crossing mask: per
+  // axis, the edges whose mid-point is at offset 1/2 (one end at 1) or 1 (both ends at 1).
+  unsigned half[3] = { 0, 0, 0 }, full[3] = { 0, 0, 0 };
+  for (int e = 0; e < 12; ++e)
+  {
+    for (int d = 0; d < 3; ++d)
+    {
+      const int o = CornerOffset[CubeEdges[e][0]][d] + CornerOffset[CubeEdges[e][1]][d];
+      half[d] |= o == 1 ? 1u << e : 0u;
+      full[d] |= o == 2 ? 1u << e : 0u;
+    }
+  }
+  const bool midPoints = !this->G.Weights && this->Place == Placement::MassPoint;
   auto placeRows = [&](int64_t rb, int64_t re)
   {
     for (int64_t r = rb; r < re; ++r)
     {
       const int j = static_cast<int>(r % this->CubeRowsY),
                 k = static_cast<int>(r / this->CubeRowsY);
+      const T* row[4] = { this->G.Labels + PointIndex(0, j, k),
+        this->G.Labels + PointIndex(0, j + 1, k), this->G.Labels + PointIndex(0, j, k + 1),
+        this->G.Labels + PointIndex(0, j + 1, k + 1) };
       for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
       {
         const Cube& cube = this->Cubes[c];
         const int i = cube.X;
+        if (cube.Kind == 1 && midPoints)
+        {
+          const T cl[8] = { row[0][i], row[0][i + 1], row[1][i], row[1][i + 1], row[2][i],
+            row[2][i + 1], row[3][i], row[3][i + 1] };
+          unsigned mask = 0;
+          for (int e = 0; e < 12; ++e)
+          {
+            mask |= cl[CubeEdges[e][0]] != cl[CubeEdges[e][1]] ? 1u << e : 0u;
+          }
+          const int count = dc_detail::Popcount16(mask);
+          int sum[3];
+          for (int d = 0; d < 3; ++d)
+          {
+            sum[d] =
+              dc_detail::Popcount16(mask & half[d]) + 2 * dc_detail::Popcount16(mask & full[d]);
+          }
+          const double v[3] = { double(i + ox) + sum[0] / (2.0 * count),
+            double(j + oy) + sum[1] / (2.0 * count), double(k + oz) + sum[2] / (2.0 * count) };
+          const int64_t id = this->VertOffset[c];
+          dc_detail::ToWorld(m, v, this->Positions.data() + 3 * id);
+          this->VertTypes[id] = static_cast<uint8_t>(cube.TetMask >> 12);
+          continue;
+        }
         T lab[8];
         int64_t pid[8];
         double pos[8][3];
@@ -1060,12 +1110,20 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
       {
         const int j = static_cast<int>(r % this->CubeRowsY),
                   k = static_cast<int>(r / this->CubeRowsY);
+        const int* own = this->G.Owned;
+        const int* val = this->G.Valid;
+        if (j < std::max(own[2], val[2]) || j > std::min(own[3], val[3]) ||
+          k < std::max(own[4], val[4]) || k > std::min(own[5], val[5]))
+        {
+          continue; // the row is outside what this piece emits
+        }
+        const int ilo = std::max(own[0], val[0]), ihi = std::min(own[1], val[1]);
         Neighbours nb = RowNeighbours(j, k);
         for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
         {
           const Cube& cube = this->Cubes[c];
           const int i = cube.X;
-          if (!InRange(this->G.Owned, i, j, k) || !InRange(this->G.Valid, i, j, k))
+          if (i < ilo || i > ihi)
           {
             continue;
           }
