@@ -213,6 +213,7 @@ private:
   std::vector<int64_t> RowRuns;
   std::vector<int32_t> RunX;
   std::vector<T> RunV;
+  std::vector<uint8_t> RowDecomposed; // cube row r holds a decomposed cube
   // Large per-cube arrays are written before they are read: no zero-initialisation pass.
   template <typename V>
   struct Buffer

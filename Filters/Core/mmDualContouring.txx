@@ -558,6 +558,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   // within each row, numbers them.
   this->VertOffset.Allocate(numCubes + 1);
   std::vector<std::array<int64_t, 3>> rowSums(this->NumRows + 1); // verts, decomposed, tets
+  this->RowDecomposed.assign(this->NumRows, 0);
   vtkSMPTools::For(0, this->NumRows,
     [&](int64_t b, int64_t e)
     {
@@ -574,6 +575,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
           sum[2] += cube.Kind == 2 ? nv : 0;
         }
         rowSums[r] = sum;
+        this->RowDecomposed[r] = sum[1] > 0 ? 1 : 0;
       }
     });
   std::array<int64_t, 3> total = { 0, 0, 0 };
@@ -1238,8 +1240,18 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
               emit(P, lc, wc, Q, this->G.Labels[qq], Weight(qq));
             }
           }
+          // A face diagonal crossing is emitted where a cube or the one below it is decomposed;
+          // a simple cube whose row below holds no decomposed cube has none there.
+          const bool below[3] = { cube.Kind == 2 ||
+              (c > this->RowStart[r] && this->Cubes[c - 1].Kind == 2),
+            cube.Kind == 2 || (j > 0 && this->RowDecomposed[r - 1]),
+            cube.Kind == 2 || (k > 0 && this->RowDecomposed[r - this->CubeRowsY]) };
           for (int axis = 0; axis < 3; ++axis)
           {
+            if (!below[axis])
+            {
+              continue;
+            }
             const int64_t rc = nb.At(i - (axis == 0), -(axis == 1), -(axis == 2));
             if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
             {
