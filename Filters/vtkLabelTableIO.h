@@ -12,6 +12,7 @@
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkStringArray.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
@@ -22,6 +23,8 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 namespace mmvtk
 {
@@ -126,18 +129,46 @@ namespace detail
 template <typename T, typename ColourOf>
 void FillLabelRGB(const T* pairs, vtkIdType n, const ColourOf& colourOf, unsigned char* rgb)
 {
-  T last = T();
-  unsigned char bytes[3] = { 0, 0, 0 };
-  for (vtkIdType t = 0; t < n; ++t)
-  {
-    const T label = pairs[2 * t];
-    if (t == 0 || label != last)
+  // Each label's colour is worked out once per chunk (consecutive triangles change label often).
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType b, vtkIdType e)
     {
-      colourOf(static_cast<int64_t>(label), bytes);
-      last = label;
-    }
-    std::copy(bytes, bytes + 3, rgb + 3 * t);
-  }
+      std::map<int64_t, std::array<unsigned char, 3>> memo;
+      const bool dense = sizeof(T) <= 2 && std::is_unsigned<T>::value;
+      std::vector<std::array<unsigned char, 4>> table(dense ? size_t(1) << (8 * sizeof(T)) : 0);
+      T last = T();
+      unsigned char bytes[3] = { 0, 0, 0 };
+      for (vtkIdType t = b; t < e; ++t)
+      {
+        const T label = pairs[2 * t];
+        if (t == b || label != last)
+        {
+          if (dense)
+          {
+            std::array<unsigned char, 4>& c = table[static_cast<size_t>(label)];
+            if (!c[3])
+            {
+              colourOf(static_cast<int64_t>(label), c.data());
+              c[3] = 1;
+            }
+            std::copy(c.begin(), c.begin() + 3, bytes);
+          }
+          else
+          {
+            auto it = memo.find(static_cast<int64_t>(label));
+            if (it == memo.end())
+            {
+              std::array<unsigned char, 3> c;
+              colourOf(static_cast<int64_t>(label), c.data());
+              it = memo.emplace(static_cast<int64_t>(label), c).first;
+            }
+            std::copy(it->second.begin(), it->second.end(), bytes);
+          }
+          last = label;
+        }
+        std::copy(bytes, bytes + 3, rgb + 3 * t);
+      }
+    });
 }
 }
 

@@ -28,6 +28,22 @@ inline int Popcount16(unsigned v)
   return Popcounts.N[v & 0xfffu] + Popcounts.N[(v >> 12) & 0xfu];
 }
 
+/// A number in [-2, 2] that orders directions as std::atan2(y, x) does (from -pi
+/// to pi), without a transcendental call: the "diamond angle".
+inline double PseudoAngle(double y, double x)
+{
+  if (x == 0 && y == 0)
+  {
+    return std::atan2(y, x) * (2.0 / 3.141592653589793); // signed zeros: atan2's own rules
+  }
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  if (!std::signbit(y))
+  {
+    return x >= 0 ? ay / (ax + ay) : 2.0 - ay / (ax + ay); // [0, 2]: from +x through +y
+  }
+  return x >= 0 ? -ay / (ax + ay) : -2.0 + ay / (ax + ay); // (-2, 0): from -x through -y
+}
+
 // The two axes other than `axis`, ascending; face corner cycle is (0,0),(1,0),(1,1),(0,1).
 inline void OtherAxes(int axis, int& b, int& c)
 {
@@ -654,7 +670,7 @@ void DualContouring<T>::AddCubeCells(int64_t c, int i, int j, int k, const int* 
   auto angleOf = [&](const double ref[3])
   {
     const double r[3] = { ref[0] - P[0], ref[1] - P[1], ref[2] - P[2] };
-    return std::atan2(
+    return dc_detail::PseudoAngle(
       r[0] * W[0] + r[1] * W[1] + r[2] * W[2], r[0] * U[0] + r[1] * U[1] + r[2] * U[2]);
   };
   if (cube.Kind == 1)
