@@ -341,7 +341,8 @@ private:
   /// Calls f(i) for every active cube of cube row (j, k), in increasing i; returns their number.
   template <typename F>
   int64_t ForEachActiveCube(int64_t j, int64_t k, F&& f) const;
-  void ClassifyRow(int64_t row, bool fill, int64_t& count);
+  /// Writes the classified active cubes of cube row `row` (at most Nx - 1) to out; their number.
+  int64_t ClassifyRow(int64_t row, Cube* out) const;
   bool PlaceVertices(const double indexToWorld[12], ProgressSink* progress);
   bool EmitTriangles(const double indexToWorld[12], ProgressSink* progress);
   // Rings: return the number of cells (0 if the polygon is not emitted here).

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Implementation of mm::DualContouring<T>; included by mmDualContouring.h only.
 
+#include <cstring>
 #include <functional>
 
 namespace mm
@@ -130,6 +131,31 @@ bool DualContouring<T>::NeedsDecomposition(const T c[8], T background)
 template <typename T>
 bool DualContouring<T>::Partition(const T c[8], T background, const bool* simple, int& distinct)
 {
+  if constexpr (sizeof(T) == 1)
+  {
+    // Byte labels: the corners equal to corner a, all eight at once (SWAR): a byte of
+    // x = corners ^ c[a] is zero exactly where (x & 0x7f..) + 0x7f.. | x has its top bit clear.
+    uint64_t packed;
+    std::memcpy(&packed, c, 8);
+    constexpr uint64_t ones = 0x0101010101010101ull, low7 = 0x7f7f7f7f7f7f7f7full;
+    unsigned done = 0;
+    bool decompose = false;
+    distinct = 0;
+    for (int a = 0; a < 8; ++a)
+    {
+      if (done & (1u << a))
+      {
+        continue;
+      }
+      const uint64_t x = packed ^ (ones * static_cast<uint8_t>(c[a]));
+      const uint64_t zero = ~(((x & low7) + low7) | x | low7); // top bit of each equal byte
+      const unsigned mask = static_cast<unsigned>(((zero >> 7) * 0x0102040810204080ull) >> 56);
+      done |= mask;
+      ++distinct;
+      decompose = decompose || (c[a] != background && mask != 0xffu && !simple[mask]);
+    }
+    return decompose;
+  }
   unsigned done = 0;
   bool decompose = false;
   distinct = 0;
@@ -465,21 +491,15 @@ void DualContouring<T>::ForEachRun(const int box[6], F&& f) const
 
 //------------------------------------------------------------------------------
 template <typename T>
-void DualContouring<T>::ClassifyRow(int64_t row, bool fill, int64_t& count)
+int64_t DualContouring<T>::ClassifyRow(int64_t row, Cube* out) const
 {
   const int64_t j = row % this->CubeRowsY, k = row / this->CubeRowsY;
-  if (!fill)
-  {
-    count = ForEachActiveCube(j, k, [](int64_t) {});
-    return;
-  }
   const T* r00 = this->G.Labels + PointIndex(0, j, k);
   const T* r10 = r00 + this->Nx;
   const T* r01 = r00 + this->Nx * this->Ny;
   const T* r11 = r01 + this->Nx;
-  Cube* out = this->Cubes.data() + this->RowStart[row];
   const bool* simple = SimpleMaskTable().data();
-  count = ForEachActiveCube(j, k,
+  return ForEachActiveCube(j, k,
     [&](int64_t i)
     {
       T c[8] = { r00[i], r00[i + 1], r10[i], r10[i + 1], r01[i], r01[i + 1], r11[i], r11[i + 1] };
@@ -534,14 +554,25 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   // Pass 0: every point row as runs of one label.
   FindRuns();
 
-  // Pass 1: active cubes per row, then their classification.
+  // Pass 1: the active cubes of each row, classified, into the buffer of its fixed block of
+  // rows (so the order does not depend on the thread count), then concatenated.
+  constexpr int64_t RowsPerPart = 64;
+  const int64_t numParts = (this->NumRows + RowsPerPart - 1) / RowsPerPart;
+  std::vector<GrowBuffer<Cube>> parts(numParts);
   std::vector<int64_t> counts(this->NumRows + 1, 0);
-  if (!RunChunked(this->NumRows, 0.0, 0.15, progress,
+  if (!RunChunked(numParts, 0.0, 0.35, progress,
         [&](int64_t b, int64_t e)
         {
-          for (int64_t r = b; r < e; ++r)
+          for (int64_t part = b; part < e; ++part)
           {
-            ClassifyRow(r, false, counts[r]);
+            GrowBuffer<Cube>& buffer = parts[part];
+            const int64_t re = std::min(this->NumRows, (part + 1) * RowsPerPart);
+            for (int64_t r = part * RowsPerPart; r < re; ++r)
+            {
+              buffer.Reserve(static_cast<size_t>(this->Nx - 1));
+              counts[r] = ClassifyRow(r, buffer.Data.get() + buffer.Size);
+              buffer.Size += static_cast<size_t>(counts[r]);
+            }
           }
         }))
   {
@@ -554,21 +585,16 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   }
   const int64_t numCubes = this->RowStart[this->NumRows];
   this->Cubes.Allocate(numCubes);
-  if (!RunChunked(this->NumRows, 0.15, 0.35, progress,
-        [&](int64_t b, int64_t e)
-        {
-          int64_t dummy;
-          for (int64_t r = b; r < e; ++r)
-          {
-            if (this->RowStart[r + 1] > this->RowStart[r])
-            {
-              ClassifyRow(r, true, dummy);
-            }
-          }
-        }))
-  {
-    return false;
-  }
+  vtkSMPTools::For(0, numParts,
+    [&](int64_t b, int64_t e)
+    {
+      for (int64_t part = b; part < e; ++part)
+      {
+        std::copy(parts[part].begin(), parts[part].end(),
+          this->Cubes.data() + this->RowStart[part * RowsPerPart]);
+      }
+    });
+  parts.clear();
 
   // Pass 2: dual vertices per cube, summed per row; a prefix sum over rows and, in parallel,
   // within each row, numbers them.
