@@ -41,8 +41,9 @@
  *     reads every voxel, 32 samples per test). Runs also give the label histogram (ForEachRun);
  *  1. per cube row: the active cubes (corners not all equal) are where the four point rows'
  *     runs do not agree, found by merging their run starts, so the work is proportional to the
- *     runs, not the voxels; count them, then classify them (simple or decomposed, with face
- *     diagonals and active tetrahedra);
+ *     runs, not the voxels; each is classified (simple or decomposed, with face diagonals and
+ *     active tetrahedra) into the buffer of its fixed block of rows, and the blocks are
+ *     concatenated;
  *  2. per active cube: count its dual vertices; prefix sums number them;
  *  3. place every dual vertex (mass point of its crossings, or clamped QEF);
  *  4. per fixed block of cube rows: the triangles of the crossing edges each cube owns (its
