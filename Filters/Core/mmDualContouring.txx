@@ -42,7 +42,7 @@ inline double PseudoAngle(double y, double x)
   {
     return x >= 0 ? ay / (ax + ay) : 2.0 - ay / (ax + ay); // [0, 2]: from +x through +y
   }
-  return x >= 0 ? -ay / (ax + ay) : -2.0 + ay / (ax + ay); // (-2, 0): from -x through -y
+  return x >= 0 ? -ay / (ax + ay) : -2.0 + ay / (ax + ay); // [-2, 0): from -x through -y
 }
 
 // The two axes other than `axis`, ascending; face corner cycle is (0,0),(1,0),(1,1),(0,1).
@@ -131,9 +131,11 @@ bool DualContouring<T>::NeedsDecomposition(const T c[8], T background)
 template <typename T>
 bool DualContouring<T>::Partition(const T c[8], T background, const bool* simple, int& distinct)
 {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
   if constexpr (sizeof(T) == 1)
   {
-    // Byte labels: the corners equal to corner a, all eight at once (SWAR): a byte of
+    // Byte labels (byte b of the packed word is corner b on a little-endian machine): the
+    // corners equal to corner a, all eight at once (SWAR): a byte of
     // x = corners ^ c[a] is zero exactly where (x & 0x7f..) + 0x7f.. | x has its top bit clear.
     uint64_t packed;
     std::memcpy(&packed, c, 8);
@@ -156,6 +158,7 @@ bool DualContouring<T>::Partition(const T c[8], T background, const bool* simple
     }
     return decompose;
   }
+#endif
   unsigned done = 0;
   bool decompose = false;
   distinct = 0;
