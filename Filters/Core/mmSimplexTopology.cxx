@@ -2,6 +2,7 @@
 #include "mmSimplexTopology.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -1284,6 +1285,49 @@ CellStatistics ComputeCellStatistics(const SimplexEditor& e)
 namespace
 {
 /**
+ * An operator's message as a reason to count: numbers become N (the digits of a name such as
+ * TO1 or 2-simplex are kept) and parentheses that list label sets ({...}) are left out.
+ */
+std::string Reason(const std::string& error)
+{
+  std::string out;
+  for (size_t i = 0; i < error.size(); ++i)
+  {
+    const char c = error[i];
+    if (c == '(' && error.find('{', i) < error.find(')', i))
+    {
+      i = error.find(')', i);
+      while (!out.empty() && out.back() == ' ')
+        out.pop_back();
+      continue;
+    }
+    const bool digit = std::isdigit(static_cast<unsigned char>(c)) != 0;
+    const bool named = i > 0 && std::isalpha(static_cast<unsigned char>(error[i - 1])) != 0;
+    if (!digit || named || (i + 1 < error.size() && error[i + 1] == '-'))
+      out += c;
+    else if (out.empty() || out.back() != 'N')
+      out += 'N';
+  }
+  return out;
+}
+
+/**
+ * Counts an operator's outcome: accepted (error empty) in `accepted`, refused in r.Refused and
+ * under its reason in r.Refusals.
+ */
+bool Accept(const std::string& error, int64_t& accepted, ResolutionResult& r)
+{
+  if (error.empty())
+  {
+    ++accepted;
+    return true;
+  }
+  ++r.Refused;
+  ++r.Refusals[Reason(error)];
+  return false;
+}
+
+/**
  * The area band of ControlResolution leaves the count a few percent off its target: merge the
  * pairs with the smallest merged area (too many cells) or split the largest cells (too few),
  * as many as the difference, until the count is within 1 % (or no operator is accepted).
@@ -1308,8 +1352,7 @@ void TrimToCount(SimplexEditor& e, int64_t target, const Unique& unique, Resolut
       {
         if (!e.FaceAlive(large[i].second))
           continue;
-        const bool ok = e.TO2(large[i].second).empty();
-        (ok ? r.Splits : r.Refused) += 1;
+        const bool ok = Accept(e.TO2(large[i].second), r.Splits, r);
         done += ok ? 1 : 0;
       }
     }
@@ -1341,8 +1384,7 @@ void TrimToCount(SimplexEditor& e, int64_t target, const Unique& unique, Resolut
         const Pair& c = pairs[i];
         if (!e.FaceAlive(c.F) || !e.FaceAlive(c.G) || !e.VertexAlive(c.U) || !e.VertexAlive(c.W))
           continue;
-        const bool ok = e.TO1Edge(c.U, c.W).empty();
-        (ok ? r.Merges : r.Refused) += 1;
+        const bool ok = Accept(e.TO1Edge(c.U, c.W), r.Merges, r);
         done += ok ? 1 : 0;
       }
     }
@@ -1387,13 +1429,7 @@ std::string ControlResolution(SimplexEditor& e, double targetArea, int64_t targe
       const int64_t f = large[i].second;
       if (!e.FaceAlive(f) || e.FaceArea(f) <= 1.5 * targetArea)
         continue;
-      if (e.TO2(f).empty())
-      {
-        ++r.Splits;
-        ++changed;
-      }
-      else
-        ++r.Refused;
+      changed += Accept(e.TO2(f), r.Splits, r);
       if (progress && i % 256 == 0 &&
         !progress((pass + 0.5 * double(i) / double(large.size())) / maxPasses))
         return "aborted";
@@ -1404,12 +1440,20 @@ std::string ControlResolution(SimplexEditor& e, double targetArea, int64_t targe
       double Key;
       int64_t U, W, F, G;
     };
+    // Nothing changes while the candidates are listed: each face's area is worked out once.
+    std::vector<double> areas(e.NumberOfEditorFaces(), -1.0);
+    auto area = [&](int64_t f)
+    {
+      if (areas[f] < 0)
+        areas[f] = e.FaceArea(f);
+      return areas[f];
+    };
     std::vector<Candidate> small;
     for (int64_t f = 0; f < e.NumberOfEditorFaces(); ++f)
     {
       if (!unique(f))
         continue;
-      const double af = e.FaceArea(f);
+      const double af = area(f);
       if (af >= 1.2 * targetArea)
         continue;
       const auto& c = e.FaceVertices(f);
@@ -1425,7 +1469,7 @@ std::string ControlResolution(SimplexEditor& e, double targetArea, int64_t targe
       const int64_t g = e.FaceAcross(c.F, c.U, c.W);
       if (g < 0 || !e.FaceAlive(g))
         continue;
-      const double sum = c.Key + e.FaceArea(g);
+      const double sum = c.Key + area(g);
       if (sum >= 1.2 * targetArea)
         continue;
       const double sides = double(e.FaceVertices(c.F).size() + e.FaceVertices(g).size()) - 4.0;
@@ -1439,13 +1483,7 @@ std::string ControlResolution(SimplexEditor& e, double targetArea, int64_t targe
       if (!e.FaceAlive(c.F) || !e.FaceAlive(c.G) || !e.VertexAlive(c.U) || !e.VertexAlive(c.W) ||
         e.FaceArea(c.F) + e.FaceArea(c.G) >= 1.2 * targetArea)
         continue;
-      if (e.TO1Edge(c.U, c.W).empty())
-      {
-        ++r.Merges;
-        ++changed;
-      }
-      else
-        ++r.Refused;
+      changed += Accept(e.TO1Edge(c.U, c.W), r.Merges, r);
       if (progress && i % 256 == 0 &&
         !progress((pass + 0.5 + 0.5 * double(i) / double(merges.size())) / maxPasses))
         return "aborted";
@@ -1488,13 +1526,7 @@ std::string ControlResolution(SimplexEditor& e, double targetArea, int64_t targe
         const double after = dev(f, -1) + dev(g, -1) + dev(ends[0], 1) + dev(ends[1], 1);
         if (after >= before)
           continue;
-        if (e.Exchange(u, w).empty())
-        {
-          ++r.Exchanges;
-          ++changed;
-        }
-        else
-          ++r.Refused;
+        changed += Accept(e.Exchange(u, w), r.Exchanges, r);
         break;
       }
     }

@@ -39,6 +39,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -149,6 +150,9 @@ struct ResolutionResult
   double TargetArea = 0;
   int64_t Merges = 0, Splits = 0, Exchanges = 0, Refused = 0;
   int Passes = 0;
+  /// Why operators were refused: the operator's message with its numbers left out, and how
+  /// often (for the filter's explanation when the target is not reached).
+  std::map<std::string, int64_t> Refusals;
 };
 
 /**

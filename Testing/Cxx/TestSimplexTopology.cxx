@@ -13,6 +13,7 @@
 #include "mmTestShapes.h"
 #include "mmTestUtilities.h"
 
+#include <cctype>
 #include <cstdlib>
 #include <map>
 #include <random>
@@ -230,11 +231,39 @@ int main()
         (long long)r.After.MaxSides, (long long)r.Merges, (long long)r.Splits, r.Passes);
       EXPECT(r.After.HexagonFraction > 0.5, "%s: only %.2f of the cells are hexagons", c.Name,
         r.After.HexagonFraction);
-      EXPECT(ratio > 0.6 && ratio < 1.5, "%s: %lld faces for a target of %lld", c.Name,
+      EXPECT(std::llabs(r.After.Faces - c.Target) * 100 <= c.Target,
+        "%s: %lld faces for a target of %lld (more than 1 %% off)", c.Name,
         (long long)r.After.Faces, (long long)c.Target);
       std::string why;
       EXPECT(InverseValid(m, why), "%s: inverse %s", c.Name, why.c_str());
     }
+    // A target the operators cannot reach (one cell for two nested closed materials): they
+    // stop at the smallest valid mesh, two surfaces of 4 triangles each (a tetrahedron's
+    // dual), and every refusal is counted under a reason without
+    // numbers (names such as TO1 and 2-simplex kept, label sets left out).
+    mm::SimplexEditor e(nd);
+    mm::ResolutionResult r;
+    EXPECT(mm::ControlResolution(e, 0, 1, 10, r).empty(), "unreachable target: an error");
+    EXPECT(mm::ValidateSimplexMesh(e.Mesh()).empty() && r.After.Faces == 8 && r.After.MaxSides == 3,
+      "unreachable target: %lld faces", (long long)r.After.Faces);
+    int64_t counted = 0;
+    bool clean = !r.Refusals.empty();
+    for (const auto& kv : r.Refusals)
+    {
+      counted += kv.second;
+      for (size_t i = 0; i < kv.first.size(); ++i)
+        clean = clean && kv.first[i] != '{' &&
+          !(std::isdigit(static_cast<unsigned char>(kv.first[i])) && i > 0 &&
+            kv.first[i - 1] == ' ' && kv.first.compare(i, 9, "2-simplex") != 0);
+      std::printf(
+        "unreachable target: refused %lld times: %s\n", (long long)kv.second, kv.first.c_str());
+    }
+    EXPECT(counted == r.Refused && r.Refused > 0 && clean,
+      "unreachable target: %lld refusals, %lld under reasons", (long long)r.Refused,
+      (long long)counted);
+    EXPECT(r.Refusals.count("TO1 would leave a face below N sides (a face at an end of the edge "
+                            "has N)") == 1,
+      "unreachable target: the 'below N sides' reason is missing");
   }
   std::mt19937 rng(5);
   for (int n = 0; n < 20; ++n)
