@@ -17,6 +17,11 @@
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
 vtkStandardNewMacro(vtkSimplexResolutionControl);
 
 vtkSimplexResolutionControl::vtkSimplexResolutionControl()
@@ -32,85 +37,66 @@ int vtkSimplexResolutionControl::FillOutputPortInformation(int port, vtkInformat
   return 1;
 }
 
-int vtkSimplexResolutionControl::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkTable* table = vtkTable::GetData(outputVector, 1);
-  output->Initialize();
-  table->Initialize();
-  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
-  check.Choice("TargetMode", this->TargetMode, { "Cell Count", "Cell Area" })
-    .AtLeast("TargetCellArea", this->TargetCellArea, 0)
-    .Range("MaximumPasses", this->MaximumPasses, 1, 1000)
-    .Label("BackgroundLabel", this->BackgroundLabel);
-  if (check.Failed())
+// The target as a cell count and a cell area (Cell Area mode: the count the area implies, so
+// that both modes are trimmed to their count). An empty string, or why the target is refused.
+std::string ChooseTarget(const mm::SimplexEditor& editor, int mode, vtkIdType targetCount,
+  double targetArea, int64_t& count, double& area)
+{
+  const auto before = mm::ComputeCellStatistics(editor);
+  const double limit = vtkSimplexResolutionControl::MaximumRefinement * double(before.Faces);
+  std::ostringstream os;
+  if (mode == vtkSimplexResolutionControl::CELL_COUNT)
   {
-    vtkErrorMacro(<< check.GetMessage());
-    return 0;
+    count = targetCount > 0 ? static_cast<int64_t>(targetCount) : before.Faces;
+    area = 0;
+    if (count <= limit)
+      return std::string();
+    os << "TargetCellCount is " << targetCount << "; it must be in [0, " << mmvtk::Num(limit)
+       << "] (at most " << vtkSimplexResolutionControl::MaximumRefinement << " times the input's "
+       << before.Faces << " cells; 0 keeps the input's count).";
+    return os.str();
   }
-  // Distributed: the whole mesh on every rank (collective, so before any early return).
-  const mmvtk::DistributedMesh distributed(input);
-  input = distributed.Input(input);
-  mm::SimplexMesh mesh;
-  std::string error =
-    mmvtk::ReadSimplexMesh(input, static_cast<int64_t>(this->BackgroundLabel), mesh);
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  // Bounded work and memory: at most MaximumRefinement times the input's cells.
-  const double limit = MaximumRefinement * static_cast<double>(mesh.NumberOfFaces());
-  if (this->TargetMode == CELL_COUNT)
-  {
-    std::ostringstream os;
-    os << "TargetCellCount is " << this->TargetCellCount << "; it must be in [1, "
-       << mmvtk::Num(limit) << "] (at most " << MaximumRefinement << " times the input's "
-       << mesh.NumberOfFaces() << " cells).";
-    check.Require(this->TargetCellCount >= 1 && this->TargetCellCount <= limit, os.str());
-  }
-  mm::SimplexEditor editor(mesh);
-  mm::ResolutionResult r;
-  double area = this->TargetMode == CELL_AREA ? this->TargetCellArea : 0.0;
-  if (this->TargetMode == CELL_AREA && area <= 0)
-    area = mm::ComputeCellStatistics(editor).MeanArea;
-  if (this->TargetMode == CELL_AREA)
-  {
-    const double total = mm::ComputeCellStatistics(editor).TotalArea;
-    std::ostringstream os;
-    os << "TargetCellArea is " << mmvtk::Num(this->TargetCellArea) << "; it asks for about "
-       << mmvtk::Num(std::round(total / area)) << " cells, more than " << MaximumRefinement
-       << " times the input's " << mesh.NumberOfFaces() << ": give at least "
-       << mmvtk::Num(total / limit) << ".";
-    check.Require(total / area <= limit, os.str());
-  }
-  if (check.Failed())
-  {
-    vtkErrorMacro(<< check.GetMessage());
-    return 0;
-  }
-  error = mm::ControlResolution(editor, area,
-    this->TargetMode == CELL_COUNT ? static_cast<int64_t>(this->TargetCellCount) : 0,
-    this->MaximumPasses, r,
-    [this](double f)
-    {
-      this->UpdateProgress(0.1 + 0.8 * f);
-      return !this->CheckAbort();
-    });
-  if (error == "aborted")
-  {
-    output->Initialize();
-    return 1;
-  }
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  mmvtk::WriteSimplexMesh(editor.Mesh(), input->GetPointData()->GetArray("BoundaryLabels"), output);
-  output->GetFieldData()->PassData(input->GetFieldData());
+  area = targetArea > 0 ? targetArea : before.MeanArea;
+  const double cells = area > 0 ? before.TotalArea / area : 0;
+  count = std::max<int64_t>(1, std::llround(cells));
+  if (cells <= limit)
+    return std::string();
+  os << "TargetCellArea is " << mmvtk::Num(targetArea) << "; it asks for about "
+     << mmvtk::Num(std::round(cells)) << " cells, more than "
+     << vtkSimplexResolutionControl::MaximumRefinement << " times the input's " << before.Faces
+     << ": give at least " << mmvtk::Num(before.TotalArea / limit) << ".";
+  return os.str();
+}
+
+// Why the count ended more than 2 % from the target: the count reached and the operators'
+// most frequent refusals. Empty when the target was reached.
+std::string ExplainMiss(const mm::ResolutionResult& r, int64_t target, bool areaMode)
+{
+  const int64_t got = r.After.Faces;
+  if (std::llabs(got - target) * 50 <= target)
+    return std::string();
+  std::vector<std::pair<int64_t, std::string>> reasons;
+  for (const auto& kv : r.Refusals)
+    reasons.emplace_back(kv.second, kv.first);
+  std::sort(reasons.rbegin(), reasons.rend());
+  std::ostringstream os;
+  os << "The mesh has " << got << " cells, " << std::fixed << std::setprecision(1)
+     << 100.0 * double(got - target) / double(target) << " % from the target of " << target
+     << (areaMode ? " (the count TargetCellArea implies)" : "") << ". " << r.Refused
+     << " merges, splits and exchanges were refused (the operators never break a junction, "
+        "where three or more materials meet, and never leave a sub-mesh invalid)";
+  for (size_t i = 0; i < reasons.size() && i < 3; ++i)
+    os << (i ? "; " : ". Most often: ") << reasons[i].second << " (" << reasons[i].first
+       << " times)";
+  os << ". Every sub-mesh is valid. More MaximumPasses, or a target nearer the input's "
+     << r.Before.Faces << " cells, may come closer.";
+  return os.str();
+}
+
+void FillTable(const mm::ResolutionResult& r, vtkTable* table)
+{
   vtkNew<vtkStringArray> stage;
   stage->SetName("Stage");
   stage->InsertNextValue("Before");
@@ -141,6 +127,77 @@ int vtkSimplexResolutionControl::RequestData(
   column("Refused", 0, double(r.Refused));
   column("Passes", 0, double(r.Passes));
   column("TargetCellArea", r.TargetArea, r.TargetArea);
+}
+}
+
+int vtkSimplexResolutionControl::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 1);
+  output->Initialize();
+  table->Initialize();
+  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
+  check.Choice("TargetMode", this->TargetMode, { "Cell Count", "Cell Area" })
+    .AtLeast("TargetCellCount", static_cast<double>(this->TargetCellCount), 0)
+    .AtLeast("TargetCellArea", this->TargetCellArea, 0)
+    .Range("MaximumPasses", this->MaximumPasses, 1, 1000)
+    .Label("BackgroundLabel", this->BackgroundLabel);
+  if (check.Failed())
+  {
+    vtkErrorMacro(<< check.GetMessage());
+    return 0;
+  }
+  // Distributed: the whole mesh on every rank (collective, so before any early return).
+  const mmvtk::DistributedMesh distributed(input);
+  input = distributed.Input(input);
+  mm::SimplexMesh mesh;
+  std::string error =
+    mmvtk::ReadSimplexMesh(input, static_cast<int64_t>(this->BackgroundLabel), mesh);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  mm::SimplexEditor editor(mesh);
+  int64_t count = 0;
+  double area = 0;
+  error = ChooseTarget(
+    editor, this->TargetMode, this->TargetCellCount, this->TargetCellArea, count, area);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const bool report = distributed.Rank() == 0;
+  if (report && this->TargetMode == CELL_COUNT && this->TargetCellArea > 0)
+    vtkWarningMacro(<< "TargetCellArea (" << this->TargetCellArea
+                    << ") is ignored: TargetMode is Cell Count. Set TargetMode to Cell Area to "
+                       "aim at a cell area.");
+  mm::ResolutionResult r;
+  error = mm::ControlResolution(editor, area, count, this->MaximumPasses, r,
+    [this](double f)
+    {
+      this->UpdateProgress(0.1 + 0.8 * f);
+      return !this->CheckAbort();
+    });
+  if (error == "aborted")
+  {
+    output->Initialize();
+    return 1;
+  }
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  const std::string miss = ExplainMiss(r, count, this->TargetMode == CELL_AREA);
+  if (report && !miss.empty())
+    vtkWarningMacro(<< miss);
+  mmvtk::WriteSimplexMesh(editor.Mesh(), input->GetPointData()->GetArray("BoundaryLabels"), output);
+  output->GetFieldData()->PassData(input->GetFieldData());
+  FillTable(r, table);
   distributed.Share(output);
   if (distributed.Rank() != 0)
   {

@@ -11,9 +11,13 @@
  * nothing or after MaximumPasses. The operators keep the topology (every sub-mesh's Euler
  * characteristic) and every sub-mesh a valid 2-simplex mesh, shared cells shared.
  *
- * TargetMode: CELL_COUNT (TargetCellCount cells, each shared interface cell counted once) or
- * CELL_AREA (TargetCellArea in world units squared; 0 means the input's mean cell area, i.e.
- * make the cells uniform at the current resolution).
+ * TargetMode: CELL_COUNT (default: TargetCellCount cells, each shared interface cell counted
+ * once; 0, the default, keeps the input's count, i.e. makes the cells uniform at the current
+ * resolution) or CELL_AREA (TargetCellArea in world units squared; 0 means the input's mean
+ * cell area). Either way the count is then trimmed to within 1 % of the target (the count the
+ * area implies); when the operators refuse too much to come within 2 %, a warning gives the
+ * count reached and the most frequent reasons. TargetCellArea set in Cell Count mode is
+ * ignored, with a warning.
  *
  * Output 0: the mesh. Output 1: a table with rows "Before" and "After" and columns Cells,
  * Vertices, TotalArea, MeanCellArea, CellAreaCV (std/mean), HexagonFraction, MeanSides,
@@ -59,7 +63,7 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int TargetMode = CELL_AREA;
+  int TargetMode = CELL_COUNT;
   vtkIdType TargetCellCount = 0;
   double TargetCellArea = 0;
   int MaximumPasses = 10;

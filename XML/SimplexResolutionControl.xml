@@ -14,8 +14,10 @@
         Method: each pass splits cells larger than 1.5 times the target area (TO2, the most even cut),
         merges adjacent cells whose areas sum to less than 1.2 times the target (TO1, smallest first,
         preferring merged cells near 6 sides) and exchanges edges where that brings the four cells around
-        them closer to 6 sides; it stops when a pass changes nothing or after Maximum Passes. With a target
-        count, the count is then trimmed to it (within 1 %). The topology (every material's Euler characteristic) is kept,
+        them closer to 6 sides; it stops when a pass changes nothing or after Maximum Passes. The count is
+        then trimmed to within 1 % of the target (in Cell Area mode, the count the area implies). When
+        the operators refuse too many changes to come within 2 % (they never break a junction or a
+        sub-mesh), a warning gives the count reached and the most frequent reasons. The topology (every material's Euler characteristic) is kept,
         every sub-mesh stays a pure 2-simplex mesh, shared cells stay shared.
 
         Output: port 0 is the mesh; port 1 is a table with rows Before and After: Cells, Vertices, TotalArea,
@@ -24,8 +26,9 @@
         target cell area used.
 
         Key properties:
-        - Target Mode: by cell count or by cell area.
-        - Target Cell Count / Target Cell Area: the target, at most 64 times the input's cells.
+        - Target Mode: by cell count (default) or by cell area.
+        - Target Cell Count / Target Cell Area: the target, at most 64 times the input's cells; 0 (the
+          default) keeps the input's resolution and makes the cells uniform.
 
         Typical pipeline: Triangles To Simplex Mesh → Simplex Resolution Control → Multi-Material Simplex
         Deformation.
@@ -42,19 +45,22 @@
         <Documentation>A simplex mesh with the point array BoundaryLabels.</Documentation>
       </InputProperty>
       <IntVectorProperty name="TargetMode" command="SetTargetMode" number_of_elements="1"
-                         default_values="1">
+                         default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Cell Count"/>
           <Entry value="1" text="Cell Area"/>
         </EnumerationDomain>
-        <Documentation>Cell Count: aim at Target Cell Count cells (shared cells counted
-        once). Cell Area (default): aim at Target Cell Area.</Documentation>
+        <Documentation>Cell Count (default): aim at Target Cell Count cells (shared cells
+        counted once). Cell Area: aim at Target Cell Area (a Target Cell Area set in Cell Count
+        mode is ignored, with a warning).</Documentation>
       </IntVectorProperty>
       <IdTypeVectorProperty name="TargetCellCount" command="SetTargetCellCount"
-                            number_of_elements="1" default_values="1000">
-        <Documentation>The number of cells to aim at (Cell Count mode): 1 to 64 times the
-        input's cells (a larger target is refused, so that the work and memory stay
-        bounded).</Documentation>
+                            number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>The number of cells to aim at (Cell Count mode), at most 64 times the
+        input's cells (a larger target is refused, so that the work and memory stay bounded);
+        0 (default) keeps the input's count: the cells become uniform at the current
+        resolution.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="TargetMode" value="0"/>

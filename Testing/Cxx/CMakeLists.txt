@@ -53,6 +53,8 @@ mm_add_vtk_test(TestSimplexDeformationFilter "${PROJECT_SOURCE_DIR}/Testing/Data
 mm_add_vtk_test(TestRealData "${MM_SHARED_DATA_DIR}")
 target_link_libraries(TestRealData PRIVATE VTK::IOPLY VTK::FiltersCore)
 set_tests_properties(Filters.TestRealData PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+mm_add_vtk_test(TestResolutionRealData "${MM_SHARED_DATA_DIR}")
+set_tests_properties(Filters.TestResolutionRealData PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200)
 mm_add_vtk_test(TestDeformationRealData "${MM_SHARED_DATA_DIR}")
 target_link_libraries(TestDeformationRealData PRIVATE VTK::FiltersCore)
 # TetGen (Debian tetgen) is the volume mesher users run on the exported surfaces.

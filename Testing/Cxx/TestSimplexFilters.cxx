@@ -35,6 +35,7 @@
 #include <vtkTable.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -44,23 +45,7 @@ using Errors = mmtest::ErrorText;
 
 using mmtest::ToPolyData;
 
-// Per label (V, E, F, chi, valid) from Material Mesh Check's simplex table.
-std::map<int64_t, std::array<int64_t, 5>> Check(vtkPolyData* mesh)
-{
-  vtkNew<vtkMaterialMeshCheck> check;
-  check->SetInputData(mesh);
-  check->Update();
-  vtkTable* t = check->GetOutput();
-  std::map<int64_t, std::array<int64_t, 5>> out;
-  for (vtkIdType r = 0; r < t->GetNumberOfRows(); ++r)
-    out[t->GetValueByName(r, "Label").ToTypeInt64()] = {
-      t->GetValueByName(r, "Vertices").ToTypeInt64(), t->GetValueByName(r, "Edges").ToTypeInt64(),
-      t->GetValueByName(r, "Faces").ToTypeInt64(),
-      t->GetValueByName(r, "EulerCharacteristic").ToTypeInt64(),
-      t->GetValueByName(r, "Valid").ToTypeInt64()
-    };
-  return out;
-}
+using mmtest::Check;
 
 vtkSmartPointer<vtkSelection> CellSelection(const std::vector<vtkIdType>& ids)
 {
@@ -300,18 +285,51 @@ int main()
         t4->GetOutput()->GetNumberOfCells() == 0,
       "open: '%s'", err4.GetPointer()->Text.c_str());
   }
-  // Resolution control through the filter: coarser, same topology, a two-row table.
+  // Resolution control through the filter: coarser, same topology, a two-row table; Cell
+  // Count is the default mode, so TargetCellCount alone reaches its count (within 1 %).
   {
     vtkNew<vtkSimplexResolutionControl> rc;
     rc->SetInputData(sx);
-    rc->SetTargetMode(vtkSimplexResolutionControl::CELL_COUNT);
     rc->SetTargetCellCount(300);
+    vtkNew<Errors> warn;
+    rc->AddObserver(vtkCommand::WarningEvent, warn);
     rc->Update();
     auto cr = Check(rc->GetOutput(0));
     vtkTable* t = vtkTable::SafeDownCast(rc->GetOutputDataObject(1));
-    EXPECT(cr[1][3] == 2 && cr[1][4] == 1 && cr[1][2] > 200 && cr[1][2] < 400 && t &&
-        t->GetNumberOfRows() == 2,
-      "resolution control: %lld faces, chi %lld", (long long)cr[1][2], (long long)cr[1][3]);
+    EXPECT(cr[1][3] == 2 && cr[1][4] == 1 && cr[1][2] >= 297 && cr[1][2] <= 303 && t &&
+        t->GetNumberOfRows() == 2 && warn->Text.empty(),
+      "resolution control: %lld faces, chi %lld, warning '%s'", (long long)cr[1][2],
+      (long long)cr[1][3], warn->Text.c_str());
+    // Cell Area mode: the count the area implies (total area over the area), within 1 %.
+    const double total = t->GetValueByName(0, "TotalArea").ToDouble();
+    const double mean = t->GetValueByName(0, "MeanCellArea").ToDouble();
+    rc->SetTargetMode(vtkSimplexResolutionControl::CELL_AREA);
+    rc->SetTargetCellArea(3 * mean);
+    rc->Update();
+    const double implied = total / (3 * mean);
+    const double got = double(rc->GetOutput()->GetNumberOfCells());
+    EXPECT(std::fabs(got - implied) <= 0.01 * implied + 0.5 && warn->Text.empty(),
+      "Cell Area mode: %g cells for the %g the area implies", got, implied);
+    // A TargetCellArea in Cell Count mode is ignored, and the filter says so.
+    rc->SetTargetMode(vtkSimplexResolutionControl::CELL_COUNT);
+    rc->Update();
+    EXPECT(warn->Text.find("TargetCellArea (") != std::string::npos &&
+        warn->Text.find("is ignored: TargetMode is Cell Count") != std::string::npos &&
+        std::llabs(rc->GetOutput()->GetNumberOfCells() - 300) <= 3,
+      "Cell Count mode with an area: '%s', %lld cells", warn->Text.c_str(),
+      (long long)rc->GetOutput()->GetNumberOfCells());
+    // An unreachable target (one cell): the smallest valid mesh, and a warning with the count
+    // reached, how far it is and why.
+    warn->Text.clear();
+    rc->SetTargetCellArea(0);
+    rc->SetTargetCellCount(1);
+    rc->Update();
+    const vtkIdType least = rc->GetOutput()->GetNumberOfCells();
+    EXPECT(least == 4 && Check(rc->GetOutput(0))[1][4] == 1 &&
+        warn->Text.find("The mesh has 4 cells, 300.0 % from the target of 1.") !=
+          std::string::npos &&
+        warn->Text.find("Most often: TO1 would leave a face below N sides") != std::string::npos,
+      "unreachable target: %lld cells, warning '%s'", (long long)least, warn->Text.c_str());
   }
   std::printf("%d failures\n", mmtest::Failures());
   return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;

@@ -1,17 +1,24 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Helpers for the tests of the VTK filters: an observer that collects error messages, and a
-// test triangle mesh as vtkPolyData.
+// Helpers for the tests of the VTK filters: an observer that collects error messages, a test
+// triangle mesh as vtkPolyData, and Material Mesh Check's per-label simplex counts.
 #ifndef mmTestVTK_h
 #define mmTestVTK_h
 
 #include "mmTestShapes.h"
 
+#include "vtkMaterialMeshCheck.h"
+
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
+#include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkTable.h>
 
+#include <array>
+#include <cstdint>
+#include <map>
 #include <string>
 
 namespace mmtest
@@ -43,6 +50,24 @@ inline vtkSmartPointer<vtkPolyData> ToPolyData(const TriMesh& m)
   pd->SetPoints(pts);
   pd->SetPolys(polys);
   return pd;
+}
+
+// Per label (V, E, F, chi, valid) from Material Mesh Check's simplex table.
+inline std::map<int64_t, std::array<int64_t, 5>> Check(vtkPolyData* mesh)
+{
+  vtkNew<vtkMaterialMeshCheck> check;
+  check->SetInputData(mesh);
+  check->Update();
+  vtkTable* t = check->GetOutput();
+  std::map<int64_t, std::array<int64_t, 5>> out;
+  for (vtkIdType r = 0; r < t->GetNumberOfRows(); ++r)
+    out[t->GetValueByName(r, "Label").ToTypeInt64()] = {
+      t->GetValueByName(r, "Vertices").ToTypeInt64(), t->GetValueByName(r, "Edges").ToTypeInt64(),
+      t->GetValueByName(r, "Faces").ToTypeInt64(),
+      t->GetValueByName(r, "EulerCharacteristic").ToTypeInt64(),
+      t->GetValueByName(r, "Valid").ToTypeInt64()
+    };
+  return out;
 }
 }
 

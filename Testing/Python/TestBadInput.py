@@ -745,9 +745,14 @@ def to_nan_point(c):
 RC = "SimplexResolutionControl"
 
 
-@case(RC, error="TargetCellCount is 1000000000; it must be in [1, ")
+@case(RC, error="TargetCellCount is 1000000000; it must be in [0, ")
 def rc_target_huge(c):
-    return c.run(RC, Input=c.source(c.simplex()), TargetMode="Cell Count", TargetCellCount=1000000000)[0]
+    return c.run(RC, Input=c.source(c.simplex()), TargetCellCount=1000000000)[0]
+
+
+@case(RC, error="TargetCellCount is -5; it must be at least 0")
+def rc_target_negative(c):
+    return c.run(RC, Input=c.source(c.simplex()), TargetCellCount=-5)[0]
 
 
 @case(RC, error="TargetCellArea is nan; it must be at least 0")

@@ -160,6 +160,10 @@ try:
     back = SimplexMeshToTriangles(registrationName="Back", Input=finer)
     Show(back, view)
     Render(view)
+    got = finer.GetDataInformation().GetNumberOfCells()
+    target = finer.TargetCellCount
+    check(abs(got - target) <= 0.01 * target,
+          "refined to %d cells for a target of %d" % (got, target))
     check(back.GetDataInformation().GetNumberOfCells() > full, "refined round trip %d cells"
           % back.GetDataInformation().GetNumberOfCells())
     checkt = MaterialMeshCheck(registrationName="Check", Input=back)

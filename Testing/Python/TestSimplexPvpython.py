@@ -160,16 +160,17 @@ bad3 = SimplexTopologyOperator(Input=simplex, Operator="TO3 handle or bridge", C
 check(polys(sm.Fetch(bad3)) == polys(sx), "refused TO3: output = input")
 
 # Resolution control: coarser, topology kept.
-rc = SimplexResolutionControl(Input=simplex, TargetMode="Cell Count", TargetCellCount=sx.GetNumberOfCells() // 2)
+rc = SimplexResolutionControl(Input=simplex, TargetCellCount=sx.GetNumberOfCells() // 2)
 rcrows = counts(table_rows(sm.Fetch(MaterialMeshCheck(Input=OutputPort(rc, 0)))))
 stats = table_rows(sm.Fetch(rc, idx=1))
 check(len(stats) == 2 and stats[0]["Stage"] == "Before" and stats[1]["Cells"] < 0.7 * stats[0]["Cells"],
       "resolution control statistics %s" % stats)
 for L in c0:
     check(rcrows[L][0] - rcrows[L][1] + rcrows[L][2] == c0[L][0] - c0[L][1] + c0[L][2], "resolution control keeps chi of %d" % L)
-# The count reaches its target within 1 %, coarser and finer, and the triangle inverse is valid.
+# The count reaches its target within 1 %, coarser and finer, and the triangle inverse is valid
+# (Cell Count is the default mode: TargetCellCount alone is enough).
 for target in (sx.GetNumberOfCells() // 4, sx.GetNumberOfCells() - 14, 2 * sx.GetNumberOfCells()):
-    rc2 = SimplexResolutionControl(Input=simplex, TargetMode="Cell Count", TargetCellCount=target)
+    rc2 = SimplexResolutionControl(Input=simplex, TargetCellCount=target)
     got = sm.Fetch(rc2).GetNumberOfCells()
     back = table_rows(sm.Fetch(MaterialMeshCheck(Input=SimplexMeshToTriangles(Input=rc2))))
     check(abs(got - target) <= 0.01 * target and not bad_labels(back),
