@@ -164,6 +164,17 @@ public:
    */
   template <typename F>
   void ForEachRun(const int box[6], F&& f) const;
+  /**
+   * Fill() and ForEachRun() do not read the grid's samples: after Build() the caller may free
+   * them (the padded label block is the largest allocation). This forgets the pointers, so a
+   * later read would fail loudly rather than read freed memory.
+   */
+  void ForgetSamples()
+  {
+    this->G.Labels = nullptr;
+    this->G.Weights = nullptr;
+    this->G.Signed = nullptr;
+  }
   /// True when Build() failed because one z-slice holds more than 2^31 vertices.
   bool GetTooLarge() const { return this->TooLarge; }
 
@@ -346,6 +357,23 @@ private:
   int64_t ClassifyRow(int64_t row, Cube* out) const;
   bool PlaceVertices(const double indexToWorld[12], ProgressSink* progress);
   bool EmitTriangles(const double indexToWorld[12], ProgressSink* progress);
+  // Pass 3b's steps: whether every block's vertex span fits its 32-bit ids; one block of rows;
+  // one cube's crossing edges (its grid edges, a decomposed cube's interior edges, the face
+  // diagonals); one polygon, the ring dual to a crossing edge.
+  struct CubeAt
+  {
+    int64_t C, Row;
+    int I, J, K;
+  };
+  bool BlockSpansFit() const;
+  void EmitRows(int64_t blk, const double m[12], Ring& ring);
+  void EmitGridEdges(
+    EmitBlock& out, const Neighbours& nb, const CubeAt& at, const double m[12], Ring& ring) const;
+  void EmitInteriorEdges(EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const;
+  void EmitDiagonals(
+    EmitBlock& out, const Neighbours& nb, const CubeAt& at, const double m[12], Ring& ring) const;
+  void EmitPolygon(EmitBlock& out, Ring& ring, const double P[3], T lP, double wP,
+    const double Q[3], T lQ, double wQ, const double m[12]) const;
   // Rings: return the number of cells (0 if the polygon is not emitted here).
   int GridEdgeRing(
     const Neighbours& nb, int64_t self, int i, int j, int k, int axis, Ring* ring) const;

@@ -1118,15 +1118,11 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
 }
 
 template <typename T>
-bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress)
+bool DualContouring<T>::BlockSpansFit() const
 {
-  const T bg = this->G.Background;
-  const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
-  const float* pos = this->Positions.data();
-  const int64_t numBlocks = (this->NumRows + RowsPerBlock - 1) / RowsPerBlock;
-  this->Blocks.resize(numBlocks);
   // Block-local ids are 32-bit offsets from the block's first reachable vertex; that span is
   // about one z-slice of vertices, so only a slice with over 2^31 vertices could overflow.
+  const int64_t numBlocks = (this->NumRows + RowsPerBlock - 1) / RowsPerBlock;
   for (int64_t blk = 0; blk < numBlocks; ++blk)
   {
     const int64_t firstRow = std::max<int64_t>(0, blk * RowsPerBlock - this->CubeRowsY - 1);
@@ -1134,208 +1130,32 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
     if (this->VertOffset[this->RowStart[rowEnd]] - this->VertOffset[this->RowStart[firstRow]] >=
       int64_t(INT32_MAX))
     {
-      this->TooLarge = true;
       return false;
     }
   }
-  // Pass 3b: triangles of the crossing edges each owned cube is responsible for.
+  return true;
+}
+
+template <typename T>
+bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress)
+{
+  if (!this->BlockSpansFit())
+  {
+    this->TooLarge = true;
+    return false;
+  }
+  // Pass 3b: triangles of the crossing edges each owned cube is responsible for, a block of
+  // rows at a time; then each block's offsets in the output.
+  this->Blocks.resize((this->NumRows + RowsPerBlock - 1) / RowsPerBlock);
   auto emitBlocks = [&](int64_t bb, int64_t be)
   {
     Ring ring;
     for (int64_t blk = bb; blk < be; ++blk)
     {
-      EmitBlock& out = this->Blocks[blk];
-      out.Tris.clear();
-      out.Labels.clear();
-      out.ExtraPoints.clear();
-      out.Marks.clear();
-      const int64_t rowEnd = std::min(this->NumRows, (blk + 1) * RowsPerBlock);
-      // Rings reach back one row and one slice: ids are stored relative to the first vertex there.
-      const int64_t firstRow = std::max<int64_t>(0, blk * RowsPerBlock - this->CubeRowsY - 1);
-      out.VertBase = this->VertOffset[this->RowStart[firstRow]];
-      for (int64_t r = blk * RowsPerBlock; r < rowEnd; ++r)
-      {
-        const int j = static_cast<int>(r % this->CubeRowsY),
-                  k = static_cast<int>(r / this->CubeRowsY);
-        const int* own = this->G.Owned;
-        const int* val = this->G.Valid;
-        if (j < std::max(own[2], val[2]) || j > std::min(own[3], val[3]) ||
-          k < std::max(own[4], val[4]) || k > std::min(own[5], val[5]))
-        {
-          continue; // the row is outside what this piece emits
-        }
-        const int ilo = std::max(own[0], val[0]), ihi = std::min(own[1], val[1]);
-        Neighbours nb = RowNeighbours(j, k);
-        for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
-        {
-          const Cube& cube = this->Cubes[c];
-          const int i = cube.X;
-          if (i < ilo || i > ihi)
-          {
-            continue;
-          }
-          nb.Seek(i);
-          const size_t trisBefore = out.Labels.size() / 2,
-                       extrasBefore = out.ExtraPoints.size() / 3;
-          // Emit the polygon `ring` dual to the crossing edge P->Q (global index coordinates).
-          auto emit = [&](const double P[3], T lP, double wP, const double Q[3], T lQ, double wQ)
-          {
-            T l0, l1;
-            OrderPair(lP, lQ, bg, l0, l1);
-            const int n = ring.N;
-            if (lP != l0)
-            {
-              std::reverse(ring.Ids, ring.Ids + n);
-            }
-            out.Tris.Reserve(3 * static_cast<size_t>(n));
-            out.Labels.Reserve(2 * static_cast<size_t>(n));
-            auto put = [&](int64_t a, int64_t b, int64_t cc)
-            {
-              out.Tris.Put(static_cast<int32_t>(a < 0 ? a : a - out.VertBase));
-              out.Tris.Put(static_cast<int32_t>(b < 0 ? b : b - out.VertBase));
-              out.Tris.Put(static_cast<int32_t>(cc < 0 ? cc : cc - out.VertBase));
-              out.Labels.Put(l0);
-              out.Labels.Put(l1);
-            };
-            const int64_t* v = ring.Ids;
-            if (n == 3)
-            {
-              put(v[0], v[1], v[2]);
-            }
-            else if (n == 4)
-            {
-              auto d2 = [&](int64_t a, int64_t b)
-              {
-                double s = 0;
-                for (int d = 0; d < 3; ++d)
-                {
-                  const double t = double(pos[3 * a + d]) - double(pos[3 * b + d]);
-                  s += t * t;
-                }
-                return s;
-              };
-              if (d2(v[0], v[2]) <= d2(v[1], v[3]))
-              {
-                put(v[0], v[1], v[2]);
-                put(v[0], v[2], v[3]);
-              }
-              else
-              {
-                put(v[1], v[2], v[3]);
-                put(v[1], v[3], v[0]);
-              }
-            }
-            else
-            {
-              // An extra point on the crossing edge; ids < 0 are block-local until Fill.
-              double x[3];
-              Crossing(P, wP, Q, wQ, x);
-              float wx[3];
-              dc_detail::ToWorld(m, x, wx);
-              out.ExtraPoints.Reserve(3);
-              out.ExtraPoints.Put(wx[0]);
-              out.ExtraPoints.Put(wx[1]);
-              out.ExtraPoints.Put(wx[2]);
-              const int64_t extra = -static_cast<int64_t>(out.ExtraPoints.size() / 3);
-              for (int a = 0; a < n; ++a)
-              {
-                put(extra, v[a], v[(a + 1) % n]);
-              }
-            }
-          };
-          double P[3], Q[3];
-          const int64_t p0 = PointIndex(i, j, k);
-          const int64_t strides[3] = { 1, this->Nx, this->Nx * this->Ny };
-          for (int axis = 0; axis < 3; ++axis)
-          {
-            if (this->G.Labels[p0] != this->G.Labels[p0 + strides[axis]] &&
-              GridEdgeRing(nb, c, i, j, k, axis, &ring) > 0)
-            {
-              int e[3] = { 0, 0, 0 };
-              e[axis] = 1;
-              P[0] = double(i + ox);
-              P[1] = double(j + oy);
-              P[2] = double(k + oz);
-              Q[0] = P[0] + e[0];
-              Q[1] = P[1] + e[1];
-              Q[2] = P[2] + e[2];
-              const int64_t pp = PointIndex(i, j, k), qq = PointIndex(i + e[0], j + e[1], k + e[2]);
-              emit(P, this->G.Labels[pp], Weight(pp), Q, this->G.Labels[qq], Weight(qq));
-            }
-          }
-          if (cube.Kind == 2)
-          {
-            const T lc = CentreLabel(this->G, i, j, k);
-            const double wc = CentreWeight(i, j, k);
-            P[0] = double(i + ox) + 0.5;
-            P[1] = double(j + oy) + 0.5;
-            P[2] = double(k + oz) + 0.5;
-            for (int u = 0; u < 8; ++u)
-            {
-              const int64_t qq =
-                PointIndex(i + CornerOffset[u][0], j + CornerOffset[u][1], k + CornerOffset[u][2]);
-              if (this->G.Labels[qq] == lc)
-              {
-                continue;
-              }
-              InteriorEdgeRing(c, i, j, k, u, &ring);
-              Q[0] = double(i + CornerOffset[u][0] + ox);
-              Q[1] = double(j + CornerOffset[u][1] + oy);
-              Q[2] = double(k + CornerOffset[u][2] + oz);
-              emit(P, lc, wc, Q, this->G.Labels[qq], Weight(qq));
-            }
-          }
-          // A face diagonal crossing is emitted where a cube or the one below it is decomposed;
-          // a simple cube whose row below holds no decomposed cube has none there.
-          const bool below[3] = { cube.Kind == 2 ||
-              (c > this->RowStart[r] && this->Cubes[c - 1].Kind == 2),
-            cube.Kind == 2 || (j > 0 && this->RowDecomposed[r - 1]),
-            cube.Kind == 2 || (k > 0 && this->RowDecomposed[r - this->CubeRowsY]) };
-          for (int axis = 0; axis < 3; ++axis)
-          {
-            if (!below[axis])
-            {
-              continue;
-            }
-            const int64_t rc = nb.At(i - (axis == 0), -(axis == 1), -(axis == 2));
-            if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
-            {
-              continue;
-            }
-            const int face = 2 * axis;
-            const int diag = FaceDiagonal(this->G, i, j, k, face);
-            const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
-            const int64_t pa =
-              PointIndex(i + CornerOffset[a][0], j + CornerOffset[a][1], k + CornerOffset[a][2]);
-            const int64_t pb =
-              PointIndex(i + CornerOffset[b][0], j + CornerOffset[b][1], k + CornerOffset[b][2]);
-            if (this->G.Labels[pa] == this->G.Labels[pb])
-            {
-              continue;
-            }
-            if (DiagonalRing(c, rc, i, j, k, axis, a, b, &ring) == 0)
-            {
-              continue;
-            }
-            for (int d = 0; d < 3; ++d)
-            {
-              P[d] = double(CornerOffset[a][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
-              Q[d] = double(CornerOffset[b][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
-            }
-            emit(P, this->G.Labels[pa], Weight(pa), Q, this->G.Labels[pb], Weight(pb));
-          }
-          const size_t tris = out.Labels.size() / 2 - trisBefore;
-          if (tris > 0)
-          {
-            out.Marks.push_back({ static_cast<int32_t>(c - this->RowStart[blk * RowsPerBlock]),
-              static_cast<uint16_t>(tris),
-              static_cast<uint16_t>(out.ExtraPoints.size() / 3 - extrasBefore) });
-          }
-        }
-      }
+      this->EmitRows(blk, m, ring);
     }
   };
-  if (!RunChunked(numBlocks, 0.6, 0.9, progress, emitBlocks))
+  if (!RunChunked(static_cast<int64_t>(this->Blocks.size()), 0.6, 0.9, progress, emitBlocks))
   {
     return false;
   }
@@ -1348,6 +1168,224 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
     this->NumExtra += static_cast<int64_t>(blk.ExtraPoints.size() / 3);
   }
   return true;
+}
+
+template <typename T>
+void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
+{
+  EmitBlock& out = this->Blocks[blk];
+  out.Tris.clear();
+  out.Labels.clear();
+  out.ExtraPoints.clear();
+  out.Marks.clear();
+  const int64_t rowEnd = std::min(this->NumRows, (blk + 1) * RowsPerBlock);
+  // Rings reach back one row and one slice: ids are stored relative to the first vertex there.
+  const int64_t firstRow = std::max<int64_t>(0, blk * RowsPerBlock - this->CubeRowsY - 1);
+  out.VertBase = this->VertOffset[this->RowStart[firstRow]];
+  const int* own = this->G.Owned;
+  const int* val = this->G.Valid;
+  for (int64_t r = blk * RowsPerBlock; r < rowEnd; ++r)
+  {
+    const int j = static_cast<int>(r % this->CubeRowsY), k = static_cast<int>(r / this->CubeRowsY);
+    if (j < std::max(own[2], val[2]) || j > std::min(own[3], val[3]) ||
+      k < std::max(own[4], val[4]) || k > std::min(own[5], val[5]))
+    {
+      continue; // the row is outside what this piece emits
+    }
+    const int ilo = std::max(own[0], val[0]), ihi = std::min(own[1], val[1]);
+    Neighbours nb = RowNeighbours(j, k);
+    for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+    {
+      const int i = this->Cubes[c].X;
+      if (i < ilo || i > ihi)
+      {
+        continue;
+      }
+      nb.Seek(i);
+      const size_t trisBefore = out.Labels.size() / 2, extrasBefore = out.ExtraPoints.size() / 3;
+      const CubeAt at{ c, r, i, j, k };
+      this->EmitGridEdges(out, nb, at, m, ring);
+      if (this->Cubes[c].Kind == 2)
+      {
+        this->EmitInteriorEdges(out, at, m, ring);
+      }
+      this->EmitDiagonals(out, nb, at, m, ring);
+      const size_t tris = out.Labels.size() / 2 - trisBefore;
+      if (tris > 0)
+      {
+        out.Marks.push_back({ static_cast<int32_t>(c - this->RowStart[blk * RowsPerBlock]),
+          static_cast<uint16_t>(tris),
+          static_cast<uint16_t>(out.ExtraPoints.size() / 3 - extrasBefore) });
+      }
+    }
+  }
+}
+
+template <typename T>
+void DualContouring<T>::EmitGridEdges(
+  EmitBlock& out, const Neighbours& nb, const CubeAt& at, const double m[12], Ring& ring) const
+{
+  // The cube's own grid edges: from its lowest corner along +x, +y, +z.
+  const int i = at.I, j = at.J, k = at.K;
+  const int64_t p0 = PointIndex(i, j, k);
+  const int64_t strides[3] = { 1, this->Nx, this->Nx * this->Ny };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const int64_t q = p0 + strides[axis];
+    if (this->G.Labels[p0] == this->G.Labels[q] ||
+      GridEdgeRing(nb, at.C, i, j, k, axis, &ring) == 0)
+    {
+      continue;
+    }
+    const double P[3] = { double(i + this->G.Offset[0]), double(j + this->G.Offset[1]),
+      double(k + this->G.Offset[2]) };
+    const double Q[3] = { P[0] + (axis == 0), P[1] + (axis == 1), P[2] + (axis == 2) };
+    this->EmitPolygon(
+      out, ring, P, this->G.Labels[p0], Weight(p0), Q, this->G.Labels[q], Weight(q), m);
+  }
+}
+
+template <typename T>
+void DualContouring<T>::EmitInteriorEdges(
+  EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const
+{
+  // A decomposed cube's edges from its centre to every corner of another label.
+  const int i = at.I, j = at.J, k = at.K;
+  const T lc = CentreLabel(this->G, i, j, k);
+  const double wc = CentreWeight(i, j, k);
+  const double P[3] = { double(i + this->G.Offset[0]) + 0.5, double(j + this->G.Offset[1]) + 0.5,
+    double(k + this->G.Offset[2]) + 0.5 };
+  for (int u = 0; u < 8; ++u)
+  {
+    const int64_t qq =
+      PointIndex(i + CornerOffset[u][0], j + CornerOffset[u][1], k + CornerOffset[u][2]);
+    if (this->G.Labels[qq] == lc)
+    {
+      continue;
+    }
+    InteriorEdgeRing(at.C, i, j, k, u, &ring);
+    const double Q[3] = { double(i + CornerOffset[u][0] + this->G.Offset[0]),
+      double(j + CornerOffset[u][1] + this->G.Offset[1]),
+      double(k + CornerOffset[u][2] + this->G.Offset[2]) };
+    this->EmitPolygon(out, ring, P, lc, wc, Q, this->G.Labels[qq], Weight(qq), m);
+  }
+}
+
+template <typename T>
+void DualContouring<T>::EmitDiagonals(
+  EmitBlock& out, const Neighbours& nb, const CubeAt& at, const double m[12], Ring& ring) const
+{
+  // A face diagonal crossing is emitted where a cube or the one below it is decomposed; a
+  // simple cube whose row below holds no decomposed cube has none there.
+  const int i = at.I, j = at.J, k = at.K;
+  const int64_t c = at.C, r = at.Row;
+  const Cube& cube = this->Cubes[c];
+  const bool below[3] = { cube.Kind == 2 || (c > this->RowStart[r] && this->Cubes[c - 1].Kind == 2),
+    cube.Kind == 2 || (j > 0 && this->RowDecomposed[r - 1]),
+    cube.Kind == 2 || (k > 0 && this->RowDecomposed[r - this->CubeRowsY]) };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if (!below[axis])
+    {
+      continue;
+    }
+    const int64_t rc = nb.At(i - (axis == 0), -(axis == 1), -(axis == 2));
+    if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
+    {
+      continue;
+    }
+    const int face = 2 * axis;
+    const int diag = FaceDiagonal(this->G, i, j, k, face);
+    const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
+    const int64_t pa =
+      PointIndex(i + CornerOffset[a][0], j + CornerOffset[a][1], k + CornerOffset[a][2]);
+    const int64_t pb =
+      PointIndex(i + CornerOffset[b][0], j + CornerOffset[b][1], k + CornerOffset[b][2]);
+    if (this->G.Labels[pa] == this->G.Labels[pb] ||
+      DiagonalRing(c, rc, i, j, k, axis, a, b, &ring) == 0)
+    {
+      continue;
+    }
+    double P[3], Q[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      P[d] = double(CornerOffset[a][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
+      Q[d] = double(CornerOffset[b][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
+    }
+    this->EmitPolygon(
+      out, ring, P, this->G.Labels[pa], Weight(pa), Q, this->G.Labels[pb], Weight(pb), m);
+  }
+}
+
+template <typename T>
+void DualContouring<T>::EmitPolygon(EmitBlock& out, Ring& ring, const double P[3], T lP, double wP,
+  const double Q[3], T lQ, double wQ, const double m[12]) const
+{
+  // The polygon `ring` dual to the crossing edge P->Q (global index coordinates), oriented
+  // by the label pair's order: a triangle, a quad cut along its shorter diagonal, or a fan
+  // around an extra point on the crossing edge.
+  T l0, l1;
+  OrderPair(lP, lQ, this->G.Background, l0, l1);
+  const int n = ring.N;
+  if (lP != l0)
+  {
+    std::reverse(ring.Ids, ring.Ids + n);
+  }
+  out.Tris.Reserve(3 * static_cast<size_t>(n));
+  out.Labels.Reserve(2 * static_cast<size_t>(n));
+  auto put = [&](int64_t a, int64_t b, int64_t cc)
+  {
+    out.Tris.Put(static_cast<int32_t>(a < 0 ? a : a - out.VertBase));
+    out.Tris.Put(static_cast<int32_t>(b < 0 ? b : b - out.VertBase));
+    out.Tris.Put(static_cast<int32_t>(cc < 0 ? cc : cc - out.VertBase));
+    out.Labels.Put(l0);
+    out.Labels.Put(l1);
+  };
+  const int64_t* v = ring.Ids;
+  if (n == 3)
+  {
+    put(v[0], v[1], v[2]);
+    return;
+  }
+  if (n == 4)
+  {
+    const float* pos = this->Positions.data();
+    auto d2 = [&](int64_t a, int64_t b)
+    {
+      double s = 0;
+      for (int d = 0; d < 3; ++d)
+      {
+        const double t = double(pos[3 * a + d]) - double(pos[3 * b + d]);
+        s += t * t;
+      }
+      return s;
+    };
+    if (d2(v[0], v[2]) <= d2(v[1], v[3]))
+    {
+      put(v[0], v[1], v[2]);
+      put(v[0], v[2], v[3]);
+    }
+    else
+    {
+      put(v[1], v[2], v[3]);
+      put(v[1], v[3], v[0]);
+    }
+    return;
+  }
+  // An extra point on the crossing edge; ids < 0 are block-local until Fill.
+  double x[3];
+  Crossing(P, wP, Q, wQ, x);
+  float wx[3];
+  dc_detail::ToWorld(m, x, wx);
+  out.ExtraPoints.Reserve(3);
+  out.ExtraPoints.Put(wx[0]);
+  out.ExtraPoints.Put(wx[1]);
+  out.ExtraPoints.Put(wx[2]);
+  const int64_t extra = -static_cast<int64_t>(out.ExtraPoints.size() / 3);
+  for (int a = 0; a < n; ++a)
+  {
+    put(extra, v[a], v[(a + 1) % n]);
+  }
 }
 
 template <typename T>
