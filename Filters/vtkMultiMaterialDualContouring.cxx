@@ -52,6 +52,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -119,7 +120,18 @@ struct RawBuffer
   V* data() { return this->P.get(); }
   const V* data() const { return this->P.get(); }
   size_t size() const { return static_cast<size_t>(this->N); }
+  void Release()
+  {
+    this->P.reset();
+    this->N = 0;
+  }
 };
+
+template <typename V>
+void ReleaseVector(std::vector<V>& v)
+{
+  std::vector<V>().swap(v);
+}
 
 template <typename InT, typename B>
 bool FillLabelBlock(
@@ -372,11 +384,13 @@ void CountFromRuns(
 }
 
 // Run the core on a block of type B and write the output polydata. With countBox (block-local
-// points, inclusive), counts receives the histogram of the block's labels there.
+// points, inclusive), counts receives the histogram of the block's labels there. release()
+// frees the block's samples once the core no longer reads them, before the output arrays are
+// allocated (the padded block is the largest allocation: it is not held at the peak).
 template <typename B>
 bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::Placement placement,
   const double world[12], int outLabelType, const mm::GlobalIdSpace& space, vtkPolyData* output,
-  const int* countBox = nullptr, std::map<double, int64_t>* counts = nullptr)
+  const int* countBox, std::map<double, int64_t>* counts, const std::function<void()>& release)
 {
   const double det = world[0] * (world[5] * world[10] - world[6] * world[9]) -
     world[1] * (world[4] * world[10] - world[6] * world[8]) +
@@ -397,6 +411,10 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   {
     CountFromRuns(dc, countBox, *counts);
   }
+  dc.ForgetSamples();
+  grid.Labels = nullptr;
+  grid.Weights = grid.Signed = nullptr;
+  release();
   const vtkIdType numPts = dc.GetNumberOfPoints(), numTris = dc.GetNumberOfTriangles();
   vtkNew<vtkFloatArray> coords;
   coords->SetNumberOfComponents(3);
@@ -1192,8 +1210,14 @@ bool vtkMultiMaterialDualContouring::RunIsoValue(
     this->VertexPlacement == QEF ? mm::Placement::QEF : mm::Placement::MassPoint;
   int box[6];
   piece.BlockCountBox(box);
-  return RunCore(
-    this, grid, placement, piece.World, VTK_UNSIGNED_CHAR, piece.Space, output, box, &rawCounts);
+  return RunCore(this, grid, placement, piece.World, VTK_UNSIGNED_CHAR, piece.Space, output, box,
+    &rawCounts,
+    [&]
+    {
+      ReleaseVector(labels);
+      ReleaseVector(signedValues);
+      ReleaseVector(weights);
+    });
 }
 
 //------------------------------------------------------------------------------
@@ -1274,7 +1298,12 @@ bool vtkMultiMaterialDualContouring::RunLabels(vtkInformation* inInfo, const Pie
     piece.BlockCountBox(box);
     counted = sel.Sorted.empty();
     return RunCore(this, grid, placement, piece.World, outType, piece.Space, output, box,
-      counted ? &rawCounts : nullptr);
+      counted ? &rawCounts : nullptr,
+      [&]
+      {
+        labels.Release();
+        ReleaseVector(weights);
+      });
   };
   bool ok;
   if (lo >= 0 && hi <= 255)
