@@ -7,10 +7,13 @@
 //
 // Usage: BenchmarkContouring <shared data dir> [runs=5] [--quick]
 //        BenchmarkContouring <shared data dir> --callgrind [ours]
+//        BenchmarkContouring <shared data dir> --scale [runs=3]
 // The second form runs itself under valgrind's callgrind (Sequential) and prints the
 // instructions of one Update() of ours and of DFE (only ours with "ours") on every volume,
 // per voxel and per output triangle, beside vtkSurfaceNets3D's counts (VTK 9.3, measured once
-// on this machine; VTK 9.2 has no such class).
+// on this machine; VTK 9.2 has no such class). The third form times ours alone on Voronoi
+// volumes of 512^3 and 768x768x512 voxels (188 labels): both backends, the 2-thread speed-up
+// and the memory it adds against the bound of issue 17.
 #include "mmTestReaders.h"
 #include "vtkMultiMaterialDualContouring.h"
 
@@ -94,6 +97,86 @@ vtkSmartPointer<vtkImageData> Synthetic(int n, int labels, unsigned seed)
             }
             a->SetValue(i + vtkIdType(n) * (j + vtkIdType(n) * k), l);
           }
+    });
+  img->GetPointData()->SetScalars(a);
+  return img;
+}
+
+// Voronoi label volume of nx*ny*nz voxels (uint16, labels 1..labels) inside a background
+// ellipsoid, the large volumes of the scaling mode. Each voxel tests only the sites that can
+// be nearest within its 8^3 block (those not farther from the block than the block's
+// farthest point from its best site), so 300 M voxels take seconds.
+vtkSmartPointer<vtkImageData> Voronoi(int nx, int ny, int nz, int labels, unsigned seed)
+{
+  auto img = vtkSmartPointer<vtkImageData>::New();
+  img->SetDimensions(nx, ny, nz);
+  vtkNew<vtkUnsignedShortArray> a;
+  a->SetName("labels");
+  a->SetNumberOfValues(vtkIdType(nx) * ny * nz);
+  std::mt19937 rng(seed);
+  std::vector<std::array<double, 3>> sites(labels);
+  for (auto& site : sites)
+    for (auto& c : site)
+      c = std::uniform_real_distribution<double>(0.1, 0.9)(rng);
+  const int b = 8, bx = (nx + b - 1) / b, by = (ny + b - 1) / b, bz = (nz + b - 1) / b;
+  const int n[3] = { nx, ny, nz };
+  vtkSMPTools::For(0, vtkIdType(bx) * by * bz,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      std::vector<int> candidates;
+      for (vtkIdType block = first; block < last; ++block)
+      {
+        const int lo[3] = { int(block % bx) * b, int(block / bx % by) * b,
+          int(block / (vtkIdType(bx) * by)) * b };
+        double box[3][2];
+        for (int d = 0; d < 3; ++d)
+        {
+          box[d][0] = (lo[d] + 0.5) / n[d];
+          box[d][1] = (std::min(lo[d] + b, n[d]) - 0.5) / n[d];
+        }
+        double bound = 1e30;
+        std::vector<double> nearest(labels);
+        for (int s = 0; s < labels; ++s)
+        {
+          double dmin = 0, dmax = 0;
+          for (int d = 0; d < 3; ++d)
+          {
+            const double c = sites[s][d];
+            const double gap = std::max({ box[d][0] - c, 0.0, c - box[d][1] });
+            const double far = std::max(c - box[d][0], box[d][1] - c);
+            dmin += gap * gap;
+            dmax += far * far;
+          }
+          nearest[s] = dmin;
+          bound = std::min(bound, dmax);
+        }
+        candidates.clear();
+        for (int s = 0; s < labels; ++s)
+          if (nearest[s] <= bound)
+            candidates.push_back(s);
+        for (int k = lo[2]; k < std::min(lo[2] + b, nz); ++k)
+          for (int j = lo[1]; j < std::min(lo[1] + b, ny); ++j)
+            for (int i = lo[0]; i < std::min(lo[0] + b, nx); ++i)
+            {
+              const double x = (i + 0.5) / nx, y = (j + 0.5) / ny, z = (k + 0.5) / nz;
+              unsigned short l = 0;
+              if ((x - .5) * (x - .5) + (y - .5) * (y - .5) + (z - .5) * (z - .5) < 0.2)
+              {
+                double best = 1e30;
+                for (int s : candidates)
+                {
+                  const double d = (x - sites[s][0]) * (x - sites[s][0]) +
+                    (y - sites[s][1]) * (y - sites[s][1]) + (z - sites[s][2]) * (z - sites[s][2]);
+                  if (d < best)
+                  {
+                    best = d;
+                    l = static_cast<unsigned short>(s + 1);
+                  }
+                }
+              }
+              a->SetValue(i + vtkIdType(nx) * (j + vtkIdType(ny) * k), l);
+            }
+      }
     });
   img->GetPointData()->SetScalars(a);
   return img;
@@ -379,8 +462,38 @@ int CallgrindParent(const char* self, const std::string& dir, bool oursOnly)
   return 0;
 }
 
+// --scale: the large Voronoi volumes (188 labels, uint16) of the issue's memory figures, ours
+// only (DFE would run 188 full passes): time Sequential and STDThread (median of `runs`), the
+// 2-thread speed-up, the memory ours adds and the bound 85 MB per million triangles + 0.5 byte
+// per voxel.
+int Scale(int runs)
+{
+  std::printf("\n| volume | voxels | triangles | Sequential (s) | STDThread (s) | speed-up | "
+              "added peak MB | bound MB |\n|---|---|---|---|---|---|---|---|\n");
+  const int dims[][3] = { { 512, 512, 512 }, { 768, 768, 512 } };
+  for (const auto& d : dims)
+  {
+    vtkSMPTools::SetBackend("STDThread");
+    auto img = Voronoi(d[0], d[1], d[2], 188, 7);
+    vtkSMPTools::SetBackend("Sequential");
+    const Timing seq = Measure([&] { return RunOurs(img); }, runs, true);
+    vtkSMPTools::SetBackend("STDThread");
+    const Timing std2 = Measure([&] { return RunOurs(img); }, runs, false);
+    const double voxels = double(img->GetNumberOfPoints());
+    const double bound = 85.0 * double(seq.Triangles) / 1e6 + 0.5 * voxels / 1048576.0;
+    std::printf(
+      "| Voronoi %dx%dx%d, 188 labels | %.0f | %lld | %.3f | %.3f | %.2fx | %ld | %.0f |\n", d[0],
+      d[1], d[2], voxels, (long long)seq.Triangles, seq.Median, std2.Median,
+      seq.Median / std2.Median, seq.PeakMB, bound);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 int main(int argc, char* argv[])
 {
+  if (argc > 2 && std::string(argv[2]) == "--scale")
+    return Scale(argc > 3 ? std::atoi(argv[3]) : 3);
   if (argc > 2 && std::string(argv[2]) == "--callgrind")
   {
     const bool oursOnly = argc > 3 && std::string(argv[3]) == "ours";
