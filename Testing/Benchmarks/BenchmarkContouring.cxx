@@ -59,49 +59,6 @@ vtkSmartPointer<vtkImageData> Read(const std::string& path)
   return mmtest::ReadImage(path);
 }
 
-// Voronoi label volume of n^3 voxels with `labels` labels (1..labels) in a background ball.
-vtkSmartPointer<vtkImageData> Synthetic(int n, int labels, unsigned seed)
-{
-  auto img = vtkSmartPointer<vtkImageData>::New();
-  img->SetDimensions(n, n, n);
-  vtkNew<vtkUnsignedShortArray> a;
-  a->SetName("labels");
-  a->SetNumberOfValues(vtkIdType(n) * n * n);
-  std::mt19937 rng(seed);
-  std::vector<std::array<double, 3>> sites(labels);
-  for (auto& s : sites)
-    for (auto& c : s)
-      c = std::uniform_real_distribution<double>(0.1, 0.9)(rng);
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType kb, vtkIdType ke)
-    {
-      for (vtkIdType k = kb; k < ke; ++k)
-        for (int j = 0; j < n; ++j)
-          for (int i = 0; i < n; ++i)
-          {
-            const double x = (i + 0.5) / n, y = (j + 0.5) / n, z = (k + 0.5) / n;
-            unsigned short l = 0;
-            if ((x - .5) * (x - .5) + (y - .5) * (y - .5) + (z - .5) * (z - .5) < 0.2)
-            {
-              double best = 1e30;
-              for (int s = 0; s < labels; ++s)
-              {
-                const double d = (x - sites[s][0]) * (x - sites[s][0]) +
-                  (y - sites[s][1]) * (y - sites[s][1]) + (z - sites[s][2]) * (z - sites[s][2]);
-                if (d < best)
-                {
-                  best = d;
-                  l = static_cast<unsigned short>(s + 1);
-                }
-              }
-            }
-            a->SetValue(i + vtkIdType(n) * (j + vtkIdType(n) * k), l);
-          }
-    });
-  img->GetPointData()->SetScalars(a);
-  return img;
-}
-
 // Voronoi label volume of nx*ny*nz voxels (uint16, labels 1..labels) inside a background
 // ellipsoid, the large volumes of the scaling mode. Each voxel tests only the sites that can
 // be nearest within its 8^3 block (those not farther from the block than the block's
@@ -180,6 +137,12 @@ vtkSmartPointer<vtkImageData> Voronoi(int nx, int ny, int nz, int labels, unsign
     });
   img->GetPointData()->SetScalars(a);
   return img;
+}
+
+// Voronoi label volume of n^3 voxels with `labels` labels (1..labels) in a background ball.
+vtkSmartPointer<vtkImageData> Synthetic(int n, int labels, unsigned seed)
+{
+  return Voronoi(n, n, n, labels, seed);
 }
 
 std::vector<double> PresentLabels(vtkImageData* img)
