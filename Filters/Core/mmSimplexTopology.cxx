@@ -1294,9 +1294,10 @@ std::string Reason(const std::string& error)
   for (size_t i = 0; i < error.size(); ++i)
   {
     const char c = error[i];
-    if (c == '(' && error.find('{', i) < error.find(')', i))
+    const size_t close = c == '(' ? error.find(')', i) : std::string::npos;
+    if (close != std::string::npos && error.find('{', i) < close)
     {
-      i = error.find(')', i);
+      i = close;
       while (!out.empty() && out.back() == ' ')
         out.pop_back();
       continue;
