@@ -8,6 +8,7 @@
 // Usage: BenchmarkContouring <shared data dir> [runs=5] [--quick]
 //        BenchmarkContouring <shared data dir> --callgrind [ours]
 //        BenchmarkContouring <shared data dir> --scale [runs=3]
+// MM_BENCHMARK_ONLY=<part of a name> times only the volumes whose names hold it (first form).
 // The second form runs itself under valgrind's callgrind (Sequential) and prints the
 // instructions of one Update() of ours and of DFE (only ours with "ours") on every volume,
 // per voxel and per output triangle, beside vtkSurfaceNets3D's counts (VTK 9.3, measured once
@@ -524,8 +525,13 @@ int main(int argc, char* argv[])
     "\n| volume | voxels | backend | ours (s) | DFE (s) | DMC (s) | ours/DFE | ours/DMC | "
     "triangles ours | triangles DFE | added peak MB ours / DFE / DMC |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  const char* only = std::getenv("MM_BENCHMARK_ONLY"); // a part of the volumes' names to run
   for (const auto& v : volumes)
   {
+    if (only && v.Name.find(only) == std::string::npos)
+    {
+      continue;
+    }
     const auto labels = PresentLabels(v.Image);
     for (const char* backend : { "Sequential", "STDThread" })
     {
