@@ -1169,11 +1169,11 @@ bool vtkMultiMaterialDualContouring::DecideOwnership(vtkImageData* input, PieceS
 //------------------------------------------------------------------------------
 namespace
 {
-template <typename B, typename Labels>
-void SetUpGrid(mm::LabelGrid<B>& grid, const Labels& labels, const BlockLayout& layout,
+template <typename B>
+void SetUpGrid(mm::LabelGrid<B>& grid, const B* labels, const BlockLayout& layout,
   const int valid[6], const int owned[6])
 {
-  grid.Labels = labels.data();
+  grid.Labels = labels;
   for (int a = 0; a < 3; ++a)
   {
     grid.Dims[a] = layout.Dims[a];
@@ -1181,6 +1181,52 @@ void SetUpGrid(mm::LabelGrid<B>& grid, const Labels& labels, const BlockLayout& 
   }
   std::copy(valid, valid + 6, grid.Valid);
   std::copy(owned, owned + 6, grid.Owned);
+}
+
+// Every label kept, no boundary function, and a block type as wide as the array's (the
+// block type holds every value, so the bits are the same): the core reads the array in
+// place, and the background layers around it are virtual.
+template <typename B>
+bool ReadInPlace(vtkDataArray* array, const Selection& sel, bool boundarySmoothing)
+{
+  const int type = array->GetDataType();
+  return sel.Sorted.empty() && !boundarySmoothing && IsIntegralType(type) &&
+    vtkDataArray::GetDataTypeSize(type) == static_cast<vtkIdType>(sizeof(B)) &&
+    array->GetNumberOfComponents() == 1;
+}
+
+template <typename B>
+void SetVirtualPadding(mm::LabelGrid<B>& grid, const BlockLayout& layout)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.Inner[2 * a] = layout.Pad[a][0];
+    grid.Inner[2 * a + 1] = layout.Pad[a][0] + layout.ArrayDims[a] - 1;
+  }
+  grid.RowStride = layout.ArrayDims[0];
+  grid.SliceStride = int64_t(layout.ArrayDims[0]) * layout.ArrayDims[1];
+}
+
+// The padded block, with unselected labels mapped to the background; false (and an error)
+// when the array holds fractional values.
+template <typename B>
+bool FillBlock(vtkAlgorithm* self, vtkDataArray* array, const BlockLayout& layout, B background,
+  const Selection& sel, RawBuffer<B>& labels)
+{
+  bool integral = true;
+  switch (array->GetDataType())
+  {
+    vtkTemplateMacro(integral = FillLabelBlock(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
+                       layout, background, sel, labels));
+  }
+  if (!integral)
+  {
+    vtkErrorWithObjectMacro(self, << "The label array '" << array->GetName()
+                                  << "' holds fractional (or non-finite) values, so it is not a "
+                                     "label map. Round it to integers, or contour it by value "
+                                     "(ContourMode = Iso-Value).");
+  }
+  return integral;
 }
 }
 
@@ -1202,7 +1248,7 @@ bool vtkMultiMaterialDualContouring::RunIsoValue(
       return false;
   }
   mm::LabelGrid<uint8_t> grid;
-  SetUpGrid(grid, labels, piece.Layout, piece.Valid, piece.Owned);
+  SetUpGrid(grid, labels.data(), piece.Layout, piece.Valid, piece.Owned);
   grid.Background = 0;
   grid.Weights = weights.data();
   grid.Signed = signedValues.data();
@@ -1221,9 +1267,11 @@ bool vtkMultiMaterialDualContouring::RunIsoValue(
 }
 
 //------------------------------------------------------------------------------
-// Step 4, Labels mode: the labels checked, copied into the block in the smallest type that
-// holds them (unselected labels become background), then the core. With every label kept,
-// rawCounts gets the voxel counts on the way (counted); a selection hides the others' counts.
+// Step 4, Labels mode: the labels checked, then the core. The core reads the array in place
+// (the background layers around it virtual) when every label is kept and the smallest type that
+// holds them is as wide as the array's; otherwise they are copied into a padded block of that
+// type (unselected labels become background). With every label kept, rawCounts gets the voxel
+// counts on the way (counted); a selection hides the others' counts.
 bool vtkMultiMaterialDualContouring::RunLabels(vtkInformation* inInfo, const PieceSetup& piece,
   vtkPolyData* output, std::map<double, int64_t>& rawCounts, bool& counted)
 {
@@ -1264,27 +1312,26 @@ bool vtkMultiMaterialDualContouring::RunLabels(vtkInformation* inInfo, const Pie
   {
     using B = decltype(tag);
     RawBuffer<B> labels;
-    bool integral = true;
-    switch (array->GetDataType())
+    mm::LabelGrid<B> grid;
+    if (ReadInPlace<B>(array, sel, this->BoundarySmoothing))
     {
-      vtkTemplateMacro(
-        integral = FillLabelBlock(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
-          piece.Layout, static_cast<B>(bg), sel, labels));
+      SetUpGrid(grid, static_cast<const B*>(array->GetVoidPointer(0)), piece.Layout, piece.Valid,
+        piece.Owned);
+      SetVirtualPadding(grid, piece.Layout);
     }
-    if (!integral)
+    else if (!FillBlock(this, array, piece.Layout, static_cast<B>(bg), sel, labels))
     {
-      vtkErrorMacro(<< "The label array '" << array->GetName()
-                    << "' holds fractional (or non-finite) values, so it is not a label map. "
-                       "Round it to integers, or contour it by value (ContourMode = Iso-Value).");
       return false;
+    }
+    else
+    {
+      SetUpGrid(grid, labels.data(), piece.Layout, piece.Valid, piece.Owned);
     }
     if (this->CheckAbort())
     {
       return false;
     }
     std::vector<float> weights;
-    mm::LabelGrid<B> grid;
-    SetUpGrid(grid, labels, piece.Layout, piece.Valid, piece.Owned);
     grid.Background = static_cast<B>(bg);
     grid.JoinDiagonals = this->JoinDiagonals;
     if (this->BoundarySmoothing)

@@ -93,10 +93,36 @@ enum class Placement
 template <typename T>
 struct LabelGrid
 {
+  /// The samples: the whole block (x fastest), unless Inner is set (see there).
   const T* Labels = nullptr;
   int Dims[3] = { 0, 0, 0 };   ///< point dimensions of the block
   int Offset[3] = { 0, 0, 0 }; ///< global index of the block's first point
   T Background{};
+  /**
+   * A virtual padding: when Inner (block-local inclusive point box {ilo, ihi, jlo, jhi, klo,
+   * khi}) is set, Labels holds only the points of that box, x fastest, RowStride elements from
+   * one row to the next and SliceStride from one slice to the next, and every other point of
+   * the block is Background. The caller's array is then read in place instead of being copied
+   * into a padded block. Weights and Signed need the whole block and are ignored with it.
+   */
+  int Inner[6] = { 0, -1, 0, -1, 0, -1 };
+  int64_t RowStride = 0, SliceStride = 0;
+  bool IsVirtual() const { return this->Inner[1] >= this->Inner[0]; }
+  /// The label of block-local point (i, j, k).
+  T At(int64_t i, int64_t j, int64_t k) const
+  {
+    if (!this->IsVirtual())
+    {
+      return this->Labels[i + this->Dims[0] * (j + int64_t(this->Dims[1]) * k)];
+    }
+    if (i < this->Inner[0] || i > this->Inner[1] || j < this->Inner[2] || j > this->Inner[3] ||
+      k < this->Inner[4] || k > this->Inner[5])
+    {
+      return this->Background;
+    }
+    return this->Labels[(i - this->Inner[0]) + this->RowStride * (j - this->Inner[2]) +
+      this->SliceStride * (k - this->Inner[4])];
+  }
   /// Optional per-point crossing weights w: an edge (p,q) is cut at t = w_p / (w_p + w_q).
   const float* Weights = nullptr;
   /// Optional signed values (value - iso) for iso-value mode: decide diagonals and centres.
@@ -183,6 +209,9 @@ public:
   static bool NeedsDecomposition(const T c[8], T background);
   static int FaceDiagonal(const LabelGrid<T>& g, int i, int j, int k, int face);
   static T CentreLabel(const LabelGrid<T>& g, int i, int j, int k);
+  /// The same rules given the labels of the cube's corners c (CornerOffset order).
+  static int FaceDiagonal(const LabelGrid<T>& g, const T c[8], int i, int j, int k, int face);
+  static T CentreLabel(const LabelGrid<T>& g, const T c[8], int i, int j, int k);
   /// Canonical BoundaryLabels order: background second, else ascending.
   static void OrderPair(T a, T b, T background, T& l0, T& l1)
   {
@@ -304,17 +333,54 @@ private:
   ContourStats Stats;
   bool TooLarge = false;
 
+  /// Index of a point in the whole block (Weights and Signed, which are never virtual).
   int64_t PointIndex(int64_t i, int64_t j, int64_t k) const
   {
     return i + this->Nx * (j + this->Ny * k);
   }
-  T Label(int64_t i, int64_t j, int64_t k) const { return this->G.Labels[PointIndex(i, j, k)]; }
   float Weight(int64_t p) const { return this->G.Weights ? this->G.Weights[p] : 1.0f; }
-  void CornerLabels(int i, int j, int k, T c[8]) const
+  // The samples by point row: RowAt(j, k)[i - InLo[0]] is point (i, j, k) for InLo[0] <= i <=
+  // InHi[0]; a row outside the inner box (a virtual pad row) points into BgRow, valid for every
+  // i of the block. Without a virtual padding the inner box is the whole block.
+  int64_t InLo[3] = { 0, 0, 0 }, InHi[3] = { -1, -1, -1 };
+  std::vector<T> BgRow;
+  const T* RowAt(int64_t j, int64_t k) const
   {
-    for (int n = 0; n < 8; ++n)
+    if (j < this->InLo[1] || j > this->InHi[1] || k < this->InLo[2] || k > this->InHi[2])
     {
-      c[n] = Label(i + CornerOffset[n][0], j + CornerOffset[n][1], k + CornerOffset[n][2]);
+      return this->BgRow.data() + this->InLo[0];
+    }
+    return this->G.Labels + (j - this->InLo[1]) * this->RowStride +
+      (k - this->InLo[2]) * this->SliceStride;
+  }
+  int64_t RowStride = 0, SliceStride = 0;
+  /// The four point rows of cube row (j, k), in corner order: (j, k), (j+1, k), (j, k+1), (j+1,
+  /// k+1).
+  void CubeRows(int64_t j, int64_t k, const T* rows[4]) const
+  {
+    rows[0] = RowAt(j, k);
+    rows[1] = RowAt(j + 1, k);
+    rows[2] = RowAt(j, k + 1);
+    rows[3] = RowAt(j + 1, k + 1);
+  }
+  /// The labels of cube i's corners (CornerOffset order), given its row's CubeRows.
+  void Corners(const T* const rows[4], int64_t i, T c[8]) const
+  {
+    const int64_t x = i - this->InLo[0];
+    if (i >= this->InLo[0] && i < this->InHi[0])
+    {
+      for (int q = 0; q < 4; ++q)
+      {
+        c[2 * q] = rows[q][x];
+        c[2 * q + 1] = rows[q][x + 1];
+      }
+      return;
+    }
+    for (int n = 0; n < 8; ++n) // a cube of the virtual pad along x
+    {
+      const int64_t xi = i + CornerOffset[n][0];
+      c[n] = xi >= this->InLo[0] && xi <= this->InHi[0] ? rows[n >> 1][xi - this->InLo[0]]
+                                                        : this->G.Background;
     }
   }
   bool InRange(const int r[6], int i, int j, int k) const
@@ -364,6 +430,7 @@ private:
   {
     int64_t C, Row;
     int I, J, K;
+    T L[8]; // corner labels
   };
   bool BlockSpansFit() const;
   void EmitRows(int64_t blk, const double m[12], Ring& ring);

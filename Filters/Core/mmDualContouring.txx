@@ -184,16 +184,21 @@ bool DualContouring<T>::Partition(const T c[8], T background, const bool* simple
 template <typename T>
 int DualContouring<T>::FaceDiagonal(const LabelGrid<T>& g, int i, int j, int k, int face)
 {
+  T c[8];
+  for (int n = 0; n < 8; ++n)
+  {
+    c[n] = g.At(i + CornerOffset[n][0], j + CornerOffset[n][1], k + CornerOffset[n][2]);
+  }
+  return FaceDiagonal(g, c, i, j, k, face);
+}
+
+template <typename T>
+int DualContouring<T>::FaceDiagonal(
+  const LabelGrid<T>& g, const T c[8], int i, int j, int k, int face)
+{
   const int axis = face >> 1;
-  int base[3] = { i, j, k };
-  base[axis] += face & 1;
-  int b, c;
-  dc_detail::OtherAxes(axis, b, c);
-  const int64_t nx = g.Dims[0], nxy = int64_t(g.Dims[0]) * g.Dims[1];
-  const int64_t stride[3] = { 1, nx, nxy };
-  const int64_t p00 = base[0] + nx * base[1] + nxy * base[2];
-  const int64_t p[4] = { p00, p00 + stride[b], p00 + stride[b] + stride[c], p00 + stride[c] };
-  const T la = g.Labels[p[0]], lb = g.Labels[p[1]], lc = g.Labels[p[2]], ld = g.Labels[p[3]];
+  const int* fc = FaceCorners[face]; // the face's corners: base, +b, +b+c, +c
+  const T la = c[fc[0]], lb = c[fc[1]], lc = c[fc[2]], ld = c[fc[3]];
   const T bg = g.Background;
   const bool acAmb = la == lc && la != bg && la != lb && la != ld;
   const bool bdAmb = lb == ld && lb != bg && lb != la && lb != lc;
@@ -201,12 +206,19 @@ int DualContouring<T>::FaceDiagonal(const LabelGrid<T>& g, int i, int j, int k, 
   {
     return 0;
   }
+  const int cube[3] = { i, j, k };
+  auto point = [&](int n, int d) { return cube[d] + CornerOffset[fc[n]][d]; };
   if (g.Signed)
   {
-    const float sa = g.Signed[p[0]], sb = g.Signed[p[1]], sc = g.Signed[p[2]], sd = g.Signed[p[3]];
-    const double denom = double(sa) + sc - sb - sd;
-    const double saddle = denom != 0 ? (double(sa) * sc - double(sb) * sd) / denom : 0.0;
-    const bool insideIsAC = sa >= 0;
+    float s[4];
+    for (int n = 0; n < 4; ++n)
+    {
+      s[n] = g.Signed[point(n, 0) +
+        int64_t(g.Dims[0]) * (point(n, 1) + int64_t(g.Dims[1]) * point(n, 2))];
+    }
+    const double denom = double(s[0]) + s[2] - s[1] - s[3];
+    const double saddle = denom != 0 ? (double(s[0]) * s[2] - double(s[1]) * s[3]) / denom : 0.0;
+    const bool insideIsAC = s[0] >= 0;
     return (saddle >= 0) == insideIsAC ? 0 : 1;
   }
   if (acAmb != bdAmb)
@@ -217,14 +229,16 @@ int DualContouring<T>::FaceDiagonal(const LabelGrid<T>& g, int i, int j, int k, 
   int ca = 0, cb = 0;
   for (int side = -1; side <= 1; side += 2)
   {
-    const int plane = base[axis] + side;
+    const int plane = point(0, axis) + side;
     if (plane < 0 || plane >= g.Dims[axis])
     {
       continue;
     }
     for (int n = 0; n < 4; ++n)
     {
-      const T v = g.Labels[p[n] + side * stride[axis]];
+      int q[3] = { point(n, 0), point(n, 1), point(n, 2) };
+      q[axis] = plane;
+      const T v = g.At(q[0], q[1], q[2]);
       ca += v == la ? 1 : 0;
       cb += v == lb ? 1 : 0;
     }
@@ -240,26 +254,32 @@ int DualContouring<T>::FaceDiagonal(const LabelGrid<T>& g, int i, int j, int k, 
 template <typename T>
 T DualContouring<T>::CentreLabel(const LabelGrid<T>& g, int i, int j, int k)
 {
-  const int64_t nx = g.Dims[0], nxy = int64_t(g.Dims[0]) * g.Dims[1];
-  int64_t p[8];
   T c[8];
   for (int n = 0; n < 8; ++n)
   {
-    p[n] =
-      (i + CornerOffset[n][0]) + nx * (j + CornerOffset[n][1]) + nxy * (k + CornerOffset[n][2]);
-    c[n] = g.Labels[p[n]];
+    c[n] = g.At(i + CornerOffset[n][0], j + CornerOffset[n][1], k + CornerOffset[n][2]);
   }
+  return CentreLabel(g, c, i, j, k);
+}
+
+template <typename T>
+T DualContouring<T>::CentreLabel(const LabelGrid<T>& g, const T c[8], int i, int j, int k)
+{
   if (g.Signed)
   {
+    const int64_t nx = g.Dims[0], nxy = int64_t(g.Dims[0]) * g.Dims[1];
+    float s[8];
     double sum = 0;
     for (int n = 0; n < 8; ++n)
     {
-      sum += g.Signed[p[n]];
+      s[n] = g.Signed[(i + CornerOffset[n][0]) + nx * (j + CornerOffset[n][1]) +
+        nxy * (k + CornerOffset[n][2])];
+      sum += s[n];
     }
     const bool inside = sum >= 0;
     for (int n = 0; n < 8; ++n)
     {
-      if ((g.Signed[p[n]] >= 0) == inside)
+      if ((s[n] >= 0) == inside)
       {
         return c[n];
       }
@@ -342,7 +362,7 @@ bool DualContouring<T>::RunChunked(int64_t n, double p0, double p1, ProgressSink
 template <typename T>
 void DualContouring<T>::FindRuns()
 {
-  const int64_t rows = this->Ny * this->Nz, nx = this->Nx;
+  const int64_t rows = this->Ny * this->Nz, nx = this->Nx, lo = this->InLo[0], hi = this->InHi[0];
   // Fixed chunks of rows, each with its own buffers, concatenated in row order: the runs do
   // not depend on the thread count.
   constexpr int64_t RowsPerChunk = 256;
@@ -360,33 +380,53 @@ void DualContouring<T>::FindRuns()
         const int64_t re = std::min(rows, (c + 1) * RowsPerChunk);
         for (int64_t r = c * RowsPerChunk; r < re; ++r)
         {
-          const T* row = this->G.Labels + nx * r;
           const size_t before = x.size();
-          for (int64_t i = 0; i < nx;)
+          // The runs of samples seg[0, n), which are points x0.. of the row; a run that
+          // continues the row's last one (across a virtual pad's edge) extends it.
+          auto scan = [&](const T* seg, int64_t x0, int64_t n)
           {
-            const T value = row[i];
-            x.push_back(static_cast<int32_t>(i));
-            v.push_back(value);
-            int64_t e = i + 1;
-            // Long runs (most of a label map): 32 samples per test, vectorised.
-            while (e + 32 <= nx)
+            for (int64_t i = 0; i < n;)
             {
-              unsigned differ = 0;
-              for (int u = 0; u < 32; ++u)
+              const T value = seg[i];
+              if (x.size() == before || v.back() != value)
               {
-                differ |= row[e + u] != value ? 1u : 0u;
+                x.push_back(static_cast<int32_t>(x0 + i));
+                v.push_back(value);
               }
-              if (differ)
+              int64_t e = i + 1;
+              // Long runs (most of a label map): 32 samples per test, vectorised.
+              while (e + 32 <= n)
               {
-                break;
+                unsigned differ = 0;
+                for (int u = 0; u < 32; ++u)
+                {
+                  differ |= seg[e + u] != value ? 1u : 0u;
+                }
+                if (differ)
+                {
+                  break;
+                }
+                e += 32;
               }
-              e += 32;
+              while (e < n && seg[e] == value)
+              {
+                ++e;
+              }
+              i = e;
             }
-            while (e < nx && row[e] == value)
-            {
-              ++e;
-            }
-            i = e;
+          };
+          const int64_t j = r % this->Ny, k = r / this->Ny;
+          const T* row = this->RowAt(j, k);
+          const T bg = this->G.Background;
+          if (row == this->BgRow.data() + lo)
+          {
+            scan(&bg, 0, 1); // a pad row
+          }
+          else
+          {
+            scan(&bg, 0, lo > 0 ? 1 : 0);
+            scan(row, lo, hi - lo + 1);
+            scan(&bg, hi + 1, hi + 1 < nx ? 1 : 0);
           }
           this->RowRuns[r + 1] = static_cast<int64_t>(x.size() - before);
         }
@@ -497,15 +537,14 @@ template <typename T>
 int64_t DualContouring<T>::ClassifyRow(int64_t row, Cube* out) const
 {
   const int64_t j = row % this->CubeRowsY, k = row / this->CubeRowsY;
-  const T* r00 = this->G.Labels + PointIndex(0, j, k);
-  const T* r10 = r00 + this->Nx;
-  const T* r01 = r00 + this->Nx * this->Ny;
-  const T* r11 = r01 + this->Nx;
+  const T* rows[4];
+  this->CubeRows(j, k, rows);
   const bool* simple = SimpleMaskTable().data();
   return ForEachActiveCube(j, k,
     [&](int64_t i)
     {
-      T c[8] = { r00[i], r00[i + 1], r10[i], r10[i + 1], r01[i], r01[i + 1], r11[i], r11[i + 1] };
+      T c[8];
+      this->Corners(rows, i, c);
       Cube& cube = *out++;
       int distinct;
       cube.X = static_cast<int32_t>(i);
@@ -517,9 +556,9 @@ int64_t DualContouring<T>::ClassifyRow(int64_t row, Cube* out) const
         const int ii = static_cast<int>(i), jj = static_cast<int>(j), kk = static_cast<int>(k);
         for (int f = 0; f < 6; ++f)
         {
-          cube.Diag |= static_cast<uint8_t>(FaceDiagonal(this->G, ii, jj, kk, f) << f);
+          cube.Diag |= static_cast<uint8_t>(FaceDiagonal(this->G, c, ii, jj, kk, f) << f);
         }
-        const T lc = CentreLabel(this->G, ii, jj, kk);
+        const T lc = CentreLabel(this->G, c, ii, jj, kk);
         for (int t = 0; t < 12; ++t)
         {
           int tc[3];
@@ -543,6 +582,19 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   this->Nx = grid.Dims[0];
   this->Ny = grid.Dims[1];
   this->Nz = grid.Dims[2];
+  for (int a = 0; a < 3; ++a)
+  {
+    this->InLo[a] = grid.IsVirtual() ? grid.Inner[2 * a] : 0;
+    this->InHi[a] = grid.IsVirtual() ? grid.Inner[2 * a + 1] : grid.Dims[a] - 1;
+  }
+  this->RowStride = grid.IsVirtual() ? grid.RowStride : this->Nx;
+  this->SliceStride = grid.IsVirtual() ? grid.SliceStride : this->Nx * this->Ny;
+  if (grid.IsVirtual())
+  {
+    this->G.Weights = nullptr; // both need the whole block
+    this->G.Signed = nullptr;
+  }
+  this->BgRow.assign(static_cast<size_t>(std::max<int64_t>(this->Nx, 1)), grid.Background);
   this->Stats = ContourStats();
   this->Cubes.Allocate(0);
   this->NumCubeVerts = this->NumExtra = this->NumTris = 0;
@@ -919,17 +971,17 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
     {
       const int j = static_cast<int>(r % this->CubeRowsY),
                 k = static_cast<int>(r / this->CubeRowsY);
-      const T* row[4] = { this->G.Labels + PointIndex(0, j, k),
-        this->G.Labels + PointIndex(0, j + 1, k), this->G.Labels + PointIndex(0, j, k + 1),
-        this->G.Labels + PointIndex(0, j + 1, k + 1) };
+      const T* rows[4];
+      this->CubeRows(j, k, rows);
       for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
       {
         const Cube& cube = this->Cubes[c];
         const int i = cube.X;
+        T lab[8];
+        this->Corners(rows, i, lab);
         if (cube.Kind == 1 && midPoints)
         {
-          const T cl[8] = { row[0][i], row[0][i + 1], row[1][i], row[1][i + 1], row[2][i],
-            row[2][i + 1], row[3][i], row[3][i + 1] };
+          const T* cl = lab;
           unsigned mask = 0;
           for (int e = 0; e < 12; ++e)
           {
@@ -949,14 +1001,12 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
           this->VertTypes[id] = static_cast<uint8_t>(cube.TetMask >> 12);
           continue;
         }
-        T lab[8];
         int64_t pid[8];
         double pos[8][3];
         for (int n = 0; n < 8; ++n)
         {
           pid[n] =
             PointIndex(i + CornerOffset[n][0], j + CornerOffset[n][1], k + CornerOffset[n][2]);
-          lab[n] = this->G.Labels[pid[n]];
           pos[n][0] = double(i + CornerOffset[n][0] + ox);
           pos[n][1] = double(j + CornerOffset[n][1] + oy);
           pos[n][2] = double(k + CornerOffset[n][2] + oz);
@@ -1074,7 +1124,7 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
         }
         else
         {
-          const T lc = CentreLabel(this->G, i, j, k);
+          const T lc = CentreLabel(this->G, lab, i, j, k);
           const double wc = CentreWeight(i, j, k);
           const double pc[3] = { pos[0][0] + 0.5, pos[0][1] + 0.5, pos[0][2] + 0.5 };
           int64_t id = this->VertOffset[c];
@@ -1194,6 +1244,8 @@ void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
     }
     const int ilo = std::max(own[0], val[0]), ihi = std::min(own[1], val[1]);
     Neighbours nb = RowNeighbours(j, k);
+    const T* rows[4];
+    this->CubeRows(j, k, rows);
     for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
     {
       const int i = this->Cubes[c].X;
@@ -1203,7 +1255,8 @@ void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
       }
       nb.Seek(i);
       const size_t trisBefore = out.Labels.size() / 2, extrasBefore = out.ExtraPoints.size() / 3;
-      const CubeAt at{ c, r, i, j, k };
+      CubeAt at{ c, r, i, j, k, {} };
+      this->Corners(rows, i, at.L);
       this->EmitGridEdges(out, nb, at, m, ring);
       if (this->Cubes[c].Kind == 2)
       {
@@ -1232,16 +1285,15 @@ void DualContouring<T>::EmitGridEdges(
   for (int axis = 0; axis < 3; ++axis)
   {
     const int64_t q = p0 + strides[axis];
-    if (this->G.Labels[p0] == this->G.Labels[q] ||
-      GridEdgeRing(nb, at.C, i, j, k, axis, &ring) == 0)
+    const T l0 = at.L[0], lq = at.L[1 << axis]; // corner 1, 2 or 4
+    if (l0 == lq || GridEdgeRing(nb, at.C, i, j, k, axis, &ring) == 0)
     {
       continue;
     }
     const double P[3] = { double(i + this->G.Offset[0]), double(j + this->G.Offset[1]),
       double(k + this->G.Offset[2]) };
     const double Q[3] = { P[0] + (axis == 0), P[1] + (axis == 1), P[2] + (axis == 2) };
-    this->EmitPolygon(
-      out, ring, P, this->G.Labels[p0], Weight(p0), Q, this->G.Labels[q], Weight(q), m);
+    this->EmitPolygon(out, ring, P, l0, Weight(p0), Q, lq, Weight(q), m);
   }
 }
 
@@ -1251,7 +1303,7 @@ void DualContouring<T>::EmitInteriorEdges(
 {
   // A decomposed cube's edges from its centre to every corner of another label.
   const int i = at.I, j = at.J, k = at.K;
-  const T lc = CentreLabel(this->G, i, j, k);
+  const T lc = CentreLabel(this->G, at.L, i, j, k);
   const double wc = CentreWeight(i, j, k);
   const double P[3] = { double(i + this->G.Offset[0]) + 0.5, double(j + this->G.Offset[1]) + 0.5,
     double(k + this->G.Offset[2]) + 0.5 };
@@ -1259,7 +1311,7 @@ void DualContouring<T>::EmitInteriorEdges(
   {
     const int64_t qq =
       PointIndex(i + CornerOffset[u][0], j + CornerOffset[u][1], k + CornerOffset[u][2]);
-    if (this->G.Labels[qq] == lc)
+    if (at.L[u] == lc)
     {
       continue;
     }
@@ -1267,7 +1319,7 @@ void DualContouring<T>::EmitInteriorEdges(
     const double Q[3] = { double(i + CornerOffset[u][0] + this->G.Offset[0]),
       double(j + CornerOffset[u][1] + this->G.Offset[1]),
       double(k + CornerOffset[u][2] + this->G.Offset[2]) };
-    this->EmitPolygon(out, ring, P, lc, wc, Q, this->G.Labels[qq], Weight(qq), m);
+    this->EmitPolygon(out, ring, P, lc, wc, Q, at.L[u], Weight(qq), m);
   }
 }
 
@@ -1295,14 +1347,13 @@ void DualContouring<T>::EmitDiagonals(
       continue;
     }
     const int face = 2 * axis;
-    const int diag = FaceDiagonal(this->G, i, j, k, face);
+    const int diag = FaceDiagonal(this->G, at.L, i, j, k, face);
     const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
     const int64_t pa =
       PointIndex(i + CornerOffset[a][0], j + CornerOffset[a][1], k + CornerOffset[a][2]);
     const int64_t pb =
       PointIndex(i + CornerOffset[b][0], j + CornerOffset[b][1], k + CornerOffset[b][2]);
-    if (this->G.Labels[pa] == this->G.Labels[pb] ||
-      DiagonalRing(c, rc, i, j, k, axis, a, b, &ring) == 0)
+    if (at.L[a] == at.L[b] || DiagonalRing(c, rc, i, j, k, axis, a, b, &ring) == 0)
     {
       continue;
     }
@@ -1312,8 +1363,7 @@ void DualContouring<T>::EmitDiagonals(
       P[d] = double(CornerOffset[a][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
       Q[d] = double(CornerOffset[b][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
     }
-    this->EmitPolygon(
-      out, ring, P, this->G.Labels[pa], Weight(pa), Q, this->G.Labels[pb], Weight(pb), m);
+    this->EmitPolygon(out, ring, P, at.L[a], Weight(pa), Q, at.L[b], Weight(pb), m);
   }
 }
 

@@ -444,6 +444,88 @@ void Pieces()
     (long long)splitTris);
 }
 
+// A virtual padding (the core reads the unpadded volume in place, inside a larger array whose
+// other values must never be read) gives the same mesh, in the same order, and the same runs as
+// the padded copy: random pads per side, both diagonal rules, both placements.
+void VirtualPadding()
+{
+  std::mt19937 rng(20261218);
+  int64_t tris = 0;
+  for (int n = 0; n < 400; ++n)
+  {
+    const int dims[3] = { 2 + static_cast<int>(rng() % 10), 2 + static_cast<int>(rng() % 10),
+      2 + static_cast<int>(rng() % 10) };
+    const int labels = 2 + static_cast<int>(rng() % 4);
+    const int kind = n % 3; // speckle, mostly background, mostly one foreground label
+    auto v = Make(dims[0], dims[1], dims[2]);
+    for (auto& l : v.Labels)
+    {
+      const int r = static_cast<int>(rng() % 6);
+      l = kind == 0 ? static_cast<int>(rng() % labels)
+                    : (kind == 1 ? (r == 0 ? 1 + static_cast<int>(rng() % (labels - 1)) : 0)
+                                 : (r == 0 ? static_cast<int>(rng() % labels) : 1));
+    }
+    int pad[3][2], bd[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      pad[a][0] = static_cast<int>(rng() % 2);
+      pad[a][1] = static_cast<int>(rng() % 2);
+      bd[a] = dims[a] + pad[a][0] + pad[a][1];
+    }
+    // The dense block the filter would have copied.
+    auto dense = Make(bd[0], bd[1], bd[2]);
+    for (int k = 0; k < dims[2]; ++k)
+      for (int j = 0; j < dims[1]; ++j)
+        for (int i = 0; i < dims[0]; ++i)
+          dense.At(i + pad[0][0], j + pad[1][0], k + pad[2][0]) = v.Get(i, j, k);
+    // The volume inside a wider array: 3 extra values per row, 2 extra rows per slice.
+    const int64_t rowStride = dims[0] + 3, sliceStride = rowStride * (dims[1] + 2);
+    std::vector<int> wide(static_cast<size_t>(sliceStride * dims[2]), 99);
+    for (int k = 0; k < dims[2]; ++k)
+      for (int j = 0; j < dims[1]; ++j)
+        for (int i = 0; i < dims[0]; ++i)
+          wide[i + rowStride * j + sliceStride * k] = v.Get(i, j, k);
+    const bool join = rng() % 2 == 0;
+    auto dg = mmtest::Grid(dense, 0, join);
+    auto vg = dg;
+    vg.Labels = wide.data();
+    vg.RowStride = rowStride;
+    vg.SliceStride = sliceStride;
+    for (int a = 0; a < 3; ++a)
+    {
+      vg.Inner[2 * a] = pad[a][0];
+      vg.Inner[2 * a + 1] = pad[a][0] + dims[a] - 1;
+    }
+    const mm::Placement pl = n % 4 == 3 ? mm::Placement::QEF : mm::Placement::MassPoint;
+    const auto a = mmtest::Contour(dg, pl), b = mmtest::Contour(vg, pl);
+    EXPECT(a.NumTris() > 0 || n % 3 != 0, "virtual padding %d: no triangles", n);
+    EXPECT(
+      a.Points == b.Points && a.Tris == b.Tris && a.Pairs == b.Pairs && a.NodeTypes == b.NodeTypes,
+      "virtual padding %d (%dx%dx%d, pads %d%d %d%d %d%d): %lld vs %lld triangles", n, dims[0],
+      dims[1], dims[2], pad[0][0], pad[0][1], pad[1][0], pad[1][1], pad[2][0], pad[2][1],
+      (long long)a.NumTris(), (long long)b.NumTris());
+    for (int i = 0; i < bd[0]; ++i)
+      for (int j = 0; j < bd[1]; ++j)
+        for (int k = 0; k < bd[2]; ++k)
+          EXPECT(
+            vg.At(i, j, k) == dense.Get(i, j, k), "virtual padding %d: At(%d, %d, %d)", n, i, j, k);
+    mm::DualContouring<int> da, db;
+    const double identity[12] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0 };
+    da.Build(dg, pl, identity, nullptr);
+    db.Build(vg, pl, identity, nullptr);
+    const int box[6] = { 0, bd[0] - 1, 0, bd[1] - 1, 0, bd[2] - 1 };
+    std::vector<std::pair<int, int64_t>> ra, rb;
+    da.ForEachRun(box, [&](int l, int64_t c) { ra.emplace_back(l, c); });
+    db.ForEachRun(box, [&](int l, int64_t c) { rb.emplace_back(l, c); });
+    EXPECT(ra == rb, "virtual padding %d: runs differ (%zu vs %zu)", n, ra.size(), rb.size());
+    tris += a.NumTris();
+    if (mmtest::Failures() > 20)
+      break;
+  }
+  std::printf("virtual padding: 400 volumes, %lld triangles compared with the padded copy\n",
+    (long long)tris);
+}
+
 void Threads()
 {
   std::mt19937 rng(11);
@@ -471,6 +553,7 @@ int main()
   HandBuilt();
   Random();
   Pieces();
+  VirtualPadding();
   Threads();
   std::printf("%d failures\n", mmtest::Failures());
   return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
