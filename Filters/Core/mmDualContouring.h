@@ -66,8 +66,11 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <memory>
+#include <new>
+#include <type_traits>
 #include <vector>
 
 namespace mm
@@ -277,16 +280,37 @@ private:
     int64_t size() const { return this->Size; }
   };
   /// A growable array whose writers reserve room once per polygon and then store unchecked
-  /// (std::vector::push_back checks capacity on every element, a fifth of the emission).
+  /// (std::vector::push_back checks capacity on every element, a fifth of the emission). It
+  /// grows by realloc, which moves a large buffer by remapping its pages rather than copying.
   template <typename V>
   struct GrowBuffer
   {
-    std::unique_ptr<V[]> Data;
+    static_assert(std::is_trivially_copyable<V>::value, "realloc moves the elements");
+    V* Data = nullptr;
     size_t Size = 0, Capacity = 0;
+    GrowBuffer() = default;
+    GrowBuffer(const GrowBuffer&) = delete;
+    GrowBuffer& operator=(const GrowBuffer&) = delete;
+    GrowBuffer(GrowBuffer&& o) noexcept
+      : Data(o.Data)
+      , Size(o.Size)
+      , Capacity(o.Capacity)
+    {
+      o.Data = nullptr;
+      o.Size = o.Capacity = 0;
+    }
+    GrowBuffer& operator=(GrowBuffer&& o) noexcept
+    {
+      std::swap(this->Data, o.Data);
+      std::swap(this->Size, o.Size);
+      std::swap(this->Capacity, o.Capacity);
+      return *this;
+    }
+    ~GrowBuffer() { std::free(this->Data); }
     void clear() { this->Size = 0; }
     size_t size() const { return this->Size; }
-    const V* begin() const { return this->Data.get(); }
-    const V* end() const { return this->Data.get() + this->Size; }
+    const V* begin() const { return this->Data; }
+    const V* end() const { return this->Data + this->Size; }
     const V& operator[](size_t i) const { return this->Data[i]; }
     /// Room for k more elements.
     void Reserve(size_t k)
@@ -297,9 +321,12 @@ private:
       }
       const size_t cap =
         std::max<size_t>(2 * this->Capacity, std::max<size_t>(this->Size + k, 256));
-      std::unique_ptr<V[]> bigger(new V[cap]);
-      std::copy(this->Data.get(), this->Data.get() + this->Size, bigger.get());
-      this->Data = std::move(bigger);
+      void* bigger = std::realloc(static_cast<void*>(this->Data), cap * sizeof(V));
+      if (!bigger)
+      {
+        throw std::bad_alloc();
+      }
+      this->Data = static_cast<V*>(bigger);
       this->Capacity = cap;
     }
     /// Only after Reserve() made room.
@@ -363,17 +390,34 @@ private:
     rows[2] = RowAt(j, k + 1);
     rows[3] = RowAt(j + 1, k + 1);
   }
+  /// The label of corner n of cube i, given its row's CubeRows.
+  T Corner(const T* const rows[4], int64_t i, int n) const
+  {
+    const int64_t xi = i + CornerOffset[n][0];
+    return xi >= this->InLo[0] && xi <= this->InHi[0] ? rows[n >> 1][xi - this->InLo[0]]
+                                                      : this->G.Background;
+  }
   /// The labels of cube i's corners (CornerOffset order), given its row's CubeRows.
   void Corners(const T* const rows[4], int64_t i, T c[8]) const
   {
     const int64_t x = i - this->InLo[0];
     if (i >= this->InLo[0] && i < this->InHi[0])
     {
-      for (int q = 0; q < 4; ++q)
-      {
-        c[2 * q] = rows[q][x];
-        c[2 * q + 1] = rows[q][x + 1];
-      }
+      // All loads before any store: c may alias the rows when T is a character type.
+      const T* r0 = rows[0];
+      const T* r1 = rows[1];
+      const T* r2 = rows[2];
+      const T* r3 = rows[3];
+      const T a = r0[x], b = r0[x + 1], d = r1[x], e = r1[x + 1], f = r2[x], g = r2[x + 1],
+              h = r3[x], l = r3[x + 1];
+      c[0] = a;
+      c[1] = b;
+      c[2] = d;
+      c[3] = e;
+      c[4] = f;
+      c[5] = g;
+      c[6] = h;
+      c[7] = l;
       return;
     }
     for (int n = 0; n < 8; ++n) // a cube of the virtual pad along x
@@ -430,7 +474,8 @@ private:
   {
     int64_t C, Row;
     int I, J, K;
-    T L[8]; // corner labels
+    const T* const* Rows; // the CubeRows of its row
+    T Low[4];             // the labels of corners 0, 1, 2 and 4 (its own grid edges' ends)
   };
   bool BlockSpansFit() const;
   void EmitRows(int64_t blk, const double m[12], Ring& ring);

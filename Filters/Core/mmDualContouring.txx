@@ -367,32 +367,36 @@ void DualContouring<T>::FindRuns()
   // not depend on the thread count.
   constexpr int64_t RowsPerChunk = 256;
   const int64_t chunks = (rows + RowsPerChunk - 1) / RowsPerChunk;
-  std::vector<std::vector<int32_t>> xs(chunks);
-  std::vector<std::vector<T>> vs(chunks);
+  std::vector<GrowBuffer<int32_t>> xs(chunks);
+  std::vector<GrowBuffer<T>> vs(chunks);
   this->RowRuns.assign(rows + 1, 0);
   vtkSMPTools::For(0, chunks,
     [&](int64_t cb, int64_t ce)
     {
       for (int64_t c = cb; c < ce; ++c)
       {
-        std::vector<int32_t>& x = xs[c];
-        std::vector<T>& v = vs[c];
+        GrowBuffer<int32_t>& x = xs[c];
+        GrowBuffer<T>& v = vs[c];
         const int64_t re = std::min(rows, (c + 1) * RowsPerChunk);
         for (int64_t r = c * RowsPerChunk; r < re; ++r)
         {
           const size_t before = x.size();
-          // The runs of samples seg[0, n), which are points x0.. of the row; a run that
+          x.Reserve(static_cast<size_t>(nx)); // at most one run per point
+          v.Reserve(static_cast<size_t>(nx));
+          // The runs of samples seg[0, n), which are points x0.. of the row; a first run that
           // continues the row's last one (across a virtual pad's edge) extends it.
           auto scan = [&](const T* seg, int64_t x0, int64_t n)
           {
+            bool extend = n > 0 && x.size() > before && v[v.size() - 1] == seg[0];
             for (int64_t i = 0; i < n;)
             {
               const T value = seg[i];
-              if (x.size() == before || v.back() != value)
+              if (!extend)
               {
-                x.push_back(static_cast<int32_t>(x0 + i));
-                v.push_back(value);
+                x.Put(static_cast<int32_t>(x0 + i));
+                v.Put(value);
               }
+              extend = false;
               int64_t e = i + 1;
               // Long runs (most of a label map): 32 samples per test, vectorised.
               while (e + 32 <= n)
@@ -418,15 +422,19 @@ void DualContouring<T>::FindRuns()
           const int64_t j = r % this->Ny, k = r / this->Ny;
           const T* row = this->RowAt(j, k);
           const T bg = this->G.Background;
-          if (row == this->BgRow.data() + lo)
+          if (row == this->BgRow.data() + lo || lo > 0)
           {
-            scan(&bg, 0, 1); // a pad row
+            x.Put(0); // a pad row, or the pad before the row's samples
+            v.Put(bg);
           }
-          else
+          if (row != this->BgRow.data() + lo)
           {
-            scan(&bg, 0, lo > 0 ? 1 : 0);
             scan(row, lo, hi - lo + 1);
-            scan(&bg, hi + 1, hi + 1 < nx ? 1 : 0);
+            if (hi + 1 < nx && v[v.size() - 1] != bg)
+            {
+              x.Put(static_cast<int32_t>(hi + 1)); // the pad after them
+              v.Put(bg);
+            }
           }
           this->RowRuns[r + 1] = static_cast<int64_t>(x.size() - before);
         }
@@ -625,7 +633,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
             for (int64_t r = part * RowsPerPart; r < re; ++r)
             {
               buffer.Reserve(static_cast<size_t>(this->Nx - 1));
-              counts[r] = ClassifyRow(r, buffer.Data.get() + buffer.Size);
+              counts[r] = ClassifyRow(r, buffer.Data + buffer.Size);
               buffer.Size += static_cast<size_t>(counts[r]);
             }
           }
@@ -977,11 +985,11 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
       {
         const Cube& cube = this->Cubes[c];
         const int i = cube.X;
-        T lab[8];
-        this->Corners(rows, i, lab);
-        if (cube.Kind == 1 && midPoints)
+        const int64_t x = i - this->InLo[0];
+        if (cube.Kind == 1 && midPoints && i >= this->InLo[0] && i < this->InHi[0])
         {
-          const T* cl = lab;
+          const T cl[8] = { rows[0][x], rows[0][x + 1], rows[1][x], rows[1][x + 1], rows[2][x],
+            rows[2][x + 1], rows[3][x], rows[3][x + 1] };
           unsigned mask = 0;
           for (int e = 0; e < 12; ++e)
           {
@@ -1001,6 +1009,8 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
           this->VertTypes[id] = static_cast<uint8_t>(cube.TetMask >> 12);
           continue;
         }
+        T lab[8];
+        this->Corners(rows, i, lab);
         int64_t pid[8];
         double pos[8][3];
         for (int n = 0; n < 8; ++n)
@@ -1232,6 +1242,17 @@ void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
   // Rings reach back one row and one slice: ids are stored relative to the first vertex there.
   const int64_t firstRow = std::max<int64_t>(0, blk * RowsPerBlock - this->CubeRowsY - 1);
   out.VertBase = this->VertOffset[this->RowStart[firstRow]];
+  {
+    // Room for what a block usually emits (about two triangles per active cube, the ratio of
+    // a closed surface's triangles to its vertices), so most blocks never grow: growing
+    // buffers in two threads at once took half the emission's time.
+    const size_t cubes =
+      static_cast<size_t>(this->RowStart[rowEnd] - this->RowStart[blk * RowsPerBlock]);
+    const size_t tris = cubes * 9 / 4 + 16;
+    out.Tris.Reserve(3 * tris);
+    out.Labels.Reserve(2 * tris);
+    out.Marks.reserve(cubes);
+  }
   const int* own = this->G.Owned;
   const int* val = this->G.Valid;
   for (int64_t r = blk * RowsPerBlock; r < rowEnd; ++r)
@@ -1255,8 +1276,23 @@ void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
       }
       nb.Seek(i);
       const size_t trisBefore = out.Labels.size() / 2, extrasBefore = out.ExtraPoints.size() / 3;
-      CubeAt at{ c, r, i, j, k, {} };
-      this->Corners(rows, i, at.L);
+      CubeAt at{ c, r, i, j, k, rows, {} };
+      const int64_t x = i - this->InLo[0];
+      if (i >= this->InLo[0] && i < this->InHi[0])
+      {
+        const T l0 = rows[0][x], l1 = rows[0][x + 1], l2 = rows[1][x], l4 = rows[2][x];
+        at.Low[0] = l0;
+        at.Low[1] = l1;
+        at.Low[2] = l2;
+        at.Low[3] = l4;
+      }
+      else
+      {
+        for (int n = 0; n < 4; ++n)
+        {
+          at.Low[n] = this->Corner(rows, i, n == 3 ? 4 : n);
+        }
+      }
       this->EmitGridEdges(out, nb, at, m, ring);
       if (this->Cubes[c].Kind == 2)
       {
@@ -1285,7 +1321,7 @@ void DualContouring<T>::EmitGridEdges(
   for (int axis = 0; axis < 3; ++axis)
   {
     const int64_t q = p0 + strides[axis];
-    const T l0 = at.L[0], lq = at.L[1 << axis]; // corner 1, 2 or 4
+    const T l0 = at.Low[0], lq = at.Low[axis + 1];
     if (l0 == lq || GridEdgeRing(nb, at.C, i, j, k, axis, &ring) == 0)
     {
       continue;
@@ -1303,7 +1339,9 @@ void DualContouring<T>::EmitInteriorEdges(
 {
   // A decomposed cube's edges from its centre to every corner of another label.
   const int i = at.I, j = at.J, k = at.K;
-  const T lc = CentreLabel(this->G, at.L, i, j, k);
+  T c[8];
+  this->Corners(at.Rows, i, c);
+  const T lc = CentreLabel(this->G, c, i, j, k);
   const double wc = CentreWeight(i, j, k);
   const double P[3] = { double(i + this->G.Offset[0]) + 0.5, double(j + this->G.Offset[1]) + 0.5,
     double(k + this->G.Offset[2]) + 0.5 };
@@ -1311,7 +1349,7 @@ void DualContouring<T>::EmitInteriorEdges(
   {
     const int64_t qq =
       PointIndex(i + CornerOffset[u][0], j + CornerOffset[u][1], k + CornerOffset[u][2]);
-    if (at.L[u] == lc)
+    if (c[u] == lc)
     {
       continue;
     }
@@ -1319,7 +1357,7 @@ void DualContouring<T>::EmitInteriorEdges(
     const double Q[3] = { double(i + CornerOffset[u][0] + this->G.Offset[0]),
       double(j + CornerOffset[u][1] + this->G.Offset[1]),
       double(k + CornerOffset[u][2] + this->G.Offset[2]) };
-    this->EmitPolygon(out, ring, P, lc, wc, Q, at.L[u], Weight(qq), m);
+    this->EmitPolygon(out, ring, P, lc, wc, Q, c[u], Weight(qq), m);
   }
 }
 
@@ -1335,6 +1373,8 @@ void DualContouring<T>::EmitDiagonals(
   const bool below[3] = { cube.Kind == 2 || (c > this->RowStart[r] && this->Cubes[c - 1].Kind == 2),
     cube.Kind == 2 || (j > 0 && this->RowDecomposed[r - 1]),
     cube.Kind == 2 || (k > 0 && this->RowDecomposed[r - this->CubeRowsY]) };
+  T L[8];
+  bool haveCorners = false;
   for (int axis = 0; axis < 3; ++axis)
   {
     if (!below[axis])
@@ -1346,14 +1386,19 @@ void DualContouring<T>::EmitDiagonals(
     {
       continue;
     }
+    if (!haveCorners)
+    {
+      this->Corners(at.Rows, i, L);
+      haveCorners = true;
+    }
     const int face = 2 * axis;
-    const int diag = FaceDiagonal(this->G, at.L, i, j, k, face);
+    const int diag = FaceDiagonal(this->G, L, i, j, k, face);
     const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
     const int64_t pa =
       PointIndex(i + CornerOffset[a][0], j + CornerOffset[a][1], k + CornerOffset[a][2]);
     const int64_t pb =
       PointIndex(i + CornerOffset[b][0], j + CornerOffset[b][1], k + CornerOffset[b][2]);
-    if (at.L[a] == at.L[b] || DiagonalRing(c, rc, i, j, k, axis, a, b, &ring) == 0)
+    if (L[a] == L[b] || DiagonalRing(c, rc, i, j, k, axis, a, b, &ring) == 0)
     {
       continue;
     }
@@ -1363,7 +1408,7 @@ void DualContouring<T>::EmitDiagonals(
       P[d] = double(CornerOffset[a][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
       Q[d] = double(CornerOffset[b][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
     }
-    this->EmitPolygon(out, ring, P, at.L[a], Weight(pa), Q, at.L[b], Weight(pb), m);
+    this->EmitPolygon(out, ring, P, L[a], Weight(pa), Q, L[b], Weight(pb), m);
   }
 }
 
