@@ -97,6 +97,28 @@ struct Selection
 {
   std::vector<double> Sorted; // empty = everything selected
   std::vector<std::atomic<unsigned char>>* Seen = nullptr;
+  /// The selected labels, sorted, without duplicates and without the background.
+  void Choose(std::vector<double> values, double background)
+  {
+    std::sort(values.begin(), values.end());
+    values.erase(std::unique(values.begin(), values.end()), values.end());
+    values.erase(std::remove(values.begin(), values.end(), background), values.end());
+    this->Sorted = std::move(values);
+  }
+  /// The selected labels never seen, as "a, b, c"; count gets their number.
+  std::string Absent(int& count) const
+  {
+    std::ostringstream absent;
+    count = 0;
+    for (size_t n = 0; n < this->Sorted.size(); ++n)
+    {
+      if (!(*this->Seen)[n])
+      {
+        absent << (count++ ? ", " : "") << this->Sorted[n];
+      }
+    }
+    return absent.str();
+  }
   int Find(double v) const
   {
     auto it = std::lower_bound(this->Sorted.begin(), this->Sorted.end(), v);
@@ -1183,6 +1205,27 @@ void SetUpGrid(mm::LabelGrid<B>& grid, const B* labels, const BlockLayout& layou
   std::copy(owned, owned + 6, grid.Owned);
 }
 
+// The label values' range (the block type must hold it); false, with an error, when values
+// lie beyond what a double holds exactly.
+bool LabelRange(vtkAlgorithm* self, vtkDataArray* array, double range[2])
+{
+  switch (array->GetDataType())
+  {
+    vtkTemplateMacro(ValueRange(
+      static_cast<const VTK_TT*>(array->GetVoidPointer(0)), array->GetNumberOfValues(), range));
+  }
+  if (!(range[0] > -mmvtk::LabelLimit && range[1] < mmvtk::LabelLimit))
+  {
+    const std::string labelError = mmvtk::CheckLabelValues(array);
+    if (!labelError.empty())
+    {
+      vtkErrorWithObjectMacro(self, << labelError);
+      return false;
+    }
+  }
+  return true;
+}
+
 // Every label kept, no boundary function, and a block type as wide as the array's (the
 // block type holds every value, so the bits are the same): the core reads the array in
 // place, and the background layers around it are virtual.
@@ -1277,28 +1320,15 @@ bool vtkMultiMaterialDualContouring::RunLabels(vtkInformation* inInfo, const Pie
 {
   vtkDataArray* array = piece.Array;
   double range[2] = { 0, 0 };
-  switch (array->GetDataType())
+  if (!LabelRange(this, array, range))
   {
-    vtkTemplateMacro(ValueRange(
-      static_cast<const VTK_TT*>(array->GetVoidPointer(0)), array->GetNumberOfValues(), range));
-  }
-  if (!(range[0] > -mmvtk::LabelLimit && range[1] < mmvtk::LabelLimit))
-  {
-    const std::string labelError = mmvtk::CheckLabelValues(array);
-    if (!labelError.empty())
-    {
-      vtkErrorMacro(<< labelError);
-      return false;
-    }
+    return false;
   }
   const double bg = this->BackgroundLabel;
   const double lo = std::min(range[0], bg), hi = std::max(range[1], bg);
   const int outType = IsIntegralType(array->GetDataType()) ? array->GetDataType() : VTK_TYPE_INT64;
   Selection sel;
-  sel.Sorted = this->Labels.Values;
-  std::sort(sel.Sorted.begin(), sel.Sorted.end());
-  sel.Sorted.erase(std::unique(sel.Sorted.begin(), sel.Sorted.end()), sel.Sorted.end());
-  sel.Sorted.erase(std::remove(sel.Sorted.begin(), sel.Sorted.end(), bg), sel.Sorted.end());
+  sel.Choose(this->Labels.Values, bg);
   std::vector<std::atomic<unsigned char>> seen(sel.Sorted.size());
   for (auto& s : seen)
   {
@@ -1365,18 +1395,11 @@ bool vtkMultiMaterialDualContouring::RunLabels(vtkInformation* inInfo, const Pie
   {
     return false;
   }
-  std::ostringstream absent;
   int numAbsent = 0;
-  for (size_t n = 0; n < seen.size(); ++n)
-  {
-    if (!seen[n])
-    {
-      absent << (numAbsent++ ? ", " : "") << sel.Sorted[n];
-    }
-  }
+  const std::string absent = sel.Absent(numAbsent);
   if (numAbsent && inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) <= 1)
   {
-    vtkWarningMacro(<< "Label" << (numAbsent > 1 ? "s " : " ") << absent.str()
+    vtkWarningMacro(<< "Label" << (numAbsent > 1 ? "s " : " ") << absent
                     << (numAbsent > 1 ? " do" : " does")
                     << " not occur in the input and produce no surface.");
   }

@@ -38,7 +38,10 @@
  *
  * Passes (each parallel over cube rows; allocations sized by prefix sums):
  *  0. every point row as runs of one label (start and label of each run; the one pass that
- *     reads every voxel, 32 samples per test). Runs also give the label histogram (ForEachRun);
+ *     reads every voxel, 32 samples per test). Runs also give the label histogram (ForEachRun).
+ *     The samples may be the caller's own array, read in place, with the background layers
+ *     around it virtual (LabelGrid::Inner): later passes read labels only at active cubes,
+ *     through per-row pointers, and check the pad only in the first and last cube of a row;
  *  1. per cube row: the active cubes (corners not all equal) are where the four point rows'
  *     runs do not agree, found by merging their run starts, so the work is proportional to the
  *     runs, not the voxels; each is classified (simple or decomposed, with face diagonals and
