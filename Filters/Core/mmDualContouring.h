@@ -373,6 +373,7 @@ private:
   // InHi[0]; a row outside the inner box (a virtual pad row) points into BgRow, valid for every
   // i of the block. Without a virtual padding the inner box is the whole block.
   int64_t InLo[3] = { 0, 0, 0 }, InHi[3] = { -1, -1, -1 };
+  int64_t RowStride = 0, SliceStride = 0;
   std::vector<T> BgRow;
   const T* RowAt(int64_t j, int64_t k) const
   {
@@ -383,7 +384,6 @@ private:
     return this->G.Labels + (j - this->InLo[1]) * this->RowStride +
       (k - this->InLo[2]) * this->SliceStride;
   }
-  int64_t RowStride = 0, SliceStride = 0;
   /// The four point rows of cube row (j, k), in corner order: (j, k), (j+1, k), (j, k+1), (j+1,
   /// k+1).
   void CubeRows(int64_t j, int64_t k, const T* rows[4]) const
@@ -425,9 +425,25 @@ private:
     }
     for (int n = 0; n < 8; ++n) // a cube of the virtual pad along x
     {
-      const int64_t xi = i + CornerOffset[n][0];
-      c[n] = xi >= this->InLo[0] && xi <= this->InHi[0] ? rows[n >> 1][xi - this->InLo[0]]
-                                                        : this->G.Background;
+      c[n] = this->Corner(rows, i, n);
+    }
+  }
+  /// The labels of cube i's corners 0, 1, 2 and 4: the ends of its own grid edges.
+  void LowCorners(const T* const rows[4], int64_t i, T low[4]) const
+  {
+    const int64_t x = i - this->InLo[0];
+    if (i >= this->InLo[0] && i < this->InHi[0])
+    {
+      const T l0 = rows[0][x], l1 = rows[0][x + 1], l2 = rows[1][x], l4 = rows[2][x];
+      low[0] = l0;
+      low[1] = l1;
+      low[2] = l2;
+      low[3] = l4;
+      return;
+    }
+    for (int n = 0; n < 4; ++n)
+    {
+      low[n] = this->Corner(rows, i, n == 3 ? 4 : n);
     }
   }
   bool InRange(const int r[6], int i, int j, int k) const

@@ -422,12 +422,13 @@ void DualContouring<T>::FindRuns()
           const int64_t j = r % this->Ny, k = r / this->Ny;
           const T* row = this->RowAt(j, k);
           const T bg = this->G.Background;
-          if (row == this->BgRow.data() + lo || lo > 0)
+          const bool padRow = row == this->BgRow.data() + lo;
+          if (padRow || lo > 0)
           {
             x.Put(0); // a pad row, or the pad before the row's samples
             v.Put(bg);
           }
-          if (row != this->BgRow.data() + lo)
+          if (!padRow)
           {
             scan(row, lo, hi - lo + 1);
             if (hi + 1 < nx && v[v.size() - 1] != bg)
@@ -1277,22 +1278,7 @@ void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
       nb.Seek(i);
       const size_t trisBefore = out.Labels.size() / 2, extrasBefore = out.ExtraPoints.size() / 3;
       CubeAt at{ c, r, i, j, k, rows, {} };
-      const int64_t x = i - this->InLo[0];
-      if (i >= this->InLo[0] && i < this->InHi[0])
-      {
-        const T l0 = rows[0][x], l1 = rows[0][x + 1], l2 = rows[1][x], l4 = rows[2][x];
-        at.Low[0] = l0;
-        at.Low[1] = l1;
-        at.Low[2] = l2;
-        at.Low[3] = l4;
-      }
-      else
-      {
-        for (int n = 0; n < 4; ++n)
-        {
-          at.Low[n] = this->Corner(rows, i, n == 3 ? 4 : n);
-        }
-      }
+      this->LowCorners(rows, i, at.Low);
       this->EmitGridEdges(out, nb, at, m, ring);
       if (this->Cubes[c].Kind == 2)
       {
