@@ -464,15 +464,34 @@ private:
           while (P[a][b] < E[a][b] && P[a][b]->X < i - 1)
             ++P[a][b];
     }
-    /// Active-cube index of (i+di, j+dj, k+dk), di,dj,dk in {-1,0}; -1 if inactive.
-    int64_t At(int x, int dj, int dk) const
+    /// After Seek(i): the active-cube indices of the cubes (i+di, j+dj, k+dk), di,dj,dk in
+    /// {-1,0}, as around[-di | -dj << 1 | -dk << 2] (around[0] is the cube itself); -1 where
+    /// inactive or outside `valid`.
+    void Around(int i, int j, int k, const int valid[6], int64_t around[8]) const
     {
-      const Cube* p = P[dj + 1][dk + 1];
-      const Cube* e = E[dj + 1][dk + 1];
-      for (; p < e && p->X <= x; ++p)
-        if (p->X == x)
-          return p - Base;
-      return -1;
+      for (int n = 0; n < 8; n += 2)
+      {
+        const Cube* p = P[1 - ((n >> 1) & 1)][1 - (n >> 2)];
+        const Cube* e = E[1 - ((n >> 1) & 1)][1 - (n >> 2)];
+        int64_t m1 = -1, m0 = -1;
+        if (p < e && p->X == i - 1)
+        {
+          m1 = p - Base;
+          ++p;
+        }
+        if (p < e && p->X == i)
+        {
+          m0 = p - Base;
+        }
+        around[n] = m0;
+        around[n | 1] = m1;
+      }
+      for (int n = 1; n < 8; ++n)
+      {
+        const bool out = ((n & 1) && i - 1 < valid[0]) || ((n & 2) && j - 1 < valid[2]) ||
+          ((n & 4) && k - 1 < valid[4]);
+        around[n] = out ? -1 : around[n];
+      }
     }
   };
   Neighbours RowNeighbours(int64_t j, int64_t k) const;
@@ -495,19 +514,20 @@ private:
     int I, J, K;
     const T* const* Rows; // the CubeRows of its row
     T Low[4];             // the labels of corners 0, 1, 2 and 4 (its own grid edges' ends)
+    int64_t Around[8];    // the cubes around it that its rings use (Neighbours::Around)
   };
   bool BlockSpansFit() const;
   void EmitRows(int64_t blk, const double m[12], Ring& ring);
-  void EmitGridEdges(
-    EmitBlock& out, const Neighbours& nb, const CubeAt& at, const double m[12], Ring& ring) const;
+  void EmitGridEdges(EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const;
   void EmitInteriorEdges(EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const;
-  void EmitDiagonals(
-    EmitBlock& out, const Neighbours& nb, const CubeAt& at, const double m[12], Ring& ring) const;
-  void EmitPolygon(EmitBlock& out, Ring& ring, const double P[3], T lP, double wP,
-    const double Q[3], T lQ, double wQ, const double m[12]) const;
+  void EmitDiagonals(EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const;
+  /// crossing(x) gives the crossing edge's extra point (index coordinates), needed only when
+  /// the ring has more than four cells.
+  template <typename C>
+  void EmitPolygon(
+    EmitBlock& out, Ring& ring, T lP, T lQ, const C& crossing, const double m[12]) const;
   // Rings: return the number of cells (0 if the polygon is not emitted here).
-  int GridEdgeRing(
-    const Neighbours& nb, int64_t self, int i, int j, int k, int axis, Ring* ring) const;
+  int GridEdgeRing(const int64_t around[8], int i, int j, int k, int axis, Ring* ring) const;
   int InteriorEdgeRing(int64_t c, int i, int j, int k, int corner, Ring* ring) const;
   int DiagonalRing(
     int64_t c, int64_t rc, int i, int j, int k, int axis, int diagA, int diagB, Ring* ring) const;

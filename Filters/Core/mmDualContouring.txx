@@ -817,43 +817,23 @@ inline void SortRing(int n, int64_t* ids, double* angle)
 //------------------------------------------------------------------------------
 template <typename T>
 int DualContouring<T>::GridEdgeRing(
-  const Neighbours& nb, int64_t self, int i, int j, int k, int axis, Ring* ring) const
+  const int64_t around[8], int i, int j, int k, int axis, Ring* ring) const
 {
   // The edge from corner 0 of cube (i, j, k) along +axis is inside the grid; the caller has
-  // checked that it crosses.
-  int e[3] = { 0, 0, 0 };
-  e[axis] = 1;
-  static const int next[3][2] = { { 1, 2 }, { 2, 0 }, { 0, 1 } };
-  const int b = next[axis][0], c = next[axis][1]; // right-handed (axis, b, c)
-  static const int order[4][2] = { { 0, 0 }, { 1, 0 }, { 1, 1 }, { 0, 1 } };
+  // checked that it crosses. Its four cubes, in the order of a right-handed turn about +axis,
+  // as indices into `around`.
+  static const uint8_t cellOf[3][4] = { { 0, 2, 6, 4 }, { 0, 4, 5, 1 }, { 0, 1, 3, 2 } };
   int64_t cells[4];
-  int cc[4][3];
-  int n = 0;
   bool allSimple = true;
   for (int q = 0; q < 4; ++q)
   {
-    int idx[3] = { i, j, k };
-    idx[b] -= order[q][0];
-    idx[c] -= order[q][1];
-    if (q > 0 && !InRange(this->G.Valid, idx[0], idx[1], idx[2]))
-    {
-      return 0;
-    }
-    cells[q] = q == 0 ? self : nb.At(idx[0], idx[1] - j, idx[2] - k);
+    cells[q] = around[cellOf[axis][q]];
     if (cells[q] < 0)
     {
-      return 0; // cannot happen for a crossing edge inside the block
+      return 0; // outside the valid cubes (an inactive cube cannot hold a crossing edge)
     }
-    std::copy(idx, idx + 3, cc[q]);
-    const bool simple = this->Cubes[cells[q]].Kind == 1;
-    allSimple = allSimple && simple;
-    n += simple ? 1 : 2;
+    allSimple = allSimple && this->Cubes[cells[q]].Kind == 1;
   }
-  if (!ring)
-  {
-    return n;
-  }
-  ring->N = 0;
   if (allSimple)
   {
     for (int q = 0; q < 4; ++q)
@@ -863,6 +843,9 @@ int DualContouring<T>::GridEdgeRing(
     ring->N = 4;
     return 4;
   }
+  static const int next[3][2] = { { 1, 2 }, { 2, 0 }, { 0, 1 } };
+  const int b = next[axis][0], c = next[axis][1]; // right-handed (axis, b, c)
+  ring->N = 0;
   const double P[3] = { double(i) + this->G.Offset[0], double(j) + this->G.Offset[1],
     double(k) + this->G.Offset[2] };
   double U[3] = { 0, 0, 0 }, W[3] = { 0, 0, 0 };
@@ -870,15 +853,13 @@ int DualContouring<T>::GridEdgeRing(
   W[c] = 1;
   for (int q = 0; q < 4; ++q)
   {
-    // Local corner indices of the edge's two end points in cube q.
-    int corners[2];
-    for (int end = 0; end < 2; ++end)
-    {
-      const int pi = i + end * e[0] - cc[q][0], pj = j + end * e[1] - cc[q][1],
-                pk = k + end * e[2] - cc[q][2];
-      corners[end] = pi | (pj << 1) | (pk << 2);
-    }
-    AddCubeCells(cells[q], cc[q][0], cc[q][1], cc[q][2], corners, 2, P, U, W, ring);
+    // Cube q's offsets from (i, j, k), and the local corner indices of the edge's two end
+    // points in it.
+    const int n = cellOf[axis][q];
+    const int d[3] = { n & 1, (n >> 1) & 1, n >> 2 };
+    const int c0 = d[0] | (d[1] << 1) | (d[2] << 2);
+    const int corners[2] = { c0, c0 | (1 << axis) };
+    AddCubeCells(cells[q], i - d[0], j - d[1], k - d[2], corners, 2, P, U, W, ring);
   }
   dc_detail::SortRing(ring->N, ring->Ids, ring->Angle);
   return ring->N;
@@ -1277,14 +1258,15 @@ void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
       }
       nb.Seek(i);
       const size_t trisBefore = out.Labels.size() / 2, extrasBefore = out.ExtraPoints.size() / 3;
-      CubeAt at{ c, r, i, j, k, rows, {} };
+      CubeAt at{ c, r, i, j, k, rows, {}, {} };
       this->LowCorners(rows, i, at.Low);
-      this->EmitGridEdges(out, nb, at, m, ring);
+      nb.Around(i, j, k, val, at.Around);
+      this->EmitGridEdges(out, at, m, ring);
       if (this->Cubes[c].Kind == 2)
       {
         this->EmitInteriorEdges(out, at, m, ring);
       }
-      this->EmitDiagonals(out, nb, at, m, ring);
+      this->EmitDiagonals(out, at, m, ring);
       const size_t tris = out.Labels.size() / 2 - trisBefore;
       if (tris > 0)
       {
@@ -1298,24 +1280,27 @@ void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
 
 template <typename T>
 void DualContouring<T>::EmitGridEdges(
-  EmitBlock& out, const Neighbours& nb, const CubeAt& at, const double m[12], Ring& ring) const
+  EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const
 {
   // The cube's own grid edges: from its lowest corner along +x, +y, +z.
   const int i = at.I, j = at.J, k = at.K;
-  const int64_t p0 = PointIndex(i, j, k);
-  const int64_t strides[3] = { 1, this->Nx, this->Nx * this->Ny };
   for (int axis = 0; axis < 3; ++axis)
   {
-    const int64_t q = p0 + strides[axis];
     const T l0 = at.Low[0], lq = at.Low[axis + 1];
-    if (l0 == lq || GridEdgeRing(nb, at.C, i, j, k, axis, &ring) == 0)
+    if (l0 == lq || GridEdgeRing(at.Around, i, j, k, axis, &ring) == 0)
     {
       continue;
     }
-    const double P[3] = { double(i + this->G.Offset[0]), double(j + this->G.Offset[1]),
-      double(k + this->G.Offset[2]) };
-    const double Q[3] = { P[0] + (axis == 0), P[1] + (axis == 1), P[2] + (axis == 2) };
-    this->EmitPolygon(out, ring, P, l0, Weight(p0), Q, lq, Weight(q), m);
+    auto crossing = [&](double x[3])
+    {
+      const int64_t strides[3] = { 1, this->Nx, this->Nx * this->Ny };
+      const int64_t p0 = PointIndex(i, j, k);
+      const double P[3] = { double(i + this->G.Offset[0]), double(j + this->G.Offset[1]),
+        double(k + this->G.Offset[2]) };
+      const double Q[3] = { P[0] + (axis == 0), P[1] + (axis == 1), P[2] + (axis == 2) };
+      Crossing(P, Weight(p0), Q, Weight(p0 + strides[axis]), x);
+    };
+    this->EmitPolygon(out, ring, l0, lq, crossing, m);
   }
 }
 
@@ -1328,28 +1313,31 @@ void DualContouring<T>::EmitInteriorEdges(
   T c[8];
   this->Corners(at.Rows, i, c);
   const T lc = CentreLabel(this->G, c, i, j, k);
-  const double wc = CentreWeight(i, j, k);
-  const double P[3] = { double(i + this->G.Offset[0]) + 0.5, double(j + this->G.Offset[1]) + 0.5,
-    double(k + this->G.Offset[2]) + 0.5 };
   for (int u = 0; u < 8; ++u)
   {
-    const int64_t qq =
-      PointIndex(i + CornerOffset[u][0], j + CornerOffset[u][1], k + CornerOffset[u][2]);
     if (c[u] == lc)
     {
       continue;
     }
     InteriorEdgeRing(at.C, i, j, k, u, &ring);
-    const double Q[3] = { double(i + CornerOffset[u][0] + this->G.Offset[0]),
-      double(j + CornerOffset[u][1] + this->G.Offset[1]),
-      double(k + CornerOffset[u][2] + this->G.Offset[2]) };
-    this->EmitPolygon(out, ring, P, lc, wc, Q, c[u], Weight(qq), m);
+    auto crossing = [&](double x[3])
+    {
+      const double P[3] = { double(i + this->G.Offset[0]) + 0.5,
+        double(j + this->G.Offset[1]) + 0.5, double(k + this->G.Offset[2]) + 0.5 };
+      const double Q[3] = { double(i + CornerOffset[u][0] + this->G.Offset[0]),
+        double(j + CornerOffset[u][1] + this->G.Offset[1]),
+        double(k + CornerOffset[u][2] + this->G.Offset[2]) };
+      const int64_t qq =
+        PointIndex(i + CornerOffset[u][0], j + CornerOffset[u][1], k + CornerOffset[u][2]);
+      Crossing(P, CentreWeight(i, j, k), Q, Weight(qq), x);
+    };
+    this->EmitPolygon(out, ring, lc, c[u], crossing, m);
   }
 }
 
 template <typename T>
 void DualContouring<T>::EmitDiagonals(
-  EmitBlock& out, const Neighbours& nb, const CubeAt& at, const double m[12], Ring& ring) const
+  EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const
 {
   // A face diagonal crossing is emitted where a cube or the one below it is decomposed; a
   // simple cube whose row below holds no decomposed cube has none there.
@@ -1367,7 +1355,7 @@ void DualContouring<T>::EmitDiagonals(
     {
       continue;
     }
-    const int64_t rc = nb.At(i - (axis == 0), -(axis == 1), -(axis == 2));
+    const int64_t rc = at.Around[1 << axis];
     if (rc < 0 || (cube.Kind == 1 && this->Cubes[rc].Kind == 1))
     {
       continue;
@@ -1380,27 +1368,32 @@ void DualContouring<T>::EmitDiagonals(
     const int face = 2 * axis;
     const int diag = FaceDiagonal(this->G, L, i, j, k, face);
     const int a = FaceCorners[face][diag], b = FaceCorners[face][diag + 2];
-    const int64_t pa =
-      PointIndex(i + CornerOffset[a][0], j + CornerOffset[a][1], k + CornerOffset[a][2]);
-    const int64_t pb =
-      PointIndex(i + CornerOffset[b][0], j + CornerOffset[b][1], k + CornerOffset[b][2]);
     if (L[a] == L[b] || DiagonalRing(c, rc, i, j, k, axis, a, b, &ring) == 0)
     {
       continue;
     }
-    double P[3], Q[3];
-    for (int d = 0; d < 3; ++d)
+    auto crossing = [&](double x[3])
     {
-      P[d] = double(CornerOffset[a][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
-      Q[d] = double(CornerOffset[b][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
-    }
-    this->EmitPolygon(out, ring, P, L[a], Weight(pa), Q, L[b], Weight(pb), m);
+      double P[3], Q[3];
+      for (int d = 0; d < 3; ++d)
+      {
+        P[d] = double(CornerOffset[a][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
+        Q[d] = double(CornerOffset[b][d] + this->G.Offset[d]) + (d == 0 ? i : d == 1 ? j : k);
+      }
+      const int64_t pa =
+        PointIndex(i + CornerOffset[a][0], j + CornerOffset[a][1], k + CornerOffset[a][2]);
+      const int64_t pb =
+        PointIndex(i + CornerOffset[b][0], j + CornerOffset[b][1], k + CornerOffset[b][2]);
+      Crossing(P, Weight(pa), Q, Weight(pb), x);
+    };
+    this->EmitPolygon(out, ring, L[a], L[b], crossing, m);
   }
 }
 
 template <typename T>
-void DualContouring<T>::EmitPolygon(EmitBlock& out, Ring& ring, const double P[3], T lP, double wP,
-  const double Q[3], T lQ, double wQ, const double m[12]) const
+template <typename C>
+void DualContouring<T>::EmitPolygon(
+  EmitBlock& out, Ring& ring, T lP, T lQ, const C& crossing, const double m[12]) const
 {
   // The polygon `ring` dual to the crossing edge P->Q (global index coordinates), oriented
   // by the label pair's order: a triangle, a quad cut along its shorter diagonal, or a fan
@@ -1414,21 +1407,25 @@ void DualContouring<T>::EmitPolygon(EmitBlock& out, Ring& ring, const double P[3
   }
   out.Tris.Reserve(3 * static_cast<size_t>(n));
   out.Labels.Reserve(2 * static_cast<size_t>(n));
-  auto put = [&](int64_t a, int64_t b, int64_t cc)
+  // Stored through local pointers: with byte labels every store may alias the buffers' own
+  // sizes, which would reload them after each element.
+  int32_t* tri = out.Tris.Data + out.Tris.Size;
+  T* lab = out.Labels.Data + out.Labels.Size;
+  int nt = 0;
+  const int64_t base = out.VertBase;
+  auto put = [&](int64_t a, int64_t b, int64_t cc) // a < 0: an extra point's local id
   {
-    out.Tris.Put(static_cast<int32_t>(a < 0 ? a : a - out.VertBase));
-    out.Tris.Put(static_cast<int32_t>(b < 0 ? b : b - out.VertBase));
-    out.Tris.Put(static_cast<int32_t>(cc < 0 ? cc : cc - out.VertBase));
-    out.Labels.Put(l0);
-    out.Labels.Put(l1);
+    tri[3 * nt] = static_cast<int32_t>(a < 0 ? a : a - base);
+    tri[3 * nt + 1] = static_cast<int32_t>(b - base);
+    tri[3 * nt + 2] = static_cast<int32_t>(cc - base);
+    ++nt;
   };
   const int64_t* v = ring.Ids;
   if (n == 3)
   {
     put(v[0], v[1], v[2]);
-    return;
   }
-  if (n == 4)
+  else if (n == 4)
   {
     const float* pos = this->Positions.data();
     auto d2 = [&](int64_t a, int64_t b)
@@ -1451,22 +1448,31 @@ void DualContouring<T>::EmitPolygon(EmitBlock& out, Ring& ring, const double P[3
       put(v[1], v[2], v[3]);
       put(v[1], v[3], v[0]);
     }
-    return;
   }
-  // An extra point on the crossing edge; ids < 0 are block-local until Fill.
-  double x[3];
-  Crossing(P, wP, Q, wQ, x);
-  float wx[3];
-  dc_detail::ToWorld(m, x, wx);
-  out.ExtraPoints.Reserve(3);
-  out.ExtraPoints.Put(wx[0]);
-  out.ExtraPoints.Put(wx[1]);
-  out.ExtraPoints.Put(wx[2]);
-  const int64_t extra = -static_cast<int64_t>(out.ExtraPoints.size() / 3);
-  for (int a = 0; a < n; ++a)
+  else
   {
-    put(extra, v[a], v[(a + 1) % n]);
+    // An extra point on the crossing edge; ids < 0 are block-local until Fill.
+    double x[3];
+    crossing(x);
+    float wx[3];
+    dc_detail::ToWorld(m, x, wx);
+    out.ExtraPoints.Reserve(3);
+    out.ExtraPoints.Put(wx[0]);
+    out.ExtraPoints.Put(wx[1]);
+    out.ExtraPoints.Put(wx[2]);
+    const int64_t extra = -static_cast<int64_t>(out.ExtraPoints.size() / 3);
+    for (int a = 0; a < n; ++a)
+    {
+      put(extra, v[a], v[(a + 1) % n]);
+    }
   }
+  for (int t = 0; t < nt; ++t)
+  {
+    lab[2 * t] = l0;
+    lab[2 * t + 1] = l1;
+  }
+  out.Tris.Size += 3 * static_cast<size_t>(nt);
+  out.Labels.Size += 2 * static_cast<size_t>(nt);
 }
 
 template <typename T>
