@@ -47,6 +47,7 @@ set(core_headers
   Core/mmRegionPoints.h
   Core/mmNiftiHeader.h
   mmLabelList.h
+  vtkArrayMemory.h
   vtkInputChecks.h
   vtkLabelTableIO.h
   vtkMaterialMeshInput.h

@@ -5,6 +5,7 @@
 #define vtkLabelTableIO_h
 
 #include "Core/mmLabelTable.h"
+#include "vtkArrayMemory.h"
 
 #include <vtkCellData.h>
 #include <vtkDataObject.h>
@@ -200,7 +201,7 @@ inline void AddLabelRGB(vtkPolyData* mesh)
   vtkNew<vtkUnsignedCharArray> rgb;
   rgb->SetName("LabelRGB");
   rgb->SetNumberOfComponents(3);
-  rgb->SetNumberOfTuples(pairs->GetNumberOfTuples());
+  AllocateTuples(rgb.Get(), pairs->GetNumberOfTuples());
   switch (pairs->GetDataType())
   {
     vtkTemplateMacro(detail::FillLabelRGB(static_cast<const VTK_TT*>(pairs->GetVoidPointer(0)),

@@ -18,6 +18,7 @@
 #include "Core/mmBoundaryFunction.h"
 #include "Core/mmDualContouring.h"
 #include "Core/mmMemory.h"
+#include "vtkArrayMemory.h"
 #include "vtkInputChecks.h"
 #include "vtkLabelTableIO.h"
 #include "vtkMaterialMeshInput.h"
@@ -131,13 +132,17 @@ struct Selection
 template <typename V>
 struct RawBuffer
 {
-  std::unique_ptr<V[]> P;
+  std::unique_ptr<V, mm::FreeDeleter> P;
   int64_t N = 0;
   void Allocate(int64_t n)
   {
-    this->P.reset(new V[std::max<int64_t>(n, 1)]);
+    this->P.reset(
+      static_cast<V*>(mm::AllocateLarge(sizeof(V) * static_cast<size_t>(std::max<int64_t>(n, 1)))));
+    if (!this->P)
+    {
+      throw std::bad_alloc();
+    }
     this->N = n;
-    mm::AdviseHugePages(this->P.get(), sizeof(V) * static_cast<size_t>(n));
   }
   V* data() { return this->P.get(); }
   const V* data() const { return this->P.get(); }
@@ -405,6 +410,27 @@ void CountFromRuns(
     });
 }
 
+// The output's label pairs, of the type the user chose.
+void AllocateLabelTuples(vtkDataArray* labels, vtkIdType numTris)
+{
+  switch (labels->GetDataType())
+  {
+    vtkTemplateMacro(if (auto* aos = vtkAOSDataArrayTemplate<VTK_TT>::FastDownCast(labels)) {
+      mmvtk::AllocateTuples(aos, numTris);
+      return;
+    });
+  }
+  labels->SetNumberOfTuples(numTris);
+}
+
+template <typename A>
+vtkSmartPointer<A> CellStorage(vtkIdType values)
+{
+  auto a = vtkSmartPointer<A>::New();
+  mmvtk::AllocateTuples(a.Get(), values);
+  return a;
+}
+
 // Run the core on a block of type B and write the output polydata. With countBox (block-local
 // points, inclusive), counts receives the histogram of the block's labels there. release()
 // frees the block's samples once the core no longer reads them, before the output arrays are
@@ -440,26 +466,26 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   const vtkIdType numPts = dc.GetNumberOfPoints(), numTris = dc.GetNumberOfTriangles();
   vtkNew<vtkFloatArray> coords;
   coords->SetNumberOfComponents(3);
-  coords->SetNumberOfTuples(numPts);
+  mmvtk::AllocateTuples(coords.Get(), numPts);
   // The label pairs go straight into the output array when its type is the block's type.
   vtkSmartPointer<vtkDataArray> labels =
     vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(outLabelType));
   labels->SetName(vtkMultiMaterialDualContouring::BoundaryLabelsArrayName());
   labels->SetNumberOfComponents(2);
-  labels->SetNumberOfTuples(numTris);
+  AllocateLabelTuples(labels, numTris);
   const bool direct = outLabelType == vtkTypeTraits<B>::VTKTypeID();
   std::vector<B> pairs(direct ? 0 : 2 * numTris);
   B* pairPtr = direct ? static_cast<B*>(labels->GetVoidPointer(0)) : pairs.data();
   vtkNew<vtkUnsignedCharArray> nodeTypes;
   nodeTypes->SetName(vtkMultiMaterialDualContouring::NodeTypesArrayName());
-  nodeTypes->SetNumberOfValues(numPts);
+  mmvtk::AllocateTuples(nodeTypes.Get(), numPts);
   // Global point and cell ids: the same vertex or triangle has the same id in every piece
   // (merging pieces exactly, in the one-piece order).
   vtkNew<vtkIdTypeArray> globalIds, cellIds;
   globalIds->SetName("GlobalPointIds");
-  globalIds->SetNumberOfValues(numPts);
+  mmvtk::AllocateTuples(globalIds.Get(), numPts);
   cellIds->SetName("GlobalCellIds");
-  cellIds->SetNumberOfValues(numTris);
+  mmvtk::AllocateTuples(cellIds.Get(), numTris);
   // vtkIdType is int64_t unless VTK was built with 32-bit ids.
   constexpr bool ids64 = sizeof(vtkIdType) == sizeof(int64_t);
   std::vector<int64_t> gids(ids64 ? 0 : numPts), cids(ids64 ? 0 : numTris);
@@ -470,20 +496,13 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   vtkSmartPointer<vtkDataArray> conn, offsets;
   if (small)
   {
-    conn = vtkSmartPointer<vtkTypeInt32Array>::New();
-    offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
+    conn = CellStorage<vtkTypeInt32Array>(3 * numTris);
+    offsets = CellStorage<vtkTypeInt32Array>(numTris + 1);
   }
   else
   {
-    conn = vtkSmartPointer<vtkTypeInt64Array>::New();
-    offsets = vtkSmartPointer<vtkTypeInt64Array>::New();
-  }
-  conn->SetNumberOfTuples(3 * numTris);
-  offsets->SetNumberOfTuples(numTris + 1);
-  for (vtkDataArray* a : { static_cast<vtkDataArray*>(coords), conn.GetPointer(),
-         offsets.GetPointer(), labels.GetPointer() })
-  {
-    mm::AdviseHugePages(a->GetVoidPointer(0), a->GetDataSize() * a->GetDataTypeSize());
+    conn = CellStorage<vtkTypeInt64Array>(3 * numTris);
+    offsets = CellStorage<vtkTypeInt64Array>(numTris + 1);
   }
   PipelineProgress fillProgress(self, 0.9, 0.97);
   int64_t used;

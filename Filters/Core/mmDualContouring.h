@@ -265,19 +265,24 @@ private:
   template <typename V>
   struct Buffer
   {
-    std::unique_ptr<V[]> Data;
+    static_assert(std::is_trivial<V>::value, "the elements are not constructed");
+    std::unique_ptr<V, FreeDeleter> Data;
     int64_t Size = 0;
     void Allocate(int64_t n)
     {
       if (n > this->Size || !this->Data)
       {
-        this->Data.reset(new V[std::max<int64_t>(n, 1)]);
-        AdviseHugePages(this->Data.get(), sizeof(V) * static_cast<size_t>(n));
+        this->Data.reset(
+          static_cast<V*>(AllocateLarge(sizeof(V) * static_cast<size_t>(std::max<int64_t>(n, 1)))));
+        if (!this->Data)
+        {
+          throw std::bad_alloc();
+        }
       }
       this->Size = n;
     }
-    V& operator[](int64_t i) { return this->Data[i]; }
-    const V& operator[](int64_t i) const { return this->Data[i]; }
+    V& operator[](int64_t i) { return this->Data.get()[i]; }
+    const V& operator[](int64_t i) const { return this->Data.get()[i]; }
     V* data() { return this->Data.get(); }
     const V* data() const { return this->Data.get(); }
     int64_t size() const { return this->Size; }
