@@ -218,6 +218,13 @@ public:
   /// The same rules given the labels of the cube's corners c (CornerOffset order).
   static int FaceDiagonal(const LabelGrid<T>& g, const T c[8], int i, int j, int k, int face);
   static T CentreLabel(const LabelGrid<T>& g, const T c[8], int i, int j, int k);
+  /// A cube's crossing edges (labels differ at its ends): their number, and per axis the sum
+  /// of their mid-points' offsets from corner 0 in half voxels. rows are its four point rows
+  /// (corners 0-1, 2-3, 4-5, 6-7 at x and x + 1); half and full from MidPointMasks().
+  static void MidPointSums(const T* const rows[4], int64_t x, const unsigned half[3],
+    const unsigned full[3], int& count, int sum[3]);
+  /// Per axis, the 12-bit masks of the cube edges whose mid-point is at offset 1/2 or 1.
+  static void MidPointMasks(unsigned half[3], unsigned full[3]);
   /// Canonical BoundaryLabels order: background second, else ascending.
   static void OrderPair(T a, T b, T background, T& l0, T& l1)
   {
@@ -455,51 +462,56 @@ private:
   {
     return i >= r[0] && i <= r[1] && j >= r[2] && j <= r[3] && k >= r[4] && k <= r[5];
   }
-  // Cursors over the active cubes of rows (j-1|j, k-1|k) while a row is walked in x order:
-  // every ring of a cube's own crossing edges uses cubes at offsets in {-1,0}^3 only.
+  // Cursors over the active cubes of rows (j-1, k), (j, k-1) and (j-1, k-1) while a row is
+  // walked in x order: every ring of a cube's own crossing edges uses cubes at offsets in
+  // {-1,0}^3 only.
   struct Neighbours
   {
     const Cube* Base = nullptr;
-    const Cube* P[2][2] = { { nullptr, nullptr }, { nullptr, nullptr } };
-    const Cube* E[2][2] = { { nullptr, nullptr }, { nullptr, nullptr } };
-    void Seek(int i)
+    const Cube* P[3] = { nullptr, nullptr, nullptr }; // rows dj | dk << 1 = 1, 2, 3 (minus 1)
+    const Cube* E[3] = { nullptr, nullptr, nullptr };
+    int64_t RowBegin = 0; // the cube row's first active cube
+    int OutJK = 0;        // bits 2, 4: rows j - 1, k - 1 are outside the valid cubes
+    /// The active-cube indices of the cubes (i+di, j+dj, k+dk), di,dj,dk in {-1,0}, as
+    /// around[-di | -dj << 1 | -dk << 2], for the active cube `self` at i of this row (around[0]
+    /// is `self`); -1 where inactive or outside the valid cubes. Calls come in increasing i.
+    void Around(int64_t self, int i, int validI0, int64_t around[8])
     {
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b)
-          while (P[a][b] < E[a][b] && P[a][b]->X < i - 1)
-            ++P[a][b];
-    }
-    /// After Seek(i): the active-cube indices of the cubes (i+di, j+dj, k+dk), di,dj,dk in
-    /// {-1,0}, as around[-di | -dj << 1 | -dk << 2] (around[0] is the cube itself); -1 where
-    /// inactive or outside `valid`.
-    void Around(int i, int j, int k, const int valid[6], int64_t around[8]) const
-    {
-      for (int n = 0; n < 8; n += 2)
+      around[0] = self;
+      around[1] = self > this->RowBegin && this->Base[self - 1].X == i - 1 ? self - 1 : -1;
+      for (int q = 0; q < 3; ++q)
       {
-        const Cube* p = P[1 - ((n >> 1) & 1)][1 - (n >> 2)];
-        const Cube* e = E[1 - ((n >> 1) & 1)][1 - (n >> 2)];
+        const Cube* p = this->P[q];
+        const Cube* e = this->E[q];
+        while (p < e && p->X < i - 1)
+        {
+          ++p;
+        }
+        this->P[q] = p;
         int64_t m1 = -1, m0 = -1;
         if (p < e && p->X == i - 1)
         {
-          m1 = p - Base;
+          m1 = p - this->Base;
           ++p;
         }
         if (p < e && p->X == i)
         {
-          m0 = p - Base;
+          m0 = p - this->Base;
         }
-        around[n] = m0;
-        around[n | 1] = m1;
+        around[2 * q + 2] = m0;
+        around[2 * q + 3] = m1;
       }
-      for (int n = 1; n < 8; ++n)
+      const int out = this->OutJK | (i - 1 < validI0 ? 1 : 0);
+      if (out)
       {
-        const bool out = ((n & 1) && i - 1 < valid[0]) || ((n & 2) && j - 1 < valid[2]) ||
-          ((n & 4) && k - 1 < valid[4]);
-        around[n] = out ? -1 : around[n];
+        for (int n = 1; n < 8; ++n)
+        {
+          around[n] = (n & out) ? -1 : around[n];
+        }
       }
     }
   };
-  Neighbours RowNeighbours(int64_t j, int64_t k) const;
+  Neighbours RowNeighbours(int64_t row, int64_t j, int64_t k) const;
   bool RunChunked(int64_t n, double p0, double p1, ProgressSink* progress,
     const std::function<void(int64_t, int64_t)>& fn);
   void FindRuns();

@@ -319,23 +319,25 @@ T DualContouring<T>::CentreLabel(const LabelGrid<T>& g, const T c[8], int i, int
 
 //------------------------------------------------------------------------------
 template <typename T>
-typename DualContouring<T>::Neighbours DualContouring<T>::RowNeighbours(int64_t j, int64_t k) const
+typename DualContouring<T>::Neighbours DualContouring<T>::RowNeighbours(
+  int64_t row, int64_t j, int64_t k) const
 {
   Neighbours nb;
   nb.Base = this->Cubes.data();
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b)
+  nb.RowBegin = this->RowStart[row];
+  for (int q = 0; q < 3; ++q)
+  {
+    const int64_t jj = j - ((q + 1) & 1), kk = k - ((q + 1) >> 1);
+    if (jj < 0 || kk < 0)
     {
-      const int64_t jj = j - 1 + a, kk = k - 1 + b;
-      if (jj < 0 || kk < 0)
-      {
-        nb.P[a][b] = nb.E[a][b] = nb.Base;
-        continue;
-      }
-      const int64_t row = jj + this->CubeRowsY * kk;
-      nb.P[a][b] = nb.Base + this->RowStart[row];
-      nb.E[a][b] = nb.Base + this->RowStart[row + 1];
+      nb.P[q] = nb.E[q] = nb.Base;
+      continue;
     }
+    const int64_t r = jj + this->CubeRowsY * kk;
+    nb.P[q] = nb.Base + this->RowStart[r];
+    nb.E[q] = nb.Base + this->RowStart[r + 1];
+  }
+  nb.OutJK = (j - 1 < this->G.Valid[2] ? 2 : 0) | (k - 1 < this->G.Valid[4] ? 4 : 0);
   return nb;
 }
 
@@ -936,15 +938,12 @@ int DualContouring<T>::DiagonalRing(
 
 //------------------------------------------------------------------------------
 template <typename T>
-bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress)
+void DualContouring<T>::MidPointMasks(unsigned half[3], unsigned full[3])
 {
-  const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
-  this->Positions.Allocate(3 * this->NumCubeVerts);
-  this->VertTypes.Allocate(this->NumCubeVerts);
-  // Pass 3a: dual vertex positions and node types.
-  // The simple cubes' mass points with mid-point crossings from a 12-bit crossing mask: per
-  // axis, the edges whose mid-point is at offset 1/2 (one end at 1) or 1 (both ends at 1).
-  unsigned half[3] = { 0, 0, 0 }, full[3] = { 0, 0, 0 };
+  for (int d = 0; d < 3; ++d)
+  {
+    half[d] = full[d] = 0;
+  }
   for (int e = 0; e < 12; ++e)
   {
     for (int d = 0; d < 3; ++d)
@@ -954,6 +953,70 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
       full[d] |= o == 2 ? 1u << e : 0u;
     }
   }
+}
+
+template <typename T>
+void DualContouring<T>::MidPointSums(const T* const rows[4], int64_t x, const unsigned half[3],
+  const unsigned full[3], int& count, int sum[3])
+{
+  // A simple cube's crossing edges (inner corner x of its rows): their number, and per axis
+  // the sum of their mid-points' offsets from corner 0, in half voxels.
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  if constexpr (sizeof(T) == 1)
+  {
+    // The eight corners as the bytes of one word (byte n is corner n); an edge along x, y or
+    // z joins bytes 1, 2 or 4 apart. A byte of (w ^ w >> s) is non-zero where that edge
+    // crosses; the sums add each crossing edge's end offsets byte-wise.
+    uint16_t r[4];
+    for (int q = 0; q < 4; ++q)
+    {
+      std::memcpy(&r[q], rows[q] + x, 2);
+    }
+    const uint64_t w =
+      uint64_t(r[0]) | uint64_t(r[1]) << 16 | uint64_t(r[2]) << 32 | uint64_t(r[3]) << 48;
+    constexpr uint64_t low7 = 0x7f7f7f7f7f7f7f7full, ones = 0x0101010101010101ull;
+    auto crossing = [&](int shift, uint64_t bytes) // 1 in each byte of `bytes` that crosses
+    {
+      const uint64_t d = w ^ (w >> shift);
+      return ((((d & low7) + low7) | d) >> 7) & bytes;
+    };
+    const uint64_t X = crossing(8, 0x0001000100010001ull);  // edges from corners 0, 2, 4, 6
+    const uint64_t Y = crossing(16, 0x0000010100000101ull); // from corners 0, 1, 4, 5
+    const uint64_t Z = crossing(32, 0x0000000001010101ull); // from corners 0, 1, 2, 3
+    auto total = [&](uint64_t v) { return static_cast<int>((v * ones) >> 56); };
+    count = total(X + Y + Z);
+    sum[0] = total(X + 2 * ((Y & 0x0000010000000100ull) + (Z & 0x0000000001000100ull)));
+    sum[1] = total(Y + 2 * ((X & 0x0001000000010000ull) + (Z & 0x0000000001010000ull)));
+    sum[2] = total(Z + 2 * ((X & 0x0001000100000000ull) + (Y & 0x0000010100000000ull)));
+    return;
+  }
+#endif
+  const T cl[8] = { rows[0][x], rows[0][x + 1], rows[1][x], rows[1][x + 1], rows[2][x],
+    rows[2][x + 1], rows[3][x], rows[3][x + 1] };
+  unsigned mask = 0;
+  for (int e = 0; e < 12; ++e)
+  {
+    mask |= cl[CubeEdges[e][0]] != cl[CubeEdges[e][1]] ? 1u << e : 0u;
+  }
+  count = dc_detail::Popcount16(mask);
+  for (int d = 0; d < 3; ++d)
+  {
+    sum[d] = dc_detail::Popcount16(mask & half[d]) + 2 * dc_detail::Popcount16(mask & full[d]);
+  }
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress)
+{
+  const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
+  this->Positions.Allocate(3 * this->NumCubeVerts);
+  this->VertTypes.Allocate(this->NumCubeVerts);
+  // Pass 3a: dual vertex positions and node types.
+  // The simple cubes' mass points with mid-point crossings from a 12-bit crossing mask: per
+  // axis, the edges whose mid-point is at offset 1/2 (one end at 1) or 1 (both ends at 1).
+  unsigned half[3], full[3];
+  MidPointMasks(half, full);
   const bool midPoints = !this->G.Weights && this->Place == Placement::MassPoint;
   auto placeRows = [&](int64_t rb, int64_t re)
   {
@@ -970,20 +1033,8 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
         const int64_t x = i - this->InLo[0];
         if (cube.Kind == 1 && midPoints && i >= this->InLo[0] && i < this->InHi[0])
         {
-          const T cl[8] = { rows[0][x], rows[0][x + 1], rows[1][x], rows[1][x + 1], rows[2][x],
-            rows[2][x + 1], rows[3][x], rows[3][x + 1] };
-          unsigned mask = 0;
-          for (int e = 0; e < 12; ++e)
-          {
-            mask |= cl[CubeEdges[e][0]] != cl[CubeEdges[e][1]] ? 1u << e : 0u;
-          }
-          const int count = dc_detail::Popcount16(mask);
-          int sum[3];
-          for (int d = 0; d < 3; ++d)
-          {
-            sum[d] =
-              dc_detail::Popcount16(mask & half[d]) + 2 * dc_detail::Popcount16(mask & full[d]);
-          }
+          int count, sum[3];
+          MidPointSums(rows, x, half, full, count, sum);
           const double v[3] = { double(i + ox) + sum[0] / (2.0 * count),
             double(j + oy) + sum[1] / (2.0 * count), double(k + oz) + sum[2] / (2.0 * count) };
           const int64_t id = this->VertOffset[c];
@@ -1246,7 +1297,10 @@ void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
       continue; // the row is outside what this piece emits
     }
     const int ilo = std::max(own[0], val[0]), ihi = std::min(own[1], val[1]);
-    Neighbours nb = RowNeighbours(j, k);
+    Neighbours nb = RowNeighbours(r, j, k);
+    // Face diagonals cross only where this row or a row below holds a decomposed cube.
+    const bool diagonals = this->RowDecomposed[r] || (j > 0 && this->RowDecomposed[r - 1]) ||
+      (k > 0 && this->RowDecomposed[r - this->CubeRowsY]);
     const T* rows[4];
     this->CubeRows(j, k, rows);
     for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
@@ -1256,17 +1310,19 @@ void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
       {
         continue;
       }
-      nb.Seek(i);
       const size_t trisBefore = out.Labels.size() / 2, extrasBefore = out.ExtraPoints.size() / 3;
       CubeAt at{ c, r, i, j, k, rows, {}, {} };
       this->LowCorners(rows, i, at.Low);
-      nb.Around(i, j, k, val, at.Around);
+      nb.Around(c, i, val[0], at.Around);
       this->EmitGridEdges(out, at, m, ring);
       if (this->Cubes[c].Kind == 2)
       {
         this->EmitInteriorEdges(out, at, m, ring);
       }
-      this->EmitDiagonals(out, at, m, ring);
+      if (diagonals)
+      {
+        this->EmitDiagonals(out, at, m, ring);
+      }
       const size_t tris = out.Labels.size() / 2 - trisBefore;
       if (tris > 0)
       {
@@ -1483,12 +1539,11 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
   if (space && (globalIds || cellIds))
   {
     const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
-    auto globalCube = [&](int64_t c, int64_t r)
+    auto rowBase = [&](int64_t r) // the global id space's index of cube (0, j, k) of row r
     {
       const int64_t j = r % this->CubeRowsY + oy - space->Lo[1];
       const int64_t k = r / this->CubeRowsY + oz - space->Lo[2];
-      const int64_t i = this->Cubes[c].X + ox - space->Lo[0];
-      return i + space->Dims[0] * (j + space->Dims[1] * k);
+      return ox - space->Lo[0] + space->Dims[0] * (j + space->Dims[1] * k);
     };
     if (globalIds)
     {
@@ -1497,9 +1552,10 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
         {
           for (int64_t r = b; r < e; ++r)
           {
+            const int64_t base = rowBase(r);
             for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
             {
-              const int64_t cube = globalCube(c, r);
+              const int64_t cube = base + this->Cubes[c].X;
               for (int64_t v = this->VertOffset[c]; v < this->VertOffset[c + 1]; ++v)
               {
                 globalIds[v] = 16 * cube + (v - this->VertOffset[c]);
@@ -1517,14 +1573,19 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
           const EmitBlock& blk = this->Blocks[b];
           int64_t t = blk.TriOffset, x = this->NumCubeVerts + blk.ExtraOffset;
           int64_t row = b * RowsPerBlock;
+          int64_t base = rowBase(row);
           for (const auto& mark : blk.Marks)
           {
             const int64_t c = this->RowStart[b * RowsPerBlock] + mark.Cube;
-            while (this->RowStart[row + 1] <= c)
+            if (this->RowStart[row + 1] <= c)
             {
-              ++row;
+              while (this->RowStart[row + 1] <= c)
+              {
+                ++row;
+              }
+              base = rowBase(row);
             }
-            const int64_t cube = globalCube(c, row);
+            const int64_t cube = base + this->Cubes[c].X;
             for (int u = 0; cellIds && u < mark.Tris; ++u)
             {
               cellIds[t + u] = 1024 * cube + u;
@@ -1555,11 +1616,14 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
       {
         const EmitBlock& blk = this->Blocks[b];
         const int64_t extraBase = this->NumCubeVerts + blk.ExtraOffset;
+        // In I: every output id fits it (a loop the compiler vectorises).
         I* dst = tris + 3 * blk.TriOffset;
+        const int32_t* src = blk.Tris.begin();
+        const I vertBase = static_cast<I>(blk.VertBase), extraLast = static_cast<I>(extraBase - 1);
         for (size_t t = 0; t < blk.Tris.size(); ++t)
         {
-          const int64_t id = blk.Tris[t];
-          dst[t] = static_cast<I>(id >= 0 ? blk.VertBase + id : extraBase - id - 1);
+          const I id = static_cast<I>(src[t]);
+          dst[t] = id >= 0 ? vertBase + id : extraLast - id;
         }
         std::copy(blk.Labels.begin(), blk.Labels.end(), labels + 2 * blk.TriOffset);
         std::copy(blk.ExtraPoints.begin(), blk.ExtraPoints.end(), points + 3 * extraBase);

@@ -444,6 +444,82 @@ void Pieces()
     (long long)splitTris);
 }
 
+// The mass point's crossing-edge sums: the byte-label fast path (eight corners in one word)
+// and the generic path agree with a direct count, on every cube of up to three labels and on
+// random bytes (also at the row ends: x + 1 is the last sample of each row).
+template <typename T>
+void ReferenceSums(const T c[8], int& count, int sum[3])
+{
+  count = sum[0] = sum[1] = sum[2] = 0;
+  for (int e = 0; e < 12; ++e)
+  {
+    const int a = mm::CubeEdges[e][0], b = mm::CubeEdges[e][1];
+    if (c[a] != c[b])
+    {
+      ++count;
+      for (int d = 0; d < 3; ++d)
+      {
+        sum[d] += mm::CornerOffset[a][d] + mm::CornerOffset[b][d];
+      }
+    }
+  }
+}
+
+template <typename T>
+int CheckMidPointSums(const T c[8], int64_t x)
+{
+  unsigned half[3], full[3];
+  mm::DualContouring<T>::MidPointMasks(half, full);
+  std::vector<T> storage(4 * static_cast<size_t>(x + 2));
+  const T* rows[4];
+  for (int q = 0; q < 4; ++q)
+  {
+    T* row = storage.data() + q * (x + 2);
+    row[x] = c[2 * q];
+    row[x + 1] = c[2 * q + 1];
+    rows[q] = row;
+  }
+  int count, sum[3], refCount, refSum[3];
+  mm::DualContouring<T>::MidPointSums(rows, x, half, full, count, sum);
+  ReferenceSums(c, refCount, refSum);
+  return count == refCount && sum[0] == refSum[0] && sum[1] == refSum[1] && sum[2] == refSum[2] ? 0
+                                                                                                : 1;
+}
+
+void MidPointSums()
+{
+  int bad8 = 0, bad16 = 0, cases = 0;
+  for (int code = 0; code < 6561; ++code) // 3^8
+  {
+    uint8_t c8[8];
+    uint16_t c16[8];
+    for (int n = 0, v = code; n < 8; ++n, v /= 3)
+    {
+      c8[n] = static_cast<uint8_t>(v % 3 == 2 ? 255 : v % 3);
+      c16[n] = static_cast<uint16_t>(v % 3 == 2 ? 40000 : v % 3);
+    }
+    bad8 += CheckMidPointSums(c8, code % 5);
+    bad16 += CheckMidPointSums(c16, code % 5);
+    ++cases;
+  }
+  std::mt19937 rng(20261218);
+  for (int t = 0; t < 100000; ++t, ++cases)
+  {
+    uint8_t c8[8];
+    for (auto& v : c8)
+    {
+      v = static_cast<uint8_t>(rng() % 4 == 0 ? rng() : rng() % 3 + 127);
+    }
+    bad8 += CheckMidPointSums(c8, t % 7);
+  }
+  EXPECT(bad8 == 0 && bad16 == 0,
+    "mid-point sums differ from a direct count: %d (bytes), %d "
+    "(16-bit) of %d cubes",
+    bad8, bad16, cases);
+  std::printf(
+    "mid-point sums: %d byte cubes and 6561 16-bit cubes compared with a direct count\n", cases);
+}
+
 // A virtual padding (the core reads the unpadded volume in place, inside a larger array whose
 // other values must never be read) gives the same mesh, in the same order, and the same runs as
 // the padded copy: random pads per side, both diagonal rules, both placements.
@@ -554,6 +630,7 @@ int main()
   Random();
   Pieces();
   VirtualPadding();
+  MidPointSums();
   Threads();
   std::printf("%d failures\n", mmtest::Failures());
   return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
