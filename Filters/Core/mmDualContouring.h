@@ -512,7 +512,9 @@ private:
     }
   };
   Neighbours RowNeighbours(int64_t row, int64_t j, int64_t k) const;
-  bool RunChunked(int64_t n, double p0, double p1, ProgressSink* progress,
+  /// fn over [0, n) in parallel, in chunks between progress reports; an item is rowsPerItem
+  /// cube rows.
+  bool RunChunked(int64_t n, int64_t rowsPerItem, double p0, double p1, ProgressSink* progress,
     const std::function<void(int64_t, int64_t)>& fn);
   void FindRuns();
   /// Calls f(i) for every active cube of cube row (j, k), in increasing i; returns their number.

@@ -343,11 +343,12 @@ typename DualContouring<T>::Neighbours DualContouring<T>::RowNeighbours(
 
 //------------------------------------------------------------------------------
 template <typename T>
-bool DualContouring<T>::RunChunked(int64_t n, double p0, double p1, ProgressSink* progress,
-  const std::function<void(int64_t, int64_t)>& fn)
+bool DualContouring<T>::RunChunked(int64_t n, int64_t rowsPerItem, double p0, double p1,
+  ProgressSink* progress, const std::function<void(int64_t, int64_t)>& fn)
 {
-  // Chunks exist for progress and abort; small inputs get few (each costs an SMP dispatch).
-  const int64_t chunks = std::max<int64_t>(1, std::min<int64_t>(n / 2048, 16));
+  // Chunks exist for progress and abort: one per 8,192 cube rows, at most 16. Small inputs get
+  // one, since each chunk is an SMP dispatch (VTK 9.2's STDThread builds a thread pool each).
+  const int64_t chunks = std::max<int64_t>(1, std::min<int64_t>(n * rowsPerItem / 8192, 16));
   for (int64_t c = 0; c < chunks; ++c)
   {
     const int64_t b = n * c / chunks, e = n * (c + 1) / chunks;
@@ -626,7 +627,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   const int64_t numParts = (this->NumRows + RowsPerPart - 1) / RowsPerPart;
   std::vector<GrowBuffer<Cube>> parts(numParts);
   std::vector<int64_t> counts(this->NumRows + 1, 0);
-  if (!RunChunked(numParts, 0.0, 0.35, progress,
+  if (!RunChunked(numParts, RowsPerPart, 0.0, 0.35, progress,
         [&](int64_t b, int64_t e)
         {
           for (int64_t part = b; part < e; ++part)
@@ -1207,7 +1208,7 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
       }
     }
   };
-  return RunChunked(this->NumRows, 0.35, 0.6, progress, placeRows);
+  return RunChunked(this->NumRows, 1, 0.35, 0.6, progress, placeRows);
 }
 
 template <typename T>
@@ -1248,7 +1249,8 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
       this->EmitRows(blk, m, ring);
     }
   };
-  if (!RunChunked(static_cast<int64_t>(this->Blocks.size()), 0.6, 0.9, progress, emitBlocks))
+  if (!RunChunked(
+        static_cast<int64_t>(this->Blocks.size()), RowsPerBlock, 0.6, 0.9, progress, emitBlocks))
   {
     return false;
   }
