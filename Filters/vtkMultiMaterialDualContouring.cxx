@@ -431,9 +431,26 @@ vtkSmartPointer<A> CellStorage(vtkIdType values)
   return a;
 }
 
+// The output's points and node types, sized by the core once it knows how many vertices it
+// places: the vertices are written once, straight into them.
+struct OutputPoints : mm::PointStorage
+{
+  vtkNew<vtkFloatArray> Coords;
+  vtkNew<vtkUnsignedCharArray> NodeTypes;
+  bool Allocate(int64_t maxPoints, float*& points, uint8_t*& nodeTypes) override
+  {
+    this->Coords->SetNumberOfComponents(3);
+    mmvtk::AllocateTuples(this->Coords.Get(), maxPoints);
+    mmvtk::AllocateTuples(this->NodeTypes.Get(), maxPoints);
+    points = this->Coords->GetPointer(0);
+    nodeTypes = this->NodeTypes->GetPointer(0);
+    return true;
+  }
+};
+
 // Run the core on a block of type B and write the output polydata. With countBox (block-local
 // points, inclusive), counts receives the histogram of the block's labels there. release()
-// frees the block's samples once the core no longer reads them, before the output arrays are
+// frees the block's samples once the core no longer reads them, before the triangle arrays are
 // allocated (the padded block is the largest allocation: it is not held at the peak).
 template <typename B>
 bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::Placement placement,
@@ -445,7 +462,8 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
     world[2] * (world[4] * world[9] - world[5] * world[8]);
   mm::DualContouring<B> dc;
   PipelineProgress buildProgress(self, 0.1, 0.9);
-  if (!dc.Build(grid, placement, world, &buildProgress))
+  OutputPoints storage;
+  if (!dc.Build(grid, placement, world, &buildProgress, &storage))
   {
     if (dc.GetTooLarge())
     {
@@ -464,9 +482,8 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   grid.Weights = grid.Signed = nullptr;
   release();
   const vtkIdType numPts = dc.GetNumberOfPoints(), numTris = dc.GetNumberOfTriangles();
-  vtkNew<vtkFloatArray> coords;
-  coords->SetNumberOfComponents(3);
-  mmvtk::AllocateTuples(coords.Get(), numPts);
+  vtkFloatArray* coords = storage.Coords;
+  coords->SetNumberOfTuples(numPts); // within the room the core asked for: no reallocation
   // The label pairs go straight into the output array when its type is the block's type.
   vtkSmartPointer<vtkDataArray> labels =
     vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(outLabelType));
@@ -476,9 +493,9 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   const bool direct = outLabelType == vtkTypeTraits<B>::VTKTypeID();
   std::vector<B> pairs(direct ? 0 : 2 * numTris);
   B* pairPtr = direct ? static_cast<B*>(labels->GetVoidPointer(0)) : pairs.data();
-  vtkNew<vtkUnsignedCharArray> nodeTypes;
+  vtkUnsignedCharArray* nodeTypes = storage.NodeTypes;
   nodeTypes->SetName(vtkMultiMaterialDualContouring::NodeTypesArrayName());
-  mmvtk::AllocateTuples(nodeTypes.Get(), numPts);
+  nodeTypes->SetNumberOfValues(numPts);
   // Global point and cell ids: the same vertex or triangle has the same id in every piece
   // (merging pieces exactly, in the one-piece order).
   vtkNew<vtkIdTypeArray> globalIds, cellIds;

@@ -86,6 +86,19 @@ struct ProgressSink
   virtual bool Report(double fraction) = 0;
 };
 
+/**
+ * Where Build() writes the vertices, so that they are written once into the caller's output:
+ * Allocate(maxPoints) returns room for maxPoints points (3 floats each) and their node types;
+ * Build() writes the cube vertices first and Fill() the extra points after them, and at most
+ * maxPoints in all. Fill() must then be given the same two pointers.
+ */
+struct PointStorage
+{
+  virtual ~PointStorage() = default;
+  /// false: out of memory (Build() fails).
+  virtual bool Allocate(int64_t maxPoints, float*& points, uint8_t*& nodeTypes) = 0;
+};
+
 enum class Placement
 {
   MassPoint = 0, ///< mean of the crossing points of the cell's edges
@@ -171,10 +184,11 @@ class DualContouring
 public:
   /**
    * Classify, place the vertices (indexToWorld: row-major 3x4 matrix applied to global grid
-   * indices) and generate the triangles. Returns false when aborted.
+   * indices) and generate the triangles. Returns false when aborted. With a storage, the
+   * vertices go straight into it; without, into the core's own buffers, which Fill() copies.
    */
   bool Build(const LabelGrid<T>& grid, Placement placement, const double indexToWorld[12],
-    ProgressSink* progress);
+    ProgressSink* progress, PointStorage* storage = nullptr);
   int64_t GetNumberOfPoints() const { return this->NumCubeVerts + this->NumExtra; }
   int64_t GetNumberOfTriangles() const { return this->NumTris; }
   /**
@@ -349,8 +363,13 @@ private:
   };
   Buffer<Cube> Cubes;
   Buffer<int64_t> VertOffset;
-  Buffer<float> Positions;   // world coordinates of the cube and tetrahedron vertices
-  Buffer<uint8_t> VertTypes; // their node types
+  // The world coordinates of the cube and tetrahedron vertices and their node types: the
+  // caller's PointStorage, else the core's own buffers.
+  float* Positions = nullptr;
+  uint8_t* VertTypes = nullptr;
+  Buffer<float> OwnPositions;
+  Buffer<uint8_t> OwnVertTypes;
+  int64_t MaxPoints = 0; // the room behind Positions (a PointStorage's: for the extra points)
   // Triangles are generated per block of cube rows (a fixed partition, so the output order
   // does not depend on the thread count) and concatenated by Fill().
   static constexpr int64_t RowsPerBlock = 64;
@@ -522,7 +541,7 @@ private:
   int64_t ForEachActiveCube(int64_t j, int64_t k, F&& f) const;
   /// Writes the classified active cubes of cube row `row` (at most Nx - 1) to out; their number.
   int64_t ClassifyRow(int64_t row, Cube* out) const;
-  bool PlaceVertices(const double indexToWorld[12], ProgressSink* progress);
+  bool PlaceVertices(const double indexToWorld[12], ProgressSink* progress, PointStorage* storage);
   bool EmitTriangles(const double indexToWorld[12], ProgressSink* progress);
   // Pass 3b's steps: whether every block's vertex span fits its 32-bit ids; one block of rows;
   // one cube's crossing edges (its grid edges, a decomposed cube's interior edges, the face

@@ -587,7 +587,7 @@ int64_t DualContouring<T>::ClassifyRow(int64_t row, Cube* out) const
 //------------------------------------------------------------------------------
 template <typename T>
 bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
-  const double indexToWorld[12], ProgressSink* progress)
+  const double indexToWorld[12], ProgressSink* progress, PointStorage* storage)
 {
   this->G = grid;
   this->Place = placement;
@@ -717,7 +717,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   this->Stats.ActiveTets = total[2];
   this->Stats.ActiveCubes = numCubes;
   // Passes 3 and 4: vertex positions, then triangles.
-  if (!PlaceVertices(indexToWorld, progress) || !EmitTriangles(indexToWorld, progress))
+  if (!PlaceVertices(indexToWorld, progress, storage) || !EmitTriangles(indexToWorld, progress))
   {
     return false;
   }
@@ -1008,11 +1008,28 @@ void DualContouring<T>::MidPointSums(const T* const rows[4], int64_t x, const un
 
 //------------------------------------------------------------------------------
 template <typename T>
-bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress)
+bool DualContouring<T>::PlaceVertices(
+  const double m[12], ProgressSink* progress, PointStorage* storage)
 {
   const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
-  this->Positions.Allocate(3 * this->NumCubeVerts);
-  this->VertTypes.Allocate(this->NumCubeVerts);
+  if (storage)
+  {
+    // Every extra point lies on a crossing edge whose ring holds a decomposed cube: at most
+    // its 12 grid edges and 8 interior edges each (face diagonals give no fan).
+    this->MaxPoints = this->NumCubeVerts + 20 * this->Stats.DecomposedCubes;
+    if (!storage->Allocate(this->MaxPoints, this->Positions, this->VertTypes))
+    {
+      return false;
+    }
+  }
+  else
+  {
+    this->OwnPositions.Allocate(3 * this->NumCubeVerts);
+    this->OwnVertTypes.Allocate(this->NumCubeVerts);
+    this->MaxPoints = this->NumCubeVerts;
+    this->Positions = this->OwnPositions.data();
+    this->VertTypes = this->OwnVertTypes.data();
+  }
   // Pass 3a: dual vertex positions and node types.
   // The simple cubes' mass points with mid-point crossings from a 12-bit crossing mask: per
   // axis, the edges whose mid-point is at offset 1/2 (one end at 1) or 1 (both ends at 1).
@@ -1039,7 +1056,7 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
           const double v[3] = { double(i + ox) + sum[0] / (2.0 * count),
             double(j + oy) + sum[1] / (2.0 * count), double(k + oz) + sum[2] / (2.0 * count) };
           const int64_t id = this->VertOffset[c];
-          dc_detail::ToWorld(m, v, this->Positions.data() + 3 * id);
+          dc_detail::ToWorld(m, v, this->Positions + 3 * id);
           this->VertTypes[id] = static_cast<uint8_t>(cube.TetMask >> 12);
           continue;
         }
@@ -1074,7 +1091,7 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
           const double v[3] = { pos[0][0] + sum[0] / (2.0 * count),
             pos[0][1] + sum[1] / (2.0 * count), pos[0][2] + sum[2] / (2.0 * count) };
           const int64_t id = this->VertOffset[c];
-          dc_detail::ToWorld(m, v, this->Positions.data() + 3 * id);
+          dc_detail::ToWorld(m, v, this->Positions + 3 * id);
           this->VertTypes[id] = static_cast<uint8_t>(cube.TetMask >> 12);
         }
         else if (cube.Kind == 1)
@@ -1163,7 +1180,7 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
             }
           }
           const int64_t id = this->VertOffset[c];
-          dc_detail::ToWorld(m, v, this->Positions.data() + 3 * id);
+          dc_detail::ToWorld(m, v, this->Positions + 3 * id);
           this->VertTypes[id] = static_cast<uint8_t>(cube.TetMask >> 12);
         }
         else
@@ -1200,7 +1217,7 @@ bool DualContouring<T>::PlaceVertices(const double m[12], ProgressSink* progress
               }
             }
             const double v[3] = { sum[0] / count, sum[1] / count, sum[2] / count };
-            dc_detail::ToWorld(m, v, this->Positions.data() + 3 * id);
+            dc_detail::ToWorld(m, v, this->Positions + 3 * id);
             this->VertTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(tl, 4));
             ++id;
           }
@@ -1262,7 +1279,9 @@ bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress
     this->NumTris += static_cast<int64_t>(blk.Labels.size() / 2);
     this->NumExtra += static_cast<int64_t>(blk.ExtraPoints.size() / 3);
   }
-  return true;
+  // The room a PointStorage gave holds every extra point by construction (PlaceVertices).
+  return this->Positions == this->OwnPositions.data() ||
+    this->NumCubeVerts + this->NumExtra <= this->MaxPoints;
 }
 
 template <typename T>
@@ -1485,7 +1504,7 @@ void DualContouring<T>::EmitPolygon(
   }
   else if (n == 4)
   {
-    const float* pos = this->Positions.data();
+    const float* pos = this->Positions;
     auto d2 = [&](int64_t a, int64_t b)
     {
       double s = 0;
@@ -1607,8 +1626,14 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
   vtkSMPTools::For(0, this->NumCubeVerts,
     [&](int64_t b, int64_t e)
     {
-      std::copy(this->Positions.data() + 3 * b, this->Positions.data() + 3 * e, points + 3 * b);
-      std::copy(this->VertTypes.data() + b, this->VertTypes.data() + e, nodeTypes + b);
+      if (points != this->Positions)
+      {
+        std::copy(this->Positions + 3 * b, this->Positions + 3 * e, points + 3 * b);
+      }
+      if (nodeTypes != this->VertTypes)
+      {
+        std::copy(this->VertTypes + b, this->VertTypes + e, nodeTypes + b);
+      }
     });
   const int64_t numBlocks = static_cast<int64_t>(this->Blocks.size());
   vtkSMPTools::For(0, numBlocks,
