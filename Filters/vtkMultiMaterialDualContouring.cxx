@@ -363,20 +363,6 @@ void FillOffsets(I* off, vtkIdType numTris)
     });
 }
 
-// Reverse every triangle (a mirroring index-to-world map turns the core's outward winding in).
-template <typename I>
-void ReverseTriangles(I* conn, vtkIdType numTris)
-{
-  vtkSMPTools::For(0, numTris,
-    [&](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType t = b; t < e; ++t)
-      {
-        std::swap(conn[3 * t + 1], conn[3 * t + 2]);
-      }
-    });
-}
-
 // The label histogram of the block-local box of points, from the core's runs of labels.
 template <typename B>
 void CountFromRuns(
@@ -526,29 +512,18 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   if (small)
   {
     used = dc.Fill(coords->GetPointer(0), static_cast<int32_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr);
+      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr, det < 0);
     FillOffsets(static_cast<int32_t*>(offsets->GetVoidPointer(0)), numTris);
   }
   else
   {
     used = dc.Fill(coords->GetPointer(0), static_cast<int64_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr);
+      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr, det < 0);
     FillOffsets(static_cast<int64_t*>(offsets->GetVoidPointer(0)), numTris);
   }
   if (used < 0)
   {
     return false;
-  }
-  if (det < 0)
-  {
-    if (small)
-    {
-      ReverseTriangles(static_cast<int32_t*>(conn->GetVoidPointer(0)), numTris);
-    }
-    else
-    {
-      ReverseTriangles(static_cast<int64_t*>(conn->GetVoidPointer(0)), numTris);
-    }
   }
   coords->SetNumberOfTuples(used);
   nodeTypes->SetNumberOfValues(used);

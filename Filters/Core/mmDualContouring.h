@@ -197,11 +197,13 @@ public:
    * meeting there. Points that no owned triangle uses (piece mode) are removed; returns the
    * final number of points, or -1 when aborted. I is int32_t or int64_t (point ids).
    * With a space, globalIds (per point, before removal) and cellIds (per triangle) receive
-   * the GlobalIdSpace ids; either may be null.
+   * the GlobalIdSpace ids; either may be null. reverse writes every triangle the other way
+   * round (an index-to-world map that mirrors turns the outward winding in).
    */
   template <typename I>
   int64_t Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes, ProgressSink* progress,
-    int64_t* globalIds = nullptr, const GlobalIdSpace* space = nullptr, int64_t* cellIds = nullptr);
+    int64_t* globalIds = nullptr, const GlobalIdSpace* space = nullptr, int64_t* cellIds = nullptr,
+    bool reverse = false);
   const ContourStats& GetStats() const { return this->Stats; }
   /**
    * After Build(): f(label, count) for every run of equal labels of the grid's point rows

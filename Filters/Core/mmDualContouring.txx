@@ -1555,7 +1555,8 @@ void DualContouring<T>::EmitPolygon(
 template <typename T>
 template <typename I>
 int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes,
-  ProgressSink* progress, int64_t* globalIds, const GlobalIdSpace* space, int64_t* cellIds)
+  ProgressSink* progress, int64_t* globalIds, const GlobalIdSpace* space, int64_t* cellIds,
+  bool reverse)
 {
   if (space && (globalIds || cellIds))
   {
@@ -1622,19 +1623,17 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
       });
   }
 
-  // Copy the vertices, then every block's triangles (resolving its extra points).
-  vtkSMPTools::For(0, this->NumCubeVerts,
-    [&](int64_t b, int64_t e)
-    {
-      if (points != this->Positions)
+  // Copy the vertices (unless they were placed in the output), then every block's triangles
+  // (resolving its extra points).
+  if (points != this->Positions || nodeTypes != this->VertTypes)
+  {
+    vtkSMPTools::For(0, this->NumCubeVerts,
+      [&](int64_t b, int64_t e)
       {
         std::copy(this->Positions + 3 * b, this->Positions + 3 * e, points + 3 * b);
-      }
-      if (nodeTypes != this->VertTypes)
-      {
         std::copy(this->VertTypes + b, this->VertTypes + e, nodeTypes + b);
-      }
-    });
+      });
+  }
   const int64_t numBlocks = static_cast<int64_t>(this->Blocks.size());
   vtkSMPTools::For(0, numBlocks,
     [&](int64_t bb, int64_t be)
@@ -1651,6 +1650,10 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
         {
           const I id = static_cast<I>(src[t]);
           dst[t] = id >= 0 ? vertBase + id : extraLast - id;
+        }
+        for (size_t t = 0; reverse && t < blk.Tris.size(); t += 3)
+        {
+          std::swap(dst[t + 1], dst[t + 2]);
         }
         std::copy(blk.Labels.begin(), blk.Labels.end(), labels + 2 * blk.TriOffset);
         std::copy(blk.ExtraPoints.begin(), blk.ExtraPoints.end(), points + 3 * extraBase);
