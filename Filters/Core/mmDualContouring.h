@@ -489,7 +489,8 @@ private:
   struct Neighbours
   {
     const Cube* Base = nullptr;
-    const Cube* P[3] = { nullptr, nullptr, nullptr }; // rows dj | dk << 1 = 1, 2, 3 (minus 1)
+    // P[q], E[q]: the active cubes of row (j - b, k - c), b | c << 1 = q + 1
+    const Cube* P[3] = { nullptr, nullptr, nullptr };
     const Cube* E[3] = { nullptr, nullptr, nullptr };
     int64_t RowBegin = 0; // the cube row's first active cube
     int OutJK = 0;        // bits 2, 4: rows j - 1, k - 1 are outside the valid cubes
