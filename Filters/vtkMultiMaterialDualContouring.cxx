@@ -160,9 +160,128 @@ void ReleaseVector(std::vector<V>& v)
   std::vector<V>().swap(v);
 }
 
+// The range of the values a block fill copied, merged over the threads' chunks.
+struct ValueSpan
+{
+  std::mutex Lock;
+  double Lo = std::numeric_limits<double>::max();
+  double Hi = std::numeric_limits<double>::lowest();
+  template <typename InT>
+  void Merge(InT lo, InT hi)
+  {
+    if (hi < lo)
+    {
+      return; // nothing copied
+    }
+    std::lock_guard<std::mutex> guard(this->Lock);
+    this->Lo = std::min(this->Lo, static_cast<double>(lo));
+    this->Hi = std::max(this->Hi, static_cast<double>(hi));
+  }
+};
+
+// One row, every label kept, into a narrower (or other) type; lo and hi take the values'
+// range. False when a value is not an integer. B may be too narrow for some values (a
+// speculative byte fill): those are stored wrapped, and the range tells the caller.
 template <typename InT, typename B>
-bool FillLabelBlock(
-  const InT* in, const BlockLayout& L, B background, const Selection& sel, RawBuffer<B>& out)
+bool CopyLabelRow(const InT* __restrict s, B* __restrict d, int64_t n, InT& lo, InT& hi)
+{
+  InT l = lo, h = hi;
+  if constexpr (std::is_integral<InT>::value)
+  {
+    for (int64_t i = 0; i < n; ++i) // vectorised: a copy with a min/max
+    {
+      const InT v = s[i];
+      d[i] = static_cast<B>(v);
+      l = v < l ? v : l;
+      h = v > h ? v : h;
+    }
+  }
+  else
+  {
+    // Through int32 (vectorised): a value of magnitude below 2^31 is an integer when it
+    // survives the round trip. Larger ones are masked to 0 first (their conversion would be
+    // undefined), so they, fractions, NaN and infinities fail it and take the exact path.
+    using Bits = std::conditional_t<sizeof(InT) == 4, uint32_t, uint64_t>;
+    constexpr int Mantissa = sizeof(InT) == 4 ? 23 : 52;
+    constexpr Bits Exponent = sizeof(InT) == 4 ? 0xff : 0x7ff, Bias = sizeof(InT) == 4 ? 127 : 1023;
+    int failed = 0;
+    int32_t ql = std::numeric_limits<int32_t>::max(), qh = std::numeric_limits<int32_t>::min();
+    for (int64_t i = 0; i < n; ++i)
+    {
+      const InT v = s[i];
+      Bits bits;
+      std::memcpy(&bits, &v, sizeof(v));
+      const Bits small = ((bits >> Mantissa) & Exponent) < Bias + 31 ? 1 : 0;
+      bits &= Bits(0) - small;
+      InT c;
+      std::memcpy(&c, &bits, sizeof(c));
+      const int32_t q = static_cast<int32_t>(c);
+      d[i] = static_cast<B>(q);
+      failed |= static_cast<InT>(q) != v ? 1 : 0;
+      ql = std::min(ql, q);
+      qh = std::max(qh, q);
+    }
+    if (!failed && n > 0)
+    {
+      l = std::min(l, static_cast<InT>(ql));
+      h = std::max(h, static_cast<InT>(qh));
+    }
+    for (int64_t i = 0; failed && i < n; ++i)
+    {
+      const InT v = s[i];
+      if (!(std::isfinite(v) && v == std::floor(v)))
+      {
+        return false;
+      }
+      const bool fits = v >= static_cast<InT>(std::numeric_limits<B>::lowest()) &&
+        v < static_cast<InT>(std::numeric_limits<B>::max()) + InT(1);
+      d[i] = fits ? static_cast<B>(v) : B(0);
+      l = std::min(l, v);
+      h = std::max(h, v);
+    }
+  }
+  lo = l;
+  hi = h;
+  return true;
+}
+
+// One row with a selection: unselected labels become the background (and every selected label
+// met is marked seen). False when a value is not an integer.
+template <typename InT, typename B>
+bool MapLabelRow(const InT* src, B* dst, int64_t n, B background, const Selection& sel)
+{
+  InT last = src[0];
+  B lastOut = background;
+  bool haveLast = false;
+  for (int64_t i = 0; i < n; ++i)
+  {
+    const InT v = src[i];
+    if (!haveLast || !(v == last))
+    {
+      const double dv = static_cast<double>(v);
+      if (std::is_floating_point<InT>::value && !(dv == std::floor(dv) && std::isfinite(dv)))
+      {
+        return false;
+      }
+      const int idx = sel.Find(dv);
+      if (idx >= 0)
+      {
+        (*sel.Seen)[idx].store(1, std::memory_order_relaxed);
+      }
+      lastOut = idx >= 0 ? static_cast<B>(v) : background;
+      last = v;
+      haveLast = true;
+    }
+    dst[i] = lastOut;
+  }
+  return true;
+}
+
+// The padded block of labels; false when the array holds a value that is not an integer.
+// With every label kept and InT not B, span gets the values' range.
+template <typename InT, typename B>
+bool FillLabelBlock(const InT* in, const BlockLayout& L, B background, const Selection& sel,
+  RawBuffer<B>& out, ValueSpan& span)
 {
   out.Allocate(L.Size());
   std::atomic<bool> fractional(false);
@@ -174,8 +293,9 @@ bool FillLabelBlock(
   vtkSMPTools::For(0, L.Dims[2],
     [&](int64_t kb, int64_t ke)
     {
-      bool frac = false;
-      for (int64_t bk = kb; bk < ke; ++bk)
+      bool integral = true;
+      InT lo = std::numeric_limits<InT>::max(), hi = std::numeric_limits<InT>::lowest();
+      for (int64_t bk = kb; bk < ke && integral; ++bk)
       {
         const int64_t k = bk - L.Pad[2][0];
         if (k < 0 || k >= L.ArrayDims[2])
@@ -183,7 +303,7 @@ bool FillLabelBlock(
           std::fill(out.data() + bxy * bk, out.data() + bxy * (bk + 1), background);
           continue;
         }
-        for (int64_t bj = 0; bj < L.Dims[1]; ++bj)
+        for (int64_t bj = 0; bj < L.Dims[1] && integral; ++bj)
         {
           const int64_t j = bj - L.Pad[1][0];
           B* row = out.data() + bx * bj + bxy * bk;
@@ -199,54 +319,16 @@ bool FillLabelBlock(
           if (all && std::is_same<InT, B>::value)
           {
             std::memcpy(dst, src, sizeof(B) * static_cast<size_t>(ax)); // every label kept
-            continue;
           }
-          if (all && std::is_integral<InT>::value)
+          else
           {
-            // Every label kept, into a narrower type: a plain (vectorisable) copy.
-            const InT* __restrict s = src;
-            B* __restrict d = dst;
-            for (int64_t i = 0; i < ax; ++i)
-            {
-              d[i] = static_cast<B>(s[i]);
-            }
-            continue;
-          }
-          InT last = src[0];
-          B lastOut = background;
-          bool haveLast = false;
-          for (int64_t i = 0; i < ax; ++i)
-          {
-            const InT v = src[i];
-            if (!haveLast || !(v == last))
-            {
-              const double dv = static_cast<double>(v);
-              if (std::is_floating_point<InT>::value &&
-                !(dv == std::floor(dv) && std::isfinite(dv)))
-              {
-                frac = true;
-              }
-              if (all)
-              {
-                lastOut = static_cast<B>(v);
-              }
-              else
-              {
-                const int idx = sel.Find(dv);
-                if (idx >= 0)
-                {
-                  (*sel.Seen)[idx].store(1, std::memory_order_relaxed);
-                }
-                lastOut = idx >= 0 ? static_cast<B>(v) : background;
-              }
-              last = v;
-              haveLast = true;
-            }
-            dst[i] = lastOut;
+            integral =
+              all ? CopyLabelRow(src, dst, ax, lo, hi) : MapLabelRow(src, dst, ax, background, sel);
           }
         }
       }
-      if (frac)
+      span.Merge(lo, hi);
+      if (!integral)
       {
         fractional = true;
       }
@@ -299,42 +381,25 @@ void FillIsoBlock(const InT* in, const BlockLayout& L, double iso, std::vector<u
     });
 }
 
-// The range the block type must hold: the type's own range for 8- and 16-bit unsigned
-// labels (no pass over the data), else a typed min/max pass (vtkDataArray::GetRange goes
-// through the generic API and costs more than the whole contouring on a large label map).
+// The values' range (a typed min/max pass; vtkDataArray::GetRange goes through the generic API
+// and costs more than the whole contouring on a large label map).
 template <typename InT>
 void ValueRange(const InT* v, vtkIdType n, double range[2])
 {
-  if (std::is_same<InT, unsigned char>::value || std::is_same<InT, unsigned short>::value)
-  {
-    range[0] = 0;
-    range[1] = static_cast<double>(std::numeric_limits<InT>::max());
-    return;
-  }
-  std::mutex lock;
-  range[0] = std::numeric_limits<double>::max();
-  range[1] = std::numeric_limits<double>::lowest();
+  ValueSpan span;
   vtkSMPTools::For(0, n,
     [&](vtkIdType b, vtkIdType e)
     {
-      if (b >= e)
-      {
-        return;
-      }
-      InT lo = v[b], hi = v[b];
-      for (vtkIdType i = b + 1; i < e; ++i)
+      InT lo = std::numeric_limits<InT>::max(), hi = std::numeric_limits<InT>::lowest();
+      for (vtkIdType i = b; i < e; ++i)
       {
         lo = v[i] < lo ? v[i] : lo;
         hi = v[i] > hi ? v[i] : hi;
       }
-      std::lock_guard<std::mutex> guard(lock);
-      range[0] = std::min(range[0], static_cast<double>(lo));
-      range[1] = std::max(range[1], static_cast<double>(hi));
+      span.Merge(lo, hi);
     });
-  if (n == 0)
-  {
-    range[0] = range[1] = 0;
-  }
+  range[0] = n > 0 ? span.Lo : 0;
+  range[1] = n > 0 ? span.Hi : 0;
 }
 
 template <typename OutT, typename B>
@@ -1216,27 +1281,6 @@ void SetUpGrid(mm::LabelGrid<B>& grid, const B* labels, const BlockLayout& layou
   std::copy(owned, owned + 6, grid.Owned);
 }
 
-// The label values' range (the block type must hold it); false, with an error, when values
-// lie beyond what a double holds exactly.
-bool LabelRange(vtkAlgorithm* self, vtkDataArray* array, double range[2])
-{
-  switch (array->GetDataType())
-  {
-    vtkTemplateMacro(ValueRange(
-      static_cast<const VTK_TT*>(array->GetVoidPointer(0)), array->GetNumberOfValues(), range));
-  }
-  if (!(range[0] > -mmvtk::LabelLimit && range[1] < mmvtk::LabelLimit))
-  {
-    const std::string labelError = mmvtk::CheckLabelValues(array);
-    if (!labelError.empty())
-    {
-      vtkErrorWithObjectMacro(self, << labelError);
-      return false;
-    }
-  }
-  return true;
-}
-
 // Every label kept, no boundary function, and a block type as wide as the array's (the
 // block type holds every value, so the bits are the same): the core reads the array in
 // place, and the background layers around it are virtual.
@@ -1262,16 +1306,16 @@ void SetVirtualPadding(mm::LabelGrid<B>& grid, const BlockLayout& layout)
 }
 
 // The padded block, with unselected labels mapped to the background; false (and an error)
-// when the array holds fractional values.
+// when the array holds fractional values. span: as FillLabelBlock.
 template <typename B>
 bool FillBlock(vtkAlgorithm* self, vtkDataArray* array, const BlockLayout& layout, B background,
-  const Selection& sel, RawBuffer<B>& labels)
+  const Selection& sel, RawBuffer<B>& labels, ValueSpan& span)
 {
   bool integral = true;
   switch (array->GetDataType())
   {
     vtkTemplateMacro(integral = FillLabelBlock(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
-                       layout, background, sel, labels));
+                       layout, background, sel, labels, span));
   }
   if (!integral)
   {
@@ -1281,6 +1325,62 @@ bool FillBlock(vtkAlgorithm* self, vtkDataArray* array, const BlockLayout& layou
                                      "(ContourMode = Iso-Value).");
   }
   return integral;
+}
+
+// Step 4a: the range of the labels the block type must hold (the background aside), found
+// without a pass of its own where it can be: with a selection, the selected labels' (the others
+// become background); for 8- and 16-bit unsigned arrays, their type's (they are read in place);
+// for 1-byte signed arrays, a min/max pass (then they are read in place). Any other array is
+// copied into a byte block on the way, which gives the range; bytes keeps that block when every
+// label and the background fit a byte (the common case: the array is read once). False, with an
+// error, for fractional values or values beyond what a double holds exactly.
+bool BlockRange(vtkAlgorithm* self, vtkDataArray* array, const BlockLayout& layout,
+  const Selection& sel, double bg, RawBuffer<uint8_t>& bytes, double range[2])
+{
+  const int type = array->GetDataType();
+  if (!sel.Sorted.empty())
+  {
+    range[0] = sel.Sorted.front();
+    range[1] = sel.Sorted.back();
+  }
+  else if (type == VTK_UNSIGNED_CHAR || type == VTK_UNSIGNED_SHORT)
+  {
+    range[0] = 0;
+    range[1] = type == VTK_UNSIGNED_CHAR ? 255 : 65535;
+  }
+  else if (vtkDataArray::GetDataTypeSize(type) == 1)
+  {
+    switch (type)
+    {
+      vtkTemplateMacro(ValueRange(
+        static_cast<const VTK_TT*>(array->GetVoidPointer(0)), array->GetNumberOfValues(), range));
+    }
+  }
+  else
+  {
+    ValueSpan span;
+    const uint8_t pad = bg >= 0 && bg <= 255 ? static_cast<uint8_t>(bg) : 0;
+    if (!FillBlock(self, array, layout, pad, sel, bytes, span))
+    {
+      return false;
+    }
+    range[0] = span.Lo <= span.Hi ? span.Lo : 0;
+    range[1] = span.Lo <= span.Hi ? span.Hi : 0;
+    if (!(std::min(range[0], bg) >= 0 && std::max(range[1], bg) <= 255))
+    {
+      bytes.Release();
+    }
+  }
+  if (!(range[0] > -mmvtk::LabelLimit && range[1] < mmvtk::LabelLimit))
+  {
+    const std::string labelError = mmvtk::CheckLabelValues(array);
+    if (!labelError.empty())
+    {
+      vtkErrorWithObjectMacro(self, << labelError);
+      return false;
+    }
+  }
+  return true;
 }
 }
 
@@ -1324,19 +1424,14 @@ bool vtkMultiMaterialDualContouring::RunIsoValue(
 // Step 4, Labels mode: the labels checked, then the core. The core reads the array in place
 // (the background layers around it virtual) when every label is kept and the smallest type that
 // holds them is as wide as the array's; otherwise they are copied into a padded block of that
-// type (unselected labels become background). With every label kept, rawCounts gets the voxel
+// type (unselected labels become background), which BlockRange may already have filled with
+// bytes while it found the range. With every label kept, rawCounts gets the voxel
 // counts on the way (counted); a selection hides the others' counts.
 bool vtkMultiMaterialDualContouring::RunLabels(vtkInformation* inInfo, const PieceSetup& piece,
   vtkPolyData* output, std::map<double, int64_t>& rawCounts, bool& counted)
 {
   vtkDataArray* array = piece.Array;
-  double range[2] = { 0, 0 };
-  if (!LabelRange(this, array, range))
-  {
-    return false;
-  }
   const double bg = this->BackgroundLabel;
-  const double lo = std::min(range[0], bg), hi = std::max(range[1], bg);
   const int outType = IsIntegralType(array->GetDataType()) ? array->GetDataType() : VTK_TYPE_INT64;
   Selection sel;
   sel.Choose(this->Labels.Values, bg);
@@ -1346,6 +1441,13 @@ bool vtkMultiMaterialDualContouring::RunLabels(vtkInformation* inInfo, const Pie
     s = 0;
   }
   sel.Seen = &seen;
+  RawBuffer<uint8_t> bytes; // the block, when BlockRange filled it
+  double range[2] = { 0, 0 };
+  if (!BlockRange(this, array, piece.Layout, sel, bg, bytes, range))
+  {
+    return false;
+  }
+  const double lo = std::min(range[0], bg), hi = std::max(range[1], bg);
   const mm::Placement placement =
     this->VertexPlacement == QEF ? mm::Placement::QEF : mm::Placement::MassPoint;
 
@@ -1354,13 +1456,22 @@ bool vtkMultiMaterialDualContouring::RunLabels(vtkInformation* inInfo, const Pie
     using B = decltype(tag);
     RawBuffer<B> labels;
     mm::LabelGrid<B> grid;
-    if (ReadInPlace<B>(array, sel, this->BoundarySmoothing))
+    ValueSpan span;
+    if constexpr (std::is_same<B, uint8_t>::value)
+    {
+      labels = std::move(bytes);
+    }
+    if (labels.data())
+    {
+      SetUpGrid(grid, labels.data(), piece.Layout, piece.Valid, piece.Owned);
+    }
+    else if (ReadInPlace<B>(array, sel, this->BoundarySmoothing))
     {
       SetUpGrid(grid, static_cast<const B*>(array->GetVoidPointer(0)), piece.Layout, piece.Valid,
         piece.Owned);
       SetVirtualPadding(grid, piece.Layout);
     }
-    else if (!FillBlock(this, array, piece.Layout, static_cast<B>(bg), sel, labels))
+    else if (!FillBlock(this, array, piece.Layout, static_cast<B>(bg), sel, labels, span))
     {
       return false;
     }

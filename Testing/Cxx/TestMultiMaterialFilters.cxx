@@ -10,6 +10,7 @@
 #include "vtkMultiMaterialDualContouring.h"
 
 #include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkCompositeDataSet.h>
@@ -24,14 +25,17 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkShortArray.h>
+#include <vtkSignedCharArray.h>
 #include <vtkTable.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkTypeUInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -269,6 +273,136 @@ void LabelTypes()
   }
 }
 
+// Points, triangles and label pairs of a mesh, for exact comparisons.
+struct Flat
+{
+  std::vector<float> Points;
+  std::vector<vtkIdType> Tris;
+  std::vector<double> Labels;
+};
+
+Flat Flatten(vtkPolyData* mesh)
+{
+  Flat f;
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    mesh->GetPoint(p, x);
+    f.Points.insert(f.Points.end(), { float(x[0]), float(x[1]), float(x[2]) });
+  }
+  vtkIdType n;
+  const vtkIdType* ids;
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(n, ids);
+    f.Tris.insert(f.Tris.end(), ids, ids + n);
+  }
+  vtkDataArray* bl = mesh->GetCellData()->GetArray("BoundaryLabels");
+  for (vtkIdType t = 0; bl && t < bl->GetNumberOfTuples(); ++t)
+    f.Labels.insert(f.Labels.end(), { bl->GetComponent(t, 0), bl->GetComponent(t, 1) });
+  return f;
+}
+
+// The labels of `ref` (0..5, seeded random blobs) as type ArrayT, each nonzero v as map(v).
+template <typename ArrayT, typename M>
+vtkSmartPointer<vtkImageData> Converted(vtkImageData* ref, M map)
+{
+  int d[3];
+  ref->GetDimensions(d);
+  auto img = Image<ArrayT>(d[0], d[1], d[2]);
+  vtkDataArray* in = Labels(ref);
+  for (vtkIdType p = 0; p < in->GetNumberOfTuples(); ++p)
+  {
+    const double v = in->GetComponent(p, 0);
+    Labels(img)->SetComponent(p, 0, v == 0 ? 0.0 : map(v));
+  }
+  return img;
+}
+
+// Every array type gives the same mesh as the bytes it was made from, whether its labels fit a
+// byte (filled as bytes while their range is found), need a wider block (the byte fill is
+// dropped and redone), or are floats beyond int32 (the exact path); with a selection too. A
+// fraction or NaN anywhere, even after whole rows of good values, is an error.
+void LabelTypesAgree()
+{
+  vtkNew<Messages> m;
+  auto ref = Image<vtkUnsignedCharArray>(23, 19, 17);
+  std::mt19937 rng(17);
+  for (int b = 0; b < 40; ++b)
+  {
+    std::uniform_int_distribution<int> x(0, 20), y(0, 16), z(0, 14), l(1, 5), s(1, 4);
+    const int i = x(rng), j = y(rng), k = z(rng), w = s(rng);
+    Box(ref, i, std::min(i + w, 22), j, std::min(j + w, 18), k, std::min(k + w, 16), l(rng));
+  }
+  const Flat expect = Flatten(Run(ref, m).Mesh);
+  EXPECT(expect.Tris.size() > 3000 && m->Errors.empty(), "reference: %zu", expect.Tris.size());
+  auto same = [&](vtkImageData* img, double scale, double shift, const char* what,
+                vtkMultiMaterialDualContouring* f = nullptr, const Flat* want = nullptr)
+  {
+    m->Clear();
+    const Flat got = Flatten(Run(img, m, f).Mesh);
+    const Flat& w = want ? *want : expect;
+    bool labels = got.Labels.size() == w.Labels.size();
+    for (size_t n = 0; labels && n < w.Labels.size(); ++n)
+      labels = got.Labels[n] == (w.Labels[n] == 0 ? 0.0 : w.Labels[n] * scale + shift);
+    EXPECT(m->Errors.empty() && got.Points == w.Points && got.Tris == w.Tris && labels,
+      "%s: %zu/%zu triangles, labels %d, errors %s", what, got.Tris.size() / 3, w.Tris.size() / 3,
+      labels, m->Errors.c_str());
+  };
+  auto id = [](double v) { return v; };
+  same(Converted<vtkSignedCharArray>(ref, id), 1, 0, "int8");
+  same(Converted<vtkShortArray>(ref, id), 1, 0, "int16");
+  same(Converted<vtkIntArray>(ref, id), 1, 0, "int32");
+  same(Converted<vtkTypeUInt32Array>(ref, id), 1, 0, "uint32");
+  same(Converted<vtkTypeInt64Array>(ref, id), 1, 0, "int64");
+  same(Converted<vtkFloatArray>(ref, id), 1, 0, "float");
+  same(Converted<vtkDoubleArray>(ref, id), 1, 0, "double");
+  // Wider values, same order: the same triangles.
+  auto wide = [](double v) { return 1000 * v + 7; };
+  same(Converted<vtkShortArray>(ref, wide), 1000, 7, "int16 x1000");
+  same(Converted<vtkIntArray>(ref, wide), 1000, 7, "int32 x1000");
+  same(Converted<vtkFloatArray>(ref, wide), 1000, 7, "float x1000");
+  auto huge = [](double v) { return v * 4294967296.0; }; // beyond int32, exact in float
+  same(Converted<vtkFloatArray>(ref, huge), 4294967296.0, 0, "float x2^32");
+  same(Converted<vtkDoubleArray>(ref, huge), 4294967296.0, 0, "double x2^32");
+  same(Converted<vtkTypeInt64Array>(ref, huge), 4294967296.0, 0, "int64 x2^32");
+  {
+    // A selection: the block holds the selected labels only (the others become background).
+    vtkNew<vtkMultiMaterialDualContouring> r;
+    r->AddLabel(2);
+    r->AddLabel(4);
+    m->Clear();
+    const Flat want = Flatten(Run(ref, m, r).Mesh);
+    vtkNew<vtkMultiMaterialDualContouring> f;
+    f->AddLabel(2007);
+    f->AddLabel(4007);
+    same(Converted<vtkIntArray>(ref, wide), 1000, 7, "int32 selection", f, &want);
+    vtkNew<vtkMultiMaterialDualContouring> g;
+    g->AddLabel(2007);
+    g->AddLabel(4007);
+    same(Converted<vtkFloatArray>(ref, wide), 1000, 7, "float selection", g, &want);
+  }
+  const double bad[] = { 2.5, std::nan(""), HUGE_VAL, 1e300 };
+  for (int b = 0; b < 4; ++b)
+  {
+    auto img = Converted<vtkDoubleArray>(ref, id);
+    Labels(img)->SetComponent(22 + 23 * (18 + 19 * 16), 0, bad[b]); // the last voxel
+    m->Clear();
+    auto r = Run(img, m);
+    EXPECT(!m->Errors.empty() && r.Mesh->GetNumberOfCells() == 0, "bad value %g: %s", bad[b],
+      m->Errors.c_str());
+  }
+  {
+    auto img = Converted<vtkFloatArray>(ref, id);
+    Labels(img)->SetComponent(11 + 23 * (9 + 19 * 8), 0, 3.25); // in the middle
+    m->Clear();
+    auto r = Run(img, m);
+    EXPECT(m->Errors.find("fractional") != std::string::npos && r.Mesh->GetNumberOfCells() == 0,
+      "float fraction: %s", m->Errors.c_str());
+  }
+}
+
 void Placement()
 {
   vtkNew<Messages> m;
@@ -452,6 +586,7 @@ int main()
 {
   BadInput();
   LabelTypes();
+  LabelTypesAgree();
   Placement();
   IsoValue();
   PaddingProgressAbort();
