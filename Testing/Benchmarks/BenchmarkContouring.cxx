@@ -270,6 +270,7 @@ struct CallgrindVolume
   const char* Name;
   const char* File; // under the shared data dir; "@sample" is the repository's sample
   double SurfaceNetsG;
+  int Cast = 0; // a VTK type the labels are converted to first (0: as stored, all uint8)
 };
 const CallgrindVolume CallgrindVolumes[] = {
   { "CIT168 sample", "@sample", 0.055 },
@@ -281,7 +282,26 @@ const CallgrindVolume CallgrindVolumes[] = {
   { "TotalSegmentator (41)", "ct_abdomen_totalsegmentator/example_seg.nii.gz", 0.123 },
   { "frog (25)", "frog_tissue_labels/frogtissue.mhd", 2.145 },
   { "frog body mask (1)", "frog_tissue_labels/frogtissue.mhd", 0 },
+  // The label types of other atlases (int16 NIfTI, FreeSurfer's int32, float): the same labels.
+  { "AAL (116) as int16", "brain_colin27_aal/aal.nii.gz", 0, VTK_SHORT },
+  { "AAL (116) as int32", "brain_colin27_aal/aal.nii.gz", 0, VTK_INT },
+  { "AAL (116) as float", "brain_colin27_aal/aal.nii.gz", 0, VTK_FLOAT },
 };
+
+// The image with its labels converted to `type` (same values).
+vtkSmartPointer<vtkImageData> CastLabels(vtkImageData* img, int type)
+{
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->ShallowCopy(img);
+  vtkDataArray* in = img->GetPointData()->GetScalars();
+  vtkSmartPointer<vtkDataArray> a = vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(type));
+  a->SetName(in->GetName());
+  a->SetNumberOfTuples(in->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < in->GetNumberOfTuples(); ++i)
+    a->SetComponent(i, 0, in->GetComponent(i, 0));
+  out->GetPointData()->SetScalars(a);
+  return out;
+}
 
 vtkSmartPointer<vtkImageData> BodyMask(vtkImageData* frog)
 {
@@ -320,6 +340,8 @@ int CallgrindChild(const std::string& dir, bool oursOnly)
       img = Read(path);
     if (std::string(v.Name).find("mask") != std::string::npos)
       img = BodyMask(img);
+    if (v.Cast)
+      img = CastLabels(img, v.Cast);
     const auto labels = PresentLabels(img);
     for (int which = 0; which < (oursOnly ? 1 : 2); ++which)
     {
