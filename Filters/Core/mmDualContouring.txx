@@ -352,7 +352,7 @@ bool DualContouring<T>::RunChunked(int64_t n, int64_t rowsPerItem, double p0, do
   for (int64_t c = 0; c < chunks; ++c)
   {
     const int64_t b = n * c / chunks, e = n * (c + 1) / chunks;
-    vtkSMPTools::For(b, e, [&](int64_t first, int64_t last) { fn(first, last); });
+    this->For(b, e, [&](int64_t first, int64_t last) { fn(first, last); });
     if (progress && !progress->Report(p0 + (p1 - p0) * double(c + 1) / double(chunks)))
     {
       return false;
@@ -373,7 +373,7 @@ void DualContouring<T>::FindRuns()
   std::vector<GrowBuffer<int32_t>> xs(chunks);
   std::vector<GrowBuffer<T>> vs(chunks);
   this->RowRuns.assign(rows + 1, 0);
-  vtkSMPTools::For(0, chunks,
+  this->For(0, chunks,
     [&](int64_t cb, int64_t ce)
     {
       for (int64_t c = cb; c < ce; ++c)
@@ -450,7 +450,7 @@ void DualContouring<T>::FindRuns()
   }
   this->RunX.resize(static_cast<size_t>(this->RowRuns[rows]));
   this->RunV.resize(static_cast<size_t>(this->RowRuns[rows]));
-  vtkSMPTools::For(0, chunks,
+  this->For(0, chunks,
     [&](int64_t cb, int64_t ce)
     {
       for (int64_t c = cb; c < ce; ++c)
@@ -619,11 +619,13 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   this->NumRows = (this->Ny - 1) * (this->Nz - 1);
 
   // Pass 0: every point row as runs of one label.
+  this->Parallel = this->Nx * this->Ny * this->Nz >= (int64_t(1) << 22);
   FindRuns();
 
   // Pass 1: the active cubes of each row, classified, into the buffer of its fixed block of
   // rows (so the order does not depend on the thread count), then concatenated.
   constexpr int64_t RowsPerPart = 64;
+  this->Parallel = static_cast<int64_t>(this->RunX.size()) >= (int64_t(1) << 16);
   const int64_t numParts = (this->NumRows + RowsPerPart - 1) / RowsPerPart;
   std::vector<GrowBuffer<Cube>> parts(numParts);
   std::vector<int64_t> counts(this->NumRows + 1, 0);
@@ -651,8 +653,9 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
     this->RowStart[r + 1] = this->RowStart[r] + counts[r];
   }
   const int64_t numCubes = this->RowStart[this->NumRows];
+  this->Parallel = numCubes >= (int64_t(1) << 17); // the later passes and Fill()
   this->Cubes.Allocate(numCubes);
-  vtkSMPTools::For(0, numParts,
+  this->For(0, numParts,
     [&](int64_t b, int64_t e)
     {
       for (int64_t part = b; part < e; ++part)
@@ -668,7 +671,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   this->VertOffset.Allocate(numCubes + 1);
   std::vector<std::array<int64_t, 3>> rowSums(this->NumRows + 1); // verts, decomposed, tets
   this->RowDecomposed.assign(this->NumRows, 0);
-  vtkSMPTools::For(0, this->NumRows,
+  this->For(0, this->NumRows,
     [&](int64_t b, int64_t e)
     {
       for (int64_t r = b; r < e; ++r)
@@ -697,7 +700,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
       total[a] += s[a];
     }
   }
-  vtkSMPTools::For(0, this->NumRows,
+  this->For(0, this->NumRows,
     [&](int64_t b, int64_t e)
     {
       for (int64_t r = b; r < e; ++r)
@@ -1569,7 +1572,7 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
     };
     if (globalIds)
     {
-      vtkSMPTools::For(0, this->NumRows,
+      this->For(0, this->NumRows,
         [&](int64_t b, int64_t e)
         {
           for (int64_t r = b; r < e; ++r)
@@ -1587,7 +1590,7 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
         });
     }
     const int64_t extraIds = 16 * space->Dims[0] * space->Dims[1] * space->Dims[2];
-    vtkSMPTools::For(0, static_cast<int64_t>(this->Blocks.size()),
+    this->For(0, static_cast<int64_t>(this->Blocks.size()),
       [&](int64_t bb, int64_t be)
       {
         for (int64_t b = bb; b < be; ++b)
@@ -1627,7 +1630,7 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
   // (resolving its extra points).
   if (points != this->Positions || nodeTypes != this->VertTypes)
   {
-    vtkSMPTools::For(0, this->NumCubeVerts,
+    this->For(0, this->NumCubeVerts,
       [&](int64_t b, int64_t e)
       {
         std::copy(this->Positions + 3 * b, this->Positions + 3 * e, points + 3 * b);
@@ -1635,7 +1638,7 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
       });
   }
   const int64_t numBlocks = static_cast<int64_t>(this->Blocks.size());
-  vtkSMPTools::For(0, numBlocks,
+  this->For(0, numBlocks,
     [&](int64_t bb, int64_t be)
     {
       for (int64_t b = bb; b < be; ++b)
