@@ -8,13 +8,15 @@
 // Usage: BenchmarkContouring <shared data dir> [runs=5] [--quick]
 //        BenchmarkContouring <shared data dir> --callgrind [ours]
 //        BenchmarkContouring <shared data dir> --scale [runs=3]
+//        BenchmarkContouring <shared data dir> --threads [runs=9]
 // MM_BENCHMARK_ONLY=<part of a name> times only the volumes whose names hold it (first form).
 // The second form runs itself under valgrind's callgrind (Sequential) and prints the
 // instructions of one Update() of ours and of DFE (only ours with "ours") on every volume,
 // per voxel and per output triangle, beside vtkSurfaceNets3D's counts (VTK 9.3, measured once
 // on this machine; VTK 9.2 has no such class). The third form times ours alone on Voronoi
 // volumes of 512^3 and 768x768x512 voxels (188 labels): both backends, the 2-thread speed-up
-// and the memory it adds against the bound of issue 17.
+// and the memory it adds against the bound of issue 17. The fourth times ours on every real
+// volume with both backends: the 2-thread speed-up, warm and interleaved (see MeasureSpeedUp).
 #include "mmTestReaders.h"
 #include "vtkMultiMaterialDualContouring.h"
 
@@ -452,26 +454,110 @@ int CallgrindParent(const char* self, const std::string& dir, bool oursOnly)
 // only (DFE would run 188 full passes): time Sequential and STDThread (median of `runs`), the
 // 2-thread speed-up, the memory ours adds and the bound 85 MB per million triangles + 0.5 byte
 // per voxel.
+// The 2-thread speed-up, two ways. Warm: one run per backend to warm up, then `runs` runs of
+// each, the ratio of the medians (each backend in its steady state, as a user who re-runs a
+// pipeline sees it). Interleaved: `runs` pairs of a Sequential and a STDThread run, the median
+// of the pairs' ratios (every STDThread run follows a Sequential one: on this VM the second
+// core is then idle and its memory cold, the worst case).
+struct SpeedUp
+{
+  double Seq = 0, Std = 0, Warm = 0, Pairs = 0, Lo = 0, Hi = 0;
+  vtkIdType Triangles = 0;
+};
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double TimeOurs(vtkImageData* img, const char* backend, vtkIdType& triangles)
+{
+  vtkSMPTools::SetBackend(backend);
+  const auto t0 = std::chrono::steady_clock::now();
+  triangles = RunOurs(img);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+SpeedUp MeasureSpeedUp(vtkImageData* img, int runs)
+{
+  SpeedUp out;
+  std::vector<double> t[2], ratio;
+  const char* backends[2] = { "Sequential", "STDThread" };
+  for (int b = 0; b < 2; ++b)
+  {
+    for (int r = 0; r <= runs; ++r)
+    {
+      const double s = TimeOurs(img, backends[b], out.Triangles);
+      if (r > 0)
+        t[b].push_back(s);
+    }
+  }
+  out.Seq = Median(t[0]);
+  out.Std = Median(t[1]);
+  out.Warm = out.Seq / out.Std;
+  for (int r = 0; r < runs; ++r)
+  {
+    const double s = TimeOurs(img, backends[0], out.Triangles);
+    ratio.push_back(s / TimeOurs(img, backends[1], out.Triangles));
+  }
+  out.Pairs = Median(ratio);
+  out.Lo = *std::min_element(ratio.begin(), ratio.end());
+  out.Hi = *std::max_element(ratio.begin(), ratio.end());
+  return out;
+}
+
+void PrintSpeedUpHeader()
+{
+  std::printf("\n| volume | voxels | triangles | Sequential (s) | STDThread (s) | speed-up warm | "
+              "speed-up interleaved (median, range) |\n|---|---|---|---|---|---|---|\n");
+}
+
+void PrintSpeedUp(const std::string& name, vtkImageData* img, const SpeedUp& s)
+{
+  std::printf("| %s | %lld | %lld | %.3f | %.3f | **%.2fx** | %.2fx (%.2f-%.2f) |\n", name.c_str(),
+    (long long)img->GetNumberOfPoints(), (long long)s.Triangles, s.Seq, s.Std, s.Warm, s.Pairs,
+    s.Lo, s.Hi);
+  std::fflush(stdout);
+}
+
 int Scale(int runs)
 {
-  std::printf("\n| volume | voxels | triangles | Sequential (s) | STDThread (s) | speed-up | "
-              "added peak MB | bound MB |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf("\n| volume | voxels | triangles | Sequential (s) | STDThread (s) | speed-up warm | "
+              "speed-up interleaved | added peak MB | bound MB |\n"
+              "|---|---|---|---|---|---|---|---|---|\n");
   const int dims[][3] = { { 512, 512, 512 }, { 768, 768, 512 } };
   for (const auto& d : dims)
   {
     vtkSMPTools::SetBackend("STDThread");
     auto img = Voronoi(d[0], d[1], d[2], 188, 7);
     vtkSMPTools::SetBackend("Sequential");
-    const Timing seq = Measure([&] { return RunOurs(img); }, runs, true);
-    vtkSMPTools::SetBackend("STDThread");
-    const Timing std2 = Measure([&] { return RunOurs(img); }, runs, false);
+    const Timing seq = Measure([&] { return RunOurs(img); }, 1, true); // the memory
+    const SpeedUp s = MeasureSpeedUp(img, runs);
     const double voxels = double(img->GetNumberOfPoints());
     const double bound = 85.0 * double(seq.Triangles) / 1e6 + 0.5 * voxels / 1048576.0;
-    std::printf(
-      "| Voronoi %dx%dx%d, 188 labels | %.0f | %lld | %.3f | %.3f | %.2fx | %ld | %.0f |\n", d[0],
-      d[1], d[2], voxels, (long long)seq.Triangles, seq.Median, std2.Median,
-      seq.Median / std2.Median, seq.PeakMB, bound);
+    std::printf("| Voronoi %dx%dx%d, 188 labels | %.0f | %lld | %.3f | %.3f | **%.2fx** | %.2fx "
+                "(%.2f-%.2f) | %ld | %.0f |\n",
+      d[0], d[1], d[2], voxels, (long long)seq.Triangles, s.Seq, s.Std, s.Warm, s.Pairs, s.Lo, s.Hi,
+      seq.PeakMB, bound);
     std::fflush(stdout);
+  }
+  return 0;
+}
+
+// --threads: the 2-thread speed-up of ours on every real volume (interleaved runs).
+int Threads(const std::string& dir, int runs)
+{
+  PrintSpeedUpHeader();
+  for (const auto& v : CallgrindVolumes)
+  {
+    if (v.Cast || std::string(v.File) == "@sample" ||
+      !vtksys::SystemTools::FileExists(dir + "/" + v.File))
+      continue;
+    vtkSmartPointer<vtkImageData> img = Read(dir + "/" + v.File);
+    if (std::string(v.Name).find("mask") != std::string::npos)
+      img = BodyMask(img);
+    PrintSpeedUp(v.Name, img, MeasureSpeedUp(img, runs));
   }
   return 0;
 }
@@ -480,6 +566,8 @@ int main(int argc, char* argv[])
 {
   if (argc > 2 && std::string(argv[2]) == "--scale")
     return Scale(argc > 3 ? std::atoi(argv[3]) : 3);
+  if (argc > 2 && std::string(argv[2]) == "--threads")
+    return Threads(argc > 1 ? argv[1] : "../shared/data", argc > 3 ? std::atoi(argv[3]) : 9);
   if (argc > 2 && std::string(argv[2]) == "--callgrind")
   {
     const bool oursOnly = argc > 3 && std::string(argv[3]) == "ours";
