@@ -534,26 +534,6 @@ private:
     }
   };
   Neighbours RowNeighbours(int64_t row, int64_t j, int64_t k) const;
-  // A pass runs on the calling thread when it is too small to repay a parallel dispatch (VTK
-  // 9.2's STDThread builds a thread pool for each, ~0.1 ms): below 2^22 points for the runs,
-  // 2^16 runs for the classification and 2^17 active cubes for the later passes (the smaller
-  // atlases run slower with two threads otherwise). Build() sets it before each pass.
-  bool Parallel = true;
-  /// f(b, e) over [first, last): in parallel, or at once on this thread. Nothing computed
-  /// depends on the split. (Finer jobs than vtkSMPTools' four per thread measured slower.)
-  template <typename F>
-  void For(int64_t first, int64_t last, F&& f) const
-  {
-    if (!this->Parallel || last - first < 2)
-    {
-      if (first < last)
-      {
-        f(first, last);
-      }
-      return;
-    }
-    vtkSMPTools::For(first, last, f);
-  }
   /// fn over [0, n) in parallel, in chunks between progress reports; an item is rowsPerItem
   /// cube rows.
   bool RunChunked(int64_t n, int64_t rowsPerItem, double p0, double p1, ProgressSink* progress,

@@ -352,7 +352,7 @@ bool DualContouring<T>::RunChunked(int64_t n, int64_t rowsPerItem, double p0, do
   for (int64_t c = 0; c < chunks; ++c)
   {
     const int64_t b = n * c / chunks, e = n * (c + 1) / chunks;
-    this->For(b, e, [&](int64_t first, int64_t last) { fn(first, last); });
+    vtkSMPTools::For(b, e, [&](int64_t first, int64_t last) { fn(first, last); });
     if (progress && !progress->Report(p0 + (p1 - p0) * double(c + 1) / double(chunks)))
     {
       return false;
@@ -373,7 +373,7 @@ void DualContouring<T>::FindRuns()
   std::vector<GrowBuffer<int32_t>> xs(chunks);
   std::vector<GrowBuffer<T>> vs(chunks);
   this->RowRuns.assign(rows + 1, 0);
-  this->For(0, chunks,
+  vtkSMPTools::For(0, chunks,
     [&](int64_t cb, int64_t ce)
     {
       for (int64_t c = cb; c < ce; ++c)
@@ -450,7 +450,7 @@ void DualContouring<T>::FindRuns()
   }
   this->RunX.resize(static_cast<size_t>(this->RowRuns[rows]));
   this->RunV.resize(static_cast<size_t>(this->RowRuns[rows]));
-  this->For(0, chunks,
+  vtkSMPTools::For(0, chunks,
     [&](int64_t cb, int64_t ce)
     {
       for (int64_t c = cb; c < ce; ++c)
@@ -619,13 +619,11 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   this->NumRows = (this->Ny - 1) * (this->Nz - 1);
 
   // Pass 0: every point row as runs of one label.
-  this->Parallel = this->Nx * this->Ny * this->Nz >= (int64_t(1) << 22);
   FindRuns();
 
   // Pass 1: the active cubes of each row, classified, into the buffer of its fixed block of
   // rows (so the order does not depend on the thread count), then concatenated.
   constexpr int64_t RowsPerPart = 64;
-  this->Parallel = static_cast<int64_t>(this->RunX.size()) >= (int64_t(1) << 16);
   const int64_t numParts = (this->NumRows + RowsPerPart - 1) / RowsPerPart;
   std::vector<GrowBuffer<Cube>> parts(numParts);
   std::vector<int64_t> counts(this->NumRows + 1, 0);
@@ -653,9 +651,8 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
     this->RowStart[r + 1] = this->RowStart[r] + counts[r];
   }
   const int64_t numCubes = this->RowStart[this->NumRows];
-  this->Parallel = numCubes >= (int64_t(1) << 17); // the later passes and Fill()
   this->Cubes.Allocate(numCubes);
-  this->For(0, numParts,
+  vtkSMPTools::For(0, numParts,
     [&](int64_t b, int64_t e)
     {
       for (int64_t part = b; part < e; ++part)
@@ -671,7 +668,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   this->VertOffset.Allocate(numCubes + 1);
   std::vector<std::array<int64_t, 3>> rowSums(this->NumRows + 1); // verts, decomposed, tets
   this->RowDecomposed.assign(this->NumRows, 0);
-  this->For(0, this->NumRows,
+  vtkSMPTools::For(0, this->NumRows,
     [&](int64_t b, int64_t e)
     {
       for (int64_t r = b; r < e; ++r)
@@ -700,7 +697,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
       total[a] += s[a];
     }
   }
-  this->For(0, this->NumRows,
+  vtkSMPTools::For(0, this->NumRows,
     [&](int64_t b, int64_t e)
     {
       for (int64_t r = b; r < e; ++r)
@@ -1572,7 +1569,7 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
     };
     if (globalIds)
     {
-      this->For(0, this->NumRows,
+      vtkSMPTools::For(0, this->NumRows,
         [&](int64_t b, int64_t e)
         {
           for (int64_t r = b; r < e; ++r)
@@ -1590,7 +1587,7 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
         });
     }
     const int64_t extraIds = 16 * space->Dims[0] * space->Dims[1] * space->Dims[2];
-    this->For(0, static_cast<int64_t>(this->Blocks.size()),
+    vtkSMPTools::For(0, static_cast<int64_t>(this->Blocks.size()),
       [&](int64_t bb, int64_t be)
       {
         for (int64_t b = bb; b < be; ++b)
@@ -1630,7 +1627,7 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
   // (resolving its extra points).
   if (points != this->Positions || nodeTypes != this->VertTypes)
   {
-    this->For(0, this->NumCubeVerts,
+    vtkSMPTools::For(0, this->NumCubeVerts,
       [&](int64_t b, int64_t e)
       {
         std::copy(this->Positions + 3 * b, this->Positions + 3 * e, points + 3 * b);
@@ -1638,7 +1635,7 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
       });
   }
   const int64_t numBlocks = static_cast<int64_t>(this->Blocks.size());
-  this->For(0, numBlocks,
+  vtkSMPTools::For(0, numBlocks,
     [&](int64_t bb, int64_t be)
     {
       for (int64_t b = bb; b < be; ++b)
