@@ -9,7 +9,8 @@
 //        BenchmarkContouring <shared data dir> --callgrind [ours]
 //        BenchmarkContouring <shared data dir> --scale [runs=3]
 //        BenchmarkContouring <shared data dir> --threads [runs=9]
-// MM_BENCHMARK_ONLY=<part of a name> times only the volumes whose names hold it (first form).
+// MM_BENCHMARK_ONLY=<part of a name> times only the volumes whose names hold it (first and
+// fourth forms).
 // The second form runs itself under valgrind's callgrind (Sequential) and prints the
 // instructions of one Update() of ours and of DFE (only ours with "ours") on every volume,
 // per voxel and per output triangle, beside vtkSurfaceNets3D's counts (VTK 9.3, measured once
@@ -549,8 +550,11 @@ int Scale(int runs)
 int Threads(const std::string& dir, int runs)
 {
   PrintSpeedUpHeader();
+  const char* only = std::getenv("MM_BENCHMARK_ONLY"); // a part of the volumes' names to run
   for (const auto& v : CallgrindVolumes)
   {
+    if (only && !std::strstr(v.Name, only))
+      continue;
     if (v.Cast || std::string(v.File) == "@sample" ||
       !vtksys::SystemTools::FileExists(dir + "/" + v.File))
       continue;
