@@ -496,7 +496,8 @@ private:
     int OutJK = 0;        // bits 2, 4: rows j - 1, k - 1 are outside the valid cubes
     /// The active-cube indices of the cubes (i+di, j+dj, k+dk), di,dj,dk in {-1,0}, as
     /// around[-di | -dj << 1 | -dk << 2], for the active cube `self` at i of this row (around[0]
-    /// is `self`); -1 where inactive or outside the valid cubes. Calls come in increasing i.
+    /// is `self`); -1 where inactive or outside the valid cubes. Calls come in increasing i (cubes
+    /// may be skipped).
     void Around(int64_t self, int i, int validI0, int64_t around[8])
     {
       around[0] = self;

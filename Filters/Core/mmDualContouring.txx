@@ -1332,10 +1332,26 @@ void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
         continue;
       }
       const size_t trisBefore = out.Labels.size() / 2, extrasBefore = out.ExtraPoints.size() / 3;
-      CubeAt at{ c, r, i, j, k, rows, {}, {} };
+      CubeAt at; // Low and Around are filled below (zeroing them cost 2 % of the emission)
+      at.C = c;
+      at.Row = r;
+      at.I = i;
+      at.J = j;
+      at.K = k;
+      at.Rows = rows;
       this->LowCorners(rows, i, at.Low);
-      nb.Around(c, i, val[0], at.Around);
-      this->EmitGridEdges(out, at, m, ring);
+      // The neighbours serve the cube's own grid edges and face diagonals only; a cube without
+      // either (most of them own no crossing edge) skips the lookup, and the cursors catch up.
+      const bool ownEdges =
+        at.Low[0] != at.Low[1] || at.Low[0] != at.Low[2] || at.Low[0] != at.Low[3];
+      if (ownEdges || diagonals)
+      {
+        nb.Around(c, i, val[0], at.Around);
+      }
+      if (ownEdges)
+      {
+        this->EmitGridEdges(out, at, m, ring);
+      }
       if (this->Cubes[c].Kind == 2)
       {
         this->EmitInteriorEdges(out, at, m, ring);
