@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Real label maps from ../shared/data (skipped, exit 77, when absent): every label closed,
 // 2-manifold and outward oriented, no duplicate triangles (interfaces are shared once), and
-// each label's enclosed volume close to its voxel volume. Usage: TestRealData <data dir>.
+// each label's enclosed volume close to its voxel volume; and every output array the same with
+// one and two threads. Usage: TestRealData <data dir>.
 #include "mmMeshCheck.h"
 #include "mmSimplexMesh.h"
 #include "mmTestErosion.h"
@@ -22,6 +23,8 @@
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
+#include <vtkShortArray.h>
 #include <vtkSmartPointer.h>
 #include <vtksys/SystemTools.hxx>
 
@@ -342,6 +345,86 @@ void ErosionCT(const std::string& dir)
   }
 }
 
+// Every output array of one run, as doubles, by name (points and connectivity included).
+std::map<std::string, std::vector<double>> OutputArrays(vtkPolyData* mesh)
+{
+  std::map<std::string, std::vector<double>> out;
+  auto add = [&](const std::string& name, vtkDataArray* a)
+  {
+    std::vector<double>& v = out[name];
+    for (vtkIdType t = 0; a && t < a->GetNumberOfTuples(); ++t)
+      for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+        v.push_back(a->GetComponent(t, c));
+  };
+  add("Points", mesh->GetPoints() ? mesh->GetPoints()->GetData() : nullptr);
+  add("Connectivity", mesh->GetPolys()->GetConnectivityArray());
+  add("Offsets", mesh->GetPolys()->GetOffsetsArray());
+  for (int i = 0; i < mesh->GetPointData()->GetNumberOfArrays(); ++i)
+    add(std::string("point ") + mesh->GetPointData()->GetArrayName(i),
+      mesh->GetPointData()->GetArray(i));
+  for (int i = 0; i < mesh->GetCellData()->GetNumberOfArrays(); ++i)
+    add(std::string("cell ") + mesh->GetCellData()->GetArrayName(i),
+      mesh->GetCellData()->GetArray(i));
+  return out;
+}
+
+// The output does not depend on the thread count: every array of a Sequential and a
+// STDThread run is the same, value for value, on each real label map (read in place), on one
+// converted to int16 (copied into bytes while its range is found) and in iso-value mode.
+void ThreadIndependence(const std::string& dir)
+{
+  const std::string before = vtkSMPTools::GetBackend() ? vtkSMPTools::GetBackend() : "Sequential";
+  const char* files[] = { "brain_cit168_subcortical/CIT168_maxprob_thr25_on_T1w_grid.mha",
+    "ct_abdomen_totalsegmentator/example_seg_fast_force_split.nii.gz",
+    "ct_abdomen_totalsegmentator/example_seg.nii.gz", "brain_colin27_aal/aal.nii.gz",
+    "frog_tissue_labels/frogtissue.mhd", "head_ct_mr_vtk_classic/headsq.mha" };
+  for (int n = 0; n < 7; ++n)
+  {
+    const std::string path = dir + "/" + files[n == 6 ? 3 : n];
+    if (!vtksys::SystemTools::FileExists(path))
+      continue;
+    vtkSmartPointer<vtkImageData> img = Read(path);
+    if (n == 6) // AAL as int16
+    {
+      vtkDataArray* in = img->GetPointData()->GetScalars();
+      vtkNew<vtkShortArray> a;
+      a->SetName(in->GetName());
+      a->SetNumberOfTuples(in->GetNumberOfTuples());
+      for (vtkIdType p = 0; p < in->GetNumberOfTuples(); ++p)
+        a->SetValue(p, static_cast<short>(in->GetComponent(p, 0)));
+      auto copy = vtkSmartPointer<vtkImageData>::New();
+      copy->ShallowCopy(img);
+      copy->GetPointData()->SetScalars(a);
+      img = copy;
+    }
+    std::map<std::string, std::vector<double>> runs[2];
+    for (int b = 0; b < 2; ++b)
+    {
+      vtkSMPTools::SetBackend(b ? "STDThread" : "Sequential");
+      vtkNew<vtkMultiMaterialDualContouring> f;
+      f->SetInputData(img);
+      if (n == 5)
+      {
+        f->SetContourMode(vtkMultiMaterialDualContouring::ISO_VALUE);
+        f->SetIsoValue(500);
+      }
+      f->Update();
+      runs[b] = OutputArrays(f->GetOutput());
+    }
+    std::string differ;
+    for (const auto& kv : runs[0])
+      if (!runs[1].count(kv.first) || runs[1][kv.first] != kv.second)
+        differ += " " + kv.first;
+    const bool same = differ.empty() && runs[0].size() == runs[1].size() && runs[0].size() >= 7 &&
+      runs[0]["Connectivity"].size() > 1000;
+    std::printf("%-40s %s: %zu arrays, %zu triangles, 1 and 2 threads %s%s\n",
+      n == 6 ? "AAL as int16" : files[n], n == 5 ? "iso 500" : "labels", runs[0].size(),
+      runs[0]["Connectivity"].size() / 3, same ? "identical" : "DIFFER:", differ.c_str());
+    failures += same ? 0 : 1;
+  }
+  vtkSMPTools::SetBackend(before.c_str());
+}
+
 int main(int argc, char* argv[])
 {
   const std::string dir = argc > 1 ? argv[1] : "../shared/data";
@@ -367,6 +450,7 @@ int main(int argc, char* argv[])
     RunCase(dir, c);
   DragonComparison(dir);
   ErosionCT(dir);
+  ThreadIndependence(dir);
   std::printf("%d failures\n", failures);
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }
