@@ -47,8 +47,10 @@
  *     runs, not the voxels; each is classified (simple or decomposed, with face diagonals and
  *     active tetrahedra) into the buffer of its fixed block of rows, and the blocks are
  *     concatenated;
- *  2. per active cube: count its dual vertices; prefix sums number them;
- *  3. place every dual vertex (mass point of its crossings, or clamped QEF);
+ *  2. a prefix sum over the rows of their dual vertices (counted in pass 1, while the cubes
+ *     are hot) gives each row its first vertex;
+ *  3. per cube row: number its cubes' vertices from there, and place every dual vertex (mass
+ *     point of its crossings, or clamped QEF);
  *  4. per fixed block of cube rows: the triangles of the crossing edges each cube owns (its
  *     corner-0 edges along +x,+y,+z, its 8 interior edges, the diagonals of its three low
  *     faces) go into the block's buffer; Fill() concatenates the blocks in order.
@@ -265,6 +267,8 @@ private:
     uint8_t Diag;     // bit f: diagonal of face f (decomposed only)
     uint16_t TetMask; // bits 0-11: active tetrahedra (decomposed); bits 12-15: corner labels
   };
+  /// The number of dual vertices of a classified cube: one, or one per active tetrahedron.
+  static int64_t VertexCount(const Cube& cube);
   /// NeedsDecomposition, and the number of distinct corner labels; simple: SimpleMaskTable().
   static bool Partition(const T c[8], T background, const bool* simple, int& distinct);
   struct Ring
@@ -284,6 +288,7 @@ private:
   std::vector<int32_t> RunX;
   std::vector<T> RunV;
   std::vector<uint8_t> RowDecomposed; // cube row r holds a decomposed cube
+  std::vector<int64_t> RowVertStart;  // the first dual vertex of cube row r
   // Large per-cube arrays are written before they are read: no zero-initialisation pass.
   template <typename V>
   struct Buffer

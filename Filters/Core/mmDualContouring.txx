@@ -129,6 +129,12 @@ bool DualContouring<T>::NeedsDecomposition(const T c[8], T background)
 }
 
 template <typename T>
+int64_t DualContouring<T>::VertexCount(const Cube& cube)
+{
+  return cube.Kind == 1 ? 1 : dc_detail::Popcount16(cube.TetMask & 0xfffu);
+}
+
+template <typename T>
 bool DualContouring<T>::Partition(const T c[8], T background, const bool* simple, int& distinct)
 {
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
@@ -627,6 +633,9 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   const int64_t numParts = (this->NumRows + RowsPerPart - 1) / RowsPerPart;
   std::vector<GrowBuffer<Cube>> parts(numParts);
   std::vector<int64_t> counts(this->NumRows + 1, 0);
+  // Per row, while its cubes are hot: dual vertices, decomposed cubes, tetrahedron vertices.
+  std::vector<std::array<int64_t, 3>> rowSums(this->NumRows + 1);
+  this->RowDecomposed.assign(this->NumRows, 0);
   if (!RunChunked(numParts, RowsPerPart, 0.0, 0.35, progress,
         [&](int64_t b, int64_t e)
         {
@@ -638,6 +647,17 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
             {
               buffer.Reserve(static_cast<size_t>(this->Nx - 1));
               counts[r] = ClassifyRow(r, buffer.Data + buffer.Size);
+              std::array<int64_t, 3> sum = { 0, 0, 0 };
+              for (int64_t c = 0; c < counts[r]; ++c)
+              {
+                const Cube& cube = buffer.Data[buffer.Size + c];
+                const int64_t nv = VertexCount(cube);
+                sum[0] += nv;
+                sum[1] += cube.Kind == 2 ? 1 : 0;
+                sum[2] += cube.Kind == 2 ? nv : 0;
+              }
+              rowSums[r] = sum;
+              this->RowDecomposed[r] = sum[1] > 0 ? 1 : 0;
               buffer.Size += static_cast<size_t>(counts[r]);
             }
           }
@@ -663,54 +683,20 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
     });
   parts.clear();
 
-  // Pass 2: dual vertices per cube, summed per row; a prefix sum over rows and, in parallel,
-  // within each row, numbers them.
+  // Pass 2: a prefix sum of the rows' dual vertices (counted during pass 1) numbers them; each
+  // row's cubes are numbered from there in pass 3, while they are hot.
   this->VertOffset.Allocate(numCubes + 1);
-  std::vector<std::array<int64_t, 3>> rowSums(this->NumRows + 1); // verts, decomposed, tets
-  this->RowDecomposed.assign(this->NumRows, 0);
-  vtkSMPTools::For(0, this->NumRows,
-    [&](int64_t b, int64_t e)
-    {
-      for (int64_t r = b; r < e; ++r)
-      {
-        std::array<int64_t, 3> sum = { 0, 0, 0 };
-        for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
-        {
-          const Cube& cube = this->Cubes[c];
-          const int64_t nv = cube.Kind == 1 ? 1 : dc_detail::Popcount16(cube.TetMask & 0xfffu);
-          this->VertOffset[c] = nv;
-          sum[0] += nv;
-          sum[1] += cube.Kind == 2 ? 1 : 0;
-          sum[2] += cube.Kind == 2 ? nv : 0;
-        }
-        rowSums[r] = sum;
-        this->RowDecomposed[r] = sum[1] > 0 ? 1 : 0;
-      }
-    });
+  this->RowVertStart.resize(static_cast<size_t>(this->NumRows + 1));
   std::array<int64_t, 3> total = { 0, 0, 0 };
   for (int64_t r = 0; r < this->NumRows; ++r)
   {
-    const std::array<int64_t, 3> s = rowSums[r];
-    rowSums[r] = total;
+    this->RowVertStart[r] = total[0];
     for (int a = 0; a < 3; ++a)
     {
-      total[a] += s[a];
+      total[a] += rowSums[r][a];
     }
   }
-  vtkSMPTools::For(0, this->NumRows,
-    [&](int64_t b, int64_t e)
-    {
-      for (int64_t r = b; r < e; ++r)
-      {
-        int64_t v = rowSums[r][0];
-        for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
-        {
-          const int64_t nv = this->VertOffset[c];
-          this->VertOffset[c] = v;
-          v += nv;
-        }
-      }
-    });
+  this->RowVertStart[this->NumRows] = total[0];
   this->VertOffset[numCubes] = total[0];
   this->NumCubeVerts = total[0];
   this->Stats.DecomposedCubes = total[1];
@@ -1044,6 +1030,12 @@ bool DualContouring<T>::PlaceVertices(
                 k = static_cast<int>(r / this->CubeRowsY);
       const T* rows[4];
       this->CubeRows(j, k, rows);
+      int64_t first = this->RowVertStart[r];
+      for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+      {
+        this->VertOffset[c] = first;
+        first += VertexCount(this->Cubes[c]);
+      }
       for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
       {
         const Cube& cube = this->Cubes[c];
