@@ -1030,15 +1030,12 @@ bool DualContouring<T>::PlaceVertices(
                 k = static_cast<int>(r / this->CubeRowsY);
       const T* rows[4];
       this->CubeRows(j, k, rows);
-      int64_t first = this->RowVertStart[r];
-      for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
-      {
-        this->VertOffset[c] = first;
-        first += VertexCount(this->Cubes[c]);
-      }
+      int64_t first = this->RowVertStart[r]; // numbers the row's cubes' vertices on the way
       for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
       {
         const Cube& cube = this->Cubes[c];
+        this->VertOffset[c] = first;
+        first += VertexCount(cube);
         const int i = cube.X;
         const int64_t x = i - this->InLo[0];
         if (cube.Kind == 1 && midPoints && i >= this->InLo[0] && i < this->InHi[0])
