@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Benchmark (not a test): vtkMultiMaterialDualContouring against vtkDiscreteFlyingEdges3D
-// (DFE) and vtkDiscreteMarchingCubes (DMC), all labels in one call, in one process; median
-// of N runs per backend (Sequential, STDThread); time ratios against DFE; triangles; the
-// memory a filter adds (peak resident size of a forked child that runs it once, minus the
-// child's resident size at the fork).
+// (DFE) and vtkDiscreteMarchingCubes (DMC), all labels in one call, in one process; per
+// backend (Sequential, STDThread) one warm-up run of each filter, then N rounds in which each
+// runs once in turn, the median per filter; time ratios against DFE; triangles; the memory a
+// filter adds (peak resident size of a forked child that runs it once, minus the child's
+// resident size at the fork). With --quick DMC runs twice, after the others.
 //
 // Usage: BenchmarkContouring <shared data dir> [runs=5] [--quick]
 //        BenchmarkContouring <shared data dir> --callgrind [ours]
@@ -189,53 +190,74 @@ struct Timing
   long PeakMB = 0;
 };
 
-Timing Measure(const std::function<vtkIdType()>& run, int runs, bool memory)
+// Memory a run adds: the high-water mark of a forked child that runs it once, minus the
+// child's resident size at the fork (a forked child inherits the parent's resident pages).
+long AddedPeakMB(const std::function<vtkIdType()>& run)
 {
-  std::vector<double> t;
-  Timing out;
-  for (int r = 0; r < runs; ++r)
+  std::fflush(stdout);
+  int fds[2];
+  if (pipe(fds) != 0)
+    return 0;
+  const pid_t pid = fork();
+  if (pid == 0)
   {
-    const auto t0 = std::chrono::steady_clock::now();
-    out.Triangles = run();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(t.begin(), t.end());
-  out.Median = t[t.size() / 2];
-  if (memory)
-  {
-    // Memory the filter adds: the child's high-water mark minus its resident size at the fork
-    // (a forked child inherits the parent's resident pages).
-    std::fflush(stdout);
-    int fds[2];
-    if (pipe(fds) == 0)
+    close(fds[0]);
+    // Give the parent's free heap back to the kernel and reset the high-water mark, so the
+    // filter's allocations show up as growth.
+    malloc_trim(0);
+    if (FILE* f = std::fopen("/proc/self/clear_refs", "w"))
     {
-      const pid_t pid = fork();
-      if (pid == 0)
-      {
-        close(fds[0]);
-        // Give the parent's free heap back to the kernel and reset the high-water mark, so
-        // the filter's allocations show up as growth.
-        malloc_trim(0);
-        if (FILE* f = std::fopen("/proc/self/clear_refs", "w"))
-        {
-          std::fputs("5", f);
-          std::fclose(f);
-        }
-        const long before = StatusKB("VmRSS:");
-        run();
-        const long grown = (StatusKB("VmHWM:") - before) / 1024;
-        if (write(fds[1], &grown, sizeof(grown)) != sizeof(grown))
-          _exit(1);
-        _exit(0);
-      }
-      close(fds[1]);
-      long grown = 0;
-      if (read(fds[0], &grown, sizeof(grown)) == sizeof(grown))
-        out.PeakMB = grown;
-      close(fds[0]);
-      int status;
-      waitpid(pid, &status, 0);
+      std::fputs("5", f);
+      std::fclose(f);
     }
+    const long before = StatusKB("VmRSS:");
+    run();
+    const long grown = (StatusKB("VmHWM:") - before) / 1024;
+    if (write(fds[1], &grown, sizeof(grown)) != sizeof(grown))
+      _exit(1);
+    _exit(0);
+  }
+  close(fds[1]);
+  long grown = 0;
+  if (read(fds[0], &grown, sizeof(grown)) != sizeof(grown))
+    grown = 0;
+  close(fds[0]);
+  int status;
+  waitpid(pid, &status, 0);
+  return grown;
+}
+
+double Seconds(const std::function<vtkIdType()>& run, vtkIdType& triangles)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  triangles = run();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The filters of one table row, timed alike: one warm-up run of each, then `runs` rounds in
+// which each filter runs once in turn, so that none of them always runs first after a
+// backend switch or right after another filter freed its memory (on this VM the first run
+// after a switch is 30-40 % slower); the median per filter.
+std::vector<Timing> MeasureInTurn(
+  const std::vector<std::function<vtkIdType()>>& filters, int runs, bool memory)
+{
+  std::vector<Timing> out(filters.size());
+  std::vector<std::vector<double>> t(filters.size());
+  runs = std::max(runs, 1);
+  for (int r = 0; r <= runs; ++r)
+  {
+    for (size_t f = 0; f < filters.size(); ++f)
+    {
+      const double s = Seconds(filters[f], out[f].Triangles);
+      if (r > 0)
+        t[f].push_back(s);
+    }
+  }
+  for (size_t f = 0; f < filters.size(); ++f)
+  {
+    std::sort(t[f].begin(), t[f].end());
+    out[f].Median = t[f][t[f].size() / 2];
+    out[f].PeakMB = memory ? AddedPeakMB(filters[f]) : 0;
   }
   return out;
 }
@@ -533,7 +555,9 @@ int Scale(int runs)
     vtkSMPTools::SetBackend("STDThread");
     auto img = Voronoi(d[0], d[1], d[2], 188, 7);
     vtkSMPTools::SetBackend("Sequential");
-    const Timing seq = Measure([&] { return RunOurs(img); }, 1, true); // the memory
+    Timing seq;
+    seq.PeakMB = AddedPeakMB([&] { return RunOurs(img); }); // in a child
+    seq.Triangles = RunOurs(img);
     const SpeedUp s = MeasureSpeedUp(img, runs);
     const double voxels = double(img->GetNumberOfPoints());
     const double bound = 85.0 * double(seq.Triangles) / 1e6 + 0.5 * voxels / 1048576.0;
@@ -651,12 +675,19 @@ int main(int argc, char* argv[])
     {
       vtkSMPTools::SetBackend(backend);
       const bool mem = std::string(backend) == "Sequential";
-      const Timing ours = Measure([&] { return RunOurs(v.Image); }, runs, mem);
-      const Timing dfe =
-        Measure([&] { return RunDiscrete<vtkDiscreteFlyingEdges3D>(v.Image, labels); }, runs, mem);
-      const Timing dmc =
-        Measure([&] { return RunDiscrete<vtkDiscreteMarchingCubes>(v.Image, labels); },
-          quick ? 1 : runs, mem);
+      std::vector<std::function<vtkIdType()>> filters{ [&] { return RunOurs(v.Image); },
+        [&] { return RunDiscrete<vtkDiscreteFlyingEdges3D>(v.Image, labels); } };
+      if (!quick)
+        filters.push_back([&] { return RunDiscrete<vtkDiscreteMarchingCubes>(v.Image, labels); });
+      const std::vector<Timing> timed = MeasureInTurn(filters, runs, mem);
+      const Timing& ours = timed[0];
+      const Timing& dfe = timed[1];
+      Timing dmc;
+      if (quick) // DMC after the others, a warm-up and one timed run (it is no target)
+        dmc = MeasureInTurn(
+          { [&] { return RunDiscrete<vtkDiscreteMarchingCubes>(v.Image, labels); } }, 1, mem)[0];
+      else
+        dmc = timed[2];
       char memory[64] = "-";
       if (mem)
         std::snprintf(
