@@ -415,19 +415,6 @@ void CopyPairs(const std::vector<B>& src, OutT* dst)
     });
 }
 
-template <typename I>
-void FillOffsets(I* off, vtkIdType numTris)
-{
-  vtkSMPTools::For(0, numTris + 1,
-    [off](vtkIdType b, vtkIdType e)
-    {
-      for (vtkIdType t = b; t < e; ++t)
-      {
-        off[t] = static_cast<I>(3 * t);
-      }
-    });
-}
-
 // The label histogram of the block-local box of points, from the core's runs of labels.
 template <typename B>
 void CountFromRuns(
@@ -577,14 +564,14 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   if (small)
   {
     used = dc.Fill(coords->GetPointer(0), static_cast<int32_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr, det < 0);
-    FillOffsets(static_cast<int32_t*>(offsets->GetVoidPointer(0)), numTris);
+      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr, det < 0,
+      static_cast<int32_t*>(offsets->GetVoidPointer(0)));
   }
   else
   {
     used = dc.Fill(coords->GetPointer(0), static_cast<int64_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr, det < 0);
-    FillOffsets(static_cast<int64_t*>(offsets->GetVoidPointer(0)), numTris);
+      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr, det < 0,
+      static_cast<int64_t*>(offsets->GetVoidPointer(0)));
   }
   if (used < 0)
   {

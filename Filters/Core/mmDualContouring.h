@@ -200,12 +200,13 @@ public:
    * final number of points, or -1 when aborted. I is int32_t or int64_t (point ids).
    * With a space, globalIds (per point, before removal) and cellIds (per triangle) receive
    * the GlobalIdSpace ids; either may be null. reverse writes every triangle the other way
-   * round (an index-to-world map that mirrors turns the outward winding in).
+   * round (an index-to-world map that mirrors turns the outward winding in). offsets, when
+   * given, receives the vtkCellArray offsets of the triangles (3 t, numTris + 1 of them).
    */
   template <typename I>
   int64_t Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes, ProgressSink* progress,
     int64_t* globalIds = nullptr, const GlobalIdSpace* space = nullptr, int64_t* cellIds = nullptr,
-    bool reverse = false);
+    bool reverse = false, I* offsets = nullptr);
   const ContourStats& GetStats() const { return this->Stats; }
   /**
    * After Build(): f(label, count) for every run of equal labels of the grid's point rows
@@ -565,6 +566,12 @@ private:
   };
   bool BlockSpansFit() const;
   void EmitRows(int64_t blk, const double m[12], Ring& ring);
+  // Fill()'s steps for block b (cube rows [r0, r1)): its global ids, then its triangles.
+  void FillBlockIds(int64_t b, int64_t r0, int64_t r1, const GlobalIdSpace& space,
+    int64_t* globalIds, int64_t* cellIds) const;
+  template <typename I>
+  void FillBlockTriangles(int64_t b, float* points, I* tris, T* labels, uint8_t* nodeTypes,
+    bool reverse, I* offsets) const;
   void EmitGridEdges(EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const;
   void EmitInteriorEdges(EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const;
   void EmitDiagonals(EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const;

@@ -1558,113 +1558,126 @@ void DualContouring<T>::EmitPolygon(
 }
 
 template <typename T>
+void DualContouring<T>::FillBlockIds(int64_t b, int64_t r0, int64_t r1, const GlobalIdSpace& space,
+  int64_t* globalIds, int64_t* cellIds) const
+{
+  // A cube's vertices are 16 * (its index in the id space) + 0..15, its triangles 1024 * that
+  // index + 0..1023, and the extra points follow every cube's 16 vertex slots.
+  const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
+  auto rowBase = [&](int64_t r) // the global id space's index of cube (0, j, k) of row r
+  {
+    const int64_t j = r % this->CubeRowsY + oy - space.Lo[1];
+    const int64_t k = r / this->CubeRowsY + oz - space.Lo[2];
+    return ox - space.Lo[0] + space.Dims[0] * (j + space.Dims[1] * k);
+  };
+  for (int64_t r = r0; globalIds && r < r1; ++r)
+  {
+    const int64_t base = rowBase(r);
+    for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+    {
+      const int64_t cube = base + this->Cubes[c].X;
+      for (int64_t v = this->VertOffset[c]; v < this->VertOffset[c + 1]; ++v)
+      {
+        globalIds[v] = 16 * cube + (v - this->VertOffset[c]);
+      }
+    }
+  }
+  const int64_t extraIds = 16 * space.Dims[0] * space.Dims[1] * space.Dims[2];
+  const EmitBlock& blk = this->Blocks[b];
+  int64_t t = blk.TriOffset, x = this->NumCubeVerts + blk.ExtraOffset;
+  int64_t row = r0;
+  int64_t base = rowBase(row);
+  for (const auto& mark : blk.Marks)
+  {
+    const int64_t c = this->RowStart[r0] + mark.Cube;
+    if (this->RowStart[row + 1] <= c)
+    {
+      while (this->RowStart[row + 1] <= c)
+      {
+        ++row;
+      }
+      base = rowBase(row);
+    }
+    const int64_t cube = base + this->Cubes[c].X;
+    for (int u = 0; cellIds && u < mark.Tris; ++u)
+    {
+      cellIds[t + u] = 1024 * cube + u;
+    }
+    for (int u = 0; globalIds && u < mark.Extras; ++u)
+    {
+      globalIds[x + u] = extraIds + 16 * cube + u;
+    }
+    t += mark.Tris;
+    x += mark.Extras;
+  }
+}
+
+template <typename T>
+template <typename I>
+void DualContouring<T>::FillBlockTriangles(
+  int64_t b, float* points, I* tris, T* labels, uint8_t* nodeTypes, bool reverse, I* offsets) const
+{
+  // The block's triangles (resolving its extra points), labels, extra points and offsets.
+  const EmitBlock& blk = this->Blocks[b];
+  const int64_t extraBase = this->NumCubeVerts + blk.ExtraOffset;
+  // In I: every output id fits it (a loop the compiler vectorises).
+  I* dst = tris + 3 * blk.TriOffset;
+  const int32_t* src = blk.Tris.begin();
+  const I vertBase = static_cast<I>(blk.VertBase), extraLast = static_cast<I>(extraBase - 1);
+  for (size_t t = 0; t < blk.Tris.size(); ++t)
+  {
+    const I id = static_cast<I>(src[t]);
+    dst[t] = id >= 0 ? vertBase + id : extraLast - id;
+  }
+  for (size_t t = 0; reverse && t < blk.Tris.size(); t += 3)
+  {
+    std::swap(dst[t + 1], dst[t + 2]);
+  }
+  std::copy(blk.Labels.begin(), blk.Labels.end(), labels + 2 * blk.TriOffset);
+  std::copy(blk.ExtraPoints.begin(), blk.ExtraPoints.end(), points + 3 * extraBase);
+  std::fill(nodeTypes + extraBase, nodeTypes + extraBase + blk.ExtraPoints.size() / 3, 2);
+  const int64_t nt = static_cast<int64_t>(blk.Tris.size() / 3);
+  for (int64_t t = blk.TriOffset; offsets && t < blk.TriOffset + nt; ++t)
+  {
+    offsets[t] = static_cast<I>(3 * t);
+  }
+}
+
+template <typename T>
 template <typename I>
 int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* nodeTypes,
   ProgressSink* progress, int64_t* globalIds, const GlobalIdSpace* space, int64_t* cellIds,
-  bool reverse)
+  bool reverse, I* offsets)
 {
-  if (space && (globalIds || cellIds))
-  {
-    const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
-    auto rowBase = [&](int64_t r) // the global id space's index of cube (0, j, k) of row r
-    {
-      const int64_t j = r % this->CubeRowsY + oy - space->Lo[1];
-      const int64_t k = r / this->CubeRowsY + oz - space->Lo[2];
-      return ox - space->Lo[0] + space->Dims[0] * (j + space->Dims[1] * k);
-    };
-    if (globalIds)
-    {
-      vtkSMPTools::For(0, this->NumRows,
-        [&](int64_t b, int64_t e)
-        {
-          for (int64_t r = b; r < e; ++r)
-          {
-            const int64_t base = rowBase(r);
-            for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
-            {
-              const int64_t cube = base + this->Cubes[c].X;
-              for (int64_t v = this->VertOffset[c]; v < this->VertOffset[c + 1]; ++v)
-              {
-                globalIds[v] = 16 * cube + (v - this->VertOffset[c]);
-              }
-            }
-          }
-        });
-    }
-    const int64_t extraIds = 16 * space->Dims[0] * space->Dims[1] * space->Dims[2];
-    vtkSMPTools::For(0, static_cast<int64_t>(this->Blocks.size()),
-      [&](int64_t bb, int64_t be)
-      {
-        for (int64_t b = bb; b < be; ++b)
-        {
-          const EmitBlock& blk = this->Blocks[b];
-          int64_t t = blk.TriOffset, x = this->NumCubeVerts + blk.ExtraOffset;
-          int64_t row = b * RowsPerBlock;
-          int64_t base = rowBase(row);
-          for (const auto& mark : blk.Marks)
-          {
-            const int64_t c = this->RowStart[b * RowsPerBlock] + mark.Cube;
-            if (this->RowStart[row + 1] <= c)
-            {
-              while (this->RowStart[row + 1] <= c)
-              {
-                ++row;
-              }
-              base = rowBase(row);
-            }
-            const int64_t cube = base + this->Cubes[c].X;
-            for (int u = 0; cellIds && u < mark.Tris; ++u)
-            {
-              cellIds[t + u] = 1024 * cube + u;
-            }
-            for (int u = 0; globalIds && u < mark.Extras; ++u)
-            {
-              globalIds[x + u] = extraIds + 16 * cube + u;
-            }
-            t += mark.Tris;
-            x += mark.Extras;
-          }
-        }
-      });
-  }
-
-  // Copy the vertices (unless they were placed in the output), then every block's triangles
-  // (resolving its extra points).
-  if (points != this->Positions || nodeTypes != this->VertTypes)
-  {
-    vtkSMPTools::For(0, this->NumCubeVerts,
-      [&](int64_t b, int64_t e)
-      {
-        std::copy(this->Positions + 3 * b, this->Positions + 3 * e, points + 3 * b);
-        std::copy(this->VertTypes + b, this->VertTypes + e, nodeTypes + b);
-      });
-  }
+  // One pass over the blocks of rows, each written while hot (and one SMP dispatch: VTK 9.2's
+  // STDThread builds a thread pool for each).
+  const bool ids = space && (globalIds || cellIds);
+  const bool copyVerts = points != this->Positions || nodeTypes != this->VertTypes;
   const int64_t numBlocks = static_cast<int64_t>(this->Blocks.size());
   vtkSMPTools::For(0, numBlocks,
     [&](int64_t bb, int64_t be)
     {
       for (int64_t b = bb; b < be; ++b)
       {
-        const EmitBlock& blk = this->Blocks[b];
-        const int64_t extraBase = this->NumCubeVerts + blk.ExtraOffset;
-        // In I: every output id fits it (a loop the compiler vectorises).
-        I* dst = tris + 3 * blk.TriOffset;
-        const int32_t* src = blk.Tris.begin();
-        const I vertBase = static_cast<I>(blk.VertBase), extraLast = static_cast<I>(extraBase - 1);
-        for (size_t t = 0; t < blk.Tris.size(); ++t)
+        const int64_t r0 = b * RowsPerBlock, r1 = std::min(this->NumRows, r0 + RowsPerBlock);
+        if (copyVerts) // the block's cube vertices (unless they were placed in the output)
         {
-          const I id = static_cast<I>(src[t]);
-          dst[t] = id >= 0 ? vertBase + id : extraLast - id;
+          const int64_t v0 = this->VertOffset[this->RowStart[r0]];
+          const int64_t v1 = this->VertOffset[this->RowStart[r1]];
+          std::copy(this->Positions + 3 * v0, this->Positions + 3 * v1, points + 3 * v0);
+          std::copy(this->VertTypes + v0, this->VertTypes + v1, nodeTypes + v0);
         }
-        for (size_t t = 0; reverse && t < blk.Tris.size(); t += 3)
+        if (ids)
         {
-          std::swap(dst[t + 1], dst[t + 2]);
+          this->FillBlockIds(b, r0, r1, *space, globalIds, cellIds);
         }
-        std::copy(blk.Labels.begin(), blk.Labels.end(), labels + 2 * blk.TriOffset);
-        std::copy(blk.ExtraPoints.begin(), blk.ExtraPoints.end(), points + 3 * extraBase);
-        std::fill(nodeTypes + extraBase, nodeTypes + extraBase + blk.ExtraPoints.size() / 3, 2);
+        this->FillBlockTriangles(b, points, tris, labels, nodeTypes, reverse, offsets);
       }
     });
+  if (offsets)
+  {
+    offsets[this->NumTris] = static_cast<I>(3 * this->NumTris);
+  }
   if (progress && !progress->Report(0.95))
   {
     return -1;
