@@ -1570,15 +1570,21 @@ void DualContouring<T>::FillBlockIds(int64_t b, int64_t r0, int64_t r1, const Gl
     const int64_t k = r / this->CubeRowsY + oz - space.Lo[2];
     return ox - space.Lo[0] + space.Dims[0] * (j + space.Dims[1] * k);
   };
+  // Through local pointers: every int64_t id stored may alias the members' own int64_t data,
+  // which would reload them after each store.
+  const int64_t* rowStart = this->RowStart.data();
+  const int64_t* vertOffset = this->VertOffset.data();
+  const Cube* cubes = this->Cubes.data();
   for (int64_t r = r0; globalIds && r < r1; ++r)
   {
-    const int64_t base = rowBase(r);
-    for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+    const int64_t base = rowBase(r), ce = rowStart[r + 1];
+    int64_t v = vertOffset[rowStart[r]];
+    for (int64_t c = rowStart[r]; c < ce; ++c)
     {
-      const int64_t cube = base + this->Cubes[c].X;
-      for (int64_t v = this->VertOffset[c]; v < this->VertOffset[c + 1]; ++v)
+      const int64_t first = 16 * (base + cubes[c].X) - v, ve = vertOffset[c + 1];
+      for (; v < ve; ++v)
       {
-        globalIds[v] = 16 * cube + (v - this->VertOffset[c]);
+        globalIds[v] = first + v;
       }
     }
   }
@@ -1586,19 +1592,21 @@ void DualContouring<T>::FillBlockIds(int64_t b, int64_t r0, int64_t r1, const Gl
   const EmitBlock& blk = this->Blocks[b];
   int64_t t = blk.TriOffset, x = this->NumCubeVerts + blk.ExtraOffset;
   int64_t row = r0;
-  int64_t base = rowBase(row);
+  int64_t base = rowBase(row), rowEnd = rowStart[row + 1];
+  const int64_t c0 = rowStart[r0];
   for (const auto& mark : blk.Marks)
   {
-    const int64_t c = this->RowStart[r0] + mark.Cube;
-    if (this->RowStart[row + 1] <= c)
+    const int64_t c = c0 + mark.Cube;
+    if (rowEnd <= c)
     {
-      while (this->RowStart[row + 1] <= c)
+      while (rowStart[row + 1] <= c)
       {
         ++row;
       }
       base = rowBase(row);
+      rowEnd = rowStart[row + 1];
     }
-    const int64_t cube = base + this->Cubes[c].X;
+    const int64_t cube = base + cubes[c].X;
     for (int u = 0; cellIds && u < mark.Tris; ++u)
     {
       cellIds[t + u] = 1024 * cube + u;
