@@ -65,6 +65,11 @@ try:
     events = []
     handler.AddObserver("ProgressEvent",
                         lambda o, e: events.append((o.GetLastProgressText(), o.GetLastProgress())))
+    # The handler drops events that come within ProgressInterval (0.1 s on the client) of the
+    # last one it passed on, and the reader's just were: wait, or a contouring that takes a few
+    # milliseconds (the sample) would never reach the status bar.
+    import time
+    time.sleep(2 * handler.GetProgressInterval())
 
     # 3. Contouring, names, colours, blocks, the view.
     dc = MultiMaterialDualContouring(registrationName="Contour", Input=labels)
