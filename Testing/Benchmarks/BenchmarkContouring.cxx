@@ -555,16 +555,14 @@ int Scale(int runs)
     vtkSMPTools::SetBackend("STDThread");
     auto img = Voronoi(d[0], d[1], d[2], 188, 7);
     vtkSMPTools::SetBackend("Sequential");
-    Timing seq;
-    seq.PeakMB = AddedPeakMB([&] { return RunOurs(img); }); // in a child
-    seq.Triangles = RunOurs(img);
+    const long peakMB = AddedPeakMB([&] { return RunOurs(img); }); // in a child
     const SpeedUp s = MeasureSpeedUp(img, runs);
     const double voxels = double(img->GetNumberOfPoints());
-    const double bound = 85.0 * double(seq.Triangles) / 1e6 + 0.5 * voxels / 1048576.0;
+    const double bound = 85.0 * double(s.Triangles) / 1e6 + 0.5 * voxels / 1048576.0;
     std::printf("| Voronoi %dx%dx%d, 188 labels | %.0f | %lld | %.3f | %.3f | **%.2fx** | %.2fx "
                 "(%.2f-%.2f) | %ld | %.0f |\n",
-      d[0], d[1], d[2], voxels, (long long)seq.Triangles, s.Seq, s.Std, s.Warm, s.Pairs, s.Lo, s.Hi,
-      seq.PeakMB, bound);
+      d[0], d[1], d[2], voxels, (long long)s.Triangles, s.Seq, s.Std, s.Warm, s.Pairs, s.Lo, s.Hi,
+      peakMB, bound);
     std::fflush(stdout);
   }
   return 0;
