@@ -188,7 +188,15 @@ struct Timing
   double Median = 0;
   vtkIdType Triangles = 0;
   long PeakMB = 0;
+  long Faults = 0; // median minor page faults per run (4 KB or 2 MB pages)
 };
+
+long MinorFaults()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
 
 // Memory a run adds: the high-water mark of a forked child that runs it once, minus the
 // child's resident size at the fork (a forked child inherits the parent's resident pages).
@@ -227,11 +235,14 @@ long AddedPeakMB(const std::function<vtkIdType()>& run)
   return grown;
 }
 
-double Seconds(const std::function<vtkIdType()>& run, vtkIdType& triangles)
+double Seconds(const std::function<vtkIdType()>& run, vtkIdType& triangles, long& faults)
 {
+  const long f0 = MinorFaults();
   const auto t0 = std::chrono::steady_clock::now();
   triangles = run();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  faults = MinorFaults() - f0;
+  return s;
 }
 
 // The filters of one table row, timed alike: one warm-up run of each, then `runs` rounds in
@@ -243,20 +254,27 @@ std::vector<Timing> MeasureInTurn(
 {
   std::vector<Timing> out(filters.size());
   std::vector<std::vector<double>> t(filters.size());
+  std::vector<std::vector<long>> faults(filters.size());
   runs = std::max(runs, 1);
   for (int r = 0; r <= runs; ++r)
   {
     for (size_t f = 0; f < filters.size(); ++f)
     {
-      const double s = Seconds(filters[f], out[f].Triangles);
+      long n;
+      const double s = Seconds(filters[f], out[f].Triangles, n);
       if (r > 0)
+      {
         t[f].push_back(s);
+        faults[f].push_back(n);
+      }
     }
   }
   for (size_t f = 0; f < filters.size(); ++f)
   {
     std::sort(t[f].begin(), t[f].end());
+    std::sort(faults[f].begin(), faults[f].end());
     out[f].Median = t[f][t[f].size() / 2];
+    out[f].Faults = faults[f][faults[f].size() / 2];
     out[f].PeakMB = memory ? AddedPeakMB(filters[f]) : 0;
   }
   return out;
@@ -659,8 +677,9 @@ int main(int argc, char* argv[])
 
   std::printf(
     "\n| volume | voxels | backend | ours (s) | DFE (s) | DMC (s) | ours/DFE | ours/DMC | "
-    "triangles ours | triangles DFE | added peak MB ours / DFE / DMC |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+    "triangles ours | triangles DFE | added peak MB ours / DFE / DMC | page faults ours / DFE "
+    "|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   const char* only = std::getenv("MM_BENCHMARK_ONLY"); // a part of the volumes' names to run
   for (const auto& v : volumes)
   {
@@ -690,10 +709,11 @@ int main(int argc, char* argv[])
       if (mem)
         std::snprintf(
           memory, sizeof(memory), "%ld / %ld / %ld", ours.PeakMB, dfe.PeakMB, dmc.PeakMB);
-      std::printf("| %s | %lld | %s | %.3f | %.3f | %.3f | **%.3f** | %.3f | %lld | %lld | %s |\n",
+      std::printf("| %s | %lld | %s | %.3f | %.3f | %.3f | **%.3f** | %.3f | %lld | %lld | %s | "
+                  "%ld / %ld |\n",
         v.Name.c_str(), (long long)v.Image->GetNumberOfPoints(), backend, ours.Median, dfe.Median,
         dmc.Median, ours.Median / dfe.Median, ours.Median / dmc.Median, (long long)ours.Triangles,
-        (long long)dfe.Triangles, memory);
+        (long long)dfe.Triangles, memory, ours.Faults, dfe.Faults);
       std::fflush(stdout);
     }
   }
