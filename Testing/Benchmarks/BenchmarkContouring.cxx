@@ -4,7 +4,8 @@
 // backend (Sequential, STDThread) one warm-up run of each filter, then N rounds in which each
 // runs once in turn, the median per filter; time ratios against DFE; triangles; the memory a
 // filter adds (peak resident size of a forked child that runs it once, minus the child's
-// resident size at the fork). With --quick DMC runs twice, after the others.
+// resident size at the fork); the median minor page faults of a run, ours and DFE. With --quick
+// DMC runs twice, after the others.
 //
 // Usage: BenchmarkContouring <shared data dir> [runs=5] [--quick]
 //        BenchmarkContouring <shared data dir> --callgrind [ours]
