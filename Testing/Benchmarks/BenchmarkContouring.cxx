@@ -19,7 +19,8 @@
 // on this machine; VTK 9.2 has no such class). The third form times ours alone on Voronoi
 // volumes of 512^3 and 768x768x512 voxels (188 labels): both backends, the 2-thread speed-up
 // and the memory it adds against the bound of issue 17. The fourth times ours on every real
-// volume with both backends: the 2-thread speed-up, warm and interleaved (see MeasureSpeedUp).
+// volume with both backends: the 2-thread speed-up, warm and interleaved, and how many cores
+// the 2-thread runs kept busy (see MeasureSpeedUp).
 #include "mmTestReaders.h"
 #include "vtkMultiMaterialDualContouring.h"
 
@@ -500,10 +501,15 @@ int CallgrindParent(const char* self, const std::string& dir, bool oursOnly)
 // each, the ratio of the medians (each backend in its steady state, as a user who re-runs a
 // pipeline sees it). Interleaved: `runs` pairs of a Sequential and a STDThread run, the median
 // of the pairs' ratios (every STDThread run follows a Sequential one: on this VM the second
-// core is then idle and its memory cold, the worst case).
+// core is then idle and its memory cold, the worst case). Cores busy: the median over the
+// STDThread runs of the process's CPU time (user + system, all threads) over the wall time,
+// warm and interleaved; 2 when both cores worked throughout, less when the scheduler left one
+// idle (after a Sequential run the guest kernel takes tens of milliseconds to use the second
+// core fully) or the threads waited.
 struct SpeedUp
 {
   double Seq = 0, Std = 0, Warm = 0, Pairs = 0, Lo = 0, Hi = 0;
+  double BusyWarm = 0, BusyPairs = 0;
   vtkIdType Triangles = 0;
 };
 
@@ -513,26 +519,43 @@ double Median(std::vector<double> v)
   return v[v.size() / 2];
 }
 
-double TimeOurs(vtkImageData* img, const char* backend, vtkIdType& triangles)
+double CpuSeconds()
+{
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+    1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+// One run of ours: its wall time; busy receives its CPU time over its wall time.
+double TimeOurs(vtkImageData* img, const char* backend, vtkIdType& triangles, double& busy)
 {
   vtkSMPTools::SetBackend(backend);
+  const double c0 = CpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   triangles = RunOurs(img);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  busy = (CpuSeconds() - c0) / s;
+  return s;
 }
 
 SpeedUp MeasureSpeedUp(vtkImageData* img, int runs)
 {
   SpeedUp out;
-  std::vector<double> t[2], ratio;
+  std::vector<double> t[2], ratio, busyWarm, busyPairs;
   const char* backends[2] = { "Sequential", "STDThread" };
+  double busy;
   for (int b = 0; b < 2; ++b)
   {
     for (int r = 0; r <= runs; ++r)
     {
-      const double s = TimeOurs(img, backends[b], out.Triangles);
+      const double s = TimeOurs(img, backends[b], out.Triangles, busy);
       if (r > 0)
+      {
         t[b].push_back(s);
+        if (b == 1)
+          busyWarm.push_back(busy);
+      }
     }
   }
   out.Seq = Median(t[0]);
@@ -540,9 +563,12 @@ SpeedUp MeasureSpeedUp(vtkImageData* img, int runs)
   out.Warm = out.Seq / out.Std;
   for (int r = 0; r < runs; ++r)
   {
-    const double s = TimeOurs(img, backends[0], out.Triangles);
-    ratio.push_back(s / TimeOurs(img, backends[1], out.Triangles));
+    const double s = TimeOurs(img, backends[0], out.Triangles, busy);
+    ratio.push_back(s / TimeOurs(img, backends[1], out.Triangles, busy));
+    busyPairs.push_back(busy);
   }
+  out.BusyWarm = Median(busyWarm);
+  out.BusyPairs = Median(busyPairs);
   out.Pairs = Median(ratio);
   out.Lo = *std::min_element(ratio.begin(), ratio.end());
   out.Hi = *std::max_element(ratio.begin(), ratio.end());
@@ -552,22 +578,23 @@ SpeedUp MeasureSpeedUp(vtkImageData* img, int runs)
 void PrintSpeedUpHeader()
 {
   std::printf("\n| volume | voxels | triangles | Sequential (s) | STDThread (s) | speed-up warm | "
-              "speed-up interleaved (median, range) |\n|---|---|---|---|---|---|---|\n");
+              "speed-up interleaved (median, range) | cores busy warm / interleaved |\n"
+              "|---|---|---|---|---|---|---|---|\n");
 }
 
 void PrintSpeedUp(const std::string& name, vtkImageData* img, const SpeedUp& s)
 {
-  std::printf("| %s | %lld | %lld | %.3f | %.3f | **%.2fx** | %.2fx (%.2f-%.2f) |\n", name.c_str(),
-    (long long)img->GetNumberOfPoints(), (long long)s.Triangles, s.Seq, s.Std, s.Warm, s.Pairs,
-    s.Lo, s.Hi);
+  std::printf("| %s | %lld | %lld | %.3f | %.3f | **%.2fx** | %.2fx (%.2f-%.2f) | %.2f / %.2f |\n",
+    name.c_str(), (long long)img->GetNumberOfPoints(), (long long)s.Triangles, s.Seq, s.Std, s.Warm,
+    s.Pairs, s.Lo, s.Hi, s.BusyWarm, s.BusyPairs);
   std::fflush(stdout);
 }
 
 int Scale(int runs)
 {
   std::printf("\n| volume | voxels | triangles | Sequential (s) | STDThread (s) | speed-up warm | "
-              "speed-up interleaved | added peak MB | bound MB |\n"
-              "|---|---|---|---|---|---|---|---|---|\n");
+              "speed-up interleaved | cores busy warm / interleaved | added peak MB | bound MB |\n"
+              "|---|---|---|---|---|---|---|---|---|---|\n");
   const int dims[][3] = { { 512, 512, 512 }, { 768, 768, 512 } };
   for (const auto& d : dims)
   {
@@ -579,9 +606,9 @@ int Scale(int runs)
     const double voxels = double(img->GetNumberOfPoints());
     const double bound = 85.0 * double(s.Triangles) / 1e6 + 0.5 * voxels / 1048576.0;
     std::printf("| Voronoi %dx%dx%d, 188 labels | %.0f | %lld | %.3f | %.3f | **%.2fx** | %.2fx "
-                "(%.2f-%.2f) | %ld | %.0f |\n",
+                "(%.2f-%.2f) | %.2f / %.2f | %ld | %.0f |\n",
       d[0], d[1], d[2], voxels, (long long)s.Triangles, s.Seq, s.Std, s.Warm, s.Pairs, s.Lo, s.Hi,
-      peakMB, bound);
+      s.BusyWarm, s.BusyPairs, peakMB, bound);
     std::fflush(stdout);
   }
   return 0;
