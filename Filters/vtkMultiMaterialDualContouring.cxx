@@ -488,8 +488,8 @@ struct OutputPoints : mm::PointStorage
 
 // Run the core on a block of type B and write the output polydata. With countBox (block-local
 // points, inclusive), counts receives the histogram of the block's labels there. release()
-// frees the block's samples once the core no longer reads them, before the triangle arrays are
-// allocated (the padded block is the largest allocation: it is not held at the peak).
+// frees the block's samples once the core no longer reads them (after Fill, which writes the
+// triangles straight into the output's arrays).
 template <typename B>
 bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::Placement placement,
   const double world[12], int outLabelType, const mm::GlobalIdSpace& space, vtkPolyData* output,
@@ -499,26 +499,16 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
     world[1] * (world[4] * world[10] - world[6] * world[8]) +
     world[2] * (world[4] * world[9] - world[5] * world[8]);
   mm::DualContouring<B> dc;
-  PipelineProgress buildProgress(self, 0.1, 0.9);
+  PipelineProgress progress(self, 0.1, 0.97);
   OutputPoints storage;
-  if (!dc.Build(grid, placement, world, &buildProgress, &storage))
+  if (!dc.Build(grid, placement, world, &progress, &storage))
   {
-    if (dc.GetTooLarge())
-    {
-      vtkErrorWithObjectMacro(self, << "One slice of the image yields more than 2^31 surface "
-                                       "vertices; split the image into pieces (e.g. run under "
-                                       "MPI) or crop it.");
-    }
     return false;
   }
   if (countBox && counts)
   {
     CountFromRuns(dc, countBox, *counts);
   }
-  dc.ForgetSamples();
-  grid.Labels = nullptr;
-  grid.Weights = grid.Signed = nullptr;
-  release();
   const vtkIdType numPts = dc.GetNumberOfPoints(), numTris = dc.GetNumberOfTriangles();
   vtkFloatArray* coords = storage.Coords;
   coords->SetNumberOfTuples(numPts); // within the room the core asked for: no reallocation
@@ -559,22 +549,30 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
     conn = CellStorage<vtkTypeInt64Array>(3 * numTris);
     offsets = CellStorage<vtkTypeInt64Array>(numTris + 1);
   }
-  PipelineProgress fillProgress(self, 0.9, 0.97);
   int64_t used;
   if (small)
   {
     used = dc.Fill(coords->GetPointer(0), static_cast<int32_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr, det < 0,
+      nodeTypes->GetPointer(0), &progress, gidPtr, &space, cidPtr, det < 0,
       static_cast<int32_t*>(offsets->GetVoidPointer(0)));
   }
   else
   {
     used = dc.Fill(coords->GetPointer(0), static_cast<int64_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &fillProgress, gidPtr, &space, cidPtr, det < 0,
+      nodeTypes->GetPointer(0), &progress, gidPtr, &space, cidPtr, det < 0,
       static_cast<int64_t*>(offsets->GetVoidPointer(0)));
   }
+  dc.ForgetSamples();
+  grid.Labels = nullptr;
+  grid.Weights = grid.Signed = nullptr;
+  release();
   if (used < 0)
   {
+    if (dc.GetMiscounted())
+    {
+      vtkErrorWithObjectMacro(self, << "Internal error: the triangles written differ from the "
+                                       "triangles counted. Please report this with the input.");
+    }
     return false;
   }
   coords->SetNumberOfTuples(used);

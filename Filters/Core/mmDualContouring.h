@@ -49,11 +49,14 @@
  *     concatenated;
  *  2. a prefix sum over the rows of their dual vertices (counted in pass 1, while the cubes
  *     are hot) gives each row its first vertex;
- *  3. per cube row: number its cubes' vertices from there, and place every dual vertex (mass
- *     point of its crossings, or clamped QEF);
- *  4. per fixed block of cube rows: the triangles of the crossing edges each cube owns (its
- *     corner-0 edges along +x,+y,+z, its 8 interior edges, the diagonals of its three low
- *     faces) go into the block's buffer; Fill() concatenates the blocks in order.
+ *  3. per cube row: number its cubes' vertices from there, place every dual vertex (mass
+ *     point of its crossings, or clamped QEF), and count the triangles and extra points of
+ *     the crossing edges its cubes own (their corner-0 edges along +x,+y,+z, 8 interior edges,
+ *     the diagonals of their three low faces): two per crossing grid edge unless a decomposed
+ *     cube is near, else the size of each ring; prefix sums give each fixed block of cube rows
+ *     its first triangle and extra point;
+ *  4. Fill(): per block, those triangles written straight into the caller's arrays, with
+ *     their labels, ids and cell-array offsets.
  * Polygons of 3 or 4 cells are written as 1 or 2 triangles (the shorter diagonal); larger
  * ones (next to decomposed cubes) are fanned around an extra point on the crossing edge.
  * Output order depends on the data only, never on the thread count.
@@ -67,6 +70,7 @@
 #include <vtkSMPTools.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <climits>
 #include <cmath>
@@ -186,18 +190,21 @@ class DualContouring
 public:
   /**
    * Classify, place the vertices (indexToWorld: row-major 3x4 matrix applied to global grid
-   * indices) and generate the triangles. Returns false when aborted. With a storage, the
-   * vertices go straight into it; without, into the core's own buffers, which Fill() copies.
+   * indices) and count the triangles and extra points. Returns false when aborted. With a
+   * storage, the vertices go straight into it; without, into the core's own buffers, which
+   * Fill() copies. The grid's samples must stay readable until Fill() returns.
    */
   bool Build(const LabelGrid<T>& grid, Placement placement, const double indexToWorld[12],
     ProgressSink* progress, PointStorage* storage = nullptr);
   int64_t GetNumberOfPoints() const { return this->NumCubeVerts + this->NumExtra; }
   int64_t GetNumberOfTriangles() const { return this->NumTris; }
   /**
-   * Copy the result out. points: 3 per point; tris: 3 per triangle; labels: 2 per triangle (the
-   * label pair in the BoundaryLabels convention); nodeTypes: per point, the number of labels
-   * meeting there. Points that no owned triangle uses (piece mode) are removed; returns the
-   * final number of points, or -1 when aborted. I is int32_t or int64_t (point ids).
+   * Write the triangles (once, in place) and copy the rest out, reporting progress from 0.6
+   * on (Build() reports up to 0.6). points: 3 per point; tris: 3 per triangle; labels: 2 per
+   * triangle (the label pair in the BoundaryLabels convention); nodeTypes: per point, the number of
+   * labels meeting there. Points that no owned triangle uses (piece mode) are removed; returns the
+   * final number of points, or -1 when aborted (or GetMiscounted()). I is int32_t or int64_t
+   * (point ids).
    * With a space, globalIds (per point, before removal) and cellIds (per triangle) receive
    * the GlobalIdSpace ids; either may be null. reverse writes every triangle the other way
    * round (an index-to-world map that mirrors turns the outward winding in). offsets, when
@@ -208,6 +215,8 @@ public:
     int64_t* globalIds = nullptr, const GlobalIdSpace* space = nullptr, int64_t* cellIds = nullptr,
     bool reverse = false, I* offsets = nullptr);
   const ContourStats& GetStats() const { return this->Stats; }
+  /// True when Fill() returned -1 because a block emitted other than Build() counted (a defect).
+  bool GetMiscounted() const { return this->Miscounted; }
   /**
    * After Build(): f(label, count) for every run of equal labels of the grid's point rows
    * within the block-local box of points {ilo, ihi, jlo, jhi, klo, khi} (inclusive), row by
@@ -216,9 +225,8 @@ public:
   template <typename F>
   void ForEachRun(const int box[6], F&& f) const;
   /**
-   * Fill() and ForEachRun() do not read the grid's samples: after Build() the caller may free
-   * them (the padded label block is the largest allocation). This forgets the pointers, so a
-   * later read would fail loudly rather than read freed memory.
+   * ForEachRun() does not read the grid's samples: after Fill() the caller may free them. This
+   * forgets the pointers, so a later read would fail loudly rather than read freed memory.
    */
   void ForgetSamples()
   {
@@ -226,8 +234,6 @@ public:
     this->G.Weights = nullptr;
     this->G.Signed = nullptr;
   }
-  /// True when Build() failed because one z-slice holds more than 2^31 vertices.
-  bool GetTooLarge() const { return this->TooLarge; }
 
   ///@{
   /// The documented rules, exposed for tests. (i,j,k) is a block-local cube index.
@@ -289,7 +295,10 @@ private:
   std::vector<int32_t> RunX;
   std::vector<T> RunV;
   std::vector<uint8_t> RowDecomposed; // cube row r holds a decomposed cube
-  std::vector<int64_t> RowVertStart;  // the first dual vertex of cube row r
+  // The x of cube row r's decomposed cubes: DecX[RowDecStart[r] .. RowDecStart[r + 1]).
+  std::vector<int64_t> RowDecStart;
+  std::vector<int32_t> DecX;
+  std::vector<int64_t> RowVertStart; // the first dual vertex of cube row r
   // Large per-cube arrays are written before they are read: no zero-initialisation pass.
   template <typename V>
   struct Buffer
@@ -378,29 +387,32 @@ private:
   Buffer<float> OwnPositions;
   Buffer<uint8_t> OwnVertTypes;
   int64_t MaxPoints = 0; // the room behind Positions (a PointStorage's: for the extra points)
-  // Triangles are generated per block of cube rows (a fixed partition, so the output order
-  // does not depend on the thread count) and concatenated by Fill().
+  // Triangles are written per block of cube rows (a fixed partition, so the output order
+  // does not depend on the thread count) straight into Fill()'s arrays, at the offsets of
+  // the per-row counts pass 3 takes on the way.
   static constexpr int64_t RowsPerBlock = 64;
-  struct EmitBlock
+  std::vector<int32_t> RowTris, RowExtras;   // per cube row: its triangles and extra points
+  std::vector<int64_t> BlockTri, BlockExtra; // per block: its first triangle and extra point
+  /// Where the emission writes: into Fill()'s arrays, from triangle Tri and extra point Extra (a
+  /// point id) up to TriEnd and ExtraEnd. Overflow: a polygon found no room, the count was short
+  /// (a defect; nothing is written past the ends).
+  template <typename I>
+  struct Writer
   {
-    GrowBuffer<int32_t> Tris; // VertBase + id; ids < 0: the block's own extra points, -1 first
-    int64_t VertBase = 0;
-    GrowBuffer<T> Labels;
-    GrowBuffer<float> ExtraPoints;
-    /// Per cube that emitted (for the global ids): its index in Cubes from the block's first
-    /// row's first cube, and its numbers of triangles (< 1024) and extra points (< 16).
-    struct Mark
-    {
-      int32_t Cube;
-      uint16_t Tris, Extras;
-    };
-    std::vector<Mark> Marks;
-    int64_t TriOffset = 0, ExtraOffset = 0;
+    I* Tris = nullptr;
+    T* Labels = nullptr;
+    float* Points = nullptr;
+    uint8_t* NodeTypes = nullptr;
+    int64_t* GlobalIds = nullptr; // the extra points' ids, with a GlobalIdSpace
+    int64_t* CellIds = nullptr;
+    const GlobalIdSpace* Space = nullptr;
+    int64_t Tri = 0, TriEnd = 0, Extra = 0, ExtraEnd = 0;
+    bool Overflow = false;
   };
-  std::vector<EmitBlock> Blocks;
   int64_t NumCubeVerts = 0, NumExtra = 0, NumTris = 0;
+  double World[12] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0 }; // Build()'s indexToWorld
+  bool Miscounted = false;
   ContourStats Stats;
-  bool TooLarge = false;
 
   /// Index of a point in the whole block (Weights and Signed, which are never virtual).
   int64_t PointIndex(int64_t i, int64_t j, int64_t k) const
@@ -552,10 +564,11 @@ private:
   /// Writes the classified active cubes of cube row `row` (at most Nx - 1) to out; their number.
   int64_t ClassifyRow(int64_t row, Cube* out) const;
   bool PlaceVertices(const double indexToWorld[12], ProgressSink* progress, PointStorage* storage);
-  bool EmitTriangles(const double indexToWorld[12], ProgressSink* progress);
-  // Pass 3b's steps: whether every block's vertex span fits its 32-bit ids; one block of rows;
-  // one cube's crossing edges (its grid edges, a decomposed cube's interior edges, the face
-  // diagonals); one polygon, the ring dual to a crossing edge.
+  /// Pass 3's counts: each block's first triangle and extra point.
+  bool CountBlocks();
+  // The emission's steps (Fill): one cube row; one cube's crossing edges (its grid edges, a
+  // decomposed cube's interior edges, the face diagonals); one polygon, the ring dual to a
+  // crossing edge.
   struct CubeAt
   {
     int64_t C, Row;
@@ -563,23 +576,46 @@ private:
     const T* const* Rows; // the CubeRows of its row
     T Low[4];             // the labels of corners 0, 1, 2 and 4 (its own grid edges' ends)
     int64_t Around[8];    // the cubes around it that its rings use (Neighbours::Around)
+    void Set(int64_t c, int64_t row, int i, int j, int k, const T* const* rows)
+    {
+      this->C = c;
+      this->Row = row;
+      this->I = i;
+      this->J = j;
+      this->K = k;
+      this->Rows = rows;
+    }
   };
-  bool BlockSpansFit() const;
-  void EmitRows(int64_t blk, const double m[12], Ring& ring);
-  // Fill()'s steps for block b (cube rows [r0, r1)): its global ids, then its triangles.
-  void FillBlockIds(int64_t b, int64_t r0, int64_t r1, const GlobalIdSpace& space,
-    int64_t* globalIds, int64_t* cellIds) const;
+  /// Pass 3's count of cube row r's triangles and extra points (added to tris and extras).
+  void CountRow(int64_t r, int64_t& tris, int64_t& extras) const;
+  /// CountRow's step for a cube next to a decomposed one: its interior edges (self: it is
+  /// decomposed) and face diagonals (lower: the cube below along each axis is decomposed;
+  /// lowerValid: it is a valid cube).
+  void CountCubeExtras(int64_t c, int i, int j, int k, const T* const rows[4], bool self,
+    std::array<bool, 3> lower, std::array<bool, 3> lowerValid, int64_t& tris,
+    int64_t& extras) const;
+  /// One cube (at: its C, Row, I, J, K and Rows); false when it has nothing to emit.
   template <typename I>
-  void FillBlockTriangles(int64_t b, float* points, I* tris, T* labels, uint8_t* nodeTypes,
-    bool reverse, I* offsets) const;
-  void EmitGridEdges(EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const;
-  void EmitInteriorEdges(EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const;
-  void EmitDiagonals(EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const;
+  bool EmitCube(Writer<I>& out, CubeAt& at, Neighbours& nb, bool diagonals, const double m[12],
+    Ring& ring) const;
+  template <typename I>
+  void EmitRow(int64_t r, const double m[12], Ring& ring, Writer<I>& out) const;
+  template <typename I>
+  void EmitGridEdges(Writer<I>& out, const CubeAt& at, const double m[12], Ring& ring) const;
+  template <typename I>
+  void EmitInteriorEdges(Writer<I>& out, const CubeAt& at, const double m[12], Ring& ring) const;
+  template <typename I>
+  void EmitDiagonals(Writer<I>& out, const CubeAt& at, const double m[12], Ring& ring) const;
   /// crossing(x) gives the crossing edge's extra point (index coordinates), needed only when
   /// the ring has more than four cells.
-  template <typename C>
+  template <typename C, typename I>
   void EmitPolygon(
-    EmitBlock& out, Ring& ring, T lP, T lQ, const C& crossing, const double m[12]) const;
+    Writer<I>& out, Ring& ring, T lP, T lQ, const C& crossing, const double m[12]) const;
+  // Fill()'s steps for block b (cube rows [r0, r1)): its vertices' global ids, its triangles.
+  void FillBlockIds(int64_t r0, int64_t r1, const GlobalIdSpace& space, int64_t* globalIds) const;
+  template <typename I>
+  bool FillBlockTriangles(int64_t b, int64_t r0, int64_t r1, const double m[12], Writer<I> out,
+    bool reverse, I* offsets) const;
   // Rings: return the number of cells (0 if the polygon is not emitted here).
   int GridEdgeRing(const int64_t around[8], int i, int j, int k, int axis, Ring* ring) const;
   int InteriorEdgeRing(int64_t c, int i, int j, int k, int corner, Ring* ring) const;

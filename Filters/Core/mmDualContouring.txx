@@ -597,6 +597,8 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
 {
   this->G = grid;
   this->Place = placement;
+  std::copy(indexToWorld, indexToWorld + 12, this->World);
+  this->Miscounted = false;
   this->Nx = grid.Dims[0];
   this->Ny = grid.Dims[1];
   this->Nz = grid.Dims[2];
@@ -666,19 +668,31 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
     return false;
   }
   this->RowStart.assign(this->NumRows + 1, 0);
+  this->RowDecStart.assign(this->NumRows + 1, 0);
   for (int64_t r = 0; r < this->NumRows; ++r)
   {
     this->RowStart[r + 1] = this->RowStart[r] + counts[r];
+    this->RowDecStart[r + 1] = this->RowDecStart[r] + rowSums[r][1];
   }
   const int64_t numCubes = this->RowStart[this->NumRows];
   this->Cubes.Allocate(numCubes);
+  this->DecX.resize(static_cast<size_t>(this->RowDecStart[this->NumRows]));
   vtkSMPTools::For(0, numParts,
     [&](int64_t b, int64_t e)
     {
       for (int64_t part = b; part < e; ++part)
       {
-        std::copy(parts[part].begin(), parts[part].end(),
-          this->Cubes.data() + this->RowStart[part * RowsPerPart]);
+        // The cubes, and on the way the x of the decomposed ones.
+        Cube* out = this->Cubes.data() + this->RowStart[part * RowsPerPart];
+        int32_t* dec = this->DecX.data() + this->RowDecStart[part * RowsPerPart];
+        for (const Cube& cube : parts[part])
+        {
+          *out++ = cube;
+          if (cube.Kind == 2)
+          {
+            *dec++ = cube.X;
+          }
+        }
       }
     });
   parts.clear();
@@ -703,7 +717,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   this->Stats.ActiveTets = total[2];
   this->Stats.ActiveCubes = numCubes;
   // Passes 3 and 4: vertex positions, then triangles.
-  if (!PlaceVertices(indexToWorld, progress, storage) || !EmitTriangles(indexToWorld, progress))
+  if (!PlaceVertices(indexToWorld, progress, storage) || !CountBlocks())
   {
     return false;
   }
@@ -1022,6 +1036,10 @@ bool DualContouring<T>::PlaceVertices(
   unsigned half[3], full[3];
   MidPointMasks(half, full);
   const bool midPoints = !this->G.Weights && this->Place == Placement::MassPoint;
+  // On the way, each row's triangles and extra points are counted, for Fill() to write them
+  // in place.
+  this->RowTris.assign(static_cast<size_t>(this->NumRows), 0);
+  this->RowExtras.assign(static_cast<size_t>(this->NumRows), 0);
   auto placeRows = [&](int64_t rb, int64_t re)
   {
     for (int64_t r = rb; r < re; ++r)
@@ -1212,157 +1230,301 @@ bool DualContouring<T>::PlaceVertices(
           }
         }
       }
+      int64_t tris = 0, extras = 0;
+      this->CountRow(r, tris, extras);
+      this->RowTris[r] = static_cast<int32_t>(tris);
+      this->RowExtras[r] = static_cast<int32_t>(extras);
     }
   };
   return RunChunked(this->NumRows, 1, 0.35, 0.6, progress, placeRows);
 }
 
 template <typename T>
-bool DualContouring<T>::BlockSpansFit() const
+bool DualContouring<T>::CountBlocks()
 {
-  // Block-local ids are 32-bit offsets from the block's first reachable vertex; that span is
-  // about one z-slice of vertices, so only a slice with over 2^31 vertices could overflow.
+  // Each block's first triangle and extra point: prefix sums of the rows' counts.
   const int64_t numBlocks = (this->NumRows + RowsPerBlock - 1) / RowsPerBlock;
-  for (int64_t blk = 0; blk < numBlocks; ++blk)
+  this->BlockTri.assign(static_cast<size_t>(numBlocks + 1), 0);
+  this->BlockExtra.assign(static_cast<size_t>(numBlocks + 1), 0);
+  int64_t tris = 0, extras = 0;
+  for (int64_t r = 0; r < this->NumRows; ++r)
   {
-    const int64_t firstRow = std::max<int64_t>(0, blk * RowsPerBlock - this->CubeRowsY - 1);
-    const int64_t rowEnd = std::min(this->NumRows, (blk + 1) * RowsPerBlock);
-    if (this->VertOffset[this->RowStart[rowEnd]] - this->VertOffset[this->RowStart[firstRow]] >=
-      int64_t(INT32_MAX))
+    if (r % RowsPerBlock == 0)
     {
-      return false;
+      this->BlockTri[r / RowsPerBlock] = tris;
+      this->BlockExtra[r / RowsPerBlock] = extras;
     }
+    tris += this->RowTris[r];
+    extras += this->RowExtras[r];
   }
-  return true;
-}
-
-template <typename T>
-bool DualContouring<T>::EmitTriangles(const double m[12], ProgressSink* progress)
-{
-  if (!this->BlockSpansFit())
-  {
-    this->TooLarge = true;
-    return false;
-  }
-  // Pass 3b: triangles of the crossing edges each owned cube is responsible for, a block of
-  // rows at a time; then each block's offsets in the output.
-  this->Blocks.resize((this->NumRows + RowsPerBlock - 1) / RowsPerBlock);
-  auto emitBlocks = [&](int64_t bb, int64_t be)
-  {
-    Ring ring;
-    for (int64_t blk = bb; blk < be; ++blk)
-    {
-      this->EmitRows(blk, m, ring);
-    }
-  };
-  if (!RunChunked(
-        static_cast<int64_t>(this->Blocks.size()), RowsPerBlock, 0.6, 0.9, progress, emitBlocks))
-  {
-    return false;
-  }
-  this->NumTris = this->NumExtra = 0;
-  for (auto& blk : this->Blocks)
-  {
-    blk.TriOffset = this->NumTris;
-    blk.ExtraOffset = this->NumExtra;
-    this->NumTris += static_cast<int64_t>(blk.Labels.size() / 2);
-    this->NumExtra += static_cast<int64_t>(blk.ExtraPoints.size() / 3);
-  }
+  this->BlockTri[numBlocks] = this->NumTris = tris;
+  this->BlockExtra[numBlocks] = this->NumExtra = extras;
+  this->RowTris = std::vector<int32_t>();
+  this->RowExtras = std::vector<int32_t>();
   // The room a PointStorage gave holds every extra point by construction (PlaceVertices).
   return this->Positions == this->OwnPositions.data() ||
     this->NumCubeVerts + this->NumExtra <= this->MaxPoints;
 }
 
-template <typename T>
-void DualContouring<T>::EmitRows(int64_t blk, const double m[12], Ring& ring)
+namespace dc_detail
 {
-  EmitBlock& out = this->Blocks[blk];
-  out.Tris.clear();
-  out.Labels.clear();
-  out.ExtraPoints.clear();
-  out.Marks.clear();
-  const int64_t rowEnd = std::min(this->NumRows, (blk + 1) * RowsPerBlock);
-  // Rings reach back one row and one slice: ids are stored relative to the first vertex there.
-  const int64_t firstRow = std::max<int64_t>(0, blk * RowsPerBlock - this->CubeRowsY - 1);
-  out.VertBase = this->VertOffset[this->RowStart[firstRow]];
+/// The triangles and extra points of a polygon of n cells (EmitPolygon).
+inline void CountPolygon(int n, int64_t& tris, int64_t& extras)
+{
+  tris += n == 3 ? 1 : n == 4 ? 2 : n;
+  extras += n > 4 ? 1 : 0;
+}
+
+/// The tetrahedra of a decomposed cube (face diagonals diag) at its corner u: two per face of
+/// u whose diagonal holds u, one per other face.
+inline int TetsAtCorner(int diag, int u)
+{
+  int n = 0;
+  for (int f = 0; f < 6; ++f)
   {
-    // Room for what a block usually emits (about two triangles per active cube, the ratio of
-    // a closed surface's triangles to its vertices), so most blocks never grow: growing
-    // buffers in two threads at once took half the emission's time.
-    const size_t cubes =
-      static_cast<size_t>(this->RowStart[rowEnd] - this->RowStart[blk * RowsPerBlock]);
-    const size_t tris = cubes * 9 / 4 + 16;
-    out.Tris.Reserve(3 * tris);
-    out.Labels.Reserve(2 * tris);
-    out.Marks.reserve(cubes);
+    const int* fc = FaceCorners[f];
+    const int d = (diag >> f) & 1;
+    if (fc[0] == u || fc[1] == u || fc[2] == u || fc[3] == u)
+    {
+      n += (fc[d] == u || fc[d + 2] == u) ? 2 : 1;
+    }
   }
+  return n;
+}
+}
+
+template <typename T>
+void DualContouring<T>::CountRow(int64_t r, int64_t& tris, int64_t& extras) const
+{
+  // What EmitRow() will write, without its rings. A grid edge's ring holds one cell per simple
+  // cube around it and two per decomposed one (the tetrahedra on its two faces): a quad unless
+  // a decomposed cube is among the four. Only cubes with a decomposed cube at x - 1 or x in
+  // this row or the rows below look further: interior edges, face diagonals.
   const int* own = this->G.Owned;
   const int* val = this->G.Valid;
-  for (int64_t r = blk * RowsPerBlock; r < rowEnd; ++r)
+  const int j = static_cast<int>(r % this->CubeRowsY), k = static_cast<int>(r / this->CubeRowsY);
+  if (this->RowStart[r] == this->RowStart[r + 1] || j < std::max(own[2], val[2]) ||
+    j > std::min(own[3], val[3]) || k < std::max(own[4], val[4]) || k > std::min(own[5], val[5]))
   {
-    const int j = static_cast<int>(r % this->CubeRowsY), k = static_cast<int>(r / this->CubeRowsY);
-    if (j < std::max(own[2], val[2]) || j > std::min(own[3], val[3]) ||
-      k < std::max(own[4], val[4]) || k > std::min(own[5], val[5]))
+    return;
+  }
+  // The decomposed cubes of rows (j, k), (j - 1, k), (j, k - 1), (j - 1, k - 1).
+  const int64_t cy = this->CubeRowsY;
+  const int64_t below[4] = { r, j > 0 ? r - 1 : -1, k > 0 ? r - cy : -1,
+    j > 0 && k > 0 ? r - cy - 1 : -1 };
+  const int32_t* dx[4];
+  const int32_t* de[4];
+  for (int q = 0; q < 4; ++q)
+  {
+    dx[q] = de[q] = this->DecX.data();
+    if (below[q] >= 0)
     {
-      continue; // the row is outside what this piece emits
+      dx[q] += this->RowDecStart[below[q]];
+      de[q] += this->RowDecStart[below[q] + 1];
     }
-    const int ilo = std::max(own[0], val[0]), ihi = std::min(own[1], val[1]);
-    Neighbours nb = RowNeighbours(r, j, k);
-    // Face diagonals cross only where this row or a row below holds a decomposed cube.
-    const bool diagonals = this->RowDecomposed[r] || (j > 0 && this->RowDecomposed[r - 1]) ||
-      (k > 0 && this->RowDecomposed[r - this->CubeRowsY]);
-    const T* rows[4];
-    this->CubeRows(j, k, rows);
-    for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+  }
+  const int ilo = std::max(own[0], val[0]), ihi = std::min(own[1], val[1]);
+  const bool jIn = j - 1 >= val[2], kIn = k - 1 >= val[4];
+  const T* rows[4];
+  this->CubeRows(j, k, rows);
+  int64_t quads = 0;
+  // The lowest x of a decomposed cube not yet passed: cubes before it are not near one.
+  auto nextDecomposed = [&]()
+  {
+    int32_t x = INT32_MAX;
+    for (int q = 0; q < 4; ++q)
     {
-      const int i = this->Cubes[c].X;
-      if (i < ilo || i > ihi)
+      x = dx[q] < de[q] ? std::min(x, *dx[q]) : x;
+    }
+    return x;
+  };
+  int32_t next = nextDecomposed();
+  for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+  {
+    const int i = this->Cubes[c].X;
+    if (i < ilo || i > ihi)
+    {
+      continue;
+    }
+    T low[4];
+    this->LowCorners(rows, i, low);
+    const bool iIn = i - 1 >= val[0];
+    const bool e[3] = { low[0] != low[1] && jIn && kIn, low[0] != low[2] && iIn && kIn,
+      low[0] != low[3] && iIn && jIn };
+    if (i < next)
+    {
+      quads += int(e[0]) + int(e[1]) + int(e[2]);
+      continue;
+    }
+    // dec[q][s]: the cube at x = i - 1 + s of row below[q] is decomposed.
+    bool dec[4][2];
+    bool near = false;
+    for (int q = 0; q < 4; ++q)
+    {
+      while (dx[q] < de[q] && *dx[q] < i - 1)
       {
-        continue;
+        ++dx[q];
       }
-      const size_t trisBefore = out.Labels.size() / 2, extrasBefore = out.ExtraPoints.size() / 3;
-      CubeAt at; // Low and Around are filled below (zeroing them cost 2 % of the emission)
-      at.C = c;
-      at.Row = r;
-      at.I = i;
-      at.J = j;
-      at.K = k;
-      at.Rows = rows;
-      this->LowCorners(rows, i, at.Low);
-      // The neighbours serve the cube's own grid edges and face diagonals only; a cube without
-      // either (most of them own no crossing edge) skips the lookup, and the cursors catch up.
-      const bool ownEdges =
-        at.Low[0] != at.Low[1] || at.Low[0] != at.Low[2] || at.Low[0] != at.Low[3];
-      if (ownEdges || diagonals)
+      dec[q][0] = dx[q] < de[q] && *dx[q] == i - 1;
+      dec[q][1] =
+        (dx[q] < de[q] && *dx[q] == i) || (dec[q][0] && dx[q] + 1 < de[q] && dx[q][1] == i);
+      near = near || dec[q][0] || dec[q][1];
+    }
+    next = nextDecomposed();
+    if (!near)
+    {
+      quads += int(e[0]) + int(e[1]) + int(e[2]);
+      continue;
+    }
+    // The four cubes around the edges along x, y and z (cellOf in GridEdgeRing).
+    const int d[3] = { dec[0][1] + dec[1][1] + dec[2][1] + dec[3][1],
+      dec[0][1] + dec[2][1] + dec[2][0] + dec[0][0],
+      dec[0][1] + dec[0][0] + dec[1][0] + dec[1][1] };
+    for (int a = 0; a < 3; ++a)
+    {
+      if (e[a])
       {
-        nb.Around(c, i, val[0], at.Around);
+        dc_detail::CountPolygon(4 + d[a], tris, extras);
       }
-      if (ownEdges)
+    }
+    this->CountCubeExtras(c, i, j, k, rows, dec[0][1], { dec[0][0], dec[1][1], dec[2][1] },
+      { iIn, jIn, kIn }, tris, extras);
+  }
+  tris += 2 * quads;
+}
+
+template <typename T>
+void DualContouring<T>::CountCubeExtras(int64_t c, int i, int j, int k, const T* const rows[4],
+  bool self, std::array<bool, 3> lower, std::array<bool, 3> lowerValid, int64_t& tris,
+  int64_t& extras) const
+{
+  // A decomposed cube's interior edges (to every corner of another label than its centre's;
+  // every tetrahedron there is active), and the face diagonals of its three low faces where
+  // it or the cube below is decomposed (EmitDiagonals).
+  if (!self && !lower[0] && !lower[1] && !lower[2])
+  {
+    return;
+  }
+  T L[8];
+  this->Corners(rows, i, L);
+  if (self)
+  {
+    const T lc = CentreLabel(this->G, L, i, j, k);
+    for (int u = 0; u < 8; ++u)
+    {
+      if (L[u] != lc)
       {
-        this->EmitGridEdges(out, at, m, ring);
+        dc_detail::CountPolygon(dc_detail::TetsAtCorner(this->Cubes[c].Diag, u), tris, extras);
       }
-      if (this->Cubes[c].Kind == 2)
-      {
-        this->EmitInteriorEdges(out, at, m, ring);
-      }
-      if (diagonals)
-      {
-        this->EmitDiagonals(out, at, m, ring);
-      }
-      const size_t tris = out.Labels.size() / 2 - trisBefore;
-      if (tris > 0)
-      {
-        out.Marks.push_back({ static_cast<int32_t>(c - this->RowStart[blk * RowsPerBlock]),
-          static_cast<uint16_t>(tris),
-          static_cast<uint16_t>(out.ExtraPoints.size() / 3 - extrasBefore) });
-      }
+    }
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    if ((!self && !lower[axis]) || !lowerValid[axis])
+    {
+      continue;
+    }
+    const int face = 2 * axis;
+    const int diag = FaceDiagonal(this->G, L, i, j, k, face);
+    if (L[FaceCorners[face][diag]] != L[FaceCorners[face][diag + 2]])
+    {
+      dc_detail::CountPolygon((self ? 2 : 1) + (lower[axis] ? 2 : 1), tris, extras);
     }
   }
 }
 
 template <typename T>
+template <typename I>
+bool DualContouring<T>::EmitCube(
+  Writer<I>& out, CubeAt& at, Neighbours& nb, bool diagonals, const double m[12], Ring& ring) const
+{
+  this->LowCorners(at.Rows, at.I, at.Low);
+  // The neighbours serve the cube's own grid edges and face diagonals only; a cube without
+  // either (most of them own no crossing edge) skips the lookup, and the cursors catch up.
+  const bool ownEdges = at.Low[0] != at.Low[1] || at.Low[0] != at.Low[2] || at.Low[0] != at.Low[3];
+  const bool decomposed = this->Cubes[at.C].Kind == 2;
+  if (!ownEdges && !diagonals && !decomposed)
+  {
+    return false;
+  }
+  if (ownEdges || diagonals)
+  {
+    nb.Around(at.C, at.I, this->G.Valid[0], at.Around);
+  }
+  if (ownEdges)
+  {
+    this->EmitGridEdges(out, at, m, ring);
+  }
+  if (decomposed)
+  {
+    this->EmitInteriorEdges(out, at, m, ring);
+  }
+  if (diagonals)
+  {
+    this->EmitDiagonals(out, at, m, ring);
+  }
+  return true;
+}
+
+template <typename T>
+template <typename I>
+void DualContouring<T>::EmitRow(int64_t r, const double m[12], Ring& ring, Writer<I>& out) const
+{
+  const int* own = this->G.Owned;
+  const int* val = this->G.Valid;
+  const int j = static_cast<int>(r % this->CubeRowsY), k = static_cast<int>(r / this->CubeRowsY);
+  if (this->RowStart[r] == this->RowStart[r + 1] || j < std::max(own[2], val[2]) ||
+    j > std::min(own[3], val[3]) || k < std::max(own[4], val[4]) || k > std::min(own[5], val[5]))
+  {
+    return; // no cube, or the row is outside what this piece emits
+  }
+  // Face diagonals cross only where this row or a row below holds a decomposed cube.
+  const int64_t cy = this->CubeRowsY;
+  const bool diagonals = this->RowDecomposed[r] || (j > 0 && this->RowDecomposed[r - 1]) ||
+    (k > 0 && this->RowDecomposed[r - cy]);
+  const int ilo = std::max(own[0], val[0]), ihi = std::min(own[1], val[1]);
+  Neighbours nb = RowNeighbours(r, j, k);
+  const T* rows[4];
+  this->CubeRows(j, k, rows);
+  // A cube's triangles are 1024 * its index in the id space + 0..1023, its extra points
+  // 16 * (the space's cubes + its index) + 0..15.
+  const GlobalIdSpace* space = out.Space;
+  const int64_t rowBase = !space ? 0
+                                 : this->G.Offset[0] - space->Lo[0] +
+      space->Dims[0] *
+        (j + this->G.Offset[1] - space->Lo[1] +
+          space->Dims[1] * (k + this->G.Offset[2] - space->Lo[2]));
+  const int64_t extraIds = space ? 16 * space->Dims[0] * space->Dims[1] * space->Dims[2] : 0;
+  for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+  {
+    const int i = this->Cubes[c].X;
+    if (i < ilo || i > ihi)
+    {
+      continue;
+    }
+    const int64_t trisBefore = out.Tri, extrasBefore = out.Extra;
+    CubeAt at; // Low and Around are filled by EmitCube (zeroing them cost 2 %)
+    at.Set(c, r, i, j, k, rows);
+    if (!this->EmitCube(out, at, nb, diagonals, m, ring) || !space)
+    {
+      continue;
+    }
+    const int64_t cube = rowBase + i;
+    for (int64_t t = trisBefore; out.CellIds && t < out.Tri; ++t)
+    {
+      out.CellIds[t] = 1024 * cube + (t - trisBefore);
+    }
+    for (int64_t x = extrasBefore; out.GlobalIds && x < out.Extra; ++x)
+    {
+      out.GlobalIds[x] = extraIds + 16 * cube + (x - extrasBefore);
+    }
+  }
+}
+
+template <typename T>
+template <typename I>
 void DualContouring<T>::EmitGridEdges(
-  EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const
+  Writer<I>& out, const CubeAt& at, const double m[12], Ring& ring) const
 {
   // The cube's own grid edges: from its lowest corner along +x, +y, +z.
   const int i = at.I, j = at.J, k = at.K;
@@ -1387,8 +1549,9 @@ void DualContouring<T>::EmitGridEdges(
 }
 
 template <typename T>
+template <typename I>
 void DualContouring<T>::EmitInteriorEdges(
-  EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const
+  Writer<I>& out, const CubeAt& at, const double m[12], Ring& ring) const
 {
   // A decomposed cube's edges from its centre to every corner of another label.
   const int i = at.I, j = at.J, k = at.K;
@@ -1418,8 +1581,9 @@ void DualContouring<T>::EmitInteriorEdges(
 }
 
 template <typename T>
+template <typename I>
 void DualContouring<T>::EmitDiagonals(
-  EmitBlock& out, const CubeAt& at, const double m[12], Ring& ring) const
+  Writer<I>& out, const CubeAt& at, const double m[12], Ring& ring) const
 {
   // A face diagonal crossing is emitted where a cube or the one below it is decomposed; a
   // simple cube whose row below holds no decomposed cube has none there.
@@ -1473,9 +1637,9 @@ void DualContouring<T>::EmitDiagonals(
 }
 
 template <typename T>
-template <typename C>
+template <typename C, typename I>
 void DualContouring<T>::EmitPolygon(
-  EmitBlock& out, Ring& ring, T lP, T lQ, const C& crossing, const double m[12]) const
+  Writer<I>& out, Ring& ring, T lP, T lQ, const C& crossing, const double m[12]) const
 {
   // The polygon `ring` dual to the crossing edge P->Q (global index coordinates), oriented
   // by the label pair's order: a triangle, a quad cut along its shorter diagonal, or a fan
@@ -1483,24 +1647,27 @@ void DualContouring<T>::EmitPolygon(
   T l0, l1;
   OrderPair(lP, lQ, this->G.Background, l0, l1);
   const int n = ring.N;
+  const int nt = n == 3 ? 1 : n == 4 ? 2 : n;
+  if (out.Tri + nt > out.TriEnd || (n > 4 && out.Extra >= out.ExtraEnd))
+  {
+    out.Overflow = true; // the count missed this polygon
+    return;
+  }
   if (lP != l0)
   {
     std::reverse(ring.Ids, ring.Ids + n);
   }
-  out.Tris.Reserve(3 * static_cast<size_t>(n));
-  out.Labels.Reserve(2 * static_cast<size_t>(n));
-  // Stored through local pointers: with byte labels every store may alias the buffers' own
-  // sizes, which would reload them after each element.
-  int32_t* tri = out.Tris.Data + out.Tris.Size;
-  T* lab = out.Labels.Data + out.Labels.Size;
-  int nt = 0;
-  const int64_t base = out.VertBase;
-  auto put = [&](int64_t a, int64_t b, int64_t cc) // a < 0: an extra point's local id
+  // Stored through local pointers: with byte labels every store may alias the writer's own
+  // members, which would reload them after each element.
+  I* tri = out.Tris + 3 * out.Tri;
+  T* lab = out.Labels + 2 * out.Tri;
+  int t = 0;
+  auto put = [&](int64_t a, int64_t b, int64_t cc)
   {
-    tri[3 * nt] = static_cast<int32_t>(a < 0 ? a : a - base);
-    tri[3 * nt + 1] = static_cast<int32_t>(b - base);
-    tri[3 * nt + 2] = static_cast<int32_t>(cc - base);
-    ++nt;
+    tri[3 * t] = static_cast<I>(a);
+    tri[3 * t + 1] = static_cast<I>(b);
+    tri[3 * t + 2] = static_cast<I>(cc);
+    ++t;
   };
   const int64_t* v = ring.Ids;
   if (n == 3)
@@ -1515,8 +1682,8 @@ void DualContouring<T>::EmitPolygon(
       double s = 0;
       for (int d = 0; d < 3; ++d)
       {
-        const double t = double(pos[3 * a + d]) - double(pos[3 * b + d]);
-        s += t * t;
+        const double e = double(pos[3 * a + d]) - double(pos[3 * b + d]);
+        s += e * e;
       }
       return s;
     };
@@ -1533,51 +1700,42 @@ void DualContouring<T>::EmitPolygon(
   }
   else
   {
-    // An extra point on the crossing edge; ids < 0 are block-local until Fill.
+    // An extra point on the crossing edge, after the cube vertices.
     double x[3];
     crossing(x);
-    float wx[3];
-    dc_detail::ToWorld(m, x, wx);
-    out.ExtraPoints.Reserve(3);
-    out.ExtraPoints.Put(wx[0]);
-    out.ExtraPoints.Put(wx[1]);
-    out.ExtraPoints.Put(wx[2]);
-    const int64_t extra = -static_cast<int64_t>(out.ExtraPoints.size() / 3);
+    const int64_t extra = out.Extra++;
+    dc_detail::ToWorld(m, x, out.Points + 3 * extra);
+    out.NodeTypes[extra] = 2;
     for (int a = 0; a < n; ++a)
     {
       put(extra, v[a], v[(a + 1) % n]);
     }
   }
-  for (int t = 0; t < nt; ++t)
+  for (int u = 0; u < nt; ++u)
   {
-    lab[2 * t] = l0;
-    lab[2 * t + 1] = l1;
+    lab[2 * u] = l0;
+    lab[2 * u + 1] = l1;
   }
-  out.Tris.Size += 3 * static_cast<size_t>(nt);
-  out.Labels.Size += 2 * static_cast<size_t>(nt);
+  out.Tri += nt;
 }
 
 template <typename T>
-void DualContouring<T>::FillBlockIds(int64_t b, int64_t r0, int64_t r1, const GlobalIdSpace& space,
-  int64_t* globalIds, int64_t* cellIds) const
+void DualContouring<T>::FillBlockIds(
+  int64_t r0, int64_t r1, const GlobalIdSpace& space, int64_t* globalIds) const
 {
-  // A cube's vertices are 16 * (its index in the id space) + 0..15, its triangles 1024 * that
-  // index + 0..1023, and the extra points follow every cube's 16 vertex slots.
+  // A cube's vertices are 16 * (its index in the id space) + 0..15.
   const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
-  auto rowBase = [&](int64_t r) // the global id space's index of cube (0, j, k) of row r
-  {
-    const int64_t j = r % this->CubeRowsY + oy - space.Lo[1];
-    const int64_t k = r / this->CubeRowsY + oz - space.Lo[2];
-    return ox - space.Lo[0] + space.Dims[0] * (j + space.Dims[1] * k);
-  };
   // Through local pointers: every int64_t id stored may alias the members' own int64_t data,
   // which would reload them after each store.
   const int64_t* rowStart = this->RowStart.data();
   const int64_t* vertOffset = this->VertOffset.data();
   const Cube* cubes = this->Cubes.data();
-  for (int64_t r = r0; globalIds && r < r1; ++r)
+  for (int64_t r = r0; r < r1; ++r)
   {
-    const int64_t base = rowBase(r), ce = rowStart[r + 1];
+    const int64_t j = r % this->CubeRowsY + oy - space.Lo[1];
+    const int64_t k = r / this->CubeRowsY + oz - space.Lo[2];
+    const int64_t base = ox - space.Lo[0] + space.Dims[0] * (j + space.Dims[1] * k);
+    const int64_t ce = rowStart[r + 1];
     int64_t v = vertOffset[rowStart[r]];
     for (int64_t c = rowStart[r]; c < ce; ++c)
     {
@@ -1588,67 +1746,33 @@ void DualContouring<T>::FillBlockIds(int64_t b, int64_t r0, int64_t r1, const Gl
       }
     }
   }
-  const int64_t extraIds = 16 * space.Dims[0] * space.Dims[1] * space.Dims[2];
-  const EmitBlock& blk = this->Blocks[b];
-  int64_t t = blk.TriOffset, x = this->NumCubeVerts + blk.ExtraOffset;
-  int64_t row = r0;
-  int64_t base = rowBase(row), rowEnd = rowStart[row + 1];
-  const int64_t c0 = rowStart[r0];
-  for (const auto& mark : blk.Marks)
-  {
-    const int64_t c = c0 + mark.Cube;
-    if (rowEnd <= c)
-    {
-      while (rowStart[row + 1] <= c)
-      {
-        ++row;
-      }
-      base = rowBase(row);
-      rowEnd = rowStart[row + 1];
-    }
-    const int64_t cube = base + cubes[c].X;
-    for (int u = 0; cellIds && u < mark.Tris; ++u)
-    {
-      cellIds[t + u] = 1024 * cube + u;
-    }
-    for (int u = 0; globalIds && u < mark.Extras; ++u)
-    {
-      globalIds[x + u] = extraIds + 16 * cube + u;
-    }
-    t += mark.Tris;
-    x += mark.Extras;
-  }
 }
 
 template <typename T>
 template <typename I>
-void DualContouring<T>::FillBlockTriangles(
-  int64_t b, float* points, I* tris, T* labels, uint8_t* nodeTypes, bool reverse, I* offsets) const
+bool DualContouring<T>::FillBlockTriangles(int64_t b, int64_t r0, int64_t r1, const double m[12],
+  Writer<I> out, bool reverse, I* offsets) const
 {
-  // The block's triangles (resolving its extra points), labels, extra points and offsets.
-  const EmitBlock& blk = this->Blocks[b];
-  const int64_t extraBase = this->NumCubeVerts + blk.ExtraOffset;
-  // In I: every output id fits it (a loop the compiler vectorises).
-  I* dst = tris + 3 * blk.TriOffset;
-  const int32_t* src = blk.Tris.begin();
-  const I vertBase = static_cast<I>(blk.VertBase), extraLast = static_cast<I>(extraBase - 1);
-  for (size_t t = 0; t < blk.Tris.size(); ++t)
+  // The block's triangles, labels, extra points and their ids, then its cell-array offsets;
+  // false when its count was wrong.
+  out.Tri = this->BlockTri[b];
+  out.TriEnd = this->BlockTri[b + 1];
+  out.Extra = this->NumCubeVerts + this->BlockExtra[b];
+  out.ExtraEnd = this->NumCubeVerts + this->BlockExtra[b + 1];
+  Ring ring;
+  for (int64_t r = r0; r < r1 && !out.Overflow; ++r)
   {
-    const I id = static_cast<I>(src[t]);
-    dst[t] = id >= 0 ? vertBase + id : extraLast - id;
+    this->EmitRow(r, m, ring, out);
   }
-  for (size_t t = 0; reverse && t < blk.Tris.size(); t += 3)
+  for (int64_t t = this->BlockTri[b]; reverse && t < out.Tri; ++t)
   {
-    std::swap(dst[t + 1], dst[t + 2]);
+    std::swap(out.Tris[3 * t + 1], out.Tris[3 * t + 2]);
   }
-  std::copy(blk.Labels.begin(), blk.Labels.end(), labels + 2 * blk.TriOffset);
-  std::copy(blk.ExtraPoints.begin(), blk.ExtraPoints.end(), points + 3 * extraBase);
-  std::fill(nodeTypes + extraBase, nodeTypes + extraBase + blk.ExtraPoints.size() / 3, 2);
-  const int64_t nt = static_cast<int64_t>(blk.Tris.size() / 3);
-  for (int64_t t = blk.TriOffset; offsets && t < blk.TriOffset + nt; ++t)
+  for (int64_t t = this->BlockTri[b]; offsets && t < out.Tri; ++t)
   {
     offsets[t] = static_cast<I>(3 * t);
   }
+  return !out.Overflow && out.Tri == out.TriEnd && out.Extra == out.ExtraEnd;
 }
 
 template <typename T>
@@ -1657,31 +1781,51 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
   ProgressSink* progress, int64_t* globalIds, const GlobalIdSpace* space, int64_t* cellIds,
   bool reverse, I* offsets)
 {
-  // One pass over the blocks of rows, each written while hot (and one SMP dispatch: VTK 9.2's
-  // STDThread builds a thread pool for each).
+  // Pass 4: per block of cube rows, its vertices (unless they were placed in the output) and
+  // their global ids, then its triangles written in place.
   const bool ids = space && (globalIds || cellIds);
   const bool copyVerts = points != this->Positions || nodeTypes != this->VertTypes;
-  const int64_t numBlocks = static_cast<int64_t>(this->Blocks.size());
-  vtkSMPTools::For(0, numBlocks,
-    [&](int64_t bb, int64_t be)
+  const int64_t numBlocks = static_cast<int64_t>(this->BlockTri.size()) - 1;
+  Writer<I> writer;
+  writer.Tris = tris;
+  writer.Labels = labels;
+  writer.Points = points;
+  writer.NodeTypes = nodeTypes;
+  writer.Space = ids ? space : nullptr;
+  writer.GlobalIds = ids ? globalIds : nullptr;
+  writer.CellIds = ids ? cellIds : nullptr;
+  std::atomic<bool> wrong(false);
+  auto fillBlocks = [&](int64_t bb, int64_t be)
+  {
+    for (int64_t b = bb; b < be; ++b)
     {
-      for (int64_t b = bb; b < be; ++b)
+      const int64_t r0 = b * RowsPerBlock, r1 = std::min(this->NumRows, r0 + RowsPerBlock);
+      if (copyVerts)
       {
-        const int64_t r0 = b * RowsPerBlock, r1 = std::min(this->NumRows, r0 + RowsPerBlock);
-        if (copyVerts) // the block's cube vertices (unless they were placed in the output)
-        {
-          const int64_t v0 = this->VertOffset[this->RowStart[r0]];
-          const int64_t v1 = this->VertOffset[this->RowStart[r1]];
-          std::copy(this->Positions + 3 * v0, this->Positions + 3 * v1, points + 3 * v0);
-          std::copy(this->VertTypes + v0, this->VertTypes + v1, nodeTypes + v0);
-        }
-        if (ids)
-        {
-          this->FillBlockIds(b, r0, r1, *space, globalIds, cellIds);
-        }
-        this->FillBlockTriangles(b, points, tris, labels, nodeTypes, reverse, offsets);
+        const int64_t v0 = this->VertOffset[this->RowStart[r0]];
+        const int64_t v1 = this->VertOffset[this->RowStart[r1]];
+        std::copy(this->Positions + 3 * v0, this->Positions + 3 * v1, points + 3 * v0);
+        std::copy(this->VertTypes + v0, this->VertTypes + v1, nodeTypes + v0);
       }
-    });
+      if (ids && globalIds)
+      {
+        this->FillBlockIds(r0, r1, *space, globalIds);
+      }
+      if (!this->FillBlockTriangles(b, r0, r1, this->World, writer, reverse, offsets))
+      {
+        wrong = true;
+      }
+    }
+  };
+  if (numBlocks > 0 && !RunChunked(numBlocks, RowsPerBlock, 0.6, 0.9, progress, fillBlocks))
+  {
+    return -1;
+  }
+  if (wrong)
+  {
+    this->Miscounted = true;
+    return -1;
+  }
   if (offsets)
   {
     offsets[this->NumTris] = static_cast<I>(3 * this->NumTris);

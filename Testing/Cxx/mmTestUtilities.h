@@ -6,6 +6,7 @@
 
 #include "mmDualContouring.h"
 #include "mmMeshCheck.h"
+#include "mmTestMacros.h"
 
 #include <cstdio>
 #include <map>
@@ -86,6 +87,13 @@ inline Mesh Contour(const mm::LabelGrid<int>& g, mm::Placement pl = mm::Placemen
   }
   const int64_t used = dc.Fill(m.Points.data(), m.Tris.data(), m.Pairs.data(), m.NodeTypes.data(),
     nullptr, space ? m.PointIds.data() : nullptr, space, space ? m.CellIds.data() : nullptr);
+  // Fill writes exactly the triangles and extra points Build counted, or fails.
+  EXPECT(used >= 0 && !dc.GetMiscounted(), "Fill failed (miscounted: %d)", dc.GetMiscounted());
+  if (used < 0)
+  {
+    m = Mesh();
+    return m;
+  }
   m.Points.resize(3 * used);
   m.NodeTypes.resize(used);
   if (space)
