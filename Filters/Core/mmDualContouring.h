@@ -586,6 +586,46 @@ private:
       this->Rows = rows;
     }
   };
+  /// Cursors over the decomposed cubes (their x, ascending) of a cube row and of the three rows
+  /// below it whose cubes its rings use: (j, k), (j - 1, k), (j, k - 1), (j - 1, k - 1).
+  struct DecomposedNear
+  {
+    const int32_t* X[4];
+    const int32_t* E[4];
+    int32_t Next = INT32_MAX; // the lowest x not passed yet
+    void Advance()
+    {
+      this->Next = INT32_MAX;
+      for (int q = 0; q < 4; ++q)
+      {
+        this->Next = this->X[q] < this->E[q] ? std::min(this->Next, *this->X[q]) : this->Next;
+      }
+    }
+    /// Whether one of the rows holds a decomposed cube at x = i - 1 or i; dec[q][s]: row q
+    /// holds one at x = i - 1 + s. Calls come in increasing i.
+    bool At(int i, bool dec[4][2])
+    {
+      if (i < this->Next)
+      {
+        return false;
+      }
+      bool any = false;
+      for (int q = 0; q < 4; ++q)
+      {
+        const int32_t*& x = this->X[q];
+        while (x < this->E[q] && *x < i - 1)
+        {
+          ++x;
+        }
+        dec[q][0] = x < this->E[q] && *x == i - 1;
+        dec[q][1] = (x < this->E[q] && *x == i) || (dec[q][0] && x + 1 < this->E[q] && x[1] == i);
+        any = any || dec[q][0] || dec[q][1];
+      }
+      this->Advance();
+      return any;
+    }
+  };
+  DecomposedNear DecomposedAround(int64_t r, int j, int k) const;
   /// Pass 3's count of cube row r's triangles and extra points (added to tris and extras).
   void CountRow(int64_t r, int64_t& tris, int64_t& extras) const;
   /// CountRow's step for a cube next to a decomposed one: its interior edges (self: it is

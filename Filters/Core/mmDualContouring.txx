@@ -1294,6 +1294,28 @@ inline int TetsAtCorner(int diag, int u)
 }
 
 template <typename T>
+typename DualContouring<T>::DecomposedNear DualContouring<T>::DecomposedAround(
+  int64_t r, int j, int k) const
+{
+  // Rows (j, k), (j - 1, k), (j, k - 1), (j - 1, k - 1).
+  const int64_t cy = this->CubeRowsY;
+  const int64_t rows[4] = { r, j > 0 ? r - 1 : -1, k > 0 ? r - cy : -1,
+    j > 0 && k > 0 ? r - cy - 1 : -1 };
+  DecomposedNear near;
+  for (int q = 0; q < 4; ++q)
+  {
+    near.X[q] = near.E[q] = this->DecX.data();
+    if (rows[q] >= 0)
+    {
+      near.X[q] += this->RowDecStart[rows[q]];
+      near.E[q] += this->RowDecStart[rows[q] + 1];
+    }
+  }
+  near.Advance();
+  return near;
+}
+
+template <typename T>
 void DualContouring<T>::CountRow(int64_t r, int64_t& tris, int64_t& extras) const
 {
   // What EmitRow() will write, without its rings. A grid edge's ring holds one cell per simple
@@ -1308,37 +1330,12 @@ void DualContouring<T>::CountRow(int64_t r, int64_t& tris, int64_t& extras) cons
   {
     return;
   }
-  // The decomposed cubes of rows (j, k), (j - 1, k), (j, k - 1), (j - 1, k - 1).
-  const int64_t cy = this->CubeRowsY;
-  const int64_t below[4] = { r, j > 0 ? r - 1 : -1, k > 0 ? r - cy : -1,
-    j > 0 && k > 0 ? r - cy - 1 : -1 };
-  const int32_t* dx[4];
-  const int32_t* de[4];
-  for (int q = 0; q < 4; ++q)
-  {
-    dx[q] = de[q] = this->DecX.data();
-    if (below[q] >= 0)
-    {
-      dx[q] += this->RowDecStart[below[q]];
-      de[q] += this->RowDecStart[below[q] + 1];
-    }
-  }
+  DecomposedNear near = this->DecomposedAround(r, j, k);
   const int ilo = std::max(own[0], val[0]), ihi = std::min(own[1], val[1]);
   const bool jIn = j - 1 >= val[2], kIn = k - 1 >= val[4];
   const T* rows[4];
   this->CubeRows(j, k, rows);
   int64_t quads = 0;
-  // The lowest x of a decomposed cube not yet passed: cubes before it are not near one.
-  auto nextDecomposed = [&]()
-  {
-    int32_t x = INT32_MAX;
-    for (int q = 0; q < 4; ++q)
-    {
-      x = dx[q] < de[q] ? std::min(x, *dx[q]) : x;
-    }
-    return x;
-  };
-  int32_t next = nextDecomposed();
   for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
   {
     const int i = this->Cubes[c].X;
@@ -1351,27 +1348,8 @@ void DualContouring<T>::CountRow(int64_t r, int64_t& tris, int64_t& extras) cons
     const bool iIn = i - 1 >= val[0];
     const bool e[3] = { low[0] != low[1] && jIn && kIn, low[0] != low[2] && iIn && kIn,
       low[0] != low[3] && iIn && jIn };
-    if (i < next)
-    {
-      quads += int(e[0]) + int(e[1]) + int(e[2]);
-      continue;
-    }
-    // dec[q][s]: the cube at x = i - 1 + s of row below[q] is decomposed.
     bool dec[4][2];
-    bool near = false;
-    for (int q = 0; q < 4; ++q)
-    {
-      while (dx[q] < de[q] && *dx[q] < i - 1)
-      {
-        ++dx[q];
-      }
-      dec[q][0] = dx[q] < de[q] && *dx[q] == i - 1;
-      dec[q][1] =
-        (dx[q] < de[q] && *dx[q] == i) || (dec[q][0] && dx[q] + 1 < de[q] && dx[q][1] == i);
-      near = near || dec[q][0] || dec[q][1];
-    }
-    next = nextDecomposed();
-    if (!near)
+    if (!near.At(i, dec))
     {
       quads += int(e[0]) + int(e[1]) + int(e[2]);
       continue;
