@@ -486,6 +486,110 @@ struct OutputPoints : mm::PointStorage
   }
 };
 
+// The output's arrays, allocated once the core has counted the points and triangles: the core
+// writes them in place (the label pairs and ids through buffers only where their types differ).
+template <typename B>
+struct CoreOutput
+{
+  vtkSmartPointer<vtkDataArray> Labels, Conn, Offsets;
+  vtkNew<vtkIdTypeArray> GlobalIds, CellIds;
+  std::vector<B> Pairs;             // when the output label type is not B
+  std::vector<int64_t> Gids, Cids;  // when vtkIdType is not int64_t
+  bool Direct = true, Small = true; // labels of type B; 32-bit cell storage
+
+  void Allocate(vtkIdType numPts, vtkIdType numTris, int outLabelType)
+  {
+    this->Labels = vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(outLabelType));
+    this->Labels->SetName(vtkMultiMaterialDualContouring::BoundaryLabelsArrayName());
+    this->Labels->SetNumberOfComponents(2);
+    AllocateLabelTuples(this->Labels, numTris);
+    this->Direct = outLabelType == vtkTypeTraits<B>::VTKTypeID();
+    this->Pairs.resize(this->Direct ? 0 : 2 * numTris);
+    // Global point and cell ids: the same vertex or triangle has the same id in every piece
+    // (merging pieces exactly, in the one-piece order).
+    this->GlobalIds->SetName("GlobalPointIds");
+    mmvtk::AllocateTuples(this->GlobalIds.Get(), numPts);
+    this->CellIds->SetName("GlobalCellIds");
+    mmvtk::AllocateTuples(this->CellIds.Get(), numTris);
+    this->Gids.resize(Ids64 ? 0 : numPts);
+    this->Cids.resize(Ids64 ? 0 : numTris);
+    // 32-bit cell storage whenever the ids fit (half the memory); 64-bit otherwise.
+    this->Small = 3 * numTris + 1 < VTK_INT_MAX && numPts < VTK_INT_MAX;
+    if (this->Small)
+    {
+      this->Conn = CellStorage<vtkTypeInt32Array>(3 * numTris);
+      this->Offsets = CellStorage<vtkTypeInt32Array>(numTris + 1);
+    }
+    else
+    {
+      this->Conn = CellStorage<vtkTypeInt64Array>(3 * numTris);
+      this->Offsets = CellStorage<vtkTypeInt64Array>(numTris + 1);
+    }
+  }
+  // The core's Fill into these arrays: the number of points kept, or -1.
+  int64_t Fill(mm::DualContouring<B>& dc, OutputPoints& storage, mm::ProgressSink* progress,
+    const mm::GlobalIdSpace& space, bool reverse)
+  {
+    B* pairs = this->Direct ? static_cast<B*>(this->Labels->GetVoidPointer(0)) : this->Pairs.data();
+    int64_t* gids =
+      Ids64 ? reinterpret_cast<int64_t*>(this->GlobalIds->GetPointer(0)) : this->Gids.data();
+    int64_t* cids =
+      Ids64 ? reinterpret_cast<int64_t*>(this->CellIds->GetPointer(0)) : this->Cids.data();
+    float* points = storage.Coords->GetPointer(0);
+    uint8_t* nodeTypes = storage.NodeTypes->GetPointer(0);
+    if (this->Small)
+    {
+      return dc.Fill(points, static_cast<int32_t*>(this->Conn->GetVoidPointer(0)), pairs, nodeTypes,
+        progress, gids, &space, cids, reverse,
+        static_cast<int32_t*>(this->Offsets->GetVoidPointer(0)));
+    }
+    return dc.Fill(points, static_cast<int64_t*>(this->Conn->GetVoidPointer(0)), pairs, nodeTypes,
+      progress, gids, &space, cids, reverse,
+      static_cast<int64_t*>(this->Offsets->GetVoidPointer(0)));
+  }
+  // The arrays, trimmed to the used points, into the output polydata.
+  void Assemble(OutputPoints& storage, int64_t used, int outLabelType, vtkPolyData* output)
+  {
+    storage.Coords->SetNumberOfTuples(used);
+    storage.NodeTypes->SetNumberOfValues(used);
+    if (!Ids64)
+    {
+      std::copy(this->Gids.begin(), this->Gids.begin() + used, this->GlobalIds->GetPointer(0));
+      std::copy(this->Cids.begin(), this->Cids.end(), this->CellIds->GetPointer(0));
+    }
+    this->GlobalIds->SetNumberOfValues(used);
+    if (!this->Direct)
+    {
+      switch (outLabelType)
+      {
+        vtkTemplateMacro(
+          CopyPairs(this->Pairs, static_cast<VTK_TT*>(this->Labels->GetVoidPointer(0))));
+      }
+    }
+    vtkNew<vtkPoints> points;
+    points->SetData(storage.Coords);
+    vtkNew<vtkCellArray> polys;
+    if (this->Small)
+    {
+      polys->SetData(vtkTypeInt32Array::SafeDownCast(this->Offsets),
+        vtkTypeInt32Array::SafeDownCast(this->Conn));
+    }
+    else
+    {
+      polys->SetData(vtkTypeInt64Array::SafeDownCast(this->Offsets),
+        vtkTypeInt64Array::SafeDownCast(this->Conn));
+    }
+    output->SetPoints(points);
+    output->SetPolys(polys);
+    output->GetCellData()->AddArray(this->Labels);
+    output->GetPointData()->AddArray(storage.NodeTypes);
+    output->GetPointData()->SetGlobalIds(this->GlobalIds);
+    output->GetCellData()->SetGlobalIds(this->CellIds);
+  }
+  // vtkIdType is int64_t unless VTK was built with 32-bit ids.
+  static constexpr bool Ids64 = sizeof(vtkIdType) == sizeof(int64_t);
+};
+
 // Run the core on a block of type B and write the output polydata. With countBox (block-local
 // points, inclusive), counts receives the histogram of the block's labels there. release()
 // frees the block's samples once the core no longer reads them (after Fill, which writes the
@@ -510,58 +614,12 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
     CountFromRuns(dc, countBox, *counts);
   }
   const vtkIdType numPts = dc.GetNumberOfPoints(), numTris = dc.GetNumberOfTriangles();
-  vtkFloatArray* coords = storage.Coords;
-  coords->SetNumberOfTuples(numPts); // within the room the core asked for: no reallocation
-  // The label pairs go straight into the output array when its type is the block's type.
-  vtkSmartPointer<vtkDataArray> labels =
-    vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(outLabelType));
-  labels->SetName(vtkMultiMaterialDualContouring::BoundaryLabelsArrayName());
-  labels->SetNumberOfComponents(2);
-  AllocateLabelTuples(labels, numTris);
-  const bool direct = outLabelType == vtkTypeTraits<B>::VTKTypeID();
-  std::vector<B> pairs(direct ? 0 : 2 * numTris);
-  B* pairPtr = direct ? static_cast<B*>(labels->GetVoidPointer(0)) : pairs.data();
-  vtkUnsignedCharArray* nodeTypes = storage.NodeTypes;
-  nodeTypes->SetName(vtkMultiMaterialDualContouring::NodeTypesArrayName());
-  nodeTypes->SetNumberOfValues(numPts);
-  // Global point and cell ids: the same vertex or triangle has the same id in every piece
-  // (merging pieces exactly, in the one-piece order).
-  vtkNew<vtkIdTypeArray> globalIds, cellIds;
-  globalIds->SetName("GlobalPointIds");
-  mmvtk::AllocateTuples(globalIds.Get(), numPts);
-  cellIds->SetName("GlobalCellIds");
-  mmvtk::AllocateTuples(cellIds.Get(), numTris);
-  // vtkIdType is int64_t unless VTK was built with 32-bit ids.
-  constexpr bool ids64 = sizeof(vtkIdType) == sizeof(int64_t);
-  std::vector<int64_t> gids(ids64 ? 0 : numPts), cids(ids64 ? 0 : numTris);
-  int64_t* gidPtr = ids64 ? reinterpret_cast<int64_t*>(globalIds->GetPointer(0)) : gids.data();
-  int64_t* cidPtr = ids64 ? reinterpret_cast<int64_t*>(cellIds->GetPointer(0)) : cids.data();
-  // 32-bit cell storage whenever the ids fit (half the memory); 64-bit otherwise.
-  const bool small = 3 * numTris + 1 < VTK_INT_MAX && numPts < VTK_INT_MAX;
-  vtkSmartPointer<vtkDataArray> conn, offsets;
-  if (small)
-  {
-    conn = CellStorage<vtkTypeInt32Array>(3 * numTris);
-    offsets = CellStorage<vtkTypeInt32Array>(numTris + 1);
-  }
-  else
-  {
-    conn = CellStorage<vtkTypeInt64Array>(3 * numTris);
-    offsets = CellStorage<vtkTypeInt64Array>(numTris + 1);
-  }
-  int64_t used;
-  if (small)
-  {
-    used = dc.Fill(coords->GetPointer(0), static_cast<int32_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &progress, gidPtr, &space, cidPtr, det < 0,
-      static_cast<int32_t*>(offsets->GetVoidPointer(0)));
-  }
-  else
-  {
-    used = dc.Fill(coords->GetPointer(0), static_cast<int64_t*>(conn->GetVoidPointer(0)), pairPtr,
-      nodeTypes->GetPointer(0), &progress, gidPtr, &space, cidPtr, det < 0,
-      static_cast<int64_t*>(offsets->GetVoidPointer(0)));
-  }
+  storage.Coords->SetNumberOfTuples(numPts); // within the room the core asked for
+  storage.NodeTypes->SetName(vtkMultiMaterialDualContouring::NodeTypesArrayName());
+  storage.NodeTypes->SetNumberOfValues(numPts);
+  CoreOutput<B> out;
+  out.Allocate(numPts, numTris, outLabelType);
+  const int64_t used = out.Fill(dc, storage, &progress, space, det < 0);
   dc.ForgetSamples();
   grid.Labels = nullptr;
   grid.Weights = grid.Signed = nullptr;
@@ -575,38 +633,7 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
     }
     return false;
   }
-  coords->SetNumberOfTuples(used);
-  nodeTypes->SetNumberOfValues(used);
-  if (!ids64)
-  {
-    std::copy(gids.begin(), gids.begin() + used, globalIds->GetPointer(0));
-    std::copy(cids.begin(), cids.end(), cellIds->GetPointer(0));
-  }
-  globalIds->SetNumberOfValues(used);
-  if (!direct)
-  {
-    switch (outLabelType)
-    {
-      vtkTemplateMacro(CopyPairs(pairs, static_cast<VTK_TT*>(labels->GetVoidPointer(0))));
-    }
-  }
-  vtkNew<vtkPoints> points;
-  points->SetData(coords);
-  vtkNew<vtkCellArray> polys;
-  if (small)
-  {
-    polys->SetData(vtkTypeInt32Array::SafeDownCast(offsets), vtkTypeInt32Array::SafeDownCast(conn));
-  }
-  else
-  {
-    polys->SetData(vtkTypeInt64Array::SafeDownCast(offsets), vtkTypeInt64Array::SafeDownCast(conn));
-  }
-  output->SetPoints(points);
-  output->SetPolys(polys);
-  output->GetCellData()->AddArray(labels);
-  output->GetPointData()->AddArray(nodeTypes);
-  output->GetPointData()->SetGlobalIds(globalIds);
-  output->GetCellData()->SetGlobalIds(cellIds);
+  out.Assemble(storage, used, outLabelType, output);
   vtkDebugWithObjectMacro(self, << "active cubes " << dc.GetStats().ActiveCubes << ", decomposed "
                                 << dc.GetStats().DecomposedCubes << ", triangles " << numTris);
   return true;
