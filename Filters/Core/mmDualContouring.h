@@ -294,10 +294,10 @@ private:
   std::vector<int64_t> RowRuns;
   std::vector<int32_t> RunX;
   std::vector<T> RunV;
-  std::vector<uint8_t> RowDecomposed; // cube row r holds a decomposed cube
   // The x of cube row r's decomposed cubes: DecX[RowDecStart[r] .. RowDecStart[r + 1]).
   std::vector<int64_t> RowDecStart;
   std::vector<int32_t> DecX;
+  bool RowDecomposed(int64_t r) const { return this->RowDecStart[r + 1] > this->RowDecStart[r]; }
   std::vector<int64_t> RowVertStart; // the first dual vertex of cube row r
   // Large per-cube arrays are written before they are read: no zero-initialisation pass.
   template <typename V>

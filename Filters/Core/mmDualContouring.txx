@@ -637,7 +637,6 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   std::vector<int64_t> counts(this->NumRows + 1, 0);
   // Per row, while its cubes are hot: dual vertices, decomposed cubes, tetrahedron vertices.
   std::vector<std::array<int64_t, 3>> rowSums(this->NumRows + 1);
-  this->RowDecomposed.assign(this->NumRows, 0);
   if (!RunChunked(numParts, RowsPerPart, 0.0, 0.35, progress,
         [&](int64_t b, int64_t e)
         {
@@ -659,7 +658,6 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
                 sum[2] += cube.Kind == 2 ? nv : 0;
               }
               rowSums[r] = sum;
-              this->RowDecomposed[r] = sum[1] > 0 ? 1 : 0;
               buffer.Size += static_cast<size_t>(counts[r]);
             }
           }
@@ -873,16 +871,16 @@ template <typename T>
 int DualContouring<T>::InteriorEdgeRing(
   int64_t c, int i, int j, int k, int corner, Ring* ring) const
 {
-  const Cube& cube = this->Cubes[c];
-  int n = 0;
-  for (int t = 0; t < 12; ++t)
-  {
-    int tc[3];
-    TetCorners(t, (cube.Diag >> (t >> 1)) & 1, tc);
-    n += (tc[0] == corner || tc[1] == corner || tc[2] == corner) ? 1 : 0;
-  }
   if (!ring)
   {
+    // The tetrahedra at the corner: two on each of its three faces whose diagonal holds it,
+    // one on the others.
+    int n = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const int face = 2 * a + ((corner >> a) & 1), diag = (this->Cubes[c].Diag >> face) & 1;
+      n += FaceCorners[face][diag] == corner || FaceCorners[face][diag + 2] == corner ? 2 : 1;
+    }
     return n;
   }
   ring->N = 0;
@@ -1274,23 +1272,6 @@ inline void CountPolygon(int n, int64_t& tris, int64_t& extras)
   tris += n == 3 ? 1 : n == 4 ? 2 : n;
   extras += n > 4 ? 1 : 0;
 }
-
-/// The tetrahedra of a decomposed cube (face diagonals diag) at its corner u: two per face of
-/// u whose diagonal holds u, one per other face.
-inline int TetsAtCorner(int diag, int u)
-{
-  int n = 0;
-  for (int f = 0; f < 6; ++f)
-  {
-    const int* fc = FaceCorners[f];
-    const int d = (diag >> f) & 1;
-    if (fc[0] == u || fc[1] == u || fc[2] == u || fc[3] == u)
-    {
-      n += (fc[d] == u || fc[d + 2] == u) ? 2 : 1;
-    }
-  }
-  return n;
-}
 }
 
 template <typename T>
@@ -1392,7 +1373,7 @@ void DualContouring<T>::CountCubeExtras(int64_t c, int i, int j, int k, const T*
     {
       if (L[u] != lc)
       {
-        dc_detail::CountPolygon(dc_detail::TetsAtCorner(this->Cubes[c].Diag, u), tris, extras);
+        dc_detail::CountPolygon(this->InteriorEdgeRing(c, i, j, k, u, nullptr), tris, extras);
       }
     }
   }
@@ -1458,8 +1439,8 @@ void DualContouring<T>::EmitRow(int64_t r, const double m[12], Ring& ring, Write
   }
   // Face diagonals cross only where this row or a row below holds a decomposed cube.
   const int64_t cy = this->CubeRowsY;
-  const bool diagonals = this->RowDecomposed[r] || (j > 0 && this->RowDecomposed[r - 1]) ||
-    (k > 0 && this->RowDecomposed[r - cy]);
+  const bool diagonals = this->RowDecomposed(r) || (j > 0 && this->RowDecomposed(r - 1)) ||
+    (k > 0 && this->RowDecomposed(r - cy));
   const int ilo = std::max(own[0], val[0]), ihi = std::min(own[1], val[1]);
   Neighbours nb = RowNeighbours(r, j, k);
   const T* rows[4];
@@ -1569,8 +1550,8 @@ void DualContouring<T>::EmitDiagonals(
   const int64_t c = at.C, r = at.Row;
   const Cube& cube = this->Cubes[c];
   const bool below[3] = { cube.Kind == 2 || (c > this->RowStart[r] && this->Cubes[c - 1].Kind == 2),
-    cube.Kind == 2 || (j > 0 && this->RowDecomposed[r - 1]),
-    cube.Kind == 2 || (k > 0 && this->RowDecomposed[r - this->CubeRowsY]) };
+    cube.Kind == 2 || (j > 0 && this->RowDecomposed(r - 1)),
+    cube.Kind == 2 || (k > 0 && this->RowDecomposed(r - this->CubeRowsY)) };
   T L[8];
   bool haveCorners = false;
   for (int axis = 0; axis < 3; ++axis)
