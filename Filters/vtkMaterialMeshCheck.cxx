@@ -130,6 +130,7 @@ int vtkMaterialMeshCheck::RequestData(
   auto* dihedralMin = realColumn("MinDihedralAngle");
   auto* dihedralP05 = realColumn("DihedralAngleP05");
   auto* dihedralMax = realColumn("MaxDihedralAngle");
+  auto* crease = realColumn("CreaseFraction");
   std::array<vtkTypeInt64Array*, 4> faultColumns = { nullptr, nullptr, nullptr, nullptr };
   if (this->CheckIntersections)
   {
@@ -161,6 +162,7 @@ int vtkMaterialMeshCheck::RequestData(
     dihedralMin->SetValue(row, s.MinDihedralAngle);
     dihedralP05->SetValue(row, s.DihedralAngleP05);
     dihedralMax->SetValue(row, s.MaxDihedralAngle);
+    crease->SetValue(row, s.CreaseFraction);
     for (int c = 0; c < 4 && this->CheckIntersections; ++c)
       faultColumns[c]->SetValue(row, faults[s.Label][c]);
   }

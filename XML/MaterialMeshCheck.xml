@@ -26,6 +26,9 @@
         poor below 0.2); RadiusRatioP05 and MedianRadiusRatio (its 5th percentile and median).
         - MinDihedralAngle, DihedralAngleP05 and MaxDihedralAngle: the interior angle between
         neighbouring triangles in degrees (180 where flat), the quality a volume mesher sees.
+        - CreaseFraction: the share of those edges whose two triangles' normals differ by more than
+        40 degrees (|180 - dihedral angle| &gt; 40): how rough the surface looks. A raw dual contour's
+        staircase gives 5 to 15 %, a smoothed atlas well under 5 %.
         - With Check Intersections: SelfCrossingPairs (pairs of the label's own triangles that meet other
         than at a shared edge or corner), CrossingPairsWithOthers (with another label's triangles),
         ZeroAreaTriangles and CoincidentVertices; the whole mesh's totals are the field arrays

@@ -144,8 +144,8 @@ double DihedralAngle(
 }
 
 template <typename PointT>
-void AnalyzeOne(const PointT* points, const int64_t* tris, const std::vector<int64_t>& triIds,
-  const std::vector<int8_t>& flips, LabelSurfaceStats& s)
+void AnalyzeOne(const PointT* points, const int64_t* tris, const int64_t* pairs,
+  const std::vector<int64_t>& triIds, const std::vector<int8_t>& flips, LabelSurfaceStats& s)
 {
   const int64_t nt = static_cast<int64_t>(triIds.size());
   s.Triangles = nt;
@@ -191,6 +191,8 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const std::vector<int
     }
   }
   std::vector<double> dihedral;
+  int64_t patchEdges = 0; // 2-use edges whose triangles have one label pair: inside a patch
+  auto other = [&](int64_t n) { return pairs[2 * triIds[n] + (flips[n] ? 0 : 1)]; };
   std::sort(edges.begin(), edges.end(),
     [](const E& x, const E& y) { return x.A < y.A || (x.A == y.A && x.B < y.B); });
   for (size_t a = 0; a < edges.size();)
@@ -219,6 +221,11 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const std::vector<int
     else
     {
       dihedral.push_back(DihedralAngle(points, t[edges[a].Tri], t[edges[a + 1].Tri]));
+      if (other(edges[a].Tri) == other(edges[a + 1].Tri))
+      {
+        ++patchEdges;
+        s.CreaseEdges += std::fabs(180.0 - dihedral.back()) > CreaseAngle ? 1 : 0;
+      }
     }
     a = b;
   }
@@ -306,6 +313,7 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const std::vector<int
     s.MinDihedralAngle = *std::min_element(dihedral.begin(), dihedral.end());
     s.MaxDihedralAngle = *std::max_element(dihedral.begin(), dihedral.end());
   }
+  s.CreaseFraction = patchEdges ? double(s.CreaseEdges) / double(patchEdges) : 0.0;
 }
 }
 
@@ -382,7 +390,7 @@ std::vector<LabelSurfaceStats> AnalyzeLabelSurfaces(const PointT* points, int64_
       for (int64_t l = b; l < e; ++l)
       {
         out[l].Label = labels[l];
-        AnalyzeOne(points, tris, triIds[l], flips[l], out[l]);
+        AnalyzeOne(points, tris, pairs, triIds[l], flips[l], out[l]);
       }
     });
   return out;

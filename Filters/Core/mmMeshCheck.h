@@ -13,7 +13,8 @@
  * traversed once each way), vertex-connected components, Euler characteristic V - E + F,
  * genus (2C - chi) / 2, enclosed volume (divergence theorem), area, the radius ratio
  * 2 r_in / r_circ (1 for equilateral; "poor" below 0.2; minimum, 5th percentile, median) and
- * the interior dihedral angle at the edges (minimum, 5th percentile, maximum).
+ * the interior dihedral angle at the edges (minimum, 5th percentile, maximum) and the share of
+ * crease edges (normals more than CreaseAngle apart).
  */
 #ifndef mmMeshCheck_h
 #define mmMeshCheck_h
@@ -23,6 +24,11 @@
 
 namespace mm
 {
+/// The normal angle (degrees) above which an edge counts as a crease (LabelSurfaceStats):
+/// a dual contour's staircase has 90 degree steps, a smooth surface of a few voxels' radius
+/// sampled at one vertex per voxel stays below 30 degrees.
+constexpr double CreaseAngle = 40.0;
+
 struct LabelSurfaceStats
 {
   int64_t Label = 0;
@@ -47,6 +53,12 @@ struct LabelSurfaceStats
   /// edges) at the 2-use oriented edges: its minimum, 5th percentile and maximum.
   double RadiusRatioP05 = 1, MedianRadiusRatio = 1;
   double MinDihedralAngle = 180, DihedralAngleP05 = 180, MaxDihedralAngle = 180;
+  /// Creases: the edges inside one interface patch (2-use oriented edges whose two triangles
+  /// have the same label on their other side; junction-curve edges, where a crease belongs,
+  /// are left out) whose two triangles' normals differ by more than CreaseAngle degrees
+  /// (|180 - dihedral| > CreaseAngle), and their share of the patch edges.
+  int64_t CreaseEdges = 0;
+  double CreaseFraction = 0;
 
   bool ClosedManifold() const
   {

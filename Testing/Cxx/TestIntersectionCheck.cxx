@@ -236,19 +236,21 @@ void Real(vtkImageData* labels, const char* name, bool table)
 }
 
 // The quality columns on a unit cube (12 right isosceles triangles, outward) and on the same
-// cube with one corner pushed in (three concave edges).
+// cube with one corner pushed in (three concave edges). CreaseFraction: the cube's 12 edges turn
+// the normal by 90 degrees, its 6 face diagonals are flat: 12 / 18; with the top face an
+// interface to label 2, the top's 4 edges lie where two patches meet and are left out: 8 / 14.
 void QualityColumns()
 {
   const double P[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
     { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
   const vtkIdType T[12][3] = { { 0, 2, 1 }, { 0, 3, 2 }, { 4, 5, 6 }, { 4, 6, 7 }, { 0, 1, 5 },
     { 0, 5, 4 }, { 1, 2, 6 }, { 1, 6, 5 }, { 2, 3, 7 }, { 2, 7, 6 }, { 3, 0, 4 }, { 3, 4, 7 } };
-  for (int dent = 0; dent < 2; ++dent)
+  for (int dent = 0; dent < 3; ++dent)
   {
     vtkNew<vtkPoints> points;
     for (const auto& p : P)
       points->InsertNextPoint(p);
-    if (dent)
+    if (dent == 1)
       points->SetPoint(6, 0.6, 0.6, 0.6); // corner (1,1,1) pushed inside
     vtkNew<vtkCellArray> cells;
     vtkNew<vtkIntArray> labels;
@@ -257,7 +259,8 @@ void QualityColumns()
     for (const auto& t : T)
     {
       cells->InsertNextCell(3, t);
-      labels->InsertNextTuple2(1, 0);
+      const bool top = dent == 2 && t[0] == 4; // the two triangles of the face z = 1
+      labels->InsertNextTuple2(1, top ? 2 : 0);
     }
     vtkNew<vtkPolyData> cube;
     cube->SetPoints(points);
@@ -269,8 +272,16 @@ void QualityColumns()
     vtkTable* table = check->GetOutput();
     auto value = [&](const char* c) { return table->GetValueByName(0, c).ToDouble(); };
     const double ratio = 2 * (2 - std::sqrt(2.0)) / 2 / (std::sqrt(2.0) / 2); // 0.828
+    if (dent == 2)
+    {
+      EXPECT(value("Label") == 1 && std::fabs(value("CreaseFraction") - 8.0 / 14) < 1e-15,
+        "cube with an interface: crease fraction %g, expected 8/14", value("CreaseFraction"));
+      continue;
+    }
     if (!dent)
     {
+      EXPECT(std::fabs(value("CreaseFraction") - 12.0 / 18) < 1e-15,
+        "cube: crease fraction %g, expected 12/18", value("CreaseFraction"));
       EXPECT(std::fabs(value("MedianRadiusRatio") - ratio) < 1e-12 &&
           std::fabs(value("RadiusRatioP05") - ratio) < 1e-12,
         "cube: radius ratio median %g, 5th percentile %g, expected %g", value("MedianRadiusRatio"),
@@ -287,7 +298,7 @@ void QualityColumns()
     EXPECT(
       value("SelfCrossingPairs") == 0 && value("ZeroAreaTriangles") == 0, "cube %d: faults", dent);
   }
-  std::printf("quality columns: cube and dented cube as expected\n");
+  std::printf("quality columns: cube, dented cube and cube with an interface as expected\n");
 }
 
 int main(int argc, char* argv[])
