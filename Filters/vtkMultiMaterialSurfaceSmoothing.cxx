@@ -43,8 +43,9 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   check.Range("NumberOfIterations", this->NumberOfIterations, 1, 200)
     .Range("PassBand", this->PassBand, 0.001, 1)
     .Choice("VolumeTarget", this->VolumeTarget, { "Input Mesh", "Label Voxels" })
-    .Choice("Constraint", this->Constraint, { "None", "Dual Cell", "Distance" })
+    .Choice("Constraint", this->Constraint, { "None", "Dual Cell", "Distance", "Voxel Distance" })
     .AtLeast("MaxDistance", this->MaxDistance, 0)
+    .AtLeast("MaxVoxelDistance", this->MaxVoxelDistance, 0)
     .Range("MinRadiusRatio", this->MinRadiusRatio, 0, 0.5)
     .Label("BackgroundLabel", this->BackgroundLabel);
   if (check.Failed())
@@ -105,11 +106,12 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   p.PreserveVolume = this->PreserveVolume;
   p.Constraint = this->Constraint;
   p.MaxDistance = this->MaxDistance;
+  p.MaxVoxels = this->MaxVoxelDistance;
   p.SmoothJunctionCurves = this->SmoothJunctionCurves;
   p.Guard = this->PreventIntersections;
   p.MinRadiusRatio = this->MinRadiusRatio;
-  // The label-sample grid (index -> world), needed by the Dual Cell constraint and by the
-  // Label Voxels volume target.
+  // The label-sample grid (index -> world), needed by the Dual Cell and Voxel Distance
+  // constraints and by the Label Voxels volume target.
   vtkDataArray* grid = input->GetFieldData()->GetArray("DualCellGrid");
   const bool haveGrid = grid && grid->GetNumberOfValues() == 12;
   for (int i = 0; haveGrid && i < 12; ++i)
@@ -117,12 +119,13 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
     p.IndexToWorld[i] =
       grid->GetComponent(i / grid->GetNumberOfComponents(), i % grid->GetNumberOfComponents());
   }
-  if (this->Constraint == DUAL_CELL && !haveGrid)
+  if ((this->Constraint == DUAL_CELL || this->Constraint == VOXEL_DISTANCE) && !haveGrid)
   {
-    vtkErrorMacro(<< "Constraint is Dual Cell but the input has no field array 'DualCellGrid' "
-                     "(12 values, written by Multi-Material Dual Contouring). Smooth the "
-                     "contouring's output directly, or set Constraint to Distance (with "
-                     "MaxDistance in world units) or None.");
+    vtkErrorMacro(<< "Constraint is "
+                  << (this->Constraint == DUAL_CELL ? "Dual Cell" : "Voxel Distance")
+                  << " but the input has no field array 'DualCellGrid' (12 values, written by "
+                     "Multi-Material Dual Contouring). Smooth the contouring's output directly, "
+                     "or set Constraint to Distance (with MaxDistance in world units) or None.");
     return 0;
   }
   if (this->PreserveVolume && this->VolumeTarget == LABEL_VOXELS)
@@ -236,6 +239,7 @@ void vtkMultiMaterialSurfaceSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VolumeTarget: " << this->VolumeTarget << "\n";
   os << indent << "Constraint: " << this->Constraint << "\n";
   os << indent << "MaxDistance: " << this->MaxDistance << "\n";
+  os << indent << "MaxVoxelDistance: " << this->MaxVoxelDistance << "\n";
   os << indent << "SmoothJunctionCurves: " << this->SmoothJunctionCurves << "\n";
   os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
   os << indent << "PreventIntersections: " << this->PreventIntersections << "\n";

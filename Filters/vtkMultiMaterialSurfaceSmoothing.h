@@ -2,7 +2,7 @@
 /**
  * @class vtkMultiMaterialSurfaceSmoothing
  * @brief removes the staircase of a multi-material contour while keeping interfaces,
- * junction curves, every material's volume and every vertex inside its dual cell
+ * junction curves, every material's volume and every vertex within a voxel of its input
  *
  * Input: a labelled triangle mesh (cell array "BoundaryLabels", e.g. the output of
  * vtkMultiMaterialDualContouring) or a single-material triangle mesh (no BoundaryLabels).
@@ -15,13 +15,15 @@
  * method (Filters/Core/mmSurfaceSmoothing.h): a windowed-sinc low-pass filter of degree
  * NumberOfIterations and pass band PassBand (Taubin, Zhang and Golub 1996; Slicer's
  * settings are 20 and 0.01) whose stencils respect the label structure (interface vertices
- * average their neighbours, junction-curve vertices their two curve neighbours, junction
- * points stay fixed); then, with PreserveVolume on, every material's enclosed volume
- * restored exactly by a pressure per material; and after each step every vertex clamped to
- * its dual cell (Constraint DUAL_CELL: the grid cube between 8 label samples that holds its
- * input position, read from the field array "DualCellGrid" that
- * vtkMultiMaterialDualContouring writes) or to a ball of MaxDistance around its input
- * position (DISTANCE).
+ * average their neighbours, junction-curve vertices their neighbours along the curves, the
+ * ends of curves and the points where labels touch all their neighbours); then, with
+ * PreserveVolume on, every material's enclosed volume restored exactly by a pressure per
+ * material; and after each step every vertex clamped to a ball of MaxVoxelDistance voxels
+ * around its input position (Constraint VOXEL_DISTANCE, the default, measured in the label
+ * grid's index space, read from the field array "DualCellGrid" that
+ * vtkMultiMaterialDualContouring writes), to its dual cell (DUAL_CELL: the grid cube between
+ * 8 label samples that holds its input position) or to a ball of MaxDistance world units
+ * (DISTANCE).
  *
  * @sa vtkMultiMaterialDualContouring vtkWindowedSincPolyDataFilter
  */
@@ -43,11 +45,12 @@ public:
   {
     NONE = 0,
     DUAL_CELL = 1,
-    DISTANCE = 2
+    DISTANCE = 2,
+    VOXEL_DISTANCE = 3
   };
 
   ///@{
-  /// Degree of the low-pass filter (default 40, at least 1).
+  /// Degree of the low-pass filter (default 10, at least 1).
   vtkSetMacro(NumberOfIterations, int);
   vtkGetMacro(NumberOfIterations, int);
   ///@}
@@ -79,7 +82,7 @@ public:
   vtkGetMacro(VolumeTarget, int);
   ///@}
   ///@{
-  /// Where a vertex may go (default DUAL_CELL).
+  /// Where a vertex may go (default VOXEL_DISTANCE).
   vtkSetMacro(Constraint, int);
   vtkGetMacro(Constraint, int);
   ///@}
@@ -87,6 +90,11 @@ public:
   /// Radius of the DISTANCE constraint in world units (default 0.5).
   vtkSetMacro(MaxDistance, double);
   vtkGetMacro(MaxDistance, double);
+  ///@}
+  ///@{
+  /// Radius of the VOXEL_DISTANCE constraint in voxels (index space; default 1).
+  vtkSetMacro(MaxVoxelDistance, double);
+  vtkGetMacro(MaxVoxelDistance, double);
   ///@}
   ///@{
   /// Smooth junction curves along themselves (default on); off keeps them fixed.
@@ -120,12 +128,13 @@ protected:
   ~vtkMultiMaterialSurfaceSmoothing() override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int NumberOfIterations = 40;
+  int NumberOfIterations = 10;
   double PassBand = 0.01;
   bool PreserveVolume = true;
   int VolumeTarget = INPUT_MESH;
-  int Constraint = DUAL_CELL;
+  int Constraint = VOXEL_DISTANCE;
   double MaxDistance = 0.5;
+  double MaxVoxelDistance = 1.0;
   bool SmoothJunctionCurves = true;
   double BackgroundLabel = 0;
   bool PreventIntersections = true;

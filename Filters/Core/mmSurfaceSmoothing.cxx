@@ -172,10 +172,19 @@ std::string BuildStencils(int64_t numPts, int64_t numTris, const int64_t* tris, 
             kind = 1;
             stencil = &all;
           }
-          else if (!boundary && junction.size() == 2 && numLabels == 3 && curves)
+          else if (!boundary && junction.size() >= 2 && curves)
           {
+            // A junction curve (two curve edges), or where curves meet or branch: the vertex
+            // averages its neighbours along the curves, so a curve is smoothed as a curve.
             kind = 2;
             stencil = &junction;
+          }
+          else if (!boundary && curves && !all.empty())
+          {
+            // Where a curve ends, or labels touch only at this vertex: no curve to follow; a
+            // fixed vertex there would stay a spike of the staircase.
+            kind = 2;
+            stencil = &all;
           }
           s.Kind[v] = kind;
           s.Offsets[v + 1] = stencil ? static_cast<int64_t>(stencil->size()) : 0;
@@ -298,7 +307,8 @@ struct Clamp
     : P(p)
     , Origin(x0)
   {
-    if (p.Constraint != SmoothingParameters::DualCell)
+    if (p.Constraint != SmoothingParameters::DualCell &&
+      p.Constraint != SmoothingParameters::VoxelDistance)
       return;
     for (int r = 0; r < 3; ++r)
     {
@@ -317,6 +327,8 @@ struct Clamp
     Minv[6] = (M[3] * M[7] - M[4] * M[6]) / det;
     Minv[7] = (M[1] * M[6] - M[0] * M[7]) / det;
     Minv[8] = (M[0] * M[4] - M[1] * M[3]) / det;
+    if (p.Constraint == SmoothingParameters::VoxelDistance)
+      return;
     Cube.resize(6 * n);
     for (int64_t v = 0; v < n; ++v)
     {
@@ -362,6 +374,23 @@ struct Clamp
       }
       return moved;
     }
+    if (P.Constraint == SmoothingParameters::VoxelDistance)
+    {
+      const double* o = Origin + 3 * v;
+      const double d[3] = { x[0] - o[0], x[1] - o[1], x[2] - o[2] };
+      double u[3];
+      for (int r = 0; r < 3; ++r)
+        u[r] = Minv[3 * r] * d[0] + Minv[3 * r + 1] * d[1] + Minv[3 * r + 2] * d[2];
+      const double len = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+      if (len > P.MaxVoxels)
+      {
+        const double f = P.MaxVoxels / len;
+        for (int a = 0; a < 3; ++a)
+          x[a] = o[a] + f * d[a];
+        return true;
+      }
+      return false;
+    }
     if (P.Constraint == SmoothingParameters::Distance)
     {
       const double* o = Origin + 3 * v;
@@ -395,9 +424,10 @@ struct VolumeRestoration
   // refilled every step.
   std::vector<int64_t> GOff;
   std::vector<int> GSlot;
-  std::vector<double> GVec, Mass, Vol, G, Rhs, Partial;
+  std::vector<double> GVec, Mass, Vol, G, Rhs, Partial, D, DNext;
   std::vector<double> Reach; // the most a vertex moves per step: half its mean input edge
   static constexpr int64_t Chunk = 16384;
+  static constexpr int SmoothSweeps = 5;
 
   VolumeRestoration(int64_t np, int64_t nt, const int64_t* tris, const int32_t* mats, int nm,
     const Stencils& s, const std::vector<char>& closed, const std::vector<double>& target,
@@ -454,7 +484,12 @@ struct VolumeRestoration
   }
 
   /// One step on x; returns the worst relative volume error before it (no step below 1e-12).
-  double Step(std::vector<double>& x, const std::vector<char>* frozen)
+  /// `smooth`: the step's displacement field is first low-pass filtered over the stencils
+  /// (SmoothSweeps Jacobi sweeps of d_v = (d_v + mean of its stencil's d) / 2), so that a surface
+  /// is inflated evenly rather than vertex by vertex (the gradients of the vertices next to a
+  /// junction curve differ from their neighbours'); the step is then only approximately Newton's,
+  /// and the exact steps that follow restore the volumes to 1e-12.
+  double Step(std::vector<double>& x, const std::vector<char>* frozen, bool smooth = false)
   {
     const int numSlots = this->NumSlots;
     Volumes(x.data(), this->NumTris, this->Tris, this->Mats, this->NumMaterials, this->Vol);
@@ -478,6 +513,9 @@ struct VolumeRestoration
       for (size_t k = 0; k < this->G.size(); ++k)
         this->G[k] += this->Partial[size_t(c) * this->G.size() + k];
     SolveSPD(this->G, this->Rhs, numSlots);
+    this->Displacements();
+    for (int sweep = 0; smooth && sweep < SmoothSweeps; ++sweep)
+      this->SmoothDisplacements();
     vtkSMPTools::For(0, this->NumPts, 4096,
       [&](int64_t b, int64_t e)
       {
@@ -485,25 +523,77 @@ struct VolumeRestoration
         {
           if (this->Mass[v] > 0)
           {
-            double d[3] = { 0, 0, 0 };
-            for (int64_t i = this->GOff[v]; i < this->GOff[v + 1]; ++i)
-            {
-              const double f = this->Rhs[this->GSlot[i]] / this->Mass[v];
-              for (int a = 0; a < 3; ++a)
-                d[a] += f * this->GVec[3 * i + a];
-            }
-            // A step longer than the vertex's reach (only where a material has nearly
-            // vanished, without a constraint) is shortened: the restoration cannot explode.
-            const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-            const double f = len > this->Reach[v] ? this->Reach[v] / len : 1.0;
             for (int a = 0; a < 3; ++a)
-              x[3 * v + a] += f * d[a];
+              x[3 * v + a] += this->D[3 * v + a];
           }
           if (this->Mass[v] > 0 || !frozen)
             this->Constraint.Apply(v, x.data() + 3 * v);
         }
       });
     return worst;
+  }
+
+  // d_v = sum_m p_m g_v^m / A_v for every movable vertex, shortened to the vertex's reach.
+  void Displacements()
+  {
+    this->D.assign(3 * this->NumPts, 0.0);
+    vtkSMPTools::For(0, this->NumPts, 4096,
+      [&](int64_t b, int64_t e)
+      {
+        for (int64_t v = b; v < e; ++v)
+        {
+          if (!(this->Mass[v] > 0))
+            continue;
+          double d[3] = { 0, 0, 0 };
+          for (int64_t i = this->GOff[v]; i < this->GOff[v + 1]; ++i)
+          {
+            const double f = this->Rhs[this->GSlot[i]] / this->Mass[v];
+            for (int a = 0; a < 3; ++a)
+              d[a] += f * this->GVec[3 * i + a];
+          }
+          // A step longer than the vertex's reach (only where a material has nearly
+          // vanished, without a constraint) is shortened: the restoration cannot explode.
+          const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+          const double f = len > this->Reach[v] ? this->Reach[v] / len : 1.0;
+          for (int a = 0; a < 3; ++a)
+            this->D[3 * v + a] = f * d[a];
+        }
+      });
+  }
+
+  // One Jacobi sweep over the stencils (movable neighbours only); reads D, writes D.
+  void SmoothDisplacements()
+  {
+    this->DNext.resize(this->D.size());
+    vtkSMPTools::For(0, this->NumPts, 4096,
+      [&](int64_t b, int64_t e)
+      {
+        for (int64_t v = b; v < e; ++v)
+        {
+          double* out = this->DNext.data() + 3 * v;
+          const double* d = this->D.data() + 3 * v;
+          out[0] = d[0];
+          out[1] = d[1];
+          out[2] = d[2];
+          if (!(this->Mass[v] > 0))
+            continue;
+          double acc[3] = { 0, 0, 0 };
+          int n = 0;
+          for (int64_t j = this->S.Offsets[v]; j < this->S.Offsets[v + 1]; ++j)
+          {
+            const int64_t w = this->S.Ids[j];
+            if (!(this->Mass[w] > 0))
+              continue;
+            for (int a = 0; a < 3; ++a)
+              acc[a] += this->D[3 * w + a];
+            ++n;
+          }
+          if (n)
+            for (int a = 0; a < 3; ++a)
+              out[a] = 0.5 * (d[a] + acc[a] / n);
+        }
+      });
+    this->D.swap(this->DNext);
   }
 
   // Gradients dV_m/dx_v = (1/3) sum of m's outward area vectors at v, areas (0 for frozen
@@ -569,6 +659,72 @@ struct VolumeRestoration
 };
 }
 
+// x = sum_k c_k T_k(Y) x0 (the file comment), Y = (I + W) / 2 with W the stencil average;
+// progress(fraction of the degree) returning false aborts (returns false).
+static bool LowPass(const Stencils& s, const std::vector<double>& c, const std::vector<double>& x0,
+  std::vector<double>& x, const std::function<bool(double)>& progress)
+{
+  const int64_t numPts = static_cast<int64_t>(s.Kind.size());
+  const int n = static_cast<int>(c.size()) - 1;
+  std::vector<double> tPrev(x0), tCur(3 * numPts), tNext(3 * numPts);
+  x.resize(3 * numPts);
+  auto applyY =
+    [&](const std::vector<double>& src, const std::vector<double>* prev, std::vector<double>& dst)
+  {
+    // dst = Y src (prev == nullptr) or 2 Y src - prev.
+    vtkSMPTools::For(0, numPts, 2048,
+      [&](int64_t b, int64_t e)
+      {
+        for (int64_t v = b; v < e; ++v)
+        {
+          double y[3] = { src[3 * v], src[3 * v + 1], src[3 * v + 2] };
+          const int64_t nb = s.Offsets[v], ne = s.Offsets[v + 1];
+          if (ne > nb)
+          {
+            double acc[3] = { 0, 0, 0 };
+            for (int64_t i = nb; i < ne; ++i)
+            {
+              const double* q = src.data() + 3 * s.Ids[i];
+              acc[0] += q[0];
+              acc[1] += q[1];
+              acc[2] += q[2];
+            }
+            const double inv = 1.0 / static_cast<double>(ne - nb);
+            for (int a = 0; a < 3; ++a)
+              y[a] = 0.5 * (y[a] + acc[a] * inv);
+          }
+          for (int a = 0; a < 3; ++a)
+            dst[3 * v + a] = prev ? 2 * y[a] - (*prev)[3 * v + a] : y[a];
+        }
+      });
+  };
+  applyY(tPrev, nullptr, tCur);
+  for (int64_t i = 0; i < 3 * numPts; ++i)
+    x[i] = c[0] * tPrev[i] + c[1] * tCur[i];
+  for (int k = 2; k <= n; ++k)
+  {
+    applyY(tCur, &tPrev, tNext);
+    const double ck = c[k];
+    vtkSMPTools::For(0, 3 * numPts, 8192,
+      [&](int64_t b, int64_t e)
+      {
+        for (int64_t i = b; i < e; ++i)
+          x[i] += ck * tNext[i];
+      });
+    std::swap(tPrev, tCur);
+    std::swap(tCur, tNext);
+    if (progress && !progress(double(k) / n))
+      return false;
+  }
+  // Fixed vertices stay exactly where they were.
+  for (int64_t v = 0; v < numPts; ++v)
+  {
+    if (s.Kind[v] == 0)
+      std::copy(x0.begin() + 3 * v, x0.begin() + 3 * v + 3, x.begin() + 3 * v);
+  }
+  return true;
+}
+
 double WindowedSincCoefficients(int n, double passBand, std::vector<double>& c)
 {
   n = std::max(n, 1);
@@ -617,7 +773,9 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
     return "The pass band must lie in (0, 2); 0.01 to 0.1 are typical (smaller is smoother).";
   if (p.Constraint == SmoothingParameters::Distance && !(p.MaxDistance >= 0))
     return "The maximum distance must be a non-negative number of world units.";
-  if (p.Constraint < 0 || p.Constraint > 2)
+  if (p.Constraint == SmoothingParameters::VoxelDistance && !(p.MaxVoxels >= 0))
+    return "The maximum distance in voxels must be a non-negative number.";
+  if (p.Constraint < 0 || p.Constraint > 3)
     return "Unknown constraint.";
   if (!(p.MinRadiusRatio >= 0 && p.MinRadiusRatio <= 0.5))
     return "Min Radius Ratio must lie in [0, 0.5] (default 0.1; 1 is an equilateral triangle).";
@@ -660,7 +818,8 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
   }
   r.Closed = closed;
   Volumes(x0.data(), numTris, tris, mats, numMaterials, r.VolumeBefore);
-  if (p.Constraint == SmoothingParameters::DualCell)
+  if (p.Constraint == SmoothingParameters::DualCell ||
+    p.Constraint == SmoothingParameters::VoxelDistance)
   {
     double det = 0;
     const double* m = p.IndexToWorld;
@@ -673,64 +832,10 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
     return "aborted";
 
   // 1. The Chebyshev low-pass filter.
-  std::vector<double> c;
-  r.Sigma = WindowedSincCoefficients(p.Iterations, p.PassBand, c);
-  const int n = p.Iterations;
-  std::vector<double> tPrev(x0), tCur(3 * numPts), tNext(3 * numPts), x(3 * numPts);
-  auto applyY =
-    [&](const std::vector<double>& src, const std::vector<double>* prev, std::vector<double>& dst)
-  {
-    // dst = Y src (prev == nullptr) or 2 Y src - prev.
-    vtkSMPTools::For(0, numPts, 2048,
-      [&](int64_t b, int64_t e)
-      {
-        for (int64_t v = b; v < e; ++v)
-        {
-          double y[3] = { src[3 * v], src[3 * v + 1], src[3 * v + 2] };
-          const int64_t nb = s.Offsets[v], ne = s.Offsets[v + 1];
-          if (ne > nb)
-          {
-            double acc[3] = { 0, 0, 0 };
-            for (int64_t i = nb; i < ne; ++i)
-            {
-              const double* q = src.data() + 3 * s.Ids[i];
-              acc[0] += q[0];
-              acc[1] += q[1];
-              acc[2] += q[2];
-            }
-            const double inv = 1.0 / static_cast<double>(ne - nb);
-            for (int a = 0; a < 3; ++a)
-              y[a] = 0.5 * (y[a] + acc[a] * inv);
-          }
-          for (int a = 0; a < 3; ++a)
-            dst[3 * v + a] = prev ? 2 * y[a] - (*prev)[3 * v + a] : y[a];
-        }
-      });
-  };
-  applyY(tPrev, nullptr, tCur);
-  for (int64_t i = 0; i < 3 * numPts; ++i)
-    x[i] = c[0] * tPrev[i] + c[1] * tCur[i];
-  for (int k = 2; k <= n; ++k)
-  {
-    applyY(tCur, &tPrev, tNext);
-    const double ck = c[k];
-    vtkSMPTools::For(0, 3 * numPts, 8192,
-      [&](int64_t b, int64_t e)
-      {
-        for (int64_t i = b; i < e; ++i)
-          x[i] += ck * tNext[i];
-      });
-    std::swap(tPrev, tCur);
-    std::swap(tCur, tNext);
-    if (!report(0.05 + 0.75 * k / n))
-      return "aborted";
-  }
-  // Fixed vertices stay exactly where they were.
-  for (int64_t v = 0; v < numPts; ++v)
-  {
-    if (s.Kind[v] == 0)
-      std::copy(x0.begin() + 3 * v, x0.begin() + 3 * v + 3, x.begin() + 3 * v);
-  }
+  std::vector<double> coef, x(3 * numPts);
+  r.Sigma = WindowedSincCoefficients(p.Iterations, p.PassBand, coef);
+  if (!LowPass(s, coef, x0, x, [&](double f) { return report(0.05 + 0.75 * f); }))
+    return "aborted";
   Clamp clamp(p, x0.data(), numPts, shift);
   auto applyClamp = [&]()
   {
@@ -762,11 +867,14 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
   VolumeRestoration restore(
     numPts, numTris, tris, mats, numMaterials, s, closed, target, clamp, x0.data());
   const bool restoring = p.PreserveVolume && restore.NumSlots > 0;
-  for (int it = 0; restoring && it < p.VolumeIterations; ++it)
+  // First VolumeIterations / 2 steps that inflate evenly (smoothed displacements), then up to
+  // VolumeIterations exact Newton steps.
+  const int smoothSteps = p.VolumeIterations / 2, steps = smoothSteps + p.VolumeIterations;
+  for (int it = 0; restoring && it < steps; ++it)
   {
-    if (restore.Step(x, nullptr) < 1e-12)
+    if (restore.Step(x, nullptr, it < smoothSteps) < 1e-12)
       break;
-    if (!report(0.8 + 0.15 * (it + 1) / p.VolumeIterations))
+    if (!report(0.8 + 0.15 * (it + 1) / steps))
       return "aborted";
   }
 
@@ -782,19 +890,28 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
     TriangleGuardCounts c = guard.Limit(x0.data(), x.data(), guarded.data(), &fraction);
     x.swap(guarded);
     r.GuardFaults = c.Total();
-    std::vector<char> held(numPts, 0);
+    std::vector<char> held(numPts, 0), stuck(numPts, 0);
     for (int64_t v = 0; v < numPts; ++v)
       held[v] = fraction[v] < 1;
     // Each round restores the volumes unguarded from the guarded state, then guards that move
-    // (one whole test per round; the moves, and what the guard holds back, shrink fast).
-    for (int round = 0, before = -1; restoring && c.HeldBack > 0 && round < 8; ++round)
+    // (one whole test per round; the moves, and what the guard holds back, shrink fast). When
+    // the same vertices are held again, the rounds go on with those vertices frozen, so that
+    // the others restore the volumes around them.
+    bool freeze = false;
+    for (int round = 0, before = -1; restoring && c.HeldBack > 0 && round < 12; ++round)
     {
       if (before >= 0 && c.HeldBack >= before)
-        break; // the same vertices held again: the others cannot do better
+      {
+        if (freeze)
+          break; // the others cannot do better
+        freeze = true;
+      }
       before = static_cast<int>(c.HeldBack);
       previous = x;
+      for (int64_t v = 0; v < numPts; ++v)
+        stuck[v] = freeze && fraction[v] < 1;
       int it = 0;
-      while (it < p.VolumeIterations && restore.Step(x, nullptr) >= 1e-12)
+      while (it < steps && restore.Step(x, freeze ? &stuck : nullptr, it < smoothSteps) >= 1e-12)
         ++it;
       if (it == 0)
         break;

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Surface smoothing core: the filter's coefficients; a voxelized sphere (anisotropic, rotated
-// grid, far from the origin) gets close to the true sphere with its volume kept and every
-// vertex in its dual cell; two hemispheres keep their junction circle a circle in its plane;
-// seeded random multi-label volumes keep every volume, the constraints and the fixed
-// junction points exactly; translation and thread count do not change the result; bad
-// parameters and bad meshes give messages.
+// grid, far from the origin) gets close to the true sphere (RMS <= 0.10) with its volume kept and
+// every vertex within a voxel of its input (the default Voxel Distance constraint), or in its dual
+// cell (Dual Cell); two hemispheres keep their junction circle a circle in its plane and make it
+// rounder; seeded random multi-label volumes keep every volume and the constraints exactly, and
+// with junction curves off their junction points stay fixed; translation and thread count do not
+// change the result; bad parameters and bad meshes give messages.
 #include "mmSurfaceSmoothing.h"
 #include "mmTestMacros.h"
 #include "mmTestUtilities.h"
@@ -82,6 +83,22 @@ void ToIndex(const double g[12], const double x[3], double u[3])
     const double len2 = g[k] * g[k] + g[4 + k] * g[4 + k] + g[8 + k] * g[8 + k];
     u[k] = (g[k] * d[0] + g[4 + k] * d[1] + g[8 + k] * d[2]) / len2;
   }
+}
+
+// Vertices farther than `voxels` (index space) from their input position.
+int64_t OutsideVoxelBall(const World& w, const std::vector<double>& out, double voxels)
+{
+  int64_t bad = 0;
+  for (int64_t p = 0; p < w.NumPoints(); ++p)
+  {
+    double u0[3], u[3];
+    ToIndex(w.Grid, w.Points.data() + 3 * p, u0);
+    ToIndex(w.Grid, out.data() + 3 * p, u);
+    const double d = std::sqrt((u[0] - u0[0]) * (u[0] - u0[0]) + (u[1] - u0[1]) * (u[1] - u0[1]) +
+      (u[2] - u0[2]) * (u[2] - u0[2]));
+    bad += d > voxels;
+  }
+  return bad;
 }
 
 int64_t OutsideDualCell(const World& w, const std::vector<double>& out, double tol)
@@ -225,10 +242,26 @@ void Sphere()
               "volume error %.3f %%, constrained %lld, flipped %lld\n",
     rms0, rms, max0, mx, 100 * volErr, (long long)r.ConstrainedVertices,
     (long long)r.FlippedTriangles);
-  EXPECT(rms <= 0.10 && mx <= 0.45, "sphere rms %g max %g", rms, mx);
+  // Degree 10 (the default, chosen for the creases of real atlases) leaves the worst vertex
+  // 0.53 off the sphere; degree 20 leaves 0.23 (checked below).
+  EXPECT(rms <= 0.10 && mx <= 0.55, "sphere rms %g max %g", rms, mx);
   EXPECT(volErr <= 0.005, "sphere volume error %g", volErr);
   EXPECT(RelVolumeError(r) < 1e-9, "volume not kept: %g", RelVolumeError(r));
-  EXPECT(OutsideDualCell(w, out, 1e-9) == 0, "vertices outside their dual cell");
+  EXPECT(OutsideVoxelBall(w, out, 1 + 1e-9) == 0, "vertices farther than a voxel");
+  {
+    mm::SmoothingParameters q;
+    q.Iterations = 20;
+    std::vector<double> out20;
+    Smooth(w, out20, q);
+    double rms20, mx20;
+    dist(out20, rms20, mx20);
+    std::printf("sphere, degree 20: rms %.3f, max %.3f\n", rms20, mx20);
+    EXPECT(rms20 <= 0.06 && mx20 <= 0.25, "sphere (degree 20) rms %g max %g", rms20, mx20);
+    q.Constraint = mm::SmoothingParameters::DualCell;
+    const auto rd = Smooth(w, out20, q);
+    EXPECT(OutsideDualCell(w, out20, 1e-9) == 0, "Dual Cell: vertices outside their dual cell");
+    EXPECT(RelVolumeError(rd) < 1e-9, "Dual Cell: volume not kept: %g", RelVolumeError(rd));
+  }
   EXPECT(r.FlippedTriangles == 0 && r.FixedVertices == 0, "flipped %lld fixed %lld",
     (long long)r.FlippedTriangles, (long long)r.FixedVertices);
 
@@ -302,7 +335,7 @@ void Hemispheres()
     for (int k = 0; k < 3; ++k)
       for (int m = 0; m < 2; ++m)
         around[w.Tris[3 * t + k]].insert(w.Mats[2 * t + m]);
-  for (int constraint : { 0, 1 })
+  for (int constraint : { 0, 1, 3 })
   {
     mm::SmoothingParameters sp;
     sp.Constraint = constraint;
@@ -354,7 +387,7 @@ void Hemispheres()
     std::printf("junction circle: mean radius error %.3f -> %.3f, spread %.3f -> %.3f\n", meanRho0,
       meanRho, spread0, spread);
     std::printf("constraint %d: ", constraint);
-    EXPECT(spread < 0.7 * spread0 && std::fabs(meanRho - meanRho0) < 0.1, "circle spread %g -> %g",
+    EXPECT(spread < 0.75 * spread0 && std::fabs(meanRho - meanRho0) < 0.1, "circle spread %g -> %g",
       spread0, spread);
     rhoRms0 = std::sqrt(rhoRms0 / curve);
     std::printf("hemispheres: %lld curve vertices (core: %lld), circle rms %.3f -> %.3f, max %.3f, "
@@ -408,10 +441,21 @@ void Random()
     std::vector<double> out;
     const auto r = Smooth(w, out);
     EXPECT(RelVolumeError(r) < 1e-8, "trial %d: volume error %g", trial, RelVolumeError(r));
-    EXPECT(OutsideDualCell(w, out, 1e-9) == 0, "trial %d: outside dual cell", trial);
+    EXPECT(OutsideVoxelBall(w, out, 1 + 1e-9) == 0, "trial %d: farther than a voxel", trial);
     for (double x : out)
       EXPECT(std::isfinite(x), "trial %d: non-finite output", trial);
-    // Fixed vertices (junction points, touching labels) do not move.
+    mm::SmoothingParameters dual;
+    dual.Constraint = mm::SmoothingParameters::DualCell;
+    std::vector<double> inCell;
+    const auto rd = Smooth(w, inCell, dual);
+    EXPECT(
+      RelVolumeError(rd) < 1e-8, "trial %d: Dual Cell volume error %g", trial, RelVolumeError(rd));
+    EXPECT(OutsideDualCell(w, inCell, 1e-9) == 0, "trial %d: outside dual cell", trial);
+    // With junction curves off, the junction points (4+ labels) do not move.
+    mm::SmoothingParameters still;
+    still.SmoothJunctionCurves = false;
+    std::vector<double> fixedOut;
+    Smooth(w, fixedOut, still);
     std::vector<std::set<int>> around(w.NumPoints());
     for (int64_t t = 0; t < w.NumTris(); ++t)
       for (int k = 0; k < 3; ++k)
@@ -423,7 +467,7 @@ void Random()
       {
         ++fixedChecked;
         for (int a = 0; a < 3; ++a)
-          EXPECT(out[3 * p + a] == w.Points[3 * p + a], "trial %d: junction point %lld moved",
+          EXPECT(fixedOut[3 * p + a] == w.Points[3 * p + a], "trial %d: junction point %lld moved",
             trial, (long long)p);
       }
     }
