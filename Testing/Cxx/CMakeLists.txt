@@ -74,6 +74,10 @@ if (CGAL_FOUND)
     "${MM_SHARED_DATA_DIR}")
   target_link_libraries(TestSmoothingIntersections PRIVATE CGAL::CGAL)
   set_tests_properties(Filters.TestSmoothingIntersections PROPERTIES TIMEOUT 1200)
+  mm_add_vtk_test(TestSmoothingQuality "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${MM_SHARED_DATA_DIR}")
+  target_link_libraries(TestSmoothingQuality PRIVATE CGAL::CGAL VTK::FiltersCore)
+  set_tests_properties(Filters.TestSmoothingQuality PROPERTIES TIMEOUT 1200)
   mm_add_vtk_test(TestIntersectionCheck "${PROJECT_SOURCE_DIR}/Testing/Data"
     "${MM_SHARED_DATA_DIR}")
   target_link_libraries(TestIntersectionCheck PRIVATE CGAL::CGAL)
