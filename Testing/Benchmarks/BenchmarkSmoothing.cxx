@@ -2,9 +2,10 @@
 // Multi-Material Surface Smoothing against vtkWindowedSincPolyDataFilter (Slicer's settings:
 // 20 iterations, pass band 0.01, non-manifold smoothing, normalized coordinates) on the same
 // dual-contouring meshes, in the same process: median of 5 runs after a warm-up.
-// Ours runs with its defaults (40 iterations, volume restoration, dual-cell constraint, the
-// crossing guard) and with the guard off; the exact crossing search (Material Mesh Check's
-// columns, mmIntersections) is timed on the smoothed mesh.
+// Ours runs with its defaults (10 iterations, volume restoration, the 1-voxel constraint, the
+// crossing guard), with the previous defaults (40 iterations, Dual Cell) and with the guard off;
+// the exact crossing search (Material Mesh Check's columns, mmIntersections) is timed on the
+// smoothed mesh. Run it once per SMP backend (VTK_SMP_BACKEND_IN_USE=Sequential / STDThread).
 // Usage: BenchmarkSmoothing <Testing/Data> [<../shared/data>]
 #include "mmBenchmarkTiming.h"
 #include "mmIntersections.h"
@@ -39,8 +40,11 @@ void Run(const char* name, vtkImageData* labels)
   dc->Update();
   vtkNew<vtkPolyData> mesh;
   mesh->ShallowCopy(dc->GetOutput());
-  vtkNew<vtkMultiMaterialSurfaceSmoothing> ours, unguarded;
+  vtkNew<vtkMultiMaterialSurfaceSmoothing> ours, previous, unguarded;
   ours->SetInputData(mesh);
+  previous->SetInputData(mesh);
+  previous->SetNumberOfIterations(40);
+  previous->SetConstraint(vtkMultiMaterialSurfaceSmoothing::DUAL_CELL);
   unguarded->SetInputData(mesh);
   unguarded->PreventIntersectionsOff();
   vtkNew<vtkWindowedSincPolyDataFilter> ws;
@@ -51,6 +55,12 @@ void Run(const char* name, vtkImageData* labels)
     {
       ours->Modified();
       ours->Update();
+    });
+  const double tp = mmbench::Median(5, nullptr,
+    [&]()
+    {
+      previous->Modified();
+      previous->Update();
     });
   const double tw = mmbench::Median(5, nullptr,
     [&]()
@@ -74,8 +84,10 @@ void Run(const char* name, vtkImageData* labels)
       mm::FindIntersections(
         P.data(), static_cast<int64_t>(P.size() / 3), T.data(), static_cast<int64_t>(T.size() / 3));
     });
-  std::printf("| %s | %lld | %.3f | %.3f | %.2f | %.3f | %.2f | %.3f |\n", name,
-    (long long)mesh->GetNumberOfCells(), to, tw, tw / to, tu, to / tu, tc);
+  const double mtris = 1e-6 * static_cast<double>(mesh->GetNumberOfCells());
+  std::printf("| %s | %lld | %.3f | %.2f | %.3f | %.2f | %.3f | %.2f | %.3f | %.2f | %.3f |\n",
+    name, (long long)mesh->GetNumberOfCells(), to, to / mtris, tp, to / tp, tw, to / tw, tu,
+    to / tu, tc);
 }
 }
 
@@ -88,9 +100,10 @@ int main(int argc, char* argv[])
   }
   std::printf("SMP backend %s, %d threads; median of 5 runs\n", vtkSMPTools::GetBackend(),
     vtkSMPTools::GetEstimatedNumberOfThreads());
-  std::printf("| labels | triangles | ours s | windowed sinc s | windowed sinc / ours | ours, "
-              "guard off s | guard cost (on / off) | exact crossing check s |\n"
-              "|---|---|---|---|---|---|---|---|\n");
+  std::printf("| labels | triangles | ours s | ours s per M triangles | previous defaults s | ours "
+              "/ previous | windowed sinc s | ours / windowed sinc | ours, guard off s | guard "
+              "cost (on / off) | exact crossing check s |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|\n");
   vtkNew<vtkXMLImageDataReader> reader;
   reader->SetFileName((std::string(argv[1]) + "/cit168_labels.vti").c_str());
   reader->Update();
