@@ -240,6 +240,9 @@ int vtkSimplexTopologyOperator::Operate(vtkPolyData* input, vtkSelection* select
     return 1;
   }
   mm::SimplexEditor editor(mesh);
+  // The triangle dual's faults before (crossing pairs, zero-area triangles, coincident
+  // vertices): the operation is refused if it adds any.
+  const int64_t faultsBefore = mm::RoundTripFaults(editor);
   std::vector<int64_t> targets;
   for (int64_t id : ids)
     targets.push_back(editor.EditorFace(id));
@@ -267,6 +270,19 @@ int vtkSimplexTopologyOperator::Operate(vtkPolyData* input, vtkSelection* select
       for (int64_t id : ring)
         targets.push_back(editor.EditorFace(id));
       error = editor.TO4(targets);
+    }
+  }
+  if (error.empty())
+  {
+    const int64_t faultsAfter = mm::RoundTripFaults(editor);
+    if (faultsAfter > faultsBefore)
+    {
+      std::ostringstream os;
+      os << names[this->Operator] << " refused: it would make the triangles of the mesh's "
+         << "triangle dual (Simplex Mesh To Triangles) cross or degenerate (" << faultsAfter
+         << " crossing pairs, zero-area triangles and coincident vertices; the input has "
+         << faultsBefore << "). Choose other cells, or apply it to a finer mesh";
+      error = os.str();
     }
   }
   if (!error.empty())

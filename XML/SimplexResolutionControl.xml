@@ -20,6 +20,10 @@
         sub-mesh), a warning gives the count reached and the most frequent reasons. The topology (every material's Euler characteristic) is kept,
         every sub-mesh stays a pure 2-simplex mesh, shared cells stay shared.
 
+        Not yet guarded against crossings: the round trip of a halved or doubled atlas can have
+        crossing triangle pairs (CIT168 halved: 1,702), which a volume mesher refuses; check it with
+        Material Mesh Check (Check Intersections) after Simplex Mesh To Triangles.
+
         Output: port 0 is the mesh; port 1 is a table with rows Before and After: Cells, Vertices, TotalArea,
         MeanCellArea, CellAreaCV (standard deviation over mean), HexagonFraction, MeanSides, MinSides,
         MaxSides, and the numbers of TO1, TO2, exchanges and refused operations, the passes and the

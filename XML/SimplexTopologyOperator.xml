@@ -29,8 +29,10 @@
 
         Refusals: an illegal target (cells not adjacent, a cell that would fall below 3 sides, a junction
         between materials that the operation would break, unequal sizes for TO3, not a ring for TO4, a mesh
-        with a vertex of degree other than 3) is reported in the Output Messages with the reason, and the
-        output is then the input unchanged.
+        with a vertex of degree other than 3), or an operation whose result's triangle dual (what Simplex Mesh
+        To Triangles makes of it) would have a crossing pair of triangles, a zero-area triangle or
+        coincident vertices that the input's had not (checked exactly), is reported in the Output Messages
+        with the reason, and the output is then the input unchanged.
 
         MPI: on a mesh distributed over several server ranks the selection is applied to each rank's piece
         and the picked cells are found in the whole mesh; Cell Ids count the cells of the whole mesh as one

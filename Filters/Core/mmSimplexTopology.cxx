@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "mmSimplexTopology.h"
 
+#include "mmIntersections.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -551,8 +553,24 @@ std::string SimplexEditor::Commit()
     this->Rollback();
     return "the result would not be a valid 2-simplex mesh (" + error + ")";
   }
+  if (this->CheckEvery)
+  {
+    const int64_t faults = RoundTripFaults(*this);
+    if (faults > this->Faults)
+    {
+      this->Rollback();
+      return "it would make triangles of the triangle dual cross or degenerate";
+    }
+    this->Faults = faults;
+  }
   this->EndTransaction();
   return std::string();
+}
+
+void SimplexEditor::SetCheckEveryOperation(bool on)
+{
+  this->CheckEvery = on;
+  this->Faults = on ? RoundTripFaults(*this) : 0;
 }
 
 // ---- TO1 ------------------------------------------------------------------------------------
@@ -1393,6 +1411,182 @@ void TrimToCount(SimplexEditor& e, int64_t target, const Unique& unique, Resolut
       break;
   }
 }
+
+// One pass of ControlResolution's operators; each returns how many operations it accepted, or
+// -1 when progress() asked to abort. The band: split faces above 1.5x the target area, merge
+// pairs below 1.2x it, exchange toward 6-sided faces.
+template <typename Unique>
+int64_t SplitPass(SimplexEditor& e, double targetArea, const Unique& unique, ResolutionResult& r,
+  const std::function<bool(double)>& progress, int pass, int maxPasses)
+{
+  int64_t changed = 0;
+  // Splits, largest first.
+  std::vector<std::pair<double, int64_t>> large;
+  for (int64_t f = 0; f < e.NumberOfEditorFaces(); ++f)
+    if (unique(f))
+    {
+      const double a = e.FaceArea(f);
+      if (a > 1.5 * targetArea)
+        large.emplace_back(-a, f);
+    }
+  std::sort(large.begin(), large.end());
+  for (size_t i = 0; i < large.size(); ++i)
+  {
+    const int64_t f = large[i].second;
+    if (!e.FaceAlive(f) || e.FaceArea(f) <= 1.5 * targetArea)
+      continue;
+    changed += Accept(e.TO2(f), r.Splits, r);
+    if (progress && i % 256 == 0 &&
+      !progress((pass + 0.5 * double(i) / double(large.size())) / maxPasses))
+      return -1;
+  }
+  return changed;
+}
+
+template <typename Unique>
+int64_t MergePass(SimplexEditor& e, double targetArea, const Unique& unique, ResolutionResult& r,
+  const std::function<bool(double)>& progress, int pass, int maxPasses)
+{
+  int64_t changed = 0;
+  // Merges, smallest merged area first, preferring merged faces near 6 sides.
+  struct Candidate
+  {
+    double Key;
+    int64_t U, W, F, G;
+  };
+  // Nothing changes while the candidates are listed: each face's area is worked out once.
+  std::vector<double> areas(e.NumberOfEditorFaces(), -1.0);
+  auto area = [&](int64_t f)
+  {
+    if (areas[f] < 0)
+      areas[f] = e.FaceArea(f);
+    return areas[f];
+  };
+  std::vector<Candidate> small;
+  for (int64_t f = 0; f < e.NumberOfEditorFaces(); ++f)
+  {
+    if (!unique(f))
+      continue;
+    const double af = area(f);
+    if (af >= 1.2 * targetArea)
+      continue;
+    const auto& c = e.FaceVertices(f);
+    for (size_t i = 0; i < c.size(); ++i)
+    {
+      const int64_t u = c[i], w = c[(i + 1) % c.size()];
+      small.push_back({ af, u, w, f, -1 });
+    }
+  }
+  std::vector<Candidate> merges;
+  for (const auto& c : small)
+  {
+    const int64_t g = e.FaceAcross(c.F, c.U, c.W);
+    if (g < 0 || !e.FaceAlive(g))
+      continue;
+    const double sum = c.Key + area(g);
+    if (sum >= 1.2 * targetArea)
+      continue;
+    const double sides = double(e.FaceVertices(c.F).size() + e.FaceVertices(g).size()) - 4.0;
+    merges.push_back({ sum * (1.0 + 0.1 * std::fabs(sides - 6.0)), c.U, c.W, c.F, g });
+  }
+  std::sort(merges.begin(), merges.end(),
+    [](const Candidate& a, const Candidate& b) { return a.Key < b.Key; });
+  for (size_t i = 0; i < merges.size(); ++i)
+  {
+    const auto& c = merges[i];
+    if (!e.FaceAlive(c.F) || !e.FaceAlive(c.G) || !e.VertexAlive(c.U) || !e.VertexAlive(c.W) ||
+      e.FaceArea(c.F) + e.FaceArea(c.G) >= 1.2 * targetArea)
+      continue;
+    changed += Accept(e.TO1Edge(c.U, c.W), r.Merges, r);
+    if (progress && i % 256 == 0 &&
+      !progress((pass + 0.5 + 0.5 * double(i) / double(merges.size())) / maxPasses))
+      return -1;
+  }
+  return changed;
+}
+
+template <typename Unique>
+int64_t ExchangePass(SimplexEditor& e, const Unique& unique, ResolutionResult& r)
+{
+  int64_t changed = 0;
+  // Exchanges toward 6-sided faces: sum over the four faces of (sides - 6)^2 must drop.
+  for (int64_t f = 0; f < e.NumberOfEditorFaces(); ++f)
+  {
+    if (!unique(f))
+      continue;
+    const auto c = e.FaceVertices(f);
+    if (c.size() <= 6)
+      continue;
+    for (size_t i = 0; i < c.size(); ++i)
+    {
+      const int64_t u = c[i], w = c[(i + 1) % c.size()];
+      if (!e.FaceAlive(f) || !e.VertexAlive(u) || !e.VertexAlive(w))
+        break;
+      const int64_t g = e.FaceAcross(f, u, w);
+      if (g < 0)
+        continue;
+      // The faces at the ends: u's and w's third faces.
+      int64_t ends[2] = { -1, -1 };
+      for (int x = 0; x < 2; ++x)
+      {
+        const int64_t v = x == 0 ? u : w;
+        const auto& fv = e.FaceVertices(f);
+        const int64_t prevOrNext = fv[(Position(fv, v) + (x == 0 ? fv.size() - 1 : 1)) % fv.size()];
+        const int64_t across = e.FaceAcross(f, v, prevOrNext);
+        ends[x] = across;
+      }
+      if (ends[0] < 0 || ends[1] < 0)
+        continue;
+      auto dev = [&](int64_t h, int d)
+      {
+        const double k = double(e.FaceVertices(h).size()) + d - 6.0;
+        return k * k;
+      };
+      const double before = dev(f, 0) + dev(g, 0) + dev(ends[0], 0) + dev(ends[1], 0);
+      const double after = dev(f, -1) + dev(g, -1) + dev(ends[0], 1) + dev(ends[1], 1);
+      if (after >= before)
+        continue;
+      changed += Accept(e.Exchange(u, w), r.Exchanges, r);
+      break;
+    }
+  }
+  return changed;
+}
+}
+
+int64_t RoundTripFaults(const SimplexEditor& editor, std::vector<std::array<double, 3>>* where)
+{
+  const SimplexMesh mesh = editor.Mesh();
+  std::vector<double> points;
+  std::vector<int64_t> tris;
+  if (!SimplexMeshToTriangles(mesh, -1, points, tris, SimplexPlacement::ShapePreserving).empty())
+    return std::numeric_limits<int64_t>::max(); // not a triangle mesh: as bad as can be
+  const int64_t nt = static_cast<int64_t>(tris.size() / 3);
+  const IntersectionReport report =
+    FindIntersections(points.data(), static_cast<int64_t>(points.size() / 3), tris.data(), nt);
+  if (where)
+  {
+    where->clear();
+    auto add = [&](int64_t t)
+    {
+      std::array<double, 3> c = { 0, 0, 0 };
+      for (int k = 0; k < 3; ++k)
+        for (int a = 0; a < 3; ++a)
+          c[a] += points[3 * tris[3 * t + k] + a] / 3;
+      where->push_back(c);
+    };
+    for (const auto& pair : report.Crossings)
+    {
+      add(pair.first);
+      add(pair.second);
+    }
+    for (int64_t t : report.ZeroArea)
+      add(t);
+    for (int64_t p : report.Coincident)
+      where->push_back({ points[3 * p], points[3 * p + 1], points[3 * p + 2] });
+  }
+  return static_cast<int64_t>(
+    report.Crossings.size() + report.ZeroArea.size() + report.Coincident.size());
 }
 
 std::string ControlResolution(SimplexEditor& e, double targetArea, int64_t targetCount,
@@ -1414,125 +1608,14 @@ std::string ControlResolution(SimplexEditor& e, double targetArea, int64_t targe
   };
   for (int pass = 0; pass < maxPasses; ++pass)
   {
-    int64_t changed = 0;
-    // Splits, largest first.
-    std::vector<std::pair<double, int64_t>> large;
-    for (int64_t f = 0; f < e.NumberOfEditorFaces(); ++f)
-      if (unique(f))
-      {
-        const double a = e.FaceArea(f);
-        if (a > 1.5 * targetArea)
-          large.emplace_back(-a, f);
-      }
-    std::sort(large.begin(), large.end());
-    for (size_t i = 0; i < large.size(); ++i)
-    {
-      const int64_t f = large[i].second;
-      if (!e.FaceAlive(f) || e.FaceArea(f) <= 1.5 * targetArea)
-        continue;
-      changed += Accept(e.TO2(f), r.Splits, r);
-      if (progress && i % 256 == 0 &&
-        !progress((pass + 0.5 * double(i) / double(large.size())) / maxPasses))
-        return "aborted";
-    }
-    // Merges, smallest merged area first, preferring merged faces near 6 sides.
-    struct Candidate
-    {
-      double Key;
-      int64_t U, W, F, G;
-    };
-    // Nothing changes while the candidates are listed: each face's area is worked out once.
-    std::vector<double> areas(e.NumberOfEditorFaces(), -1.0);
-    auto area = [&](int64_t f)
-    {
-      if (areas[f] < 0)
-        areas[f] = e.FaceArea(f);
-      return areas[f];
-    };
-    std::vector<Candidate> small;
-    for (int64_t f = 0; f < e.NumberOfEditorFaces(); ++f)
-    {
-      if (!unique(f))
-        continue;
-      const double af = area(f);
-      if (af >= 1.2 * targetArea)
-        continue;
-      const auto& c = e.FaceVertices(f);
-      for (size_t i = 0; i < c.size(); ++i)
-      {
-        const int64_t u = c[i], w = c[(i + 1) % c.size()];
-        small.push_back({ af, u, w, f, -1 });
-      }
-    }
-    std::vector<Candidate> merges;
-    for (const auto& c : small)
-    {
-      const int64_t g = e.FaceAcross(c.F, c.U, c.W);
-      if (g < 0 || !e.FaceAlive(g))
-        continue;
-      const double sum = c.Key + area(g);
-      if (sum >= 1.2 * targetArea)
-        continue;
-      const double sides = double(e.FaceVertices(c.F).size() + e.FaceVertices(g).size()) - 4.0;
-      merges.push_back({ sum * (1.0 + 0.1 * std::fabs(sides - 6.0)), c.U, c.W, c.F, g });
-    }
-    std::sort(merges.begin(), merges.end(),
-      [](const Candidate& a, const Candidate& b) { return a.Key < b.Key; });
-    for (size_t i = 0; i < merges.size(); ++i)
-    {
-      const auto& c = merges[i];
-      if (!e.FaceAlive(c.F) || !e.FaceAlive(c.G) || !e.VertexAlive(c.U) || !e.VertexAlive(c.W) ||
-        e.FaceArea(c.F) + e.FaceArea(c.G) >= 1.2 * targetArea)
-        continue;
-      changed += Accept(e.TO1Edge(c.U, c.W), r.Merges, r);
-      if (progress && i % 256 == 0 &&
-        !progress((pass + 0.5 + 0.5 * double(i) / double(merges.size())) / maxPasses))
-        return "aborted";
-    }
-    // Exchanges toward 6-sided faces: sum over the four faces of (sides - 6)^2 must drop.
-    for (int64_t f = 0; f < e.NumberOfEditorFaces(); ++f)
-    {
-      if (!unique(f))
-        continue;
-      const auto c = e.FaceVertices(f);
-      if (c.size() <= 6)
-        continue;
-      for (size_t i = 0; i < c.size(); ++i)
-      {
-        const int64_t u = c[i], w = c[(i + 1) % c.size()];
-        if (!e.FaceAlive(f) || !e.VertexAlive(u) || !e.VertexAlive(w))
-          break;
-        const int64_t g = e.FaceAcross(f, u, w);
-        if (g < 0)
-          continue;
-        // The faces at the ends: u's and w's third faces.
-        int64_t ends[2] = { -1, -1 };
-        for (int x = 0; x < 2; ++x)
-        {
-          const int64_t v = x == 0 ? u : w;
-          const auto& fv = e.FaceVertices(f);
-          const int64_t prevOrNext =
-            fv[(Position(fv, v) + (x == 0 ? fv.size() - 1 : 1)) % fv.size()];
-          const int64_t across = e.FaceAcross(f, v, prevOrNext);
-          ends[x] = across;
-        }
-        if (ends[0] < 0 || ends[1] < 0)
-          continue;
-        auto dev = [&](int64_t h, int d)
-        {
-          const double k = double(e.FaceVertices(h).size()) + d - 6.0;
-          return k * k;
-        };
-        const double before = dev(f, 0) + dev(g, 0) + dev(ends[0], 0) + dev(ends[1], 0);
-        const double after = dev(f, -1) + dev(g, -1) + dev(ends[0], 1) + dev(ends[1], 1);
-        if (after >= before)
-          continue;
-        changed += Accept(e.Exchange(u, w), r.Exchanges, r);
-        break;
-      }
-    }
+    const int64_t splits = SplitPass(e, targetArea, unique, r, progress, pass, maxPasses);
+    const int64_t merges =
+      splits < 0 ? -1 : MergePass(e, targetArea, unique, r, progress, pass, maxPasses);
+    if (splits < 0 || merges < 0)
+      return "aborted";
+    const int64_t exchanges = ExchangePass(e, unique, r);
     r.Passes = pass + 1;
-    if (!changed)
+    if (splits + merges + exchanges == 0)
       break;
   }
   if (targetCount > 0)

@@ -29,7 +29,8 @@
  * would fall below 3 sides; the target's vertices, edges or faces do not belong to the same
  * materials (a junction the operation would break); unequal sizes for TO3; not a valid ring
  * for TO4; or any other result that would not be a valid 2-simplex mesh (each operation is
- * checked locally and rolled back if it is not).
+ * checked locally and rolled back if it is not); or, with SetCheckEveryOperation, a result
+ * whose triangle dual would cross or degenerate.
  */
 #ifndef mmSimplexTopology_h
 #define mmSimplexTopology_h
@@ -88,6 +89,16 @@ public:
    */
   std::string Exchange(int64_t u, int64_t w);
 
+  /**
+   * Check every operation's result exactly before it commits (off by default): the mesh is
+   * converted to triangles (RoundTripFaults) and an operation that adds a crossing pair, a
+   * zero-area triangle or coincident vertices is refused and rolled back ("it would make
+   * triangles of the triangle dual cross or degenerate"). Costs a whole conversion and check
+   * per operation: for interactive edits (Simplex Topology Operator) and tests, not for
+   * ControlResolution's thousands of operations.
+   */
+  void SetCheckEveryOperation(bool on);
+
 private:
   struct Saved
   {
@@ -132,6 +143,8 @@ private:
   std::vector<int64_t> MeshToEditor;
   Saved Tx;
   std::vector<char> FaceSaved, VertSaved, SourceSaved;
+  bool CheckEvery = false;
+  int64_t Faults = 0; // the round trip's faults of the last committed state (CheckEvery)
 };
 
 /// Statistics of a simplex mesh's cells (each shared face counted once).
@@ -168,6 +181,16 @@ struct ResolutionResult
  */
 std::string ControlResolution(SimplexEditor& editor, double targetArea, int64_t targetCount,
   int maxPasses, ResolutionResult& result, const std::function<bool(double)>& progress = nullptr);
+
+/**
+ * The faults of the editor's mesh converted to triangles (SimplexMeshToTriangles, shape
+ * preserving, as Simplex Mesh To Triangles converts an edited mesh): crossing triangle pairs,
+ * zero-area triangles and coincident vertices, found exactly (mmIntersections.h). `where`, if
+ * given, receives the centroids of the triangles involved.
+ */
+int64_t RoundTripFaults(
+  const SimplexEditor& editor, std::vector<std::array<double, 3>>* where = nullptr);
+
 }
 
 #endif

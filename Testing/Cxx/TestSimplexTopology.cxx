@@ -3,8 +3,10 @@
 // per sub-mesh (TO1 V-2 E-3 F-1, TO2 V+2 E+3 F+1, TO3 V-2k E-3k F-(k+2), TO4 the inverse),
 // Euler characteristic changes 0, 0, -2, +2, ValidateSimplexMesh after every operation, TO1
 // after TO2 and TO4 after TO3 restore the counts, illegal targets refused with the mesh
-// unchanged, the triangle inverse of the result a valid labelled triangle mesh, and seeded
-// random sequences of operations on multi-material contours.
+// unchanged, the triangle inverse of the result a valid labelled triangle mesh with no crossing
+// pair, zero-area triangle or coincident vertices (exact; for resolution control printed), and
+// seeded random sequences of operations on multi-material contours, each checked before it
+// commits (SetCheckEveryOperation).
 #include "mmMeshCheck.h"
 #include "mmSimplexMesh.h"
 #include "mmSimplexTopology.h"
@@ -114,6 +116,29 @@ int main()
     ExpectDelta(c0, CountsOf(e3.Mesh()), { 1 }, { 0, 0, 0 }, "TO4 after TO3");
     EXPECT(mm::ValidateSimplexMesh(e3.Mesh()).empty(), "TO4 invalid");
     EXPECT(InverseValid(e3.Mesh(), why), "TO4 inverse: %s", why.c_str());
+    // The TO2 and TO1 results' round trips are free of crossings and degenerate triangles. The
+    // handle between two far faces is a tube through the sphere; cutting it again (TO4) puts
+    // caps whose triangle dual crosses itself: with every operation checked, that TO4 is refused
+    // and the mesh unchanged.
+    EXPECT(mm::RoundTripFaults(e) == 0 && mm::RoundTripFaults(e2) == 0,
+      "TO2, TO1: round trip faults %lld %lld", (long long)mm::RoundTripFaults(e),
+      (long long)mm::RoundTripFaults(e2));
+    {
+      mm::SimplexEditor checked(d);
+      checked.SetCheckEveryOperation(true);
+      std::vector<int64_t> tube;
+      EXPECT(checked.TO3(a, b, &tube).empty() && mm::RoundTripFaults(checked) == 0,
+        "checked TO3: refused, or its round trip has faults");
+      const mm::SimplexMesh m0 = checked.Mesh();
+      const std::string refused = checked.TO4(tube);
+      const mm::SimplexMesh m1 = checked.Mesh();
+      EXPECT(refused.find("cross") != std::string::npos && m1.FaceVerts == m0.FaceVerts &&
+          m1.Points == m0.Points,
+        "checked TO4 after TO3: '%s'", refused.c_str());
+      mm::SimplexEditor split(d);
+      split.SetCheckEveryOperation(true);
+      EXPECT(split.TO2(0).empty() && mm::RoundTripFaults(split) == 0, "checked TO2");
+    }
     // Illegal targets: refused, mesh unchanged.
     mm::SimplexEditor e4(d);
     const mm::SimplexMesh before = e4.Mesh();
@@ -159,7 +184,7 @@ int main()
     }
     const mm::SimplexMesh afterRefusals = mm::SimplexEditor(before).Mesh();
     EXPECT(afterRefusals.FaceVerts == before.FaceVerts, "refused operations changed the mesh");
-    RandomOperations(d, 2000, 7, "icosphere dual", 1);
+    RandomOperations(d, 2000, 7, "icosphere dual", 1, true);
   }
   // Multi-material: shared faces (nested labels), junctions (four boxes), random contours.
   {
@@ -180,14 +205,14 @@ int main()
     EXPECT(err.empty(), "TO2 on a shared face: %s", err.c_str());
     ExpectDelta(c0, CountsOf(e.Mesh()), { 1, 2 }, { 2, 3, 1 }, "TO2 shared");
     EXPECT(mm::ValidateSimplexMesh(e.Mesh()).empty(), "TO2 shared invalid");
-    RandomOperations(d, 2000, 11, "nested", 1);
+    RandomOperations(d, 2000, 11, "nested", 1, true);
 
     mmtest::Volume boxes{ { 8, 8, 4 }, std::vector<int>(256) };
     for (int k = 0; k < 4; ++k)
       for (int j = 0; j < 8; ++j)
         for (int i = 0; i < 8; ++i)
           boxes.At(i, j, k) = 1 + (i >= 4) + 2 * (j >= 4);
-    RandomOperations(ContourDual(boxes), 2000, 13, "four boxes", 1);
+    RandomOperations(ContourDual(boxes), 2000, 13, "four boxes", 1, true);
   }
   // Resolution control: toward a coarser and a finer target, topology kept (same per-label
   // counts' Euler characteristic), every sub-mesh valid, the face count near the target.
@@ -236,6 +261,13 @@ int main()
         (long long)r.After.Faces, (long long)c.Target);
       std::string why;
       EXPECT(InverseValid(m, why), "%s: inverse %s", c.Name, why.c_str());
+      // Not yet guarded (issue 32): the round trip's faults are printed, not asserted.
+      const int64_t faults0 = mm::RoundTripFaults(mm::SimplexEditor(c.Mesh)),
+                    faults = mm::RoundTripFaults(e);
+      std::printf(
+        "%s: round trip crossing pairs, zero-area triangles, coincident vertices: %lld -> "
+        "%lld\n",
+        c.Name, (long long)faults0, (long long)faults);
     }
     // A target the operators cannot reach (one cell for two nested closed materials): they
     // stop at the smallest valid mesh, two surfaces of 4 triangles each (a tetrahedron's
@@ -275,7 +307,8 @@ int main()
     v.Labels.resize(size_t(v.Dims[0]) * v.Dims[1] * v.Dims[2]);
     for (auto& l : v.Labels)
       l = (rng() % 4 == 0) ? 0 : static_cast<int>(rng() % labels);
-    RandomOperations(ContourDual(v), 500, 100 + n, ("random " + std::to_string(n)).c_str(), 1);
+    RandomOperations(
+      ContourDual(v), 500, 100 + n, ("random " + std::to_string(n)).c_str(), 1, true);
   }
   std::printf("%d failures\n", mmtest::Failures());
   return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;

@@ -2,7 +2,9 @@
 // Seeded random sequences of topology operations on a simplex mesh, each checked for its exact
 // count change per sub-mesh and (every checkEvery operations) ValidateSimplexMesh; refused
 // operations must leave the mesh unchanged; the final mesh's triangle inverse must be a valid
-// labelled mesh.
+// labelled mesh; with `exact`, every operation is checked before it commits
+// (SimplexEditor::SetCheckEveryOperation) and the final inverse has no more crossing pairs,
+// zero-area triangles or coincident vertices than the start's (mmIntersections, exact).
 #ifndef mmTestRandomOps_h
 #define mmTestRandomOps_h
 
@@ -91,11 +93,13 @@ inline std::vector<int64_t> FaceLabels(const mm::SimplexEditor& e, int64_t f)
 }
 
 // Random legal operations; every one checked for its exact count change and validity.
-inline void RandomOperations(
-  const mm::SimplexMesh& start, int count, unsigned seed, const char* what, int checkEvery)
+inline void RandomOperations(const mm::SimplexMesh& start, int count, unsigned seed,
+  const char* what, int checkEvery, bool exact = false)
 {
   std::mt19937 rng(seed);
   mm::SimplexEditor e(start);
+  const int64_t faults0 = exact ? mm::RoundTripFaults(e) : 0;
+  e.SetCheckEveryOperation(exact);
   Counts expected = CountsOf(start);
   int done[5] = { 0, 0, 0, 0, 0 }, refused = 0;
   std::vector<int64_t> lastRing;
@@ -216,9 +220,17 @@ inline void RandomOperations(
   EXPECT(mm::ValidateSimplexMesh(m).empty(), "%s: final mesh invalid", what);
   std::string why;
   EXPECT(InverseValid(m, why), "%s: inverse: %s", what, why.c_str());
+  const int64_t faults = exact ? mm::RoundTripFaults(e) : 0;
+  EXPECT(faults <= faults0,
+    "%s: the inverse has %lld crossing pairs, zero-area triangles and "
+    "coincident vertices, the start's %lld",
+    what, (long long)faults, (long long)faults0);
   std::printf("%s: %d operations: TO1 %d, TO2 %d, TO3 %d, TO4 %d, exchange %d applied, %d "
-              "refused\n",
-    what, count, done[0], done[1], done[2], done[3], done[4], refused);
+              "refused%s\n",
+    what, count, done[0], done[1], done[2], done[3], done[4], refused,
+    exact
+      ? (", round trip faults " + std::to_string(faults0) + " -> " + std::to_string(faults)).c_str()
+      : "");
   EXPECT(done[0] > 0 && done[1] > 0, "%s: no TO1 or TO2 applied", what);
 }
 }
