@@ -5,16 +5,25 @@
 // - the count is within 1 % of the target, or else the filter warns (and then says the count
 //   it reached); it warns exactly when the count is more than 2 % off;
 // - every material's sub-mesh is still a valid 2-simplex mesh with its Euler characteristic;
-// - Cell Area mode reaches the count its area implies; a TargetCellArea in Cell Count mode is
-//   ignored with a warning.
+// - the plain round trip (Simplex Mesh To Triangles of the unchanged simplex mesh) has no crossing
+//   triangle pair, no zero-area triangle and no coincident vertices, with CGAL's exact predicates
+//   as the oracle (when CGAL is found); the result's round trip is checked the same way and its
+//   counts printed (resolution control is not yet guarded against crossings: issue 32).
 #include "mmTestMacros.h"
 #include "mmTestReaders.h"
 #include "mmTestVTK.h"
 
 #include "vtkMaterialMeshCheck.h"
+#include "vtkMaterialMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
+#include "vtkSimplexMeshIO.h"
+#include "vtkSimplexMeshToTriangles.h"
 #include "vtkSimplexResolutionControl.h"
 #include "vtkTrianglesToSimplexMesh.h"
+#ifdef MM_HAVE_CGAL
+#include "mmTestCGAL.h"
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#endif
 
 #include <vtkCommand.h>
 #include <vtkNew.h>
@@ -24,10 +33,12 @@
 #include <vtkTimerLog.h>
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -39,7 +50,45 @@ struct Run
   std::string Warning;
   double Seconds = 0;
   bool SameTopology = false;
+  int64_t Crossing = -1, ZeroArea = -1, Coincident = -1; // of the round trip; -1: not checked
 };
+
+// The round trip's faults, exactly (CGAL): crossing pairs, zero-area triangles, coincident points.
+void RoundTrip(vtkPolyData* simplex, Run& run)
+{
+#ifdef MM_HAVE_CGAL
+  vtkNew<vtkSimplexMeshToTriangles> back;
+  back->SetInputData(simplex);
+  back->Update();
+  std::vector<double> P;
+  std::vector<int64_t> T, pairs;
+  mmvtk::ReadPoints(back->GetOutput(), P);
+  mmvtk::ReadLabeledTriangles(back->GetOutput(), T, pairs);
+  run.Crossing = mmtest::CrossingPairs(P, T);
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  run.ZeroArea = 0;
+  for (size_t t = 0; t < T.size(); t += 3)
+  {
+    auto at = [&](int k)
+    { return K::Point_3(P[3 * T[t + k]], P[3 * T[t + k] + 1], P[3 * T[t + k] + 2]); };
+    run.ZeroArea += CGAL::collinear(at(0), at(1), at(2));
+  }
+  std::vector<std::array<double, 3>> q;
+  std::vector<char> used(P.size() / 3, 0);
+  for (int64_t v : T)
+    used[v] = 1;
+  for (size_t v = 0; v < used.size(); ++v)
+    if (used[v])
+      q.push_back({ P[3 * v], P[3 * v + 1], P[3 * v + 2] });
+  std::sort(q.begin(), q.end());
+  run.Coincident = 0;
+  for (size_t i = 1; i < q.size(); ++i)
+    run.Coincident += q[i] == q[i - 1];
+#else
+  (void)simplex;
+  (void)run;
+#endif
+}
 
 Run Control(vtkPolyData* simplex, const std::map<int64_t, std::array<int64_t, 5>>& before, int mode,
   vtkIdType count, double area)
@@ -62,6 +111,7 @@ Run Control(vtkPolyData* simplex, const std::map<int64_t, std::array<int64_t, 5>
   run.Cells = rc->GetOutput()->GetNumberOfCells();
   run.Warning = warnings->Text;
   EXPECT(errors->Text.empty(), "resolution control: error '%s'", errors->Text.c_str());
+  RoundTrip(rc->GetOutput(), run);
   const auto after = Check(rc->GetOutput());
   run.SameTopology = after.size() == before.size();
   for (const auto& kv : before)
@@ -87,6 +137,12 @@ void RunVolume(const std::string& path, const char* name, bool more)
   for (const auto& kv : before)
     valid = valid && kv.second[4] == 1;
   EXPECT(valid, "%s: the simplex mesh is not valid before resolution control", name);
+  Run plain;
+  RoundTrip(simplex, plain);
+  EXPECT(plain.Crossing <= 0 && plain.ZeroArea <= 0 && plain.Coincident <= 0,
+    "%s: the plain round trip has %lld crossing pairs, %lld zero-area triangles, %lld coincident "
+    "points",
+    name, (long long)plain.Crossing, (long long)plain.ZeroArea, (long long)plain.Coincident);
   // Only TargetCellCount set, as `SimplexResolutionControl(TargetCellCount=...)` does.
   for (const double fraction : { 0.5, 2.0, 0.05 })
   {
@@ -95,9 +151,10 @@ void RunVolume(const std::string& path, const char* name, bool more)
     const vtkIdType target = static_cast<vtkIdType>(fraction * double(n));
     const Run run = Control(simplex, before, -1, target, 0);
     const double off = 100.0 * double(run.Cells - target) / double(target);
-    std::printf("| %s | %lld | %lld | %lld | %+.2f %% | %s | %.1f s |\n", name, (long long)n,
-      (long long)target, (long long)run.Cells, off, run.Warning.empty() ? "none" : "warned",
-      run.Seconds);
+    std::printf("| %s | %lld | %lld | %lld | %+.2f %% | %s | %lld / %lld / %lld | %.1f s |\n", name,
+      (long long)n, (long long)target, (long long)run.Cells, off,
+      run.Warning.empty() ? "none" : "warned", (long long)run.Crossing, (long long)run.ZeroArea,
+      (long long)run.Coincident, run.Seconds);
     EXPECT(run.SameTopology, "%s, target %lld: a sub-mesh is invalid or changed topology", name,
       (long long)target);
     const bool far = std::llabs(run.Cells - target) * 50 > target;
@@ -124,8 +181,9 @@ int main(int argc, char* argv[])
     std::printf("no data folder %s: skipped\n", dir.c_str());
     return 77;
   }
-  std::printf("| volume | cells | target | result | off | warning | time |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  std::printf("| volume | cells | target | result | off | warning | round trip crossing / "
+              "zero-area / coincident | time |\n");
+  std::printf("|---|---|---|---|---|---|---|---|\n");
   RunVolume(dir + "/brain_cit168_subcortical/CIT168_maxprob_thr25_on_T1w_grid.mha", "CIT168", true);
   RunVolume(dir + "/ct_abdomen_totalsegmentator/example_seg.nii.gz", "TotalSegmentator (41)", true);
   RunVolume(dir + "/ct_abdomen_totalsegmentator/example_seg_fast_force_split.nii.gz",
