@@ -307,7 +307,8 @@ void Run(const std::string& name, vtkImageData* labels, const std::vector<Varian
       crease <= 0.5 * rawCrease, "%s: creases %.4f, raw %.4f", name.c_str(), crease, rawCrease);
     EXPECT(crease <= maxCrease, "%s: creases %.4f, more than this atlas's %.4f", name.c_str(),
       crease, maxCrease);
-    EXPECT(move <= 1 + 1e-6, "%s: a vertex moved %.4f voxels", name.c_str(), move);
+    // 1e-3: the output points are float.
+    EXPECT(move <= 1 + 1e-3, "%s: a vertex moved %.4f voxels", name.c_str(), move);
     EXPECT(crossing == 0 && zero == 0 && coincident == 0 && open == 0, "%s", name.c_str());
     EXPECT(volumeError <= 1e-5, "%s: volume error %g", name.c_str(), volumeError);
   }
