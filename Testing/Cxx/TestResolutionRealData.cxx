@@ -22,7 +22,6 @@
 #include "vtkTrianglesToSimplexMesh.h"
 #ifdef MM_HAVE_CGAL
 #include "mmTestCGAL.h"
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #endif
 
 #include <vtkCommand.h>
@@ -65,25 +64,8 @@ void RoundTrip(vtkPolyData* simplex, Run& run)
   mmvtk::ReadPoints(back->GetOutput(), P);
   mmvtk::ReadLabeledTriangles(back->GetOutput(), T, pairs);
   run.Crossing = mmtest::CrossingPairs(P, T);
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  run.ZeroArea = 0;
-  for (size_t t = 0; t < T.size(); t += 3)
-  {
-    auto at = [&](int k)
-    { return K::Point_3(P[3 * T[t + k]], P[3 * T[t + k] + 1], P[3 * T[t + k] + 2]); };
-    run.ZeroArea += CGAL::collinear(at(0), at(1), at(2));
-  }
-  std::vector<std::array<double, 3>> q;
-  std::vector<char> used(P.size() / 3, 0);
-  for (int64_t v : T)
-    used[v] = 1;
-  for (size_t v = 0; v < used.size(); ++v)
-    if (used[v])
-      q.push_back({ P[3 * v], P[3 * v + 1], P[3 * v + 2] });
-  std::sort(q.begin(), q.end());
-  run.Coincident = 0;
-  for (size_t i = 1; i < q.size(); ++i)
-    run.Coincident += q[i] == q[i - 1];
+  run.ZeroArea = mmtest::ZeroAreaTriangles(P, T);
+  run.Coincident = mmtest::CoincidentPoints(P, &T);
 #else
   (void)simplex;
   (void)run;

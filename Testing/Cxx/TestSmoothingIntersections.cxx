@@ -43,32 +43,6 @@ struct Faults
   double RatioP05 = 1, DihedralMin = 360, DihedralP05 = 360, DihedralMax = 0;
 };
 
-int64_t ZeroArea(const std::vector<double>& P, const std::vector<int64_t>& T)
-{
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  int64_t n = 0;
-  for (size_t t = 0; t < T.size(); t += 3)
-  {
-    const K::Point_3 a(P[3 * T[t]], P[3 * T[t] + 1], P[3 * T[t] + 2]);
-    const K::Point_3 b(P[3 * T[t + 1]], P[3 * T[t + 1] + 1], P[3 * T[t + 1] + 2]);
-    const K::Point_3 c(P[3 * T[t + 2]], P[3 * T[t + 2] + 1], P[3 * T[t + 2] + 2]);
-    n += CGAL::collinear(a, b, c);
-  }
-  return n;
-}
-
-int64_t Coincident(const std::vector<double>& P)
-{
-  std::vector<std::array<double, 3>> q(P.size() / 3);
-  for (size_t i = 0; i < q.size(); ++i)
-    q[i] = { P[3 * i], P[3 * i + 1], P[3 * i + 2] };
-  std::sort(q.begin(), q.end());
-  int64_t n = 0;
-  for (size_t i = 1; i < q.size(); ++i)
-    n += q[i] == q[i - 1];
-  return n;
-}
-
 Faults Measure(vtkPolyData* mesh, const std::vector<mm::LabelSurfaceStats>& reference,
   const std::vector<double>& referenceRatio)
 {
@@ -79,9 +53,9 @@ Faults Measure(vtkPolyData* mesh, const std::vector<mm::LabelSurfaceStats>& refe
   mmvtk::ReadLabeledTriangles(mesh, T, pairs);
   const int64_t nt = static_cast<int64_t>(T.size() / 3);
   f.Crossing = mmtest::CrossingPairs(P, T);
-  f.ZeroArea = ZeroArea(P, T);
+  f.ZeroArea = mmtest::ZeroAreaTriangles(P, T);
   f.Duplicate = mm::CountDuplicateTriangles(T.data(), nt);
-  f.Coincident = Coincident(P);
+  f.Coincident = mmtest::CoincidentPoints(P);
   const auto stats = mm::AnalyzeLabelSurfaces(
     P.data(), static_cast<int64_t>(P.size() / 3), T.data(), nt, pairs.data(), 0);
   for (size_t i = 0; i < stats.size(); ++i)

@@ -198,34 +198,6 @@ double HausdorffVoxels(vtkPolyData* raw, const Mesh& s, vtkImageData* image)
   return worst / std::min(spacing[0], std::min(spacing[1], spacing[2]));
 }
 
-int64_t Coincident(const std::vector<double>& P)
-{
-  std::vector<std::array<double, 3>> q(P.size() / 3);
-  for (size_t i = 0; i < q.size(); ++i)
-    q[i] = { P[3 * i], P[3 * i + 1], P[3 * i + 2] };
-  std::sort(q.begin(), q.end());
-  int64_t n = 0;
-  for (size_t i = 1; i < q.size(); ++i)
-    n += q[i] == q[i - 1];
-  return n;
-}
-
-int64_t ZeroArea(const Mesh& m)
-{
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  int64_t n = 0;
-  for (size_t t = 0; t < m.T.size(); t += 3)
-  {
-    auto p = [&](int k)
-    {
-      const double* x = &m.P[3 * m.T[t + k]];
-      return K::Point_3(x[0], x[1], x[2]);
-    };
-    n += CGAL::collinear(p(0), p(1), p(2));
-  }
-  return n;
-}
-
 struct Variant
 {
   std::string Name;
@@ -278,7 +250,8 @@ void Run(const std::string& name, vtkImageData* labels, const std::vector<Varian
     const double move = MaxMoveVoxels(raw, s, labels);
     const double hausdorff = HausdorffVoxels(rawPd, s, labels);
     const int64_t crossing = mmtest::CrossingPairs(s.P, s.T);
-    const int64_t zero = ZeroArea(s), coincident = Coincident(s.P);
+    const int64_t zero = mmtest::ZeroAreaTriangles(s.P, s.T),
+                  coincident = mmtest::CoincidentPoints(s.P);
     const auto stats = mm::AnalyzeLabelSurfaces(s.P.data(), static_cast<int64_t>(s.P.size() / 3),
       s.T.data(), static_cast<int64_t>(s.T.size() / 3), s.Pairs.data(), 0);
     int64_t open = 0;

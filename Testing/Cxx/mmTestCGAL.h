@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Test-only oracle: pairs of triangles of a soup (shared vertex ids, any topology, e.g. the
+// Test-only oracles: pairs of triangles of a soup (shared vertex ids, any topology, e.g. the
 // union of a multi-material mesh) that intersect other than at a shared vertex or along a
 // shared edge, with CGAL's exact predicates (Exact_predicates_inexact_constructions_kernel).
 // The rules are Polygon_mesh_processing::self_intersections' on a soup: a pair sharing an
@@ -12,6 +12,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -75,6 +77,43 @@ inline int64_t CrossingPairs(const std::vector<double>& points, const std::vecto
   };
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
   return count;
+}
+
+/// Triangles whose corners are collinear (exact).
+inline int64_t ZeroAreaTriangles(
+  const std::vector<double>& points, const std::vector<int64_t>& tris)
+{
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  int64_t n = 0;
+  for (size_t t = 0; t + 2 < tris.size(); t += 3)
+  {
+    auto at = [&](int k)
+    {
+      const double* x = &points[3 * tris[t + k]];
+      return K::Point_3(x[0], x[1], x[2]);
+    };
+    n += CGAL::collinear(at(0), at(1), at(2));
+  }
+  return n;
+}
+
+/// Points (of those `tris` uses, or all when tris is null) at exactly the place of another one.
+inline int64_t CoincidentPoints(
+  const std::vector<double>& points, const std::vector<int64_t>* tris = nullptr)
+{
+  std::vector<char> used(points.size() / 3, tris ? 0 : 1);
+  if (tris)
+    for (int64_t v : *tris)
+      used[v] = 1;
+  std::vector<std::array<double, 3>> q;
+  for (size_t v = 0; v < used.size(); ++v)
+    if (used[v])
+      q.push_back({ points[3 * v], points[3 * v + 1], points[3 * v + 2] });
+  std::sort(q.begin(), q.end());
+  int64_t n = 0;
+  for (size_t i = 1; i < q.size(); ++i)
+    n += q[i] == q[i - 1];
+  return n;
 }
 }
 
