@@ -41,9 +41,9 @@
         below Min Radius Ratio (or its input ratio, if lower); the others then restore the volumes again.
 
         A contouring output therefore stays free of crossings (checked with CGAL's exact predicates on
-        CIT168, TotalSegmentator, AAL and the frog: 2,287 to 120,860 crossing pairs without it, 0 with
-        it), and TetGen can mesh the smoothed surfaces as one domain. Prevent Intersections costs 4 to 9
-        times the smoothing alone (0.5 s for 64,000 triangles, 19 s for 1.9 million).
+        CIT168, TotalSegmentator, AAL and the frog: 214 to 2,784 crossing pairs without it, 0 with it),
+        and TetGen can mesh the smoothed surfaces as one domain. Prevent Intersections costs 3 to 5
+        times the smoothing alone (0.24 s for 64,000 triangles, 15 s for 1.9 million, one thread).
 
         How smooth, as the crease fraction of Material Mesh Check (the share of a structure's edges
         inside one interface patch whose triangles' normals differ by more than 40 degrees; median over

@@ -86,8 +86,9 @@ check(mag.max() > 0 and np.all(np.isfinite(mag)), "EdgeMagnitude finite, not all
 check(emd.GetPointData().GetArray("Diffused") is not None, "Diffused kept")
 
 # Multi-Material Surface Smoothing on the atlas contour: same triangles, every label still
-# closed, volumes kept (Input Mesh) or set to the voxel volumes (Label Voxels), vertices in
-# their dual cells (1 mm voxels: no vertex moves more than a cube diagonal).
+# closed, volumes kept (Input Mesh) or set to the voxel volumes (Label Voxels), no vertex more
+# than a voxel from its input position (1 mm voxels, Voxel Distance constraint), smoother than
+# the contour (CreaseFraction).
 smooth = MultiMaterialSurfaceSmoothing(Input=dc)
 sm_mesh = sm.Fetch(smooth)
 check(sm_mesh.GetNumberOfCells() == mesh.GetNumberOfCells(), "smoothing keeps the triangles")
@@ -97,7 +98,9 @@ vol_before = {r["Label"]: r["Volume"] for r in rows}
 worst = max(abs(r["Volume"] / vol_before[r["Label"]] - 1) for r in rows_s)
 check(worst < 1e-5, "smoothing keeps volumes (worst %g)" % worst)
 move = vtk_to_numpy(sm_mesh.GetPointData().GetArray("SmoothingDisplacement"))
-check(0.1 < move.max() <= 3 ** 0.5 + 1e-6, "displacement %g" % move.max())
+check(0.1 < move.max() <= 1 + 1e-3, "displacement %g" % move.max())
+creases = lambda rs: sorted(r["CreaseFraction"] for r in rs)[len(rs) // 2]
+check(creases(rows_s) < 0.5 * creases(rows), "creases %g -> %g" % (creases(rows), creases(rows_s)))
 smooth_vox = MultiMaterialSurfaceSmoothing(Input=dc, VolumeTarget="Label Voxels")
 fd = sm.Fetch(dc).GetFieldData()
 counts = dict(zip(vtk_to_numpy(fd.GetArray("LabelVoxelValues")), vtk_to_numpy(fd.GetArray("LabelVoxelCounts"))))
