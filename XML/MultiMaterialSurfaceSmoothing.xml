@@ -194,6 +194,7 @@
         <Property name="VolumeTarget"/>
         <Property name="Constraint"/>
         <Property name="MaxDistance"/>
+        <Property name="MaxVoxelDistance"/>
         <Property name="PreventIntersections"/>
         <Property name="MinRadiusRatio"/>
         <Property name="SmoothJunctionCurves"/>
