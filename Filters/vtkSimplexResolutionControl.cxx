@@ -12,6 +12,8 @@
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
@@ -197,6 +199,12 @@ int vtkSimplexResolutionControl::RequestData(
     vtkWarningMacro(<< miss);
   mmvtk::WriteSimplexMesh(editor.Mesh(), input->GetPointData()->GetArray("BoundaryLabels"), output);
   output->GetFieldData()->PassData(input->GetFieldData());
+  // The operators were checked against the centroid triangle dual: Simplex Mesh To Triangles'
+  // Automatic placement converts with it.
+  vtkNew<vtkIntArray> placement;
+  placement->SetName("GuardedPlacement");
+  placement->InsertNextValue(0);
+  output->GetFieldData()->AddArray(placement);
   FillTable(r, table);
   distributed.Share(output);
   if (distributed.Rank() != 0)

@@ -20,9 +20,13 @@
         sub-mesh), a warning gives the count reached and the most frequent reasons. The topology (every material's Euler characteristic) is kept,
         every sub-mesh stays a pure 2-simplex mesh, shared cells stay shared.
 
-        Not yet guarded against crossings: the round trip of a halved or doubled atlas can have
-        crossing triangle pairs (CIT168 halved: 1,702), which a volume mesher refuses; check it with
-        Material Mesh Check (Check Intersections) after Simplex Mesh To Triangles.
+        Never folds: every operation is checked before it commits against the triangles of the
+        mesh's triangle dual with Centroid placement (each triangle vertex at the centroid of its
+        cells' vertices); one that would make a triangle it changes cross another, degenerate, or put
+        a vertex on another is refused (counted under "it would make triangles of the triangle dual
+        cross or degenerate" in the warning). The output is marked (field array GuardedPlacement = 0)
+        so that Simplex Mesh To Triangles (placement Automatic) converts it with that placement: a
+        crossing-free input gives a crossing-free round trip (exact check).
 
         Output: port 0 is the mesh; port 1 is a table with rows Before and After: Cells, Vertices, TotalArea,
         MeanCellArea, CellAreaCV (standard deviation over mean), HexagonFraction, MeanSides, MinSides,

@@ -42,6 +42,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace mm
@@ -98,6 +99,15 @@ public:
    * ControlResolution's thousands of operations.
    */
   void SetCheckEveryOperation(bool on);
+  /**
+   * Keep the triangle dual with Centroid placement (each triangle vertex at the centroid of its
+   * faces' vertices, as Simplex Mesh To Triangles places them for a mesh marked
+   * GuardedPlacement = 0) and refuse an operation that would make one of the triangles it
+   * changes cross another triangle, degenerate, or put a vertex where another one is (exact
+   * tests against the nearby triangles of a grid; "it would make triangles of the triangle dual
+   * cross or degenerate"). Local, so resolution control can afford it. Off by default.
+   */
+  void SetGuardCrossings(bool on);
 
 private:
   struct Saved
@@ -145,6 +155,28 @@ private:
   std::vector<char> FaceSaved, VertSaved, SourceSaved;
   bool CheckEvery = false;
   int64_t Faults = 0; // the round trip's faults of the last committed state (CheckEvery)
+  // The local guard (SetGuardCrossings): the centroid of every source, and a grid of the
+  // triangles (simplex vertices) by their bounding boxes (stale entries are skipped).
+  bool GuardCrossings = false;
+  std::vector<double> SourcePoints;
+  double CellSize = 1;
+  std::unordered_map<int64_t, std::vector<int64_t>> TriangleCells;
+  std::vector<std::array<double, 6>> TriangleBoxes; // per simplex vertex, where it is filed
+  std::vector<char> Filed;
+  int64_t CellKey(int64_t i, int64_t j, int64_t k) const
+  {
+    return ((i + (int64_t(1) << 20)) << 42) | ((j + (int64_t(1) << 20)) << 21) |
+      (k + (int64_t(1) << 20));
+  }
+  void CellRange(const double* box, int64_t lo[3], int64_t hi[3]) const;
+  void SourceCentroid(int64_t s, double out[3]) const;
+  bool DualTriangle(int64_t v, int64_t out[3]) const;
+  void InsertTriangle(int64_t v, const double* box);
+  std::string CheckDualCrossings();
+  std::string TestChanged(const std::vector<int64_t>& changed, int64_t changedMark,
+    std::vector<std::pair<int64_t, std::array<double, 6>>>& accepted);
+  std::vector<int64_t> Stamp; // per simplex vertex: the last check that visited it
+  int64_t StampCount = 0;
 };
 
 /// Statistics of a simplex mesh's cells (each shared face counted once).
@@ -177,7 +209,10 @@ struct ResolutionResult
  * maxPasses. With a target count, the count is then trimmed to within 1 % of it (merging the
  * smallest pairs or splitting the largest cells; ResolutionResult::After says how close it
  * came when the operators refuse). Topology and every sub-mesh stay valid (the operators refuse
- * anything else). progress(fraction) returning false aborts between operations.
+ * anything else), and so does the triangle dual with Centroid placement: every operation is
+ * checked against it before it commits (SetGuardCrossings), so convert the result with Centroid
+ * placement (the filter marks it GuardedPlacement = 0). progress(fraction) returning false
+ * aborts between operations.
  */
 std::string ControlResolution(SimplexEditor& editor, double targetArea, int64_t targetCount,
   int maxPasses, ResolutionResult& result, const std::function<bool(double)>& progress = nullptr);
@@ -188,8 +223,9 @@ std::string ControlResolution(SimplexEditor& editor, double targetArea, int64_t 
  * zero-area triangles and coincident vertices, found exactly (mmIntersections.h). `where`, if
  * given, receives the centroids of the triangles involved.
  */
-int64_t RoundTripFaults(
-  const SimplexEditor& editor, std::vector<std::array<double, 3>>* where = nullptr);
+int64_t RoundTripFaults(const SimplexEditor& editor,
+  std::vector<std::array<double, 3>>* where = nullptr,
+  SimplexPlacement placement = SimplexPlacement::ShapePreserving);
 
 }
 

@@ -5,10 +5,10 @@
 // - the count is within 1 % of the target, or else the filter warns (and then says the count
 //   it reached); it warns exactly when the count is more than 2 % off;
 // - every material's sub-mesh is still a valid 2-simplex mesh with its Euler characteristic;
-// - the plain round trip (Simplex Mesh To Triangles of the unchanged simplex mesh) has no crossing
+// - the plain round trip (Simplex Mesh To Triangles of the unchanged simplex mesh) and every
+//   result's round trip (Automatic placement: Centroid, as the result is marked) have no crossing
 //   triangle pair, no zero-area triangle and no coincident vertices, with CGAL's exact predicates
-//   as the oracle (when CGAL is found); the result's round trip is checked the same way and its
-//   counts printed (resolution control is not yet guarded against crossings: issue 32).
+//   as the oracle (when CGAL is found), halving, doubling and at 5 %.
 #include "mmTestMacros.h"
 #include "mmTestReaders.h"
 #include "mmTestVTK.h"
@@ -133,6 +133,11 @@ void RunVolume(const std::string& path, const char* name, bool more)
     const vtkIdType target = static_cast<vtkIdType>(fraction * double(n));
     const Run run = Control(simplex, before, -1, target, 0);
     const double off = 100.0 * double(run.Cells - target) / double(target);
+    EXPECT(run.Crossing <= 0 && run.ZeroArea <= 0 && run.Coincident <= 0,
+      "%s, target %lld: the round trip has %lld crossing pairs, %lld zero-area triangles, %lld "
+      "coincident points",
+      name, (long long)target, (long long)run.Crossing, (long long)run.ZeroArea,
+      (long long)run.Coincident);
     std::printf("| %s | %lld | %lld | %lld | %+.2f %% | %s | %lld / %lld / %lld | %.1f s |\n", name,
       (long long)n, (long long)target, (long long)run.Cells, off,
       run.Warning.empty() ? "none" : "warned", (long long)run.Crossing, (long long)run.ZeroArea,

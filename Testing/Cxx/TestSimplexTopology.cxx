@@ -261,23 +261,34 @@ int main()
         (long long)r.After.Faces, (long long)c.Target);
       std::string why;
       EXPECT(InverseValid(m, why), "%s: inverse %s", c.Name, why.c_str());
-      // Not yet guarded (issue 32): the round trip's faults are printed, not asserted.
-      const int64_t faults0 = mm::RoundTripFaults(mm::SimplexEditor(c.Mesh)),
-                    faults = mm::RoundTripFaults(e);
+      // Guarded: the round trip with Centroid placement (as the filter marks its output) has no
+      // crossing pair, zero-area triangle or coincident vertex (exact).
+      const auto centroid = mm::SimplexPlacement::Centroid;
+      const int64_t faults0 = mm::RoundTripFaults(mm::SimplexEditor(c.Mesh), nullptr, centroid),
+                    faults = mm::RoundTripFaults(e, nullptr, centroid);
       std::printf(
         "%s: round trip crossing pairs, zero-area triangles, coincident vertices: %lld -> "
         "%lld\n",
         c.Name, (long long)faults0, (long long)faults);
+      EXPECT(faults0 == 0 && faults == 0, "%s: round trip faults %lld -> %lld", c.Name,
+        (long long)faults0, (long long)faults);
     }
     // A target the operators cannot reach (one cell for two nested closed materials): they
-    // stop at the smallest valid mesh, two surfaces of 4 triangles each (a tetrahedron's
-    // dual), and every refusal is counted under a reason without
-    // numbers (names such as TO1 and 2-simplex kept, label sets left out).
+    // stop at a small valid mesh whose centroid triangle dual does not cross (the smallest valid
+    // mesh, two tetrahedron duals, puts the inner surface through the outer one: those last
+    // merges are refused), and every refusal is counted under a reason without numbers (names
+    // such as TO1 and 2-simplex kept, label sets left out).
     mm::SimplexEditor e(nd);
     mm::ResolutionResult r;
     EXPECT(mm::ControlResolution(e, 0, 1, 10, r).empty(), "unreachable target: an error");
-    EXPECT(mm::ValidateSimplexMesh(e.Mesh()).empty() && r.After.Faces == 8 && r.After.MaxSides == 3,
-      "unreachable target: %lld faces", (long long)r.After.Faces);
+    const int64_t faults = mm::RoundTripFaults(e, nullptr, mm::SimplexPlacement::Centroid);
+    std::printf("unreachable target: %lld -> %lld faces, round trip faults %lld\n",
+      (long long)r.Before.Faces, (long long)r.After.Faces, (long long)faults);
+    EXPECT(mm::ValidateSimplexMesh(e.Mesh()).empty() && r.After.Faces <= 16 && faults == 0,
+      "unreachable target: %lld faces, %lld round trip faults", (long long)r.After.Faces,
+      (long long)faults);
+    EXPECT(r.Refusals.count("it would make triangles of the triangle dual cross or degenerate"),
+      "unreachable target: no refusal for a crossing");
     int64_t counted = 0;
     bool clean = !r.Refusals.empty();
     for (const auto& kv : r.Refusals)

@@ -1,7 +1,8 @@
 """pvpython test of the simplex filters through paraview.simple on the bundled CIT168 sample:
 conversion both ways (counts, exact round-trip topology), Material Mesh Check and Extract
-Material Surfaces on simplex meshes, every topology operator with its exact count change,
-refused targets (output = input), resolution control, and bad inputs.
+Material Surfaces on simplex meshes, TO1 and TO2 with their exact count changes, refused
+targets (output = input; also a TO3 whose handle would cross the nucleus), resolution control,
+and bad inputs.
 
 Usage: pvpython TestSimplexPvpython.py <plugin .so> <Testing/Data>
 """
@@ -131,7 +132,10 @@ pair = adjacent_pair(sx, 31)
 to1 = SimplexTopologyOperator(Input=simplex, Operator="TO1 merge two cells", CellIds=pair)
 c1 = counts(table_rows(sm.Fetch(MaterialMeshCheck(Input=to1))))
 check(c1[31] == (c0[31][0] - 2, c0[31][1] - 3, c0[31][2] - 1), "TO1 counts %s vs %s" % (c1[31], c0[31]))
-# TO3 on two faces of label 31 with the same size, far apart; TO4 on the ring undoes it.
+# TO3 on two faces of label 31 with the same size, far apart: the handle's triangle dual would
+# pass through the nucleus (every one of the 40 farthest pairs does), so the operator refuses it
+# and the output is the input (TO3's counts and TO4 are tested on meshes where the handle does
+# not cross: Core.TestSimplexTopology, Filters.TestSimplexFilters).
 faces = polys(sx)
 fl = vtk_to_numpy(sx.GetCellData().GetArray("FaceLabels")).reshape(-1, 2)
 pts = vtk_to_numpy(sx.GetPoints().GetData())
@@ -140,17 +144,7 @@ cen = {i: pts[faces[i]].mean(axis=0) for i in cand}
 fa = cand[0]
 fb = max(cand, key=lambda i: np.linalg.norm(cen[i] - cen[fa]))
 to3 = SimplexTopologyOperator(Input=simplex, Operator="TO3 handle or bridge", CellIds=[fa, fb])
-r3 = {int(r["Label"]): r for r in table_rows(sm.Fetch(MaterialMeshCheck(Input=to3)))}
-c3 = counts(r3.values())
-check(c3[31] == (c0[31][0] - 12, c0[31][1] - 18, c0[31][2] - 8) and r3[31]["Valid"] == 1,
-      "TO3 counts %s vs %s" % (c3[31], c0[31]))
-check(r3[31]["EulerCharacteristic"] == tri_rows[31]["EulerCharacteristic"] - 2, "TO3 chi")
-op3 = sm.Fetch(to3)
-# The ring: the faces that merged (the faces of label 31 whose size grew) around the tube are
-# found from the operator's output: cells adjacent to both former holes. Simplest: apply TO4
-# to the ring recorded by comparing faces; here, pick the cells containing the new edges.
-rec = op3.GetFieldData().GetAbstractArray("TopologyOperation").GetValue(0)
-check(rec.startswith("TO3"), "TopologyOperation record '%s'" % rec)
+check(polys(sm.Fetch(to3)) == polys(sx), "a TO3 whose handle would cross the nucleus: output = input")
 # Illegal targets: not adjacent (TO1), unequal sizes (TO3): error, output = input.
 bad = SimplexTopologyOperator(Input=simplex, Operator="TO1 merge two cells", CellIds=[fa, fb])
 out = sm.Fetch(bad)
