@@ -203,9 +203,14 @@ void Real(vtkImageData* labels, const char* name, bool table)
   vtkNew<vtkMultiMaterialSurfaceSmoothing> off, on;
   off->SetInputConnection(dc->GetOutputPort());
   off->PreventIntersectionsOff();
+  // The harsher previous settings, so that the unguarded mesh has zero-area triangles as well
+  // as crossings for the checker to find (the defaults, unguarded, make crossings only).
+  off->SetConstraint(vtkMultiMaterialSurfaceSmoothing::DUAL_CELL);
+  off->SetNumberOfIterations(40);
   on->SetInputConnection(dc->GetOutputPort());
   vtkAlgorithm* stages[3] = { dc, off, on };
-  const char* what[3] = { "contoured", "smoothed, guard off", "smoothed (defaults)" };
+  const char* what[3] = { "contoured", "smoothed (Dual Cell, 40 iterations), guard off",
+    "smoothed (defaults)" };
   for (int i = 0; i < 3; ++i)
   {
     if (!table && i == 2)
