@@ -10,6 +10,7 @@
 #include "vtkMaterialMeshMPI.h"
 
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkExtractSelection.h>
 #include <vtkFieldData.h>
@@ -242,7 +243,13 @@ int vtkSimplexTopologyOperator::Operate(vtkPolyData* input, vtkSelection* select
   mm::SimplexEditor editor(mesh);
   // The triangle dual's faults before (crossing pairs, zero-area triangles, coincident
   // vertices): the operation is refused if it adds any.
-  const int64_t faultsBefore = mm::RoundTripFaults(editor);
+  // (In the placement Simplex Mesh To Triangles' Automatic mode will convert the output with:
+  // the input's GuardedPlacement, which the output keeps.)
+  vtkDataArray* guarded = input->GetFieldData()->GetArray("GuardedPlacement");
+  const auto placement = guarded && guarded->GetNumberOfTuples() == 1 && guarded->GetTuple1(0) == 0
+    ? mm::SimplexPlacement::Centroid
+    : mm::SimplexPlacement::ShapePreserving;
+  const int64_t faultsBefore = mm::RoundTripFaults(editor, nullptr, placement);
   std::vector<int64_t> targets;
   for (int64_t id : ids)
     targets.push_back(editor.EditorFace(id));
@@ -274,7 +281,7 @@ int vtkSimplexTopologyOperator::Operate(vtkPolyData* input, vtkSelection* select
   }
   if (error.empty())
   {
-    const int64_t faultsAfter = mm::RoundTripFaults(editor);
+    const int64_t faultsAfter = mm::RoundTripFaults(editor, nullptr, placement);
     if (faultsAfter > faultsBefore)
     {
       std::ostringstream os;
