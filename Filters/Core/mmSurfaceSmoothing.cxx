@@ -374,31 +374,20 @@ struct Clamp
       }
       return moved;
     }
-    if (P.Constraint == SmoothingParameters::VoxelDistance)
+    const bool voxels = P.Constraint == SmoothingParameters::VoxelDistance;
+    if (voxels || P.Constraint == SmoothingParameters::Distance)
     {
+      // A ball around the input position: in index space (voxels) or in world units.
       const double* o = Origin + 3 * v;
       const double d[3] = { x[0] - o[0], x[1] - o[1], x[2] - o[2] };
-      double u[3];
-      for (int r = 0; r < 3; ++r)
+      double u[3] = { d[0], d[1], d[2] };
+      for (int r = 0; r < 3 && voxels; ++r)
         u[r] = Minv[3 * r] * d[0] + Minv[3 * r + 1] * d[1] + Minv[3 * r + 2] * d[2];
       const double len = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-      if (len > P.MaxVoxels)
+      const double radius = voxels ? P.MaxVoxels : P.MaxDistance;
+      if (len > radius)
       {
-        const double f = P.MaxVoxels / len;
-        for (int a = 0; a < 3; ++a)
-          x[a] = o[a] + f * d[a];
-        return true;
-      }
-      return false;
-    }
-    if (P.Constraint == SmoothingParameters::Distance)
-    {
-      const double* o = Origin + 3 * v;
-      const double d[3] = { x[0] - o[0], x[1] - o[1], x[2] - o[2] };
-      const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      if (len > P.MaxDistance)
-      {
-        const double f = P.MaxDistance / len;
+        const double f = radius / len;
         for (int a = 0; a < 3; ++a)
           x[a] = o[a] + f * d[a];
         return true;
