@@ -16,6 +16,7 @@
 #include "mmTestCGAL.h"
 #include "mmTestMacros.h"
 #include "mmTestReaders.h"
+#include "mmTestVTK.h"
 #include "vtkMaterialMeshCheck.h"
 #include "vtkMaterialMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
@@ -150,19 +151,7 @@ void Random()
   std::printf("random lattice soups: 60 agree (%lld crossing pairs in all)\n", (long long)total);
 }
 
-struct Mesh
-{
-  std::vector<double> P;
-  std::vector<int64_t> T, Pairs;
-};
-
-Mesh Read(vtkPolyData* pd)
-{
-  Mesh m;
-  mmvtk::ReadPoints(pd, m.P);
-  mmvtk::ReadLabeledTriangles(pd, m.T, m.Pairs);
-  return m;
-}
+using Mesh = mmtest::LabeledMesh;
 
 // Material Mesh Check on `pd`: totals equal to the exact search; per label the self crossings
 // equal CGAL's count on that label's surface alone.
@@ -217,7 +206,7 @@ void Real(vtkImageData* labels, const char* name, bool table)
       continue;
     stages[i]->Update();
     vtkPolyData* pd = vtkPolyData::SafeDownCast(stages[i]->GetOutputDataObject(0));
-    const Mesh m = Read(pd);
+    const Mesh m = mmtest::ReadLabeledMesh(pd);
     vtkNew<vtkTimerLog> timer;
     timer->StartTimer();
     const auto r = mm::FindIntersections(m.P.data(), static_cast<int64_t>(m.P.size() / 3),

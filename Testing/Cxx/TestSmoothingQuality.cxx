@@ -20,6 +20,7 @@
 #include "mmTestCGAL.h"
 #include "mmTestMacros.h"
 #include "mmTestReaders.h"
+#include "mmTestVTK.h"
 #include "vtkMaterialMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSurfaceSmoothing.h"
@@ -49,19 +50,7 @@
 
 namespace
 {
-struct Mesh
-{
-  std::vector<double> P;
-  std::vector<int64_t> T, Pairs;
-};
-
-Mesh Read(vtkPolyData* pd)
-{
-  Mesh m;
-  mmvtk::ReadPoints(pd, m.P);
-  mmvtk::ReadLabeledTriangles(pd, m.T, m.Pairs);
-  return m;
-}
+using Mesh = mmtest::LabeledMesh;
 
 double Median(std::vector<double> v)
 {
@@ -219,7 +208,7 @@ void Run(const std::string& name, vtkImageData* labels, const std::vector<Varian
   dc->Update();
   vtkNew<vtkPolyData> rawPd;
   rawPd->ShallowCopy(dc->GetOutput());
-  const Mesh raw = Read(rawPd);
+  const Mesh raw = mmtest::ReadLabeledMesh(rawPd);
   const auto rawStats =
     mm::AnalyzeLabelSurfaces(raw.P.data(), static_cast<int64_t>(raw.P.size() / 3), raw.T.data(),
       static_cast<int64_t>(raw.T.size() / 3), raw.Pairs.data(), 0);
@@ -245,7 +234,7 @@ void Run(const std::string& name, vtkImageData* labels, const std::vector<Varian
     timer->StartTimer();
     sm->Update();
     timer->StopTimer();
-    const Mesh s = Read(sm->GetOutput());
+    const Mesh s = mmtest::ReadLabeledMesh(sm->GetOutput());
     const double crease = MedianOf(Creases(s, voxels));
     const double move = MaxMoveVoxels(raw, s, labels);
     const double hausdorff = HausdorffVoxels(rawPd, s, labels);

@@ -7,6 +7,8 @@
 #include "mmTestShapes.h"
 
 #include "vtkMaterialMeshCheck.h"
+#include "vtkMaterialMeshInput.h"
+#include "vtkSimplexMeshIO.h"
 
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
@@ -20,6 +22,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace mmtest
 {
@@ -34,6 +37,21 @@ public:
     this->Text += static_cast<const char*>(data);
   }
 };
+
+/// A labelled triangle mesh's points, triangles and label pairs as flat arrays.
+struct LabeledMesh
+{
+  std::vector<double> P;
+  std::vector<int64_t> T, Pairs;
+};
+
+inline LabeledMesh ReadLabeledMesh(vtkPolyData* pd)
+{
+  LabeledMesh m;
+  mmvtk::ReadPoints(pd, m.P);
+  mmvtk::ReadLabeledTriangles(pd, m.T, m.Pairs);
+  return m;
+}
 
 inline vtkSmartPointer<vtkPolyData> ToPolyData(const TriMesh& m)
 {
