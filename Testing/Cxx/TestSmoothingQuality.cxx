@@ -1,20 +1,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // How smooth Multi-Material Surface Smoothing's result is, on every label map (the bundled
 // CIT168 crop and, from ../shared/data, CIT168 on its T1w grid, TotalSegmentator 61 and 41, AAL
-// and the frog), against the raw contour and against VTK's windowed sinc run on each label's
-// closed surface on its own (3D Slicer's default: 20 iterations, pass band 0.01, normalised
-// coordinates, non-manifold smoothing). The figure is the crease fraction
-// (mm::LabelSurfaceStats::CreaseFraction: the share of a label's edges whose two triangles'
-// normals differ by more than 40 degrees), median over the labels of >= 200 voxels.
-// Asserted with the defaults: median <= half the raw contour's, and <= this atlas's measured
-// figure + 0.1 to 0.2 points (printed beside it: the ratio to windowed sinc's, which reaches
-// its figure by rounding each structure through its neighbours and shrinking it, volume losses
-// printed); no vertex farther than 1 voxel (index space) from its raw position, which bounds the
-// distance to the raw contour (the one-sided Hausdorff distance, printed in units of the smallest
-// spacing); and, exactly (CGAL), no crossing pair, no zero-area triangle, no coincident vertices,
-// every label closed, 2-manifold, outward with the raw Euler characteristic and its raw volume
-// (relative 1e-5, float points). With a 4th argument the previous defaults and other settings
-// are printed too.
+// and the frog), against the raw contour and against VTK's windowed sinc (3D Slicer's default:
+// 20 iterations, pass band 0.01, normalised coordinates, non-manifold smoothing) run two ways:
+// on the whole shared mesh (the interfaces stay shared, the junction curves are VTK's
+// non-manifold edges; its crossing pairs printed) and on each label's closed surface on its own
+// (Slicer's way: smoother, but the labels overlap and lose volume, printed). The figure is the
+// crease fraction (mm::LabelSurfaceStats::CreaseFraction: the share of a label's edges inside
+// one interface patch whose two triangles' normals differ by more than 40 degrees), median over
+// the labels of >= 200 voxels.
+// Asserted with the defaults: median <= half the raw contour's, <= 2x windowed sinc's on the
+// shared mesh, and <= this atlas's measured figure + 0.1 to 0.2 points; no vertex farther than
+// 1 voxel (index space) from its raw position, which bounds the distance to the raw contour (the
+// one-sided Hausdorff distance, printed in units of the smallest spacing); and, exactly (CGAL),
+// no crossing pair, no zero-area triangle, no coincident vertices, every label closed,
+// 2-manifold, outward with the raw Euler characteristic and its raw volume (relative 1e-5, float
+// points). With a 4th argument the previous defaults and other settings are printed too.
 // Usage: TestSmoothingQuality <Testing/Data> [<shared data>] [name] [variant...]
 #include "mmMeshCheck.h"
 #include "mmTestCGAL.h"
@@ -35,6 +36,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkTimerLog.h>
 #include <vtkWindowedSincPolyDataFilter.h>
 #include <vtkXMLImageDataReader.h>
@@ -84,6 +86,30 @@ double MedianOf(const std::map<int64_t, double>& m)
   return Median(v);
 }
 
+// VTK's windowed sinc with 3D Slicer's default settings on points P and triangles `cells`.
+vtkSmartPointer<vtkPolyData> WindowedSinc(const std::vector<double>& P, vtkCellArray* cells)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(P.size() / 3));
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    points->SetPoint(i, &P[3 * i]);
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(points);
+  pd->SetPolys(cells);
+  vtkNew<vtkWindowedSincPolyDataFilter> ws;
+  ws->SetInputData(pd);
+  ws->SetNumberOfIterations(20);
+  ws->SetPassBand(0.01);
+  ws->BoundarySmoothingOff();
+  ws->FeatureEdgeSmoothingOff();
+  ws->SetFeatureAngle(120);
+  ws->NonManifoldSmoothingOn();
+  ws->NormalizeCoordinatesOn();
+  ws->Update();
+  return ws->GetOutput();
+}
+
 // VTK's windowed sinc on each label's closed surface alone (Slicer's settings).
 std::map<int64_t, double> WindowedSincPerLabel(const Mesh& m,
   const std::map<int64_t, int64_t>& voxels, std::map<int64_t, double>* volumeLoss = nullptr)
@@ -104,27 +130,10 @@ std::map<int64_t, double> WindowedSincPerLabel(const Mesh& m,
         flip ? m.T[3 * t + 1] : m.T[3 * t + 2] };
       cells->InsertNextCell(3, ids);
     }
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(static_cast<vtkIdType>(m.P.size() / 3));
-    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
-      points->SetPoint(i, &m.P[3 * i]);
-    vtkNew<vtkPolyData> pd;
-    pd->SetPoints(points);
-    pd->SetPolys(cells);
-    vtkNew<vtkWindowedSincPolyDataFilter> ws;
-    ws->SetInputData(pd);
-    ws->SetNumberOfIterations(20);
-    ws->SetPassBand(0.01);
-    ws->BoundarySmoothingOff();
-    ws->FeatureEdgeSmoothingOff();
-    ws->SetFeatureAngle(120);
-    ws->NonManifoldSmoothingOn();
-    ws->NormalizeCoordinatesOn();
-    ws->Update();
+    vtkSmartPointer<vtkPolyData> smoothed = WindowedSinc(m.P, cells);
     Mesh s;
-    mmvtk::ReadPoints(ws->GetOutput(), s.P);
-    vtkCellArray* polys = ws->GetOutput()->GetPolys();
+    mmvtk::ReadPoints(smoothed, s.P);
+    vtkCellArray* polys = smoothed->GetPolys();
     vtkIdType n;
     const vtkIdType* ids;
     for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
@@ -149,6 +158,22 @@ std::map<int64_t, double> WindowedSincPerLabel(const Mesh& m,
     }
   }
   return out;
+}
+
+// VTK's windowed sinc (same settings) on the whole shared mesh: the interfaces stay shared and
+// the junction curves, VTK's non-manifold edges, are smoothed as curves; no volume restoration.
+// The fair comparison for a mesh whose labels must keep meeting.
+Mesh WindowedSincShared(const Mesh& m)
+{
+  vtkNew<vtkCellArray> cells;
+  for (size_t t = 0; 3 * t < m.T.size(); ++t)
+  {
+    const vtkIdType ids[3] = { m.T[3 * t], m.T[3 * t + 1], m.T[3 * t + 2] };
+    cells->InsertNextCell(3, ids);
+  }
+  Mesh s = m;
+  mmvtk::ReadPoints(WindowedSinc(m.P, cells), s.P);
+  return s;
 }
 
 // The largest distance of a vertex of `s` from its raw position, in voxels (index space).
@@ -218,9 +243,12 @@ void Run(const std::string& name, vtkImageData* labels, const std::vector<Varian
   double wsWorst = 0;
   for (const auto& kv : wsLoss)
     wsWorst = std::max(wsWorst, kv.second);
+  const Mesh wsShared = WindowedSincShared(raw);
+  const double wsSharedCrease = MedianOf(Creases(wsShared, voxels));
   std::printf("| %s | raw %.2f %% | windowed sinc per label %.2f %% (volume lost: median %.1f %%, "
-              "worst %.1f %%) |\n",
-    name.c_str(), 100 * rawCrease, 100 * wsCrease, 100 * MedianOf(wsLoss), 100 * wsWorst);
+              "worst %.1f %%) | windowed sinc of the shared mesh %.2f %% (crossing pairs %lld) |\n",
+    name.c_str(), 100 * rawCrease, 100 * wsCrease, 100 * MedianOf(wsLoss), 100 * wsWorst,
+    100 * wsSharedCrease, (long long)mmtest::CrossingPairs(wsShared.P, wsShared.T));
   for (const Variant& var : variants)
   {
     vtkNew<vtkMultiMaterialSurfaceSmoothing> sm;
@@ -263,10 +291,17 @@ void Run(const std::string& name, vtkImageData* labels, const std::vector<Varian
     std::fflush(stdout);
     if (var.Name != "defaults")
       continue;
-    std::printf("| %s | creases: ours / raw %.2f, ours / windowed sinc per label %.2f |\n",
-      name.c_str(), crease / rawCrease, crease / wsCrease);
+    std::printf("| %s | creases: ours / raw %.2f, ours / windowed sinc of the shared mesh %.2f, "
+                "ours / windowed sinc per label %.2f |\n",
+      name.c_str(), crease / rawCrease, crease / wsSharedCrease, crease / wsCrease);
     EXPECT(
       crease <= 0.5 * rawCrease, "%s: creases %.4f, raw %.4f", name.c_str(), crease, rawCrease);
+    // Windowed sinc per label is smoother still (it is reported), but its labels overlap and
+    // lose up to 92 % of their volume; on the shared mesh, with the junction curves, VTK's
+    // windowed sinc makes triangles cross and is the comparison a mesh that keeps its
+    // interfaces can be held to.
+    EXPECT(crease <= 2 * wsSharedCrease, "%s: creases %.4f, windowed sinc of the shared mesh %.4f",
+      name.c_str(), crease, wsSharedCrease);
     EXPECT(crease <= maxCrease, "%s: creases %.4f, more than this atlas's %.4f", name.c_str(),
       crease, maxCrease);
     // 1e-3: the output points are float.
