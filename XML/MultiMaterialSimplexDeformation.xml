@@ -174,7 +174,9 @@
                             default_values="2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.5" max="20"/>
         <Documentation>Region force: depth of the inside and outside level windows, in voxels
-        (default 2).</Documentation>
+        (default 2). A window ends at this depth or half way through its region along the
+        normal, whichever is nearer (a thin structure's inside level is not taken from its
+        neighbour beyond it).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RegionContrast" command="SetRegionContrast"
                             number_of_elements="1" default_values="1" panel_visibility="advanced">

@@ -210,6 +210,134 @@ inline bool FrameAt(
   fr = FrameOf(&P[3 * v], &P[3 * nb[0]], &P[3 * nb[1]], &P[3 * nb[2]]);
   return true;
 }
+
+// The vertices of a mesh in a uniform grid of cells of side H over their box (CSR lists).
+struct VertexGrid
+{
+  double Lo[3] = { 0, 0, 0 };
+  double H = 1;
+  int64_t N[3] = { 1, 1, 1 };
+  std::vector<int64_t> Offsets, Items;
+  int64_t CellOf(double x, int a) const
+  {
+    return std::min<int64_t>(N[a] - 1, std::max<int64_t>(0, static_cast<int64_t>((x - Lo[a]) / H)));
+  }
+  int64_t IdOf(const double* x) const
+  {
+    return CellOf(x[0], 0) + N[0] * (CellOf(x[1], 1) + N[1] * CellOf(x[2], 2));
+  }
+  void Build(const std::vector<double>& P, int64_t nv, double h)
+  {
+    double hi[3] = { -1e300, -1e300, -1e300 };
+    for (int a = 0; a < 3; ++a)
+      Lo[a] = 1e300;
+    for (int64_t v = 0; v < nv; ++v)
+      for (int a = 0; a < 3; ++a)
+      {
+        Lo[a] = std::min(Lo[a], P[3 * v + a]);
+        hi[a] = std::max(hi[a], P[3 * v + a]);
+      }
+    H = h;
+    for (int a = 0; a < 3; ++a)
+      N[a] = nv ? std::max<int64_t>(1, static_cast<int64_t>((hi[a] - Lo[a]) / h) + 1) : 1;
+    Offsets.assign(N[0] * N[1] * N[2] + 1, 0);
+    Items.resize(nv);
+    for (int64_t v = 0; v < nv; ++v)
+      ++Offsets[IdOf(&P[3 * v]) + 1];
+    for (size_t c = 1; c < Offsets.size(); ++c)
+      Offsets[c] += Offsets[c - 1];
+    std::vector<int64_t> fill(Offsets.begin(), Offsets.end() - 1);
+    for (int64_t v = 0; v < nv; ++v)
+      Items[fill[IdOf(&P[3 * v])]++] = v;
+  }
+  /// Calls f(u) for every vertex u in the cells that meet the box [lo, hi].
+  template <typename F>
+  void ForBox(const double lo[3], const double hi[3], F&& f) const
+  {
+    for (int64_t z = CellOf(lo[2], 2); z <= CellOf(hi[2], 2); ++z)
+      for (int64_t y = CellOf(lo[1], 1); y <= CellOf(hi[1], 1); ++y)
+        for (int64_t x = CellOf(lo[0], 0); x <= CellOf(hi[0], 0); ++x)
+        {
+          const int64_t id = x + N[0] * (y + N[1] * z);
+          for (int64_t k = Offsets[id]; k < Offsets[id + 1]; ++k)
+            f(Items[k]);
+        }
+  }
+};
+
+// How far the region `region` extends from x along the unit direction d, up to `reach`: the
+// nearest vertex within `radius` of the ray that has a slot of that label whose outward normal
+// points along d (where the ray leaves the region).
+double ExtentAlong(const VertexGrid& grid, const std::vector<double>& P,
+  const std::vector<double>& normals, const std::vector<unsigned char>& has, const int64_t* pairs,
+  int64_t v, const double d[3], int64_t region, double reach, double radius)
+{
+  const double* x = &P[3 * v];
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = std::min(x[a], x[a] + reach * d[a]) - radius;
+    hi[a] = std::max(x[a], x[a] + reach * d[a]) + radius;
+  }
+  double best = reach;
+  grid.ForBox(lo, hi,
+    [&](int64_t u)
+    {
+      const double w[3] = { P[3 * u] - x[0], P[3 * u + 1] - x[1], P[3 * u + 2] - x[2] };
+      const double t = w[0] * d[0] + w[1] * d[1] + w[2] * d[2];
+      if (u == v || t <= 0 || t >= best ||
+        w[0] * w[0] + w[1] * w[1] + w[2] * w[2] - t * t > radius * radius)
+        return;
+      for (int su = 0; su < 2; ++su)
+      {
+        const double* m = &normals[6 * u + 3 * su];
+        if (has[2 * u + su] && pairs[2 * u + su] == region &&
+          m[0] * d[0] + m[1] * d[1] + m[2] * d[2] > 0)
+          best = t;
+      }
+    });
+  return best;
+}
+
+// Per (vertex, slot): how far the region on each side extends along the normal, up to `reach`
+// (world units): inward its own label's, outward the other label's (ExtentAlong).
+void RegionExtents(const std::vector<int64_t>& ordered, const std::vector<double>& P,
+  const int64_t* pairs, int64_t nv, double reach, double radius, std::vector<double>& inward,
+  std::vector<double>& outward)
+{
+  std::vector<double> normals(6 * nv, 0.0);
+  std::vector<unsigned char> has(2 * nv, 0);
+  for (int64_t v = 0; v < nv; ++v)
+    for (int s = 0; s < 2; ++s)
+    {
+      Frame fr;
+      if (!FrameAt(ordered, P, v, s, fr))
+        continue;
+      has[2 * v + s] = 1;
+      for (int a = 0; a < 3; ++a)
+        normals[6 * v + 3 * s + a] = fr.N[a];
+    }
+  inward.assign(2 * nv, reach);
+  outward.assign(2 * nv, reach);
+  VertexGrid grid;
+  grid.Build(P, nv, 0.5 * reach);
+  vtkSMPTools::For(0, nv, 1024,
+    [&](int64_t b, int64_t e)
+    {
+      for (int64_t v = b; v < e; ++v)
+        for (int s = 0; s < 2; ++s)
+        {
+          if (!has[2 * v + s])
+            continue;
+          const double* n = &normals[6 * v + 3 * s];
+          const double in[3] = { -n[0], -n[1], -n[2] };
+          inward[2 * v + s] =
+            ExtentAlong(grid, P, normals, has, pairs, v, in, pairs[2 * v + s], reach, radius);
+          outward[2 * v + s] =
+            ExtentAlong(grid, P, normals, has, pairs, v, n, pairs[2 * v + 1 - s], reach, radius);
+        }
+    });
+}
 }
 
 // Grain of the light per-step passes (frames, reference heights; ~30 ns per vertex). VTK 9.2's
@@ -407,8 +535,9 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
 
 void SimplexDeformer::MeasureLevels()
 {
-  // Per (vertex, slot) at the initial positions: the median intensity over RegionDepth / 2 ..
-  // RegionDepth inside and outside along the normal, then neighbourhood means; per label the
+  // Per (vertex, slot) at the initial positions: the median intensity over D / 2 .. D inside
+  // and outside along the normal (D: RegionDepth, or half the region's extent if nearer), then
+  // neighbourhood means; per label the
   // noise: the robust spread (1.4826 x median absolute deviation) of the inside samples.
   const int64_t nv = this->Mesh.NumberOfVertices();
   const auto& p = this->Params;
@@ -420,6 +549,11 @@ void SimplexDeformer::MeasureLevels()
   std::vector<unsigned char> has(2 * nv, 0);
   std::map<int64_t, std::vector<double>> inside;
   const FieldSampler<2> sample(this->Field.data(), this->Edges->Dims);
+  // How far each side's region extends along the normal (up to 2 RegionDepth): a window
+  // ends half way through it, so that a thin structure's level is its own.
+  std::vector<double> inward, outward;
+  RegionExtents(this->Ordered, this->P, this->Mesh.Pairs.data(), nv, 2 * p.RegionDepth,
+    0.75 * voxel, inward, outward);
   for (int64_t v = 0; v < nv; ++v)
     for (int s = 0; s < 2; ++s)
     {
@@ -427,14 +561,17 @@ void SimplexDeformer::MeasureLevels()
       if (!FrameAt(this->Ordered, this->P, v, s, fr))
         continue;
       double a[W], b[W];
+      // Each window ends at RegionDepth or half way through its region, whichever is nearer.
+      const double da = std::min(p.RegionDepth, 0.5 * inward[2 * v + s]);
+      const double db = std::min(p.RegionDepth, 0.5 * outward[2 * v + s]);
       for (int k = 0; k < W; ++k)
       {
-        const double d = p.RegionDepth * (0.5 + 0.5 * k / (W - 1));
+        const double f = 0.5 + 0.5 * k / (W - 1);
         double xa[3], xb[3], ca[3], cb[3], va[2], vb[2];
         for (int c = 0; c < 3; ++c)
         {
-          xa[c] = this->P[3 * v + c] - d * fr.N[c];
-          xb[c] = this->P[3 * v + c] + d * fr.N[c];
+          xa[c] = this->P[3 * v + c] - f * da * fr.N[c];
+          xb[c] = this->P[3 * v + c] + f * db * fr.N[c];
         }
         this->IndexOf(xa, ca);
         this->IndexOf(xb, cb);

@@ -50,9 +50,9 @@ enum class ImageForce
   /// The strongest edge of the right direction within SearchDistance (Delingette, ITK).
   Edge = 0,
   /// Where the intensity crosses the midpoint between the vertex's inside and outside levels
-  /// (measured once, from the initial surface: medians over RegionDepth / 2 .. RegionDepth
-  /// inside and outside, averaged over the neighbourhood), weighted by the local contrast over
-  /// the structure's noise. Texture and weak edges do not pull; a surface that sits on its
+  /// (measured once, from the initial surface: medians over D / 2 .. D inside and outside,
+  /// D = RegionDepth or half the region's extent along the normal if nearer, averaged over the
+  /// neighbourhood), weighted by the local contrast over the structure's noise. Texture and weak edges do not pull; a surface that sits on its
   /// intensity transition stays.
   Region = 1
 };

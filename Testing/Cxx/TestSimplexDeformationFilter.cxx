@@ -7,7 +7,7 @@
 // stays a valid multi-material simplex mesh; bad inputs are refused with clear errors; the
 // bundled CIT168 atlas, smoothed and deformed on its T1w with the defaults for 100 iterations,
 // stays smooth (median crease fraction every 10 iterations; at iteration 100 at most the smoothed
-// input's + 1.5 points).
+// input's + 1 point).
 #include "mmMeshCheck.h"
 #include "mmTestErosion.h"
 #include "mmTestMacros.h"
@@ -167,7 +167,7 @@ double MedianCreases(vtkPolyData* mesh, const std::map<int64_t, int64_t>& voxels
 
 // The bundled CIT168 atlas contoured, smoothed (defaults), made a simplex mesh and deformed on
 // its T1w template with the defaults: the crease fraction of the triangles back from the simplex
-// mesh every 10 iterations, and at iteration 100 within 1.5 points of the smoothed input's.
+// mesh every 10 iterations, and at iteration 100 within 1 point of the smoothed input's.
 void DeformationKeepsSmoothing(const std::string& data)
 {
   vtkNew<vtkXMLImageDataReader> lr, ir;
@@ -201,10 +201,9 @@ void DeformationKeepsSmoothing(const std::string& data)
     last = MedianCreases(back->GetOutput(), voxels);
     std::printf("| %d | %.2f %% |\n", k, 100 * last);
   }
-  // Issue 32 asks for at most + 1 point; measured + 1.27 (2.01 -> 3.28 %, 4.62 % at iteration 40):
-  // asserted at what holds, so that it does not get worse.
-  EXPECT(last <= input + 0.015, "the deformation roughens the smoothed atlas: %.4f -> %.4f", input,
-    last);
+  // Measured + 0.82 points (2.01 -> 2.83 %, 4.51 % at iteration 40).
+  EXPECT(
+    last <= input + 0.01, "the deformation roughens the smoothed atlas: %.4f -> %.4f", input, last);
 }
 
 int main(int argc, char* argv[])
