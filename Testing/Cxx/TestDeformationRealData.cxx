@@ -16,15 +16,10 @@
 // Usage: TestDeformationRealData <data dir> [dataset|all] [change|all] [--table]
 // (default: every dataset, changes 0, +-1 and +-2 voxels, the 30-slice TotalSegmentator pair
 // (138k vertices) 0 and +-1 only; "all" runs every change on every dataset; a change alone
-// with --table prints the per-structure tables). For tuning, MM_ALPHA, MM_BETA, MM_GAMMA,
-// MM_PRIOR, MM_CONTRAST, MM_CAPTURE, MM_SEARCH, MM_STEP, MM_MEMORY, MM_FORCE, MM_RDEPTH,
-// MM_RCONTRAST, MM_BAND and MM_DEADBAND in the environment override the defaults (ctest sets
-// none).
+// with --table prints the per-structure tables). For tuning, the environment overrides the
+// defaults (mmtest::ConfigureFromEnvironment; ctest sets none).
 #include "mmTestDeformationCases.h"
 #include "mmTestReaders.h"
-#ifdef MM_HAVE_CGAL
-#include "mmTestCGAL.h"
-#endif
 
 #include <vtksys/SystemTools.hxx>
 
@@ -45,24 +40,6 @@ struct Dataset
   int MaxChange = 2;       // largest erosion/dilation run by default (CI time)
 };
 
-std::vector<int> LabelsOf(vtkImageData* img)
-{
-  std::set<int> s;
-  vtkDataArray* a = img->GetPointData()->GetScalars();
-  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
-    s.insert(static_cast<int>(a->GetComponent(i, 0)));
-  s.erase(0);
-  return std::vector<int>(s.begin(), s.end());
-}
-
-double Median(std::vector<double> v)
-{
-  if (v.empty())
-    return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
 void Run(const std::string& dir, const Dataset& d, int change, bool table)
 {
   const std::string lp = dir + "/" + d.Labels, ip = dir + "/" + d.Image;
@@ -73,75 +50,14 @@ void Run(const std::string& dir, const Dataset& d, int change, bool table)
   }
   auto labels = mmtest::ReadImage(lp);
   auto image = mmtest::ReadImage(ip);
-  const std::vector<int> chosen = d.Chosen.empty() ? LabelsOf(labels) : d.Chosen;
+  const std::vector<int> chosen = d.Chosen.empty() ? mmtest::LabelsOf(labels) : d.Chosen;
   const double* sp = image->GetSpacing();
   const double voxel = std::min(sp[0], std::min(sp[1], sp[2]));
   const double voxelVolume =
     labels->GetSpacing()[0] * labels->GetSpacing()[1] * labels->GetSpacing()[2];
   const int iterations = 100;
-  auto env = [](const char* name, double& value)
-  {
-    if (const char* v = std::getenv(name))
-      value = std::atof(v);
-  };
-  auto configure = [&](vtkMultiMaterialSimplexDeformation* f)
-  {
-    double v;
-    v = f->GetAlpha();
-    env("MM_ALPHA", v);
-    f->SetAlpha(v);
-    v = f->GetBeta();
-    env("MM_BETA", v);
-    f->SetBeta(v);
-    v = f->GetGamma();
-    env("MM_GAMMA", v);
-    f->SetGamma(v);
-    v = f->GetEdgePrior();
-    env("MM_PRIOR", v);
-    f->SetEdgePrior(v);
-    v = f->GetEdgeContrast();
-    env("MM_CONTRAST", v);
-    f->SetEdgeContrast(v);
-    v = f->GetCaptureRange();
-    env("MM_CAPTURE", v);
-    f->SetCaptureRange(v);
-    v = f->GetSearchDistance();
-    env("MM_SEARCH", v);
-    f->SetSearchDistance(v);
-    v = f->GetStepLimit();
-    env("MM_STEP", v);
-    f->SetStepLimit(v);
-    v = f->GetImageForce();
-    env("MM_FORCE", v);
-    f->SetImageForce(static_cast<int>(v));
-    v = f->GetRegionDepth();
-    env("MM_RDEPTH", v);
-    f->SetRegionDepth(v);
-    v = f->GetRegionContrast();
-    env("MM_RCONTRAST", v);
-    f->SetRegionContrast(v);
-    v = f->GetConfirmBand();
-    env("MM_BAND", v);
-    f->SetConfirmBand(v);
-    v = f->GetDeadBand();
-    env("MM_DEADBAND", v);
-    f->SetDeadBand(v);
-    v = f->GetShapeMemory();
-    env("MM_MEMORY", v);
-    f->SetShapeMemory(v != 0);
-  };
-  std::function<int64_t(const mm::SimplexMesh&, const std::vector<double>&)> oracle;
-#ifdef MM_HAVE_CGAL
-  oracle = [](const mm::SimplexMesh& mesh, const std::vector<double>& P)
-  {
-    mm::SimplexMesh now = mesh;
-    now.Points = P;
-    std::vector<double> pts;
-    std::vector<int64_t> tris;
-    mm::SimplexMeshToTriangles(now, -1, pts, tris, mm::SimplexPlacement::Centroid);
-    return mmtest::CrossingPairs(pts, tris);
-  };
-#endif
+  const auto configure = mmtest::ConfigureFromEnvironment;
+  const auto oracle = mmtest::CrossingOracle();
   const auto r =
     mmtest::DeformationCase(labels, image, chosen, change, iterations, 5, configure, false, oracle);
   std::printf("\n%s, %s %d voxel: %lld vertices, %zu structures, converged at iteration %d, "
@@ -222,9 +138,9 @@ void Run(const std::string& dir, const Dataset& d, int change, bool table)
   {
     std::printf("fixes: median reduction %.0f %%, %d visible structures below 30 %%, %d farther "
                 "than before, min radius ratio %.2f\n",
-      100 * Median(reductions), weak, worse, lowRatio);
+      100 * mmtest::UpperMedian(reductions), weak, worse, lowRatio);
     std::printf("issue 13 target (median >= 50 %%, visible >= 30 %%, none farther): %s\n",
-      (Median(reductions) < 0.5) + weak + worse ? "NOT MET" : "met");
+      (mmtest::UpperMedian(reductions) < 0.5) + weak + worse ? "NOT MET" : "met");
   }
 }
 }

@@ -14,6 +14,9 @@
 #include "vtkMaterialMeshInput.h"
 #include "vtkSimplexMeshIO.h"
 #include "vtkSimplexMeshToTriangles.h"
+#ifdef MM_HAVE_CGAL
+#include "mmTestCGAL.h"
+#endif
 
 #include <vtkImageData.h>
 #include <vtkMatrix3x3.h>
@@ -21,6 +24,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <set>
@@ -77,6 +81,7 @@ struct StructureResult
   int Label = 0;
   int64_t Voxels = 0;
   double VolumeStart = 0, VolumeEnd = 0; ///< enclosed by the triangle dual
+  double AreaStart = 0;                  ///< the triangle dual's area at the start
   double Moved = 0;                      ///< mean distance of the final vertices to the start
   double TrueBefore = 0, TrueAfter = 0;  ///< mean distance to the true surface
   double MinRatio = 1;       ///< smallest radius ratio of the centroid dual over the samples
@@ -96,15 +101,20 @@ struct CaseResult
   std::vector<vtkSmartPointer<vtkPolyData>> Samples; ///< the mesh at the sampled iterations
 };
 
-/// Per-label volume and smallest radius ratio of a simplex mesh's triangle dual (default
+struct DualFigures
+{
+  double Volume = 0, Area = 0, MinRatio = 1;
+};
+
+/// Per-label volume, area and smallest radius ratio of a simplex mesh's triangle dual (default
 /// placement: what a user gets back from Simplex Mesh To Triangles).
-inline std::map<int, std::pair<double, double>> DualVolumes(vtkPolyData* simplex)
+inline std::map<int, DualFigures> DualVolumes(vtkPolyData* simplex)
 {
   vtkNew<vtkSimplexMeshToTriangles> back;
   back->SetInputData(simplex);
   back->Update();
   std::vector<int64_t> tris, pairs;
-  std::map<int, std::pair<double, double>> out;
+  std::map<int, DualFigures> out;
   if (!mmvtk::ReadLabeledTriangles(back->GetOutput(), tris, pairs).empty())
     return out;
   std::vector<double> pts(3 * back->GetOutput()->GetNumberOfPoints());
@@ -113,7 +123,7 @@ inline std::map<int, std::pair<double, double>> DualVolumes(vtkPolyData* simplex
   const auto stats = mm::AnalyzeLabelSurfaces(pts.data(), back->GetOutput()->GetNumberOfPoints(),
     tris.data(), static_cast<int64_t>(pairs.size() / 2), pairs.data(), 0);
   for (const auto& s : stats)
-    out[static_cast<int>(s.Label)] = { s.Volume, s.MinRadiusRatio };
+    out[static_cast<int>(s.Label)] = { s.Volume, s.Area, s.MinRadiusRatio };
   return out;
 }
 
@@ -179,6 +189,110 @@ inline std::map<int, double> Visibility(
   return out;
 }
 
+/// The labels present in a label image, background 0 left out.
+inline std::vector<int> LabelsOf(vtkImageData* img)
+{
+  std::set<int> s;
+  vtkDataArray* a = img->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+    s.insert(static_cast<int>(a->GetComponent(i, 0)));
+  s.erase(0);
+  return std::vector<int>(s.begin(), s.end());
+}
+
+/// The upper median (0 for none).
+inline double UpperMedian(std::vector<double> v)
+{
+  if (v.empty())
+    return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+/// CGAL's count of crossing pairs on a simplex mesh's centroid dual at positions P (nullptr
+/// without CGAL).
+inline std::function<int64_t(const mm::SimplexMesh&, const std::vector<double>&)> CrossingOracle()
+{
+#ifdef MM_HAVE_CGAL
+  return [](const mm::SimplexMesh& mesh, const std::vector<double>& P)
+  {
+    mm::SimplexMesh now = mesh;
+    now.Points = P;
+    std::vector<double> pts;
+    std::vector<int64_t> tris;
+    mm::SimplexMeshToTriangles(now, -1, pts, tris, mm::SimplexPlacement::Centroid);
+    return mmtest::CrossingPairs(pts, tris);
+  };
+#else
+  return nullptr;
+#endif
+}
+
+inline void EnvironmentValue(const char* name, double& value)
+{
+  if (const char* v = std::getenv(name))
+    value = std::atof(v);
+}
+
+/// For tuning: MM_ALPHA, MM_BETA, MM_GAMMA, MM_PRIOR, MM_CONTRAST, MM_CAPTURE, MM_SEARCH,
+/// MM_STEP, MM_FORCE, MM_RDEPTH, MM_RCONTRAST, MM_BAND, MM_DEADBAND, MM_COOL, MM_RIGIDITY,
+/// MM_FSMOOTH and MM_MEMORY in the environment override the defaults (ctest sets none).
+inline void ConfigureFromEnvironment(vtkMultiMaterialSimplexDeformation* f)
+{
+  double v;
+  v = f->GetAlpha();
+  EnvironmentValue("MM_ALPHA", v);
+  f->SetAlpha(v);
+  v = f->GetBeta();
+  EnvironmentValue("MM_BETA", v);
+  f->SetBeta(v);
+  v = f->GetGamma();
+  EnvironmentValue("MM_GAMMA", v);
+  f->SetGamma(v);
+  v = f->GetEdgePrior();
+  EnvironmentValue("MM_PRIOR", v);
+  f->SetEdgePrior(v);
+  v = f->GetEdgeContrast();
+  EnvironmentValue("MM_CONTRAST", v);
+  f->SetEdgeContrast(v);
+  v = f->GetCaptureRange();
+  EnvironmentValue("MM_CAPTURE", v);
+  f->SetCaptureRange(v);
+  v = f->GetSearchDistance();
+  EnvironmentValue("MM_SEARCH", v);
+  f->SetSearchDistance(v);
+  v = f->GetStepLimit();
+  EnvironmentValue("MM_STEP", v);
+  f->SetStepLimit(v);
+  v = f->GetImageForce();
+  EnvironmentValue("MM_FORCE", v);
+  f->SetImageForce(static_cast<int>(v));
+  v = f->GetRegionDepth();
+  EnvironmentValue("MM_RDEPTH", v);
+  f->SetRegionDepth(v);
+  v = f->GetRegionContrast();
+  EnvironmentValue("MM_RCONTRAST", v);
+  f->SetRegionContrast(v);
+  v = f->GetConfirmBand();
+  EnvironmentValue("MM_BAND", v);
+  f->SetConfirmBand(v);
+  v = f->GetDeadBand();
+  EnvironmentValue("MM_DEADBAND", v);
+  f->SetDeadBand(v);
+  v = f->GetCoolingStart();
+  EnvironmentValue("MM_COOL", v);
+  f->SetCoolingStart(static_cast<int>(v));
+  v = f->GetRigidity();
+  EnvironmentValue("MM_RIGIDITY", v);
+  f->SetRigidity(static_cast<int>(v));
+  v = f->GetForceSmoothing();
+  EnvironmentValue("MM_FSMOOTH", v);
+  f->SetForceSmoothing(static_cast<int>(v));
+  v = f->GetShapeMemory();
+  EnvironmentValue("MM_MEMORY", v);
+  f->SetShapeMemory(v != 0);
+}
+
 /// Modify the chosen labels (erosion < 0, dilation > 0 voxels), contour, convert, deform for
 /// `iterations` toward `image` (`configure` sets parameters), sample every `every` iterations.
 inline CaseResult DeformationCase(vtkImageData* labels, vtkImageData* image,
@@ -233,7 +347,7 @@ inline CaseResult DeformationCase(vtkImageData* labels, vtkImageData* image,
     r.GuardFailures += g.Total();
     for (const auto& q : DualVolumes(out))
       shaped[q.first] =
-        shaped.count(q.first) ? std::min(shaped[q.first], q.second.second) : q.second.second;
+        shaped.count(q.first) ? std::min(shaped[q.first], q.second.MinRatio) : q.second.MinRatio;
     for (const auto& q : guard.MinRadiusRatios(P))
       minRatio[q.first] =
         minRatio.count(q.first) ? std::min(minRatio[q.first], q.second) : q.second;
@@ -266,8 +380,9 @@ inline CaseResult DeformationCase(vtkImageData* labels, vtkImageData* image,
     StructureResult s;
     s.Label = L;
     s.Voxels = voxels[L];
-    s.VolumeStart = v0.at(L).first;
-    s.VolumeEnd = v1.at(L).first;
+    s.VolumeStart = v0.at(L).Volume;
+    s.VolumeEnd = v1.at(L).Volume;
+    s.AreaStart = v0.at(L).Area;
     s.Moved = moved.count(L) ? moved.at(L) : 0;
     s.TrueBefore = before.at(L);
     s.TrueAfter = after.at(L);
