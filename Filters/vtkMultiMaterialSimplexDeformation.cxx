@@ -144,6 +144,7 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     .Range("RegionDepth", this->RegionDepth, 0.5, 20)
     .Range("RegionContrast", this->RegionContrast, 0, 100)
     .Range("ConfirmBand", this->ConfirmBand, 0, 10)
+    .Range("RegionUpdate", this->RegionUpdate, 0, MaximumIterations)
     .Range("EdgeContrast", this->EdgeContrast, 0, 100)
     .Range("DeadBand", this->DeadBand, 0, 10)
     .Range("ForceSmoothing", this->ForceSmoothing, 0, 100)
@@ -295,6 +296,8 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     prm.RegionDepth = this->RegionDepth * meanSpacing;
     prm.RegionContrast = this->RegionContrast;
     prm.ConfirmBand = this->ConfirmBand * meanSpacing;
+    prm.RegionUpdate = this->RegionUpdate;
+    prm.RegionMoved = 0.5 * meanSpacing;
     prm.CaptureRange = this->CaptureRange;
     prm.Rigidity = this->Rigidity;
     prm.ShapeMemory = this->ShapeMemory;
@@ -542,6 +545,9 @@ void vtkMultiMaterialSimplexDeformation::PrintSelf(ostream& os, vtkIndent indent
   os << indent << "ShapeMemory: " << this->ShapeMemory << "\n";
   os << indent << "SearchDistance: " << this->SearchDistance << " (" << this->SearchSamples
      << " samples each way)\n";
+  os << indent << "ImageForce: " << this->ImageForce << " (RegionDepth " << this->RegionDepth
+     << ", RegionContrast " << this->RegionContrast << ", ConfirmBand " << this->ConfirmBand
+     << ", RegionUpdate " << this->RegionUpdate << ")\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "CheckpointInterval: " << this->CheckpointInterval << "\n";
 }

@@ -136,6 +136,11 @@ public:
   /// confirms the surface there, which then stays (default 0.7).
   vtkSetMacro(ConfirmBand, double);
   vtkGetMacro(ConfirmBand, double);
+  /// Region force: every this many iterations before cooling (default 0: measured once; e.g.
+  /// 10), the levels of the vertices that have moved more than half a voxel are measured again
+  /// where they are, and kept where they show more contrast.
+  vtkSetMacro(RegionUpdate, int);
+  vtkGetMacro(RegionUpdate, int);
   ///@}
   ///@{
   /**
@@ -232,6 +237,7 @@ protected:
   double RegionDepth = 2;
   double RegionContrast = 1;
   double ConfirmBand = 0.7;
+  int RegionUpdate = 0;
   double DeadBand = 0;
   int ForceSmoothing = 0;
   double StepLimit = 0.3;

@@ -530,7 +530,41 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
       }
   }
   if (p.Force == ImageForce::Region && this->FieldComponents == 2)
+  {
     this->MeasureLevels();
+    this->LevelHistory[0] = { this->Threshold, this->RegionWeight, this->Contrast,
+      this->RegionSign };
+  }
+}
+
+void SimplexDeformer::UpdateLevels()
+{
+  // Measure every vertex where it is now; a vertex keeps its old levels if it has not left its
+  // start (where the start confirmed the surface, it still does) or if the new window shows
+  // less contrast (it straddles the edge the old one saw whole).
+  Levels old{ this->Threshold, this->RegionWeight, this->Contrast, this->RegionSign };
+  this->MeasureLevels();
+  const int64_t nv = this->Mesh.NumberOfVertices();
+  const double moved2 = this->Params.RegionMoved * this->Params.RegionMoved;
+  for (int64_t v = 0; v < nv; ++v)
+  {
+    const double* p = &this->P[3 * v];
+    const double* p0 = &this->Mesh.Points[3 * v];
+    const double d2 = (p[0] - p0[0]) * (p[0] - p0[0]) + (p[1] - p0[1]) * (p[1] - p0[1]) +
+      (p[2] - p0[2]) * (p[2] - p0[2]);
+    for (int s = 0; s < 2; ++s)
+    {
+      const int64_t i = 2 * v + s;
+      if (d2 > moved2 && this->Contrast[i] > old.Contrast[i])
+        continue;
+      this->Threshold[i] = old.Threshold[i];
+      this->RegionWeight[i] = old.Weight[i];
+      this->Contrast[i] = old.Contrast[i];
+      this->RegionSign[i] = old.Sign[i];
+    }
+  }
+  this->LevelHistory[this->Done] = { this->Threshold, this->RegionWeight, this->Contrast,
+    this->RegionSign };
 }
 
 void SimplexDeformer::MeasureLevels()
@@ -610,6 +644,7 @@ void SimplexDeformer::MeasureLevels()
   }
   this->Threshold.assign(2 * nv, 0.0);
   this->RegionWeight.assign(2 * nv, 0.0);
+  this->Contrast.assign(2 * nv, 0.0);
   this->RegionSign.assign(2 * nv, 0);
   for (int64_t i = 0; i < 2 * nv; ++i)
   {
@@ -619,6 +654,7 @@ void SimplexDeformer::MeasureLevels()
     const double n = noise[this->Mesh.Pairs[i]];
     const double k = p.RegionContrast;
     this->Threshold[i] = 0.5 * (in[i] + out[i]);
+    this->Contrast[i] = std::fabs(c);
     this->RegionSign[i] = c > 0 ? 1 : (c < 0 ? -1 : 0);
     this->RegionWeight[i] = k > 0 ? std::max(0.0, std::min(1.0, (std::fabs(c) / n - k) / k))
                                   : (std::fabs(c) > n ? 1.0 : 0.0);
@@ -693,6 +729,18 @@ void SimplexDeformer::SetState(
   this->P = current;
   this->Prev = previous;
   this->Done = iteration;
+  // The levels in force at that iteration: the last set measured at or before it (the state
+  // given was reached before, so that set is kept).
+  auto it = this->LevelHistory.upper_bound(iteration);
+  if (it != this->LevelHistory.begin())
+  {
+    --it;
+    this->Threshold = it->second.Threshold;
+    this->RegionWeight = it->second.Weight;
+    this->Contrast = it->second.Contrast;
+    this->RegionSign = it->second.Sign;
+    this->LevelHistory.erase(std::next(it), this->LevelHistory.end());
+  }
 }
 
 void SimplexDeformer::Normal(int64_t v, int s, double n[3]) const
@@ -736,6 +784,10 @@ void SimplexDeformer::SetPartition(int64_t begin, int64_t end, Exchange exchange
 IterationStatistics SimplexDeformer::Step()
 {
   const int64_t nv = this->Mesh.NumberOfVertices();
+  const int update = this->Params.RegionUpdate;
+  if (update > 0 && this->Done > 0 && this->Done % update == 0 && !this->RegionWeight.empty() &&
+    (this->Params.CoolingStart <= 0 || this->Done < this->Params.CoolingStart))
+    this->UpdateLevels();
   const bool partitioned = static_cast<bool>(this->Share);
   const int64_t first = partitioned ? std::max<int64_t>(0, this->Begin) : 0;
   const int64_t last = partitioned ? std::min(nv, this->End) : nv;

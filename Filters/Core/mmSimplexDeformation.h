@@ -27,6 +27,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -52,8 +53,8 @@ enum class ImageForce
   /// Where the intensity crosses the midpoint between the vertex's inside and outside levels
   /// (measured once, from the initial surface: medians over D / 2 .. D inside and outside,
   /// D = RegionDepth or half the region's extent along the normal if nearer, averaged over the
-  /// neighbourhood), weighted by the local contrast over the structure's noise. Texture and weak edges do not pull; a surface that sits on its
-  /// intensity transition stays.
+  /// neighbourhood), weighted by the local contrast over the structure's noise. Texture and weak
+  /// edges do not pull; a surface that sits on its intensity transition stays.
   Region = 1
 };
 
@@ -70,6 +71,13 @@ struct DeformationParameters
   /// Region force: a transition found nearer than this (world units) to a vertex still at its
   /// start confirms the surface there (no pull); 0: off.
   double ConfirmBand = 0;
+  /// Region force: every this many iterations before cooling starts, the levels of the vertices
+  /// that have left their start by more than RegionMoved (world units) are measured again
+  /// where they are, and kept where they show more contrast than those in force (a window
+  /// placed from a start that is off the edge straddles it: its level is biased toward the
+  /// other side, its contrast lower); 0: measured once.
+  int RegionUpdate = 0;
+  double RegionMoved = 0.5;
   double Alpha = 0.3;          ///< internal force weight
   double Beta = 0.5;           ///< external force weight
   double Gamma = 0.5;          ///< damping: 1 = no inertia
@@ -180,10 +188,19 @@ private:
   double TypicalEdge = 0; ///< mean initial distance of a vertex to its neighbours
   /// Region force per (vertex, slot): the intensity threshold, the sign of inside - outside
   /// and the contrast weight in [0, 1].
-  std::vector<double> Threshold, RegionWeight;
+  std::vector<double> Threshold, RegionWeight, Contrast;
   std::vector<signed char> RegionSign;
   int RegionSteps = 1; ///< samples each way of the region force's march
   void MeasureLevels();
+  /// The levels measured again at iteration Done for the vertices that moved (RegionUpdate);
+  /// each set is kept by iteration, so that SetState restarts with the levels then in force.
+  void UpdateLevels();
+  struct Levels
+  {
+    std::vector<double> Threshold, Weight, Contrast;
+    std::vector<signed char> Sign;
+  };
+  std::map<int, Levels> LevelHistory;
   /// Index-space coordinates of world point x, and the line x + k h n as c0 + k dc.
   void IndexOf(const double x[3], double c[3]) const;
   void IndexLine(const double x[3], const double n[3], double h, double c0[3], double dc[3]) const;

@@ -34,9 +34,12 @@
 namespace mmtest
 {
 /// The chosen labels (others 0), each dilated by n voxels into the background (a background
-/// voxel takes the smallest chosen label among its 6 neighbours).
+/// voxel takes the smallest chosen label among its 6 neighbours). With `apart`, a background
+/// voxel that has two different labels among its 26 neighbours stays background, so that
+/// structures apart in the truth stay apart (a contact the truth does not have cannot be opened
+/// by a deformation, which keeps the mesh's topology).
 inline vtkSmartPointer<vtkImageData> DilatedLabels(
-  vtkImageData* labels, const std::vector<int>& chosen, int n)
+  vtkImageData* labels, const std::vector<int>& chosen, int n, bool apart = false)
 {
   auto out = ErodedLabels(labels, chosen, 0);
   int d[3];
@@ -58,6 +61,25 @@ inline vtkSmartPointer<vtkImageData> DilatedLabels(
             continue;
           const int nb[6][3] = { { i - 1, j, k }, { i + 1, j, k }, { i, j - 1, k }, { i, j + 1, k },
             { i, j, k - 1 }, { i, j, k + 1 } };
+          if (apart)
+          {
+            int seen = 0;
+            bool two = false;
+            for (int dz = -1; dz <= 1; ++dz)
+              for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                {
+                  const int q[3] = { i + dx, j + dy, k + dz };
+                  if (q[0] < 0 || q[0] >= d[0] || q[1] < 0 || q[1] >= d[1] || q[2] < 0 ||
+                    q[2] >= d[2])
+                    continue;
+                  const int l = cur[q[0] + vtkIdType(d[0]) * (q[1] + vtkIdType(d[1]) * q[2])];
+                  two = two || (l && seen && l != seen);
+                  seen = l ? l : seen;
+                }
+            if (two)
+              continue;
+          }
           int best = 0;
           for (const auto& q : nb)
           {
@@ -236,7 +258,7 @@ inline void EnvironmentValue(const char* name, double& value)
 
 /// For tuning: MM_ALPHA, MM_BETA, MM_GAMMA, MM_PRIOR, MM_CONTRAST, MM_CAPTURE, MM_SEARCH,
 /// MM_STEP, MM_FORCE, MM_RDEPTH, MM_RCONTRAST, MM_BAND, MM_DEADBAND, MM_COOL, MM_RIGIDITY,
-/// MM_FSMOOTH and MM_MEMORY in the environment override the defaults (ctest sets none).
+/// MM_FSMOOTH, MM_UPDATE and MM_MEMORY in the environment override the defaults (ctest sets none).
 inline void ConfigureFromEnvironment(vtkMultiMaterialSimplexDeformation* f)
 {
   double v;
@@ -288,6 +310,9 @@ inline void ConfigureFromEnvironment(vtkMultiMaterialSimplexDeformation* f)
   v = f->GetForceSmoothing();
   EnvironmentValue("MM_FSMOOTH", v);
   f->SetForceSmoothing(static_cast<int>(v));
+  v = f->GetRegionUpdate();
+  EnvironmentValue("MM_UPDATE", v);
+  f->SetRegionUpdate(static_cast<int>(v));
   v = f->GetShapeMemory();
   EnvironmentValue("MM_MEMORY", v);
   f->SetShapeMemory(v != 0);
@@ -299,15 +324,16 @@ inline CaseResult DeformationCase(vtkImageData* labels, vtkImageData* image,
   const std::vector<int>& chosen, int change, int iterations, int every,
   const std::function<void(vtkMultiMaterialSimplexDeformation*)>& configure, bool keepSamples,
   const std::function<int64_t(const mm::SimplexMesh&, const std::vector<double>&)>& crossings =
-    nullptr)
+    nullptr,
+  bool apart = false)
 {
   CaseResult r;
   vtkNew<vtkMultiMaterialDualContouring> truth, start;
   auto original = ErodedLabels(labels, chosen, 0);
   truth->SetInputData(original);
   truth->Update();
-  start->SetInputData(
-    change < 0 ? ErodedLabels(labels, chosen, -change) : DilatedLabels(labels, chosen, change));
+  start->SetInputData(change < 0 ? ErodedLabels(labels, chosen, -change)
+                                 : DilatedLabels(labels, chosen, change, apart));
   vtkNew<vtkTrianglesToSimplexMesh> simplex;
   simplex->SetInputConnection(start->GetOutputPort());
   simplex->Update();
