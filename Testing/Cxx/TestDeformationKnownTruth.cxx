@@ -16,6 +16,7 @@
 //   reach (measured less 5 points), and no more structures end farther than measured; issue
 //   33's target (median >= 70 %, every visible structure >= 40 %, none farther) is printed as
 //   met or NOT MET per case;
+// - at contrast-to-noise 3, eroded and dilated by 1: no more structures farther than at 6;
 // - RegionUpdate 10 (off by default) on the balls: median reduction >= 80 %, and restarts from
 //   checkpoints between two level measurements give the straight run's points bit for bit.
 // Usage: TestDeformationKnownTruth <data dir> [dataset|all] [change] [--cnr X] [--blur X]
@@ -316,6 +317,17 @@ int main(int argc, char* argv[])
       RunInvisible(d, labels, chosen, o);
     if (!d.Labels && !oneChange && !o.Report)
       RegionUpdateRestarts(labels, o);
+    if (!oneChange && !o.Report)
+    {
+      // Robust to noise: at contrast-to-noise 3, eroded and dilated by 1, no more structures
+      // end farther than at 6.
+      Options noisy = o;
+      noisy.Report = true;
+      noisy.Image.CNR = 3;
+      auto image3 = mmtest::SyntheticImage(mmtest::ErodedLabels(labels, chosen, 0), noisy.Image);
+      for (int c : { -1, 1 })
+        RunCase(d, labels, chosen, image3, c, noisy);
+    }
   }
   std::printf("\n%d failures\n", mmtest::Failures());
   return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
