@@ -261,61 +261,32 @@ inline void EnvironmentValue(const char* name, double& value)
 /// MM_FSMOOTH, MM_UPDATE and MM_MEMORY in the environment override the defaults (ctest sets none).
 inline void ConfigureFromEnvironment(vtkMultiMaterialSimplexDeformation* f)
 {
-  double v;
-  v = f->GetAlpha();
-  EnvironmentValue("MM_ALPHA", v);
-  f->SetAlpha(v);
-  v = f->GetBeta();
-  EnvironmentValue("MM_BETA", v);
-  f->SetBeta(v);
-  v = f->GetGamma();
-  EnvironmentValue("MM_GAMMA", v);
-  f->SetGamma(v);
-  v = f->GetEdgePrior();
-  EnvironmentValue("MM_PRIOR", v);
-  f->SetEdgePrior(v);
-  v = f->GetEdgeContrast();
-  EnvironmentValue("MM_CONTRAST", v);
-  f->SetEdgeContrast(v);
-  v = f->GetCaptureRange();
-  EnvironmentValue("MM_CAPTURE", v);
-  f->SetCaptureRange(v);
-  v = f->GetSearchDistance();
-  EnvironmentValue("MM_SEARCH", v);
-  f->SetSearchDistance(v);
-  v = f->GetStepLimit();
-  EnvironmentValue("MM_STEP", v);
-  f->SetStepLimit(v);
-  v = f->GetImageForce();
-  EnvironmentValue("MM_FORCE", v);
-  f->SetImageForce(static_cast<int>(v));
-  v = f->GetRegionDepth();
-  EnvironmentValue("MM_RDEPTH", v);
-  f->SetRegionDepth(v);
-  v = f->GetRegionContrast();
-  EnvironmentValue("MM_RCONTRAST", v);
-  f->SetRegionContrast(v);
-  v = f->GetConfirmBand();
-  EnvironmentValue("MM_BAND", v);
-  f->SetConfirmBand(v);
-  v = f->GetDeadBand();
-  EnvironmentValue("MM_DEADBAND", v);
-  f->SetDeadBand(v);
-  v = f->GetCoolingStart();
-  EnvironmentValue("MM_COOL", v);
-  f->SetCoolingStart(static_cast<int>(v));
-  v = f->GetRigidity();
-  EnvironmentValue("MM_RIGIDITY", v);
-  f->SetRigidity(static_cast<int>(v));
-  v = f->GetForceSmoothing();
-  EnvironmentValue("MM_FSMOOTH", v);
-  f->SetForceSmoothing(static_cast<int>(v));
-  v = f->GetRegionUpdate();
-  EnvironmentValue("MM_UPDATE", v);
-  f->SetRegionUpdate(static_cast<int>(v));
-  v = f->GetShapeMemory();
-  EnvironmentValue("MM_MEMORY", v);
-  f->SetShapeMemory(v != 0);
+#define MM_FROM_ENVIRONMENT(name, variable)                                                        \
+  do                                                                                               \
+  {                                                                                                \
+    double v = f->Get##name();                                                                     \
+    EnvironmentValue(variable, v);                                                                 \
+    f->Set##name(static_cast<decltype(f->Get##name())>(v));                                        \
+  } while (false)
+  MM_FROM_ENVIRONMENT(Alpha, "MM_ALPHA");
+  MM_FROM_ENVIRONMENT(Beta, "MM_BETA");
+  MM_FROM_ENVIRONMENT(Gamma, "MM_GAMMA");
+  MM_FROM_ENVIRONMENT(EdgePrior, "MM_PRIOR");
+  MM_FROM_ENVIRONMENT(EdgeContrast, "MM_CONTRAST");
+  MM_FROM_ENVIRONMENT(CaptureRange, "MM_CAPTURE");
+  MM_FROM_ENVIRONMENT(SearchDistance, "MM_SEARCH");
+  MM_FROM_ENVIRONMENT(StepLimit, "MM_STEP");
+  MM_FROM_ENVIRONMENT(ImageForce, "MM_FORCE");
+  MM_FROM_ENVIRONMENT(RegionDepth, "MM_RDEPTH");
+  MM_FROM_ENVIRONMENT(RegionContrast, "MM_RCONTRAST");
+  MM_FROM_ENVIRONMENT(ConfirmBand, "MM_BAND");
+  MM_FROM_ENVIRONMENT(DeadBand, "MM_DEADBAND");
+  MM_FROM_ENVIRONMENT(CoolingStart, "MM_COOL");
+  MM_FROM_ENVIRONMENT(Rigidity, "MM_RIGIDITY");
+  MM_FROM_ENVIRONMENT(ForceSmoothing, "MM_FSMOOTH");
+  MM_FROM_ENVIRONMENT(RegionUpdate, "MM_UPDATE");
+  MM_FROM_ENVIRONMENT(ShapeMemory, "MM_MEMORY");
+#undef MM_FROM_ENVIRONMENT
 }
 
 /// Modify the chosen labels (erosion < 0, dilation > 0 voxels), contour, convert, deform for
