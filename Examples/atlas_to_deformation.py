@@ -1,5 +1,8 @@
-"""The whole pipeline on the bundled CIT168 crop: atlas -> contour -> smooth -> simplex -> deform
-over the template -> per-iteration files, an animation and the convergence chart.
+"""The whole pipeline on the bundled CIT168 crop, on a fit whose answer is known: atlas ->
+contour -> smooth; the same nuclei eroded by one voxel -> contour -> simplex -> deformation
+toward an image made from the atlas's labels (its edges are exactly the true surfaces) ->
+per-iteration files, an animation, the convergence chart, and per structure the distance to the
+true surface before and after.
 
     pvpython Examples/atlas_to_deformation.py <plugin .so> <Testing/Data> <output dir> [options]
 
@@ -12,11 +15,15 @@ Writes into the output folder:
   deform_<k>.vtp           the simplex model after iteration k = 0..N (BoundaryLabels per vertex)
   convergence.csv          per iteration (Time), each structure's mean displacement
   mesh_statistics.csv      per iteration, the whole mesh's mean/max displacement, force norms
-  frames/deform.<k>.png    the animation frames (atlas colours over a T1w slice)
+  frames/deform.<k>.png    the animation frames (atlas colours over a slice of the image)
   convergence.png          the convergence chart (Line Chart view)
-and prints, per structure, the volume before and after and the mean distance moved.
+and prints, per structure, the mean distance to the true surface (the atlas's own) at the start
+and after the fit, and the volume before and after with the mean distance moved.
 The structures: left/right subthalamic nucleus (31, 32), globus pallidus interna (11, 12) and
-externa (9, 10); GPi and GPe share an interface, which stays shared through every step.
+externa (9, 10); GPi and GPe share an interface, which stays shared through every step. The
+image (Examples/mmtruth.py: one intensity per structure, a +-10 % bias field, a 0.6-voxel blur,
+noise at contrast-to-noise 6, seeded) is the model the test suite checks the deformation on
+(Filters.TestDeformationKnownTruth).
 """
 import os
 import sys
@@ -32,21 +39,25 @@ os.makedirs(out, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mmcolors import ApplyLabelColors
+from mmtruth import ErodedLabels, ImageFromLabels, PrintDistancesToTruth
 
-# 1. The atlas and its template, at their world positions, with names and colours.
+# 1. The atlas at its world position, with names and colours.
 labels = NIfTIWorldReader(registrationName="cit168_labels.nii.gz",
                           FileName=os.path.join(data, "cit168_labels.nii.gz"),
                           LabelNamesFile=os.path.join(data, "cit168_labels_colors.tsv"))
-t1 = NIfTIWorldReader(registrationName="cit168_t1w.nii.gz",
-                      FileName=os.path.join(data, "cit168_t1w.nii.gz"), ArrayName="T1w")
-# 2. Surfaces of six nuclei, 3. staircase removed (volumes kept, interfaces shared).
+# 2. Surfaces of six nuclei (the truth), 3. staircase removed (volumes kept, interfaces shared).
+nuclei = [9, 10, 11, 12, 31, 32]
 contour = MultiMaterialDualContouring(registrationName="Contour", Input=labels)
-contour.Labels = [9, 10, 11, 12, 31, 32]
+contour.Labels = nuclei
 smooth = MultiMaterialSurfaceSmoothing(registrationName="Smooth", Input=contour)
-# 4. The dual 2-simplex mesh, 5. the edges of the template, 6. the deformation.
-simplex = TrianglesToSimplexMesh(registrationName="Simplex", Input=smooth)
-edges = ImageEdgeMap(registrationName="Edges", Input=t1, KeepDiffused=1)
-deform = MultiMaterialSimplexDeformation(registrationName="Deform", Input=simplex, Image=edges)
+# 4. The known-truth image, 5. the nuclei one voxel too small, their 2-simplex mesh,
+# 6. the deformation back toward the image (the defaults).
+image = ImageFromLabels(labels, nuclei, registrationName="Image from the labels")
+eroded = ErodedLabels(labels, nuclei, 1, registrationName="Eroded by 1 voxel")
+start = MultiMaterialDualContouring(registrationName="Start", Input=eroded)
+start.Labels = nuclei
+simplex = TrianglesToSimplexMesh(registrationName="Simplex", Input=start)
+deform = MultiMaterialSimplexDeformation(registrationName="Deform", Input=simplex, Image=image)
 deform.Iterations = iterations  # the other settings: the defaults
 
 SaveData(os.path.join(out, "surfaces.vtp"), proxy=smooth)
@@ -58,7 +69,8 @@ deform.UpdatePipelineInformation()
 SaveData(os.path.join(out, "convergence.csv"), proxy=OutputPort(deform, 1))
 SaveData(os.path.join(out, "mesh_statistics.csv"), proxy=OutputPort(deform, 2))
 print("time steps: %d (0..%d)" % (len(deform.TimestepValues), iterations))
-# Per structure: volume before and after, mean distance moved.
+# Per structure: distance to the truth at the start and fitted; volume before and after.
+PrintDistancesToTruth(contour, simplex, deform)
 from mmreport import PrintStructureChanges
 PrintStructureChanges(simplex, deform)
 
@@ -76,11 +88,11 @@ if render:
     bar.ComponentTitle = ""
     bar.TitleColor = bar.LabelColor = [0, 0, 0]
     bar.WindowLocation = "Upper Left Corner"
-    s = Show(t1, view)
+    s = Show(image, view)
     s.SetRepresentationType("Slice")
     s.Slice = 16
-    ColorBy(s, ("POINTS", "T1w"))
-    GetColorTransferFunction("T1w").ApplyPreset("Grayscale", True)
+    ColorBy(s, ("POINTS", "Intensity"))
+    GetColorTransferFunction("Intensity").ApplyPreset("Grayscale", True)
     s.SetScalarBarVisibility(view, False)
     view.CameraPosition = [0, -120, 90]
     view.CameraFocalPoint = [0, -8, -4]

@@ -60,12 +60,12 @@ if (MM_XVFB)
   add_test(NAME Examples.AtlasToDeformation
     COMMAND ParaView::pvpython --force-offscreen-rendering
             "${PROJECT_SOURCE_DIR}/Examples/atlas_to_deformation.py" "${plugin_file}" "${data_dir}"
-            "${examples_out}" --iterations 30)
+            "${examples_out}")
   set_tests_properties(Examples.AtlasToDeformation PROPERTIES FIXTURES_REQUIRED xvfb
     FIXTURES_SETUP examples RESOURCE_LOCK xvfb ENVIRONMENT "DISPLAY=:${xvfb_display}" TIMEOUT 300)
   add_test(NAME Examples.Check
     COMMAND ParaView::pvpython --force-offscreen-rendering "${here}/TestExamples.py"
-            "${plugin_file}" "${data_dir}" "${examples_out}" 30
+            "${plugin_file}" "${data_dir}" "${examples_out}" 100
             "${PROJECT_SOURCE_DIR}/Examples/atlas_pipeline.pvsm")
   set_tests_properties(Examples.Check PROPERTIES FIXTURES_REQUIRED "examples;xvfb"
     RESOURCE_LOCK xvfb ENVIRONMENT "DISPLAY=:${xvfb_display}" TIMEOUT 300)

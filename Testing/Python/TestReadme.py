@@ -50,6 +50,12 @@ for n, code in enumerate(snippets):
         check(len(rows) == 4 and all("holes 0  outward 1  crossings 0" in r for r in rows),
               "snippet %d: the structure table is not 4 closed, outward, crossing-free rows: %s" % (n, rows))
         check("coarse " in p.stdout and "back " in p.stdout, "snippet %d: the simplex filters did not report" % n)
+    if "PrintDistancesToTruth" in code:
+        # The known-truth fit: every nucleus ends at least half-way back to the atlas's surface.
+        fits = re.findall(r"^(.+?)\s+(\d+\.\d+)\s+(\d+\.\d+)\s+-?\d+%$", p.stdout, re.M)
+        print("snippet %d: known-truth fit %s" % (n, fits))
+        check(len(fits) == 4 and all(float(a) <= 0.5 * float(b) for _, b, a in fits),
+              "snippet %d: the fit is not 4 structures each >= 50 %% closer to the truth: %s" % (n, fits))
     if "tetgen" in code:
         check(re.search(r"^\d+ tetrahedra$", p.stdout, re.M) is not None, "snippet %d: no tetrahedra count" % n)
 
