@@ -145,6 +145,7 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     .Range("RegionContrast", this->RegionContrast, 0, 100)
     .Range("ConfirmBand", this->ConfirmBand, 0, 10)
     .Range("RegionUpdate", this->RegionUpdate, 0, MaximumIterations)
+    .Range("RegionSlide", this->RegionSlide, 0, 10)
     .Range("EdgeContrast", this->EdgeContrast, 0, 100)
     .Range("DeadBand", this->DeadBand, 0, 10)
     .Range("ForceSmoothing", this->ForceSmoothing, 0, 100)
@@ -297,6 +298,7 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     prm.RegionContrast = this->RegionContrast;
     prm.ConfirmBand = this->ConfirmBand * meanSpacing;
     prm.RegionUpdate = this->RegionUpdate;
+    prm.RegionSlide = this->RegionSlide * meanSpacing;
     prm.RegionMoved = 0.5 * meanSpacing;
     prm.CaptureRange = this->CaptureRange;
     prm.Rigidity = this->Rigidity;
@@ -547,7 +549,7 @@ void vtkMultiMaterialSimplexDeformation::PrintSelf(ostream& os, vtkIndent indent
      << " samples each way)\n";
   os << indent << "ImageForce: " << this->ImageForce << " (RegionDepth " << this->RegionDepth
      << ", RegionContrast " << this->RegionContrast << ", ConfirmBand " << this->ConfirmBand
-     << ", RegionUpdate " << this->RegionUpdate << ")\n";
+     << ", RegionUpdate " << this->RegionUpdate << ", RegionSlide " << this->RegionSlide << ")\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "CheckpointInterval: " << this->CheckpointInterval << "\n";
 }

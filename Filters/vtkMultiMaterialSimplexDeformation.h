@@ -141,6 +141,10 @@ public:
   /// where they are, and kept where they show more contrast.
   vtkSetMacro(RegionUpdate, int);
   vtkGetMacro(RegionUpdate, int);
+  /// Region force: how far, in voxels, the level windows may slide along the normal to see
+  /// the edge whole when the start is off it (default 0: off; e.g. 1).
+  vtkSetMacro(RegionSlide, double);
+  vtkGetMacro(RegionSlide, double);
   ///@}
   ///@{
   /**
@@ -238,6 +242,7 @@ protected:
   double RegionContrast = 1;
   double ConfirmBand = 0.7;
   int RegionUpdate = 0;
+  double RegionSlide = 0;
   double DeadBand = 0;
   int ForceSmoothing = 0;
   double StepLimit = 0.3;

@@ -207,6 +207,21 @@
         not where the atlas is, it lets the atlas move farther from itself (off by
         default).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="RegionSlide" command="SetRegionSlide" number_of_elements="1"
+                            default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Region force: how far, in voxels, the inside and outside level windows
+        may slide along the normal, each way, when the levels are measured (default 0 = off;
+        e.g. 1). From a start that is off the edge the windows at the vertex lie across it, so
+        one level is biased toward the other side and the surface stops short; slid to the
+        nearest place where they show the most contrast, they see the edge whole. The slid
+        levels replace the vertex's own only where those already show more contrast than the
+        structure's noise and the slid ones more still by twice the noise, so a surface on its
+        edge, or a border with no contrast, keeps its own. On images whose edges are where the
+        labels are, 1 brings a start 2 voxels inside 62-82 % of the way back instead of
+        49-52 %; on real images (a T1w template, a CT) it roughens the surface and recovers
+        less, so it is off by default.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="EdgeContrast" command="SetEdgeContrast" number_of_elements="1"
                             default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
@@ -320,6 +335,7 @@
         <Property name="RegionContrast"/>
         <Property name="ConfirmBand"/>
         <Property name="RegionUpdate"/>
+        <Property name="RegionSlide"/>
         <Property name="EdgeContrast"/>
         <Property name="DeadBand"/>
         <Property name="ForceSmoothing"/>

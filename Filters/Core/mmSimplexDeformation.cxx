@@ -301,22 +301,33 @@ double ExtentAlong(const VertexGrid& grid, const std::vector<double>& P,
 
 // Per (vertex, slot): how far the region on each side extends along the normal, up to `reach`
 // (world units): inward its own label's, outward the other label's (ExtentAlong).
+// With `background`, a slot with no faces of its own (the background's) takes the other slot's
+// normal reversed, so that where a ray leaves the background is found too (a thin gap between
+// two structures ends where the next one begins).
 void RegionExtents(const std::vector<int64_t>& ordered, const std::vector<double>& P,
   const int64_t* pairs, int64_t nv, double reach, double radius, std::vector<double>& inward,
-  std::vector<double>& outward)
+  std::vector<double>& outward, bool background)
 {
   std::vector<double> normals(6 * nv, 0.0);
-  std::vector<unsigned char> has(2 * nv, 0);
+  std::vector<unsigned char> has(2 * nv, 0), known(2 * nv, 0);
   for (int64_t v = 0; v < nv; ++v)
     for (int s = 0; s < 2; ++s)
     {
       Frame fr;
       if (!FrameAt(ordered, P, v, s, fr))
         continue;
-      has[2 * v + s] = 1;
+      has[2 * v + s] = known[2 * v + s] = 1;
       for (int a = 0; a < 3; ++a)
         normals[6 * v + 3 * s + a] = fr.N[a];
     }
+  for (int64_t v = 0; v < nv && background; ++v)
+    for (int s = 0; s < 2; ++s)
+      if (!has[2 * v + s] && has[2 * v + 1 - s])
+      {
+        known[2 * v + s] = 1;
+        for (int a = 0; a < 3; ++a)
+          normals[6 * v + 3 * s + a] = -normals[6 * v + 3 * (1 - s) + a];
+      }
   inward.assign(2 * nv, reach);
   outward.assign(2 * nv, reach);
   VertexGrid grid;
@@ -332,12 +343,22 @@ void RegionExtents(const std::vector<int64_t>& ordered, const std::vector<double
           const double* n = &normals[6 * v + 3 * s];
           const double in[3] = { -n[0], -n[1], -n[2] };
           inward[2 * v + s] =
-            ExtentAlong(grid, P, normals, has, pairs, v, in, pairs[2 * v + s], reach, radius);
+            ExtentAlong(grid, P, normals, known, pairs, v, in, pairs[2 * v + s], reach, radius);
           outward[2 * v + s] =
-            ExtentAlong(grid, P, normals, has, pairs, v, n, pairs[2 * v + 1 - s], reach, radius);
+            ExtentAlong(grid, P, normals, known, pairs, v, n, pairs[2 * v + 1 - s], reach, radius);
         }
     });
 }
+
+// Depth of a level window that starts t from the vertex, away from its region's far side (t < 0:
+// toward it): RegionDepth, or as deep as keeps the window within half of a region that ends
+// within the reach (within the reach otherwise).
+inline double WindowDepth(double depth, double extent, double reach, double t)
+{
+  return std::min(depth, (extent < reach ? 0.5 * extent : extent) + t);
+}
+
+constexpr int LevelSamples = 5; ///< samples per level window
 }
 
 // Grain of the light per-step passes (frames, reference heights; ~30 ns per vertex). VTK 9.2's
@@ -570,57 +591,48 @@ void SimplexDeformer::UpdateLevels()
 void SimplexDeformer::MeasureLevels()
 {
   // Per (vertex, slot) at the initial positions: the median intensity over D / 2 .. D inside
-  // and outside along the normal (D: RegionDepth, or half the region's extent if nearer), then
-  // neighbourhood means; per label the
-  // noise: the robust spread (1.4826 x median absolute deviation) of the inside samples.
+  // and outside along the normal (D: RegionDepth, or half the region's extent if nearer),
+  // replaced by the slid windows' where those see clearly more contrast (RegionSlide), then
+  // neighbourhood means; per label the noise: the robust spread (1.4826 x median absolute
+  // deviation) of the inside samples.
   const int64_t nv = this->Mesh.NumberOfVertices();
   const auto& p = this->Params;
   const double voxel =
     std::min(this->Edges->Spacing[0], std::min(this->Edges->Spacing[1], this->Edges->Spacing[2]));
   this->RegionSteps = std::max(1, static_cast<int>(std::ceil(4.0 * p.SearchDistance / voxel)));
-  constexpr int W = 5;
+  constexpr int W = LevelSamples;
   std::vector<double> in(2 * nv, 0.0), out(2 * nv, 0.0), tmp(2 * nv, 0.0);
   std::vector<unsigned char> has(2 * nv, 0);
   std::map<int64_t, std::vector<double>> inside;
-  const FieldSampler<2> sample(this->Field.data(), this->Edges->Dims);
   // How far each side's region extends along the normal (up to 2 RegionDepth): a window
-  // ends half way through it, so that a thin structure's level is its own.
-  std::vector<double> inward, outward;
-  RegionExtents(this->Ordered, this->P, this->Mesh.Pairs.data(), nv, 2 * p.RegionDepth,
-    0.75 * voxel, inward, outward);
+  // ends half way through it, so that a thin structure's level is its own. The slid windows
+  // also stop half way through a background gap.
+  const double reach = 2 * p.RegionDepth;
+  const bool slide = p.RegionSlide > 0;
+  std::vector<double> inward, outward, inwardAll, outwardAll, slid(slide ? 6 * nv : 0, -1.0);
+  std::vector<double> scratch;
+  RegionExtents(this->Ordered, this->P, this->Mesh.Pairs.data(), nv, reach, 0.75 * voxel, inward,
+    outward, false);
+  if (slide)
+    RegionExtents(this->Ordered, this->P, this->Mesh.Pairs.data(), nv, reach, 0.75 * voxel,
+      inwardAll, outwardAll, true);
   for (int64_t v = 0; v < nv; ++v)
     for (int s = 0; s < 2; ++s)
     {
+      const int64_t i = 2 * v + s;
       Frame fr;
       if (!FrameAt(this->Ordered, this->P, v, s, fr))
         continue;
       double a[W], b[W];
-      // Each window ends at RegionDepth or half way through its region, whichever is nearer.
-      const double da = std::min(p.RegionDepth, 0.5 * inward[2 * v + s]);
-      const double db = std::min(p.RegionDepth, 0.5 * outward[2 * v + s]);
-      for (int k = 0; k < W; ++k)
-      {
-        const double f = 0.5 + 0.5 * k / (W - 1);
-        double xa[3], xb[3], ca[3], cb[3], va[2], vb[2];
-        for (int c = 0; c < 3; ++c)
-        {
-          xa[c] = this->P[3 * v + c] - f * da * fr.N[c];
-          xb[c] = this->P[3 * v + c] + f * db * fr.N[c];
-        }
-        this->IndexOf(xa, ca);
-        this->IndexOf(xb, cb);
-        sample(ca, va);
-        sample(cb, vb);
-        a[k] = va[1];
-        b[k] = vb[1];
-      }
-      std::nth_element(a, a + W / 2, a + W);
-      std::nth_element(b, b + W / 2, b + W);
-      in[2 * v + s] = a[W / 2];
-      out[2 * v + s] = b[W / 2];
-      has[2 * v + s] = 1;
-      inside[this->Mesh.Pairs[2 * v + s]].insert(
-        inside[this->Mesh.Pairs[2 * v + s]].end(), a, a + W);
+      const double own =
+        this->WindowLevels(v, fr.N, 0, WindowDepth(p.RegionDepth, inward[i], reach, 0),
+          WindowDepth(p.RegionDepth, outward[i], reach, 0), a, b);
+      in[i] = a[W / 2];
+      out[i] = b[W / 2];
+      has[i] = 1;
+      inside[this->Mesh.Pairs[i]].insert(inside[this->Mesh.Pairs[i]].end(), a, a + W);
+      if (slide)
+        this->SlideLevels(v, fr.N, inwardAll[i], outwardAll[i], own, scratch, &slid[3 * i]);
     }
   // The noise, at least 1e-4 of the typical level (a noise-free image: contrasts below
   // rounding do not count).
@@ -635,6 +647,16 @@ void SimplexDeformer::MeasureLevels()
     std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
     noise[kv.first] = std::max({ 1.4826 * x[x.size() / 2], 1e-4 * std::fabs(med), 1e-12 });
   }
+  // Slid windows replace the vertex's own where those already see part of an edge (a contrast
+  // above the noise: not across a border with none, whose slid windows would find another
+  // edge) and the slid ones see more by twice the noise.
+  for (int64_t i = 0; slide && i < 2 * nv; ++i)
+    if (has[i] && std::fabs(in[i] - out[i]) > noise[this->Mesh.Pairs[i]] &&
+      slid[3 * i + 2] > std::fabs(in[i] - out[i]) + 2 * noise[this->Mesh.Pairs[i]])
+    {
+      in[i] = slid[3 * i];
+      out[i] = slid[3 * i + 1];
+    }
   for (int pass = 0; pass < p.RegionSmoothing; ++pass)
   {
     this->RingMean(in, tmp, 0, nv);
@@ -659,6 +681,72 @@ void SimplexDeformer::MeasureLevels()
     this->RegionWeight[i] = k > 0 ? std::max(0.0, std::min(1.0, (std::fabs(c) / n - k) / k))
                                   : (std::fabs(c) > n ? 1.0 : 0.0);
   }
+}
+
+double SimplexDeformer::WindowLevels(
+  int64_t v, const double n[3], double t, double da, double db, double* a, double* b) const
+{
+  constexpr int W = LevelSamples;
+  if (t != 0 && (da <= 0 || db <= 0))
+    return -1.0;
+  const FieldSampler<2> sample(this->Field.data(), this->Edges->Dims);
+  for (int k = 0; k < W; ++k)
+  {
+    const double f = 0.5 + 0.5 * k / (W - 1);
+    double xa[3], xb[3], ca[3], cb[3], va[2], vb[2];
+    for (int c = 0; c < 3; ++c)
+    {
+      xa[c] = this->P[3 * v + c] + (t - f * da) * n[c];
+      xb[c] = this->P[3 * v + c] + (t + f * db) * n[c];
+    }
+    this->IndexOf(xa, ca);
+    this->IndexOf(xb, cb);
+    sample(ca, va);
+    sample(cb, vb);
+    a[k] = va[1];
+    b[k] = vb[1];
+  }
+  std::nth_element(a, a + W / 2, a + W);
+  std::nth_element(b, b + W / 2, b + W);
+  return std::fabs(a[W / 2] - b[W / 2]);
+}
+
+void SimplexDeformer::SlideLevels(int64_t v, const double n[3], double inward, double outward,
+  double own, std::vector<double>& contrast, double levels[3]) const
+{
+  // Shifts in quarter voxels up to RegionSlide each way; the one nearest to 0 whose contrast
+  // is within 90 % of the most (the windows of any shift in that plateau see the edge whole).
+  constexpr int W = LevelSamples;
+  const auto& p = this->Params;
+  const double q = 0.25 *
+    std::min(this->Edges->Spacing[0], std::min(this->Edges->Spacing[1], this->Edges->Spacing[2]));
+  const double reach = 2 * p.RegionDepth;
+  const int steps = static_cast<int>(std::floor(p.RegionSlide / q));
+  double a[W], b[W];
+  auto at = [&](double t)
+  {
+    return this->WindowLevels(v, n, t, WindowDepth(p.RegionDepth, inward, reach, t),
+      WindowDepth(p.RegionDepth, outward, reach, -t), a, b);
+  };
+  contrast.resize(2 * steps + 1);
+  double best = own;
+  for (int k = -steps; k <= steps; ++k)
+    best = std::max(best, contrast[steps + k] = k ? at(q * k) : own);
+  int shift = 0;
+  for (int r = 0; r <= steps; ++r)
+    if (contrast[steps + r] >= 0.9 * best || contrast[steps - r] >= 0.9 * best)
+    {
+      shift = contrast[steps + r] >= 0.9 * best ? r : -r;
+      break;
+    }
+  if (shift == 0)
+  {
+    levels[2] = -1; // the vertex's own windows
+    return;
+  }
+  levels[2] = at(q * shift);
+  levels[0] = a[W / 2];
+  levels[1] = b[W / 2];
 }
 
 double SimplexDeformer::RegionOffset(

@@ -78,6 +78,14 @@ struct DeformationParameters
   /// other side, its contrast lower); 0: measured once.
   int RegionUpdate = 0;
   double RegionMoved = 0.5;
+  /// Region force: how far (world units) the level windows may slide along the normal, each
+  /// way, when the levels are measured. A start off the edge places the windows across it
+  /// (one level biased toward the other side, the surface stopping short); slid to where they
+  /// show the most contrast, they see the edge whole. Slid levels replace the vertex's own only
+  /// where those show more contrast than the structure's noise and the slid ones more still by
+  /// twice the noise, so a start on the edge, or a border with no contrast, keeps its own.
+  /// 0: off.
+  double RegionSlide = 0;
   double Alpha = 0.3;          ///< internal force weight
   double Beta = 0.5;           ///< external force weight
   double Gamma = 0.5;          ///< damping: 1 = no inertia
@@ -192,6 +200,17 @@ private:
   std::vector<signed char> RegionSign;
   int RegionSteps = 1; ///< samples each way of the region force's march
   void MeasureLevels();
+  /// Medians of the level windows of vertex v shifted by t along its normal n, inside
+  /// (t - da .. t - da / 2) and outside (t + db / 2 .. t + db), into a and b (LevelSamples
+  /// each); their contrast, or -1 if a window is empty.
+  double WindowLevels(
+    int64_t v, const double n[3], double t, double da, double db, double* a, double* b) const;
+  /// The inside and outside levels and their contrast (levels[0..2]) of the windows of vertex v
+  /// slid by up to RegionSlide: the shift nearest to 0 whose contrast is within 90 % of the
+  /// most (own: the contrast of the vertex's own windows; a contrast of -1 if they win);
+  /// inward / outward: the extents of the regions on either side.
+  void SlideLevels(int64_t v, const double n[3], double inward, double outward, double own,
+    std::vector<double>& contrast, double levels[3]) const;
   /// The levels measured again at iteration Done for the vertices that moved (RegionUpdate);
   /// each set is kept by iteration, so that SetState restarts with the levels then in force.
   void UpdateLevels();

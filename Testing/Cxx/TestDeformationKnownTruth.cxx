@@ -18,7 +18,9 @@
 //   met or NOT MET per case;
 // - at contrast-to-noise 3, eroded and dilated by 1: no more structures farther than at 6;
 // - RegionUpdate 10 (off by default) on the balls: median reduction >= 80 %, and restarts from
-//   checkpoints between two level measurements give the straight run's points bit for bit.
+//   checkpoints between two level measurements give the straight run's points bit for bit;
+// - RegionSlide 1 (off by default) on the balls eroded by 2: median reduction >= 77 %, and the
+//   true balls stay.
 // Usage: TestDeformationKnownTruth <data dir> [dataset|all] [change] [--cnr X] [--blur X]
 //        [--report] [--table]
 // (--report: the robustness table, asserting only the structures farther; --table: per
@@ -231,6 +233,32 @@ void RegionUpdateRestarts(vtkImageData* labels, const Options& o)
   EXPECT(differ == 0 && a->GetNumberOfPoints() > 0, "%lld points differ", (long long)differ);
 }
 
+/// RegionSlide 1 (off by default) on the hand-built balls: eroded by 2 voxels, the slid level
+/// windows bring the surfaces most of the way back (median reduction >= 77 %, measured 82 %;
+/// 49 % without), and from the true mesh every ball stays (|dV| / area <= 0.1 voxel, mean move
+/// <= 0.2 voxel).
+void RegionSlideBalls(vtkImageData* labels, const Options& o)
+{
+  const std::vector<int> chosen = mmtest::LabelsOf(labels);
+  auto image = mmtest::SyntheticImage(mmtest::ErodedLabels(labels, chosen, 0), o.Image);
+  auto slide = [](vtkMultiMaterialSimplexDeformation* f) { f->SetRegionSlide(1); };
+  const auto eroded = mmtest::DeformationCase(labels, image, chosen, -2, 100, 100, slide, false);
+  std::vector<double> red;
+  for (const auto& s : eroded.Structures)
+    red.push_back(1 - s.TrueAfter / s.TrueBefore);
+  const double median = mmtest::UpperMedian(red);
+  const auto stays = mmtest::DeformationCase(labels, image, chosen, 0, 100, 100, slide, false);
+  double worst = 0;
+  for (const auto& s : stays.Structures)
+    worst = std::max(
+      { worst, std::fabs(s.VolumeEnd - s.VolumeStart) / s.AreaStart / 0.1, s.Moved / 0.2 });
+  std::printf("| balls | -2 | RegionSlide 1 | median reduction %.0f %%; from the truth %.2f of the "
+              "stay bounds |\n",
+    100 * median, worst);
+  EXPECT(median >= 0.77, "RegionSlide 1: median reduction %.2f", median);
+  EXPECT(worst <= 1, "RegionSlide 1: the true balls move %.2f of the bounds", worst);
+}
+
 /// The invisible border: labels a and b one intensity; their interface, deformed from the
 /// truth, moves <= 0.3 voxel.
 void RunInvisible(
@@ -316,7 +344,10 @@ int main(int argc, char* argv[])
     if (!oneChange && !o.Report)
       RunInvisible(d, labels, chosen, o);
     if (!d.Labels && !oneChange && !o.Report)
+    {
       RegionUpdateRestarts(labels, o);
+      RegionSlideBalls(labels, o);
+    }
     if (!oneChange && !o.Report)
     {
       // Robust to noise: at contrast-to-noise 3, eroded and dilated by 1, no more structures

@@ -258,7 +258,8 @@ inline void EnvironmentValue(const char* name, double& value)
 
 /// For tuning: MM_ALPHA, MM_BETA, MM_GAMMA, MM_PRIOR, MM_CONTRAST, MM_CAPTURE, MM_SEARCH,
 /// MM_STEP, MM_FORCE, MM_RDEPTH, MM_RCONTRAST, MM_BAND, MM_DEADBAND, MM_COOL, MM_RIGIDITY,
-/// MM_FSMOOTH, MM_UPDATE and MM_MEMORY in the environment override the defaults (ctest sets none).
+/// MM_FSMOOTH, MM_UPDATE, MM_SLIDE and MM_MEMORY in the environment override the defaults
+/// (ctest sets none).
 inline void ConfigureFromEnvironment(vtkMultiMaterialSimplexDeformation* f)
 {
 #define MM_FROM_ENVIRONMENT(name, variable)                                                        \
@@ -285,6 +286,7 @@ inline void ConfigureFromEnvironment(vtkMultiMaterialSimplexDeformation* f)
   MM_FROM_ENVIRONMENT(Rigidity, "MM_RIGIDITY");
   MM_FROM_ENVIRONMENT(ForceSmoothing, "MM_FSMOOTH");
   MM_FROM_ENVIRONMENT(RegionUpdate, "MM_UPDATE");
+  MM_FROM_ENVIRONMENT(RegionSlide, "MM_SLIDE");
   MM_FROM_ENVIRONMENT(ShapeMemory, "MM_MEMORY");
 #undef MM_FROM_ENVIRONMENT
 }
