@@ -13,10 +13,16 @@
 // the mean |r - 20| after 25..400 iterations at 8,192 vertices.
 // Usage: BenchmarkDeformation [max resolution, default 7]; --ours <resolution> (ours alone, for
 // profiling); --trace [iterations] [StepLimit] [CoolingStart] [guard] (the ball run per
-// iteration).
+// iteration); --known-truth <shared data dir> [runs] (the filter with its defaults to rest on
+// the CIT168 known-truth image, Filters.TestDeformationKnownTruth's case, from the true labels
+// and from the labels eroded by one voxel: iterations to rest, seconds, cost per
+// vertex-iteration; Sequential and STDThread, median of runs).
 #include "mmBenchmarkTiming.h"
 #include "mmSimplexDeformation.h"
 #include "mmSimplexMesh.h"
+#include "mmTestErosion.h"
+#include "mmTestReaders.h"
+#include "mmTestSyntheticImage.h"
 #include "vtkImageEdgeMap.h"
 
 #include <itkDefaultDynamicMeshTraits.h>
@@ -255,8 +261,63 @@ double OurPerVertexIteration(const mm::SimplexMesh& mesh, const OurImage& img, i
 }
 }
 
+/// The filter with its defaults to rest on CIT168's known-truth image, per backend.
+int KnownTruth(const std::string& dir, int runs)
+{
+  const std::string path = dir + "/brain_cit168_subcortical/CIT168_maxprob_thr25_on_T1w_grid.mha";
+  if (!vtksys::SystemTools::FileExists(path))
+  {
+    std::printf("no %s\n", path.c_str());
+    return 1;
+  }
+  auto labels = mmtest::ReadImage(path);
+  std::vector<int> chosen;
+  for (int l = 1; l <= 32; ++l)
+    chosen.push_back(l);
+  auto image = mmtest::SyntheticImage(mmtest::ErodedLabels(labels, chosen, 0), {});
+  std::printf("CIT168 (32 nuclei, full grid), known-truth image (CNR 6, blur 0.6), the filter's "
+              "defaults, median of %d\n| start | backend | vertices | iterations to rest | "
+              "seconds | us per vertex-iteration |\n|---|---|---|---|---|---|\n",
+    runs);
+  for (int change : { 0, -1 })
+  {
+    vtkNew<vtkMultiMaterialDualContouring> contour;
+    contour->SetInputData(mmtest::ErodedLabels(labels, chosen, -change));
+    vtkNew<vtkTrianglesToSimplexMesh> simplex;
+    simplex->SetInputConnection(contour->GetOutputPort());
+    simplex->Update();
+    const vtkIdType nv = simplex->GetOutput()->GetNumberOfPoints();
+    for (const char* backend : { "Sequential", "STDThread" })
+    {
+      vtkSMPTools::SetBackend(backend);
+      int converged = 0;
+      vtkSmartPointer<vtkMultiMaterialSimplexDeformation> deform;
+      const double t = mmbench::Median(
+        runs,
+        [&]()
+        {
+          deform = vtkSmartPointer<vtkMultiMaterialSimplexDeformation>::New();
+          deform->SetInputData(simplex->GetOutput());
+          deform->SetInputData(1, image);
+        },
+        [&]()
+        {
+          deform->UpdateTimeStep(deform->GetIterations());
+          converged = deform->GetConvergedIteration();
+        });
+      const int ran = converged > 0 ? converged : deform->GetIterations();
+      std::printf("| %s | %s | %lld | %d | %.2f | %.3f |\n", change ? "eroded by 1" : "true mesh",
+        backend, (long long)nv, converged, t, 1e6 * t / (double(nv) * ran));
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
 int main(int argc, char* argv[])
 {
+  if (argc > 2 && std::string(argv[1]) == "--known-truth")
+    return KnownTruth(argv[2], argc > 3 ? std::atoi(argv[3]) : 3);
   if (argc > 2 && std::string(argv[1]) == "--ours")
   {
     // Ours alone at one resolution, for profiling: internal forces only, then everything.

@@ -33,9 +33,9 @@ if (ITK_FOUND)
     "${PROJECT_SOURCE_DIR}/Filters/Core/mmSimplexMesh.cxx"
     "${PROJECT_SOURCE_DIR}/Filters/Core/mmSimplexDeformation.cxx")
   target_include_directories(BenchmarkDeformation PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core"
-    "${PROJECT_SOURCE_DIR}/Filters" ${ITK_INCLUDE_DIRS})
+    "${PROJECT_SOURCE_DIR}/Filters" "${PROJECT_SOURCE_DIR}/Testing/Cxx" ${ITK_INCLUDE_DIRS})
   target_link_libraries(BenchmarkDeformation PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
-    VTK::CommonDataModel ${ITK_LIBRARIES})
+    VTK::CommonDataModel VTK::CommonSystem VTK::IOImage VTK::ImagingGeneral ${ITK_LIBRARIES})
 else ()
   message(STATUS "ITK not found: BenchmarkDeformation is not built")
 endif ()
