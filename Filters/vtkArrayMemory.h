@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @file vtkArrayMemory.h
- * @brief Size a fresh output array in memory from mm::AllocateLarge (huge pages from 1 MB up).
+ * @brief Size a fresh output array in memory from mm::AllocateLarge (huge pages from 1 MB up),
+ * and put an output's global ids after its other arrays.
  */
 #ifndef vtkArrayMemory_h
 #define vtkArrayMemory_h
@@ -10,6 +11,10 @@
 
 #include <vtkAOSDataArrayTemplate.h>
 #include <vtkAbstractArray.h>
+#include <vtkCellData.h>
+#include <vtkDataSet.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -33,6 +38,39 @@ void AllocateTuples(vtkAOSDataArrayTemplate<V>* array, vtkIdType tuples)
     throw std::bad_alloc();
   }
   array->SetArray(static_cast<V*>(p), n, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+}
+
+/**
+ * Move the global-id array of `attributes` behind all its other arrays. VTK 9.2's
+ * vtkStaticCleanPolyData copies the cell data of polygons through a second vtkCellData that
+ * CopyAllocate built without the global ids (they are not copied by default) and then reads
+ * it with the first one's array indices: every array after the global ids is read from the
+ * wrong slot, and past the end it crashes. With the global ids last the two index lists agree.
+ */
+inline void GlobalIdsLast(vtkDataSetAttributes* attributes)
+{
+  const vtkSmartPointer<vtkDataArray> ids = attributes->GetGlobalIds();
+  const int n = attributes->GetNumberOfArrays();
+  if (!ids || attributes->GetAbstractArray(n - 1) == ids.Get())
+  {
+    return;
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    if (attributes->GetAbstractArray(i) == ids.Get())
+    {
+      attributes->RemoveArray(i);
+      break;
+    }
+  }
+  attributes->SetGlobalIds(ids); // appended: the last array
+}
+
+/// GlobalIdsLast on the point and the cell data of an output.
+inline void GlobalIdsLast(vtkDataSet* output)
+{
+  GlobalIdsLast(output->GetPointData());
+  GlobalIdsLast(output->GetCellData());
 }
 }
 

@@ -208,6 +208,7 @@ inline void AddLabelRGB(vtkPolyData* mesh)
       pairs->GetNumberOfTuples(), colourOf, rgb->GetPointer(0)));
   }
   mesh->GetCellData()->SetScalars(rgb);
+  GlobalIdsLast(mesh);
 }
 
 /// Names and colours of parsed entries, as SetLabelTable stores them (entries without a colour

@@ -27,6 +27,20 @@ add_test(NAME Filters.TestBadInput
           --pvpython "$<TARGET_FILE:ParaView::pvpython>" ${bad_input_mpi})
 set_tests_properties(Filters.TestBadInput PROPERTIES TIMEOUT 900 RESOURCE_LOCK mpi)
 
+# Every output through the common VTK/ParaView filters and writers, serially and at 2 ranks.
+add_test(NAME Python.TestDownstream
+  COMMAND ParaView::pvpython "${here}/TestDownstream.py" "${plugin_file}" "${data_dir}"
+          "${CMAKE_BINARY_DIR}/downstream-work")
+set_tests_properties(Python.TestDownstream PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "DOWNSTREAM PASS" FAIL_REGULAR_EXPRESSION "DOWNSTREAM FAIL;ERR\\|;Traceback")
+if (MM_MPIEXEC)
+  add_test(NAME MPI.TestDownstream.np2
+    COMMAND "${MM_MPIEXEC}" --allow-run-as-root -np 2 $<TARGET_FILE:ParaView::pvbatch>
+            "${here}/TestDownstream.py" "${plugin_file}" "${data_dir}" "${CMAKE_BINARY_DIR}/downstream-work")
+  set_tests_properties(MPI.TestDownstream.np2 PROPERTIES TIMEOUT 300 RESOURCE_LOCK mpi
+    PASS_REGULAR_EXPRESSION "DOWNSTREAM PASS" FAIL_REGULAR_EXPRESSION "DOWNSTREAM FAIL;ERR\\|;Traceback")
+endif ()
+
 # Every proxy and property documented (and, with the Qt parts, present in the built Help).
 set(help_dir)
 if (TARGET ParaView::pqComponents)
