@@ -291,6 +291,38 @@ std::string vtkNIfTIWorldReader::LabelNamesBeside()
   return std::string();
 }
 
+std::string vtkNIfTIWorldReader::OutputArrayName()
+{
+  if (!this->ArrayName.empty())
+  {
+    return this->ArrayName;
+  }
+  const bool named = !this->LabelNamesFile.empty() || !this->LabelNamesBeside().empty();
+  return named ? "Labels" : "Intensity";
+}
+
+bool vtkNIfTIWorldReader::Readable()
+{
+  if (!vtksys::SystemTools::FileExists(this->FileName, true))
+  {
+    vtkErrorMacro(<< "'" << this->FileName << "' does not exist"
+                  << (vtksys::SystemTools::FileIsFullPath(this->FileName)
+                         ? std::string()
+                         : " (a relative name is looked up from the working folder, " +
+                           vtksys::SystemTools::GetCurrentWorkingDirectory() + ")")
+                  << ": give the path of a .nii or .nii.gz file.");
+    return false;
+  }
+  if (!vtkNIfTIWorldReader::CanReadFile(this->FileName.c_str()))
+  {
+    vtkErrorMacro(<< "'" << this->FileName
+                  << "' is not a readable NIfTI file (no NIfTI-1/NIfTI-2 header). "
+                     "Give a .nii or .nii.gz file.");
+    return false;
+  }
+  return true;
+}
+
 int vtkNIfTIWorldReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -300,11 +332,8 @@ int vtkNIfTIWorldReader::RequestInformation(
     vtkErrorMacro(<< "No file name: set FileName to a .nii or .nii.gz file.");
     return 0;
   }
-  if (!vtkNIfTIWorldReader::CanReadFile(this->FileName.c_str()))
+  if (!this->Readable())
   {
-    vtkErrorMacro(<< "'" << this->FileName
-                  << "' is not a readable NIfTI file (missing, or no NIfTI-1/NIfTI-2 header). "
-                     "Give a .nii or .nii.gz file.");
     return 0;
   }
   if (!this->HeaderChecked())
@@ -347,7 +376,7 @@ int vtkNIfTIWorldReader::RequestInformation(
   const vtkIdType points =
     vtkIdType(ext[1] - ext[0] + 1) * (ext[3] - ext[2] + 1) * (ext[5] - ext[4] + 1);
   vtkDataObject::SetActiveAttributeInfo(outInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-    vtkDataSetAttributes::SCALARS, this->ArrayName.c_str(), type, comps, points);
+    vtkDataSetAttributes::SCALARS, this->OutputArrayName().c_str(), type, comps, points);
   return 1;
 }
 
@@ -360,6 +389,10 @@ int vtkNIfTIWorldReader::RequestData(
   int ext[6];
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
   this->UpdateProgress(0.0);
+  if (this->FileName.empty() || !this->Readable())
+  {
+    return 0; // the file went away (or never was) since RequestInformation: said which
+  }
   this->Reader->UpdateExtent(ext);
   vtkImageData* image = this->Reader->GetOutput();
   vtkDataArray* stored = image->GetPointData()->GetScalars();
@@ -428,7 +461,7 @@ int vtkNIfTIWorldReader::RequestData(
     output->GetPointData()->SetScalars(scaled);
     values = scaled;
   }
-  values->SetName(this->ArrayName.c_str());
+  values->SetName(this->OutputArrayName().c_str());
   const std::string names =
     this->LabelNamesFile.empty() ? this->LabelNamesBeside() : this->LabelNamesFile;
   if (!names.empty())

@@ -14,7 +14,7 @@
  * Voxel values: the first volume of a 4D file (vtkNIFTIImageReader's behaviour); with
  * ApplyRescale (default on) a header scl_slope other than 0 or 1, or a non-zero scl_inter,
  * turns the values into float (v = slope * stored + intercept). The point array is named
- * after ArrayName (default "NIFTI", as ParaView's own reader).
+ * after ArrayName (by default "Labels" for a label map with names, else "Intensity").
  *
  * LabelNamesFile: optional label description (TSV, ITK-SNAP, 3D Slicer colour table,
  * FreeSurfer LUT; see mmLabelTable.h) stored as field arrays LabelValues / LabelNames /
@@ -58,7 +58,8 @@ public:
   vtkBooleanMacro(ApplyRescale, bool);
   ///@}
   ///@{
-  /// Name of the output point array (default "NIFTI").
+  /// Name of the output point array. Empty (the default): "Labels" when the image has label
+  /// names (LabelNamesFile, or a names file found beside it), else "Intensity".
   vtkSetStdStringFromCharMacro(ArrayName);
   vtkGetCharFromStdStringMacro(ArrayName);
   ///@}
@@ -78,12 +79,14 @@ protected:
 
   std::string FileName;
   std::string LabelNamesFile;
-  std::string ArrayName = "NIFTI";
+  std::string ArrayName;
   bool ApplyRescale = true;
 
 private:
   vtkNIfTIWorldReader(const vtkNIfTIWorldReader&) = delete;
   void operator=(const vtkNIfTIWorldReader&) = delete;
+  std::string OutputArrayName(); // ArrayName, or the automatic name when it is empty
+  bool Readable(); // the file exists and has a NIfTI header; else an error saying which
   bool HeaderChecked();
   std::string LabelNamesBeside();
   bool Placed(double origin[3], double spacing[3], double direction[9]);

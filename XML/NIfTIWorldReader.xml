@@ -63,9 +63,11 @@
         maps normally have slope 1 and are unaffected.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="ArrayName" command="SetArrayName" number_of_elements="1"
-                            default_values="NIFTI" panel_visibility="advanced">
-        <Documentation>The name of the output point array (default NIFTI, as ParaView's own
-        NIfTI reader).</Documentation>
+                            default_values="" panel_visibility="advanced">
+        <Documentation>The name of the output point array. Empty (the default): Labels when
+        the image has label names (a Label Names File, or one found beside the image), else
+        Intensity. A scalar image shows best as a Slice with the Grayscale colour preset
+        (Color Map Editor, Choose Preset).</Documentation>
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="nii nii.gz"

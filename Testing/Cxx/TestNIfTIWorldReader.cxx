@@ -198,7 +198,7 @@ void TestSynthetic()
     r->SetFileName("TestNIfTIWorldReader_rescale.nii.gz");
     r->Update();
     vtkDataArray* v = r->GetOutput()->GetPointData()->GetScalars();
-    EXPECT(v && v->GetDataType() == VTK_FLOAT && std::string(v->GetName()) == "NIFTI",
+    EXPECT(v && v->GetDataType() == VTK_FLOAT && std::string(v->GetName()) == "Intensity",
       "rescaled type and name");
     EXPECT(v && v->GetComponent(3 + 7 * (2 + 6 * 1), 0) == 0.5 * ValueOf(3, 2, 1) - 10,
       "rescaled value %g", v ? v->GetComponent(3 + 7 * (2 + 6 * 1), 0) : 0.0);
@@ -246,7 +246,12 @@ void TestErrors(const std::string& data)
   {
     vtkNew<vtkNIfTIWorldReader> r;
     r->SetFileName("/nonexistent/image.nii.gz");
-    expectError(r, "not a readable NIfTI file");
+    expectError(r, "'/nonexistent/image.nii.gz' does not exist: give the path");
+  }
+  {
+    vtkNew<vtkNIfTIWorldReader> r;
+    r->SetFileName("no_such_folder/image.nii.gz");
+    expectError(r, "does not exist (a relative name is looked up from the working folder, /");
   }
   {
     vtkNew<vtkNIfTIWorldReader> r;

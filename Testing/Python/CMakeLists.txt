@@ -80,7 +80,7 @@ if (MM_XVFB)
   add_test(NAME Examples.Check
     COMMAND ParaView::pvpython --force-offscreen-rendering "${here}/TestExamples.py"
             "${plugin_file}" "${data_dir}" "${examples_out}" 100
-            "${PROJECT_SOURCE_DIR}/Examples/atlas_pipeline.pvsm")
+            "${PROJECT_SOURCE_DIR}/Examples/atlas_pipeline.py")
   set_tests_properties(Examples.Check PROPERTIES FIXTURES_REQUIRED "examples;xvfb"
     RESOURCE_LOCK xvfb ENVIRONMENT "DISPLAY=:${xvfb_display}" TIMEOUT 300)
 
@@ -105,7 +105,14 @@ if (MM_XVFB)
     add_test(NAME GUI.TestGUIState COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUIState.py")
     set_tests_properties(GUI.TestGUIState PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
       TIMEOUT 180
-      ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_STATE=${PROJECT_SOURCE_DIR}/Examples/atlas_pipeline.pvsm;MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/gui-state.png")
+      ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_STATE=${PROJECT_SOURCE_DIR}/Examples/atlas_pipeline.py;MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/gui-state.png")
+    # paraview --state=Examples/atlas_pipeline.py from the clone, from Examples/ and from elsewhere.
+    add_test(NAME GUI.TestGUIStateFolders
+      COMMAND ParaView::pvpython "${here}/TestGUIStateFolders.py" "${MM_PARAVIEW}"
+              "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/state-folders")
+    set_tests_properties(GUI.TestGUIStateFolders PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
+      TIMEOUT 300 PASS_REGULAR_EXPRESSION "STATE FOLDERS PASS"
+      ENVIRONMENT "DISPLAY=:${xvfb_display}")
     add_test(NAME GUI.TestGUISimplex COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUISimplex.py")
     set_tests_properties(GUI.TestGUISimplex PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
       TIMEOUT 180 PASS_REGULAR_EXPRESSION "GUI TO2 on the picked cell"

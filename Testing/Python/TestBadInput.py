@@ -340,7 +340,7 @@ def nifti_bad_quaternion(c):
     return nifti_case(c, qform=True, quatern=(0.9, 0.9, 0.9, 0, 0, 0))
 
 
-@case("NIfTIWorldReader", error="is not a readable NIfTI file (missing, or no NIfTI-1/NIfTI-2 header)")
+@case("NIfTIWorldReader", error="none.nii' does not exist")
 def nifti_missing_file(c):
     return c.run("NIfTIWorldReader", FileName=os.path.join(c.tmp, "none.nii"))[0]
 

@@ -1,4 +1,4 @@
-"""Checks what Examples/atlas_to_deformation.py wrote, then opens Examples/atlas_pipeline.pvsm.
+"""Checks what Examples/atlas_to_deformation.py wrote, then opens the state Examples/atlas_pipeline.py.
 
 Usage: pvpython TestExamples.py <plugin .so> <Testing/Data> <example output dir> <iterations> <state>
 
@@ -8,7 +8,8 @@ Usage: pvpython TestExamples.py <plugin .so> <Testing/Data> <example output dir>
 - mesh_statistics.csv: one row per iteration run, the mean displacement finite and smaller at
   the end than at the start, the last row's largest displacement below the tolerance;
 - frames/deform.<k>.png: N + 1 frames, the first and the last different; convergence.png;
-- the state loads with its data looked up in Testing/Data, its deformation has time steps
+- the state (run as ParaView runs a Python state: __file__ set) finds its data itself, its
+  deformation has time steps
   0..N and a non-empty mesh with label names at the last one, and (the known truth) every
   structure ends at least 50 % closer to the atlas's own surface than it started, and within
   0.35 voxel of it.
@@ -76,7 +77,7 @@ if len(frames) == n + 1:
 check(os.path.exists(os.path.join(out, "convergence.png")), "no convergence chart")
 
 LoadPlugin(plugin, remote=False, ns=globals())
-LoadState(state, data_directory=data)
+exec(compile(open(state).read(), state, "exec"), {"__file__": state, "__name__": "__vtkconsole__"})
 deform = FindSource("Deform")
 check(deform is not None, "no Deform in the state")
 if deform is not None:
@@ -95,4 +96,5 @@ if deform is not None:
     far = [r for r in rows if r["after"] > 0.5 * r["before"] or r["after"] > 0.35]
     check(not far, "structures that did not come back to the truth: %s" % far)
 print("examples: %d meshes, %d frames, state loaded; %d failure(s)" % (len(meshes), len(frames), len(failures)))
-sys.exit(1 if failures else 0)
+sys.stdout.flush()
+os._exit(1 if failures else 0)  # no teardown of the state's views (X errors at exit)

@@ -73,7 +73,7 @@ try:
 
     # 3. Contouring, names, colours, blocks, the view.
     dc = MultiMaterialDualContouring(registrationName="Contour", Input=labels)
-    dc.LabelArray = ["POINTS", "NIFTI"]
+    dc.LabelArray = ["POINTS", "Labels"]
     view = GetActiveViewOrCreate("RenderView")
     d = Show(dc, view)
     d.SetRepresentationType("Surface")

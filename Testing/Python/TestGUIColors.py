@@ -30,7 +30,7 @@ try:
     dc = MultiMaterialDualContouring(Input=labels, Labels=[11, 12, 31, 32])
     # Made from Python before the reader ran: the Label Array combo is not blank.
     say("GUI colours: Label Array %s" % list(dc.LabelArray))
-    label_array_ok = list(dc.LabelArray) == ["POINTS", "NIFTI"]
+    label_array_ok = list(dc.LabelArray) == ["POINTS", "Labels"]
     view = GetActiveViewOrCreate("RenderView")
     view.OrientationAxesVisibility = 0
     d = Show(dc, view)

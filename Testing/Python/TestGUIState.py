@@ -1,6 +1,7 @@
 """Run inside the ParaView GUI (paraview --dr --script=TestGUIState.py) under Xvfb.
 
-Loads Examples/atlas_pipeline.pvsm as a user would (files searched under Testing/Data) and checks
+Opens the state Examples/atlas_pipeline.py as File > Load State does (the file run with __file__
+set; the state finds its data beside itself) and checks
 that it opens into a visible layout: one tab holding a render view (the structures in their atlas
 colours over the T1w slice) and a line chart (x = Time, one series per structure); the layout's
 screenshot shows both: atlas colours in the render view's part, several distinct line colours in
@@ -19,12 +20,10 @@ def say(text):
 rc = 1
 try:
     from paraview.simple import *
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    import numpy as np
-
     data, state, out = os.environ["MM_TEST_DATA"], os.environ["MM_TEST_STATE"], os.environ["MM_TEST_OUTPUT"]
-    LoadState(state, data_directory=data)
+    sys.path.insert(0, os.path.join(data, "..", "Python"))  # no __file__ under --script
+    from mmtesting import layout_colours
+    exec(compile(open(state).read(), state, "exec"), {"__file__": state, "__name__": "__vtkconsole__"})
     layouts = list(GetLayouts().values())
     views = GetViews()
     kinds = sorted(v.GetXMLName() for v in views)
@@ -41,19 +40,10 @@ try:
     scene = GetAnimationScene()
     scene.AnimationTime = scene.EndTime
     SaveScreenshot(out, layout, ImageResolution=[800, 900])
-    r = vtkPNGReader()
-    r.SetFileName(out)
-    r.Update()
-    img = r.GetOutput()
-    w, h, _ = img.GetDimensions()
-    px = vtk_to_numpy(img.GetPointData().GetScalars())[:, :3].reshape(h, w, 3).astype(int)
-    # PNG rows run bottom-up in VTK: the top view (render) is the upper rows of the image.
-    top, bottom = px[h // 2:], px[: h // 3]
-    saturated = lambda a: (a.max(axis=2) - a.min(axis=2)) > 60
-    colours = lambda a: len({tuple(c // 32) for c in a[saturated(a)].reshape(-1, 3)})
+    top, top_bins, bottom, bottom_bins = layout_colours(out)
     say("GUI state: render part %d saturated pixels (%d colour bins), chart part %d (%d bins)"
-        % (saturated(top).sum(), colours(top), saturated(bottom).sum(), colours(bottom)))
-    ok = ok and saturated(top).sum() > 2000 and colours(top) >= 4 and colours(bottom) >= 4
+        % (top, top_bins, bottom, bottom_bins))
+    ok = ok and top > 2000 and top_bins >= 4 and bottom_bins >= 4
     rc = 0 if ok else 1
 except Exception:
     traceback.print_exc()

@@ -34,3 +34,20 @@ def canonical_triangles(poly):
     rows = np.hstack([rolled, labels])
     order = np.lexsort(rows.T[::-1])
     return rows[order]
+
+
+def layout_colours(path):
+    """(saturated pixels, colour bins) of the upper half (a layout's render view) and of the
+    lower third (its chart) of a picture: bins of 32 levels per channel, saturated = channel
+    spread above 60."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    img = r.GetOutput()
+    w, h, _ = img.GetDimensions()
+    px = vtk_to_numpy(img.GetPointData().GetScalars())[:, :3].reshape(h, w, 3).astype(int)
+    top, bottom = px[h // 2:], px[: h // 3]  # VTK rows run bottom-up
+    saturated = lambda a: (a.max(axis=2) - a.min(axis=2)) > 60
+    bins = lambda a: len({tuple(c // 32) for c in a[saturated(a)].reshape(-1, 3)})
+    return int(saturated(top).sum()), bins(top), int(saturated(bottom).sum()), bins(bottom)
