@@ -6,6 +6,14 @@
  * array LabelRGB, each triangle's structure colour as bytes, as the active cell scalars; ParaView
  * then colours by it, but maps the bytes through a colour map. This behaviour turns Map Scalars
  * off whenever a representation is coloured by LabelRGB, so the bytes are the colours.
+ *
+ * Better still, when the mesh's labels can be named (a contouring or Extract Material Surfaces
+ * up its pipeline knows them, from the label names), the representation is coloured by the
+ * structure (BoundaryLabels component 0, on cells for triangle meshes and on points for simplex
+ * meshes: the deformation at every time step too) through a categorical colour map in the atlas
+ * colours, and the view shows the legend of the structures present, by name. This is done once
+ * per representation, and only over ParaView's default colouring: a colouring the user chose
+ * stays.
  */
 #ifndef pqLabelColorsBehavior_h
 #define pqLabelColorsBehavior_h

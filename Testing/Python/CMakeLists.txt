@@ -101,6 +101,11 @@ if (MM_XVFB)
     set_tests_properties(GUI.TestGUIColors PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
       TIMEOUT 180
       ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/gui-colors.png")
+    # Every labelled mesh output in its atlas colours with the legend of its structures.
+    add_test(NAME GUI.TestGUILegends COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUILegends.py")
+    set_tests_properties(GUI.TestGUILegends PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
+      TIMEOUT 180 PASS_REGULAR_EXPRESSION "GUI legends: .* 0 failure"
+      ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/gui-legend")
     # The example state opens into its layout: the render view and the convergence chart.
     add_test(NAME GUI.TestGUIState COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUIState.py")
     set_tests_properties(GUI.TestGUIState PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb

@@ -39,6 +39,15 @@ try:
     d.Ambient, d.Diffuse, d.Specular = 1.0, 0.0, 0.0
     view.ResetCamera()
     SaveScreenshot(out, view, ImageResolution=[600, 450])
+    lut = d.LookupTable
+    legend = list(lut.Annotations)[1::2] if lut is not None else []
+    bar = GetScalarBar(lut, view) if lut is not None else None
+    say("GUI colours: shown by %s, categorical %d, legend %s (visible %d)"
+        % (list(d.ColorArrayName), lut.InterpretValuesAsCategories if lut else -1, legend,
+           bar.Visibility if bar else -1))
+    ok = ok and list(d.ColorArrayName) == ["CELLS", "BoundaryLabels"] and lut.InterpretValuesAsCategories == 1
+    ok = ok and legend == ["L Globus Pallidus interna", "R Globus Pallidus interna",
+                           "L Subthalamic Nucleus", "R Subthalamic Nucleus"] and bar.Visibility == 1
     mesh = sm.Fetch(dc)
     rgb = vtk_to_numpy(mesh.GetCellData().GetArray("LabelRGB")).astype(int)
     first = vtk_to_numpy(mesh.GetCellData().GetArray("BoundaryLabels"))[:, 0].astype(int)
