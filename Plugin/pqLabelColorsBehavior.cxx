@@ -3,6 +3,7 @@
 
 #include <pqApplicationCore.h>
 #include <pqDataRepresentation.h>
+#include <pqOutputPort.h>
 #include <pqPipelineSource.h>
 #include <pqServerManagerModel.h>
 #include <pqView.h>
@@ -18,6 +19,7 @@
 #include <QStringList>
 #include <QVariant>
 
+#include <algorithm>
 #include <cstring>
 #include <set>
 #include <string>
@@ -195,6 +197,100 @@ void ShowStructures(pqDataRepresentation* data)
 }
 }
 
+namespace
+{
+/// At most this many structures are drawn by default in the convergence chart (the legend of
+/// more no longer fits a chart of a few hundred pixels); the others are in the Series list.
+constexpr size_t ChartSeries = 10;
+
+/// Ten clearly distinct line colours (a qualitative palette in the manner of ColorBrewer's
+/// Paired/Set1, dark enough on white).
+constexpr double LineColors[ChartSeries][3] = { { 0.12, 0.47, 0.71 }, { 0.89, 0.10, 0.11 },
+  { 0.20, 0.63, 0.17 }, { 1.00, 0.50, 0.00 }, { 0.42, 0.24, 0.60 }, { 0.65, 0.34, 0.16 },
+  { 0.97, 0.51, 0.75 }, { 0.40, 0.40, 0.40 }, { 0.74, 0.74, 0.13 }, { 0.09, 0.75, 0.81 } };
+
+/// Once per chart representation of the deformation's Convergence table: x = Time (the
+/// iteration), the ChartSeries structures that moved most drawn in distinct colours (all of
+/// them when there are no more), the others listed but hidden, and axis titles.
+void ChartConvergence(pqDataRepresentation* data)
+{
+  vtkSMProxy* proxy = data->getProxy();
+  pqView* view = data->getView();
+  pqOutputPort* port = data->getOutputPortFromInput();
+  // The table as the chart got it (at the view's time), not the port's last update.
+  vtkPVDataInformation* info = data->getRepresentedDataInformation();
+  if (data->property("mmChart").toBool() || !view || !port || !info ||
+    std::strcmp(view->getProxy()->GetXMLName(), "XYChartView") != 0 || port->getPortNumber() != 1 ||
+    std::strcmp(port->getSource()->getProxy()->GetXMLName(), "MultiMaterialSimplexDeformation") !=
+      0 ||
+    info->GetNumberOfRows() == 0 || !proxy->GetProperty("SeriesVisibility"))
+  {
+    return;
+  }
+  data->setProperty("mmChart", true);
+  vtkPVDataSetAttributesInformation* rows = info->GetRowDataInformation();
+  std::vector<std::pair<double, std::string>> series; // (largest value, column) per structure
+  for (int i = 0; i < rows->GetNumberOfArrays(); ++i)
+  {
+    vtkPVArrayInformation* a = rows->GetArrayInformation(i);
+    if (a->GetName() && std::strcmp(a->GetName(), "Time") != 0 && a->GetNumberOfComponents() == 1)
+    {
+      series.emplace_back(a->GetComponentRange(0)[1], a->GetName());
+    }
+  }
+  std::stable_sort(series.begin(), series.end(),
+    [](const std::pair<double, std::string>& a, const std::pair<double, std::string>& b)
+    { return a.first > b.first; });
+  // SeriesVisibility is name, 0/1 per series; SeriesLabel name, label; SeriesColor name, r, g, b.
+  const size_t shown = std::min(series.size(), ChartSeries);
+  vtkSMPropertyHelper visibility(proxy, "SeriesVisibility");
+  vtkSMPropertyHelper colors(proxy, "SeriesColor");
+  vtkSMPropertyHelper legend(proxy, "SeriesLabel"); // the structure's name, nothing appended
+  visibility.SetNumberOfElements(static_cast<unsigned int>(2 * series.size()));
+  legend.SetNumberOfElements(static_cast<unsigned int>(2 * series.size()));
+  colors.SetNumberOfElements(static_cast<unsigned int>(4 * shown));
+  for (size_t k = 0; k < series.size(); ++k)
+  {
+    const unsigned int v = static_cast<unsigned int>(2 * k);
+    visibility.Set(v, series[k].second.c_str());
+    visibility.Set(v + 1, k < shown ? "1" : "0");
+    legend.Set(v, series[k].second.c_str());
+    legend.Set(v + 1, series[k].second.c_str());
+    if (k < shown)
+    {
+      const unsigned int c = static_cast<unsigned int>(4 * k);
+      colors.Set(c, series[k].second.c_str());
+      for (int j = 0; j < 3; ++j)
+      {
+        colors.Set(c + 1 + j, std::to_string(LineColors[k][j]).c_str());
+      }
+    }
+  }
+  vtkSMPropertyHelper(proxy, "UseIndexForXAxis").Set(0);
+  vtkSMPropertyHelper(proxy, "XArrayName").Set("Time");
+  proxy->UpdateVTKObjects();
+  vtkSMProxy* chart = view->getProxy();
+  auto title = [chart](const char* name, const std::string& text)
+  {
+    vtkSMPropertyHelper t(chart, name, /*quiet=*/true);
+    if (chart->GetProperty(name) && (!t.GetAsString() || !*t.GetAsString()))
+    {
+      t.Set(text.c_str());
+    }
+  };
+  title("LeftAxisTitle", "mean displacement per structure (mm)");
+  title("BottomAxisTitle", "iteration");
+  if (series.size() > ChartSeries)
+  {
+    title("ChartTitle",
+      "The " + std::to_string(ChartSeries) + " structures that moved most, of " +
+        std::to_string(series.size()) + " (the others: Series list)");
+  }
+  chart->UpdateVTKObjects();
+  data->renderViewEventually();
+}
+}
+
 void pqLabelColorsBehavior::onRepresentationAdded(pqRepresentation* representation)
 {
   auto* data = qobject_cast<pqDataRepresentation*>(representation);
@@ -207,7 +303,11 @@ void pqLabelColorsBehavior::onRepresentationAdded(pqRepresentation* representati
   // structures' legend needs the data (its arrays): act when it arrives.
   QObject::connect(
     data, &pqDataRepresentation::colorArrayNameModified, data, [data]() { DirectColours(data); });
-  QObject::connect(
-    data, &pqDataRepresentation::dataUpdated, data, [data]() { ShowStructures(data); });
+  QObject::connect(data, &pqDataRepresentation::dataUpdated, data,
+    [data]()
+    {
+      ShowStructures(data);
+      ChartConvergence(data);
+    });
   DirectColours(data);
 }

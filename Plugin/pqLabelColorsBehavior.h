@@ -14,6 +14,11 @@
  * colours, and the view shows the legend of the structures present, by name. This is done once
  * per representation, and only over ParaView's default colouring: a colouring the user chose
  * stays.
+ *
+ * The deformation's Convergence table in a Line Chart view: x is the iteration (Time), the ten
+ * structures that moved most are drawn in ten distinct colours (all of them when there are no
+ * more; the others stay in the Series list, hidden), the axes get titles and, when structures
+ * are hidden, the chart's title says how many there are.
  */
 #ifndef pqLabelColorsBehavior_h
 #define pqLabelColorsBehavior_h

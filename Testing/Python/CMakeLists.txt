@@ -106,6 +106,11 @@ if (MM_XVFB)
     set_tests_properties(GUI.TestGUILegends PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
       TIMEOUT 180 PASS_REGULAR_EXPRESSION "GUI legends: .* 0 failure"
       ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/gui-legend")
+    # The convergence chart readable with 32 structures (and 116, AAL, with ../shared/data).
+    add_test(NAME GUI.TestGUIChart COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUIChart.py")
+    set_tests_properties(GUI.TestGUIChart PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
+      TIMEOUT 300 PASS_REGULAR_EXPRESSION "GUI chart: .* 0 failure"
+      ENVIRONMENT "DISPLAY=:${xvfb_display};PV_PLUGIN_PATH=$<TARGET_FILE_DIR:MultiMaterialMeshing>;MM_TEST_DATA=${data_dir};MM_TEST_OUTPUT=${CMAKE_BINARY_DIR}/gui-chart")
     # The example state opens into its layout: the render view and the convergence chart.
     add_test(NAME GUI.TestGUIState COMMAND "${MM_PARAVIEW}" --dr "--script=${here}/TestGUIState.py")
     set_tests_properties(GUI.TestGUIState PROPERTIES FIXTURES_REQUIRED xvfb RESOURCE_LOCK xvfb
