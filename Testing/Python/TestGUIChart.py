@@ -14,24 +14,11 @@ import sys
 import traceback
 
 
-def say(text):
-    sys.__stdout__.write(text + "\n")
-    sys.__stdout__.flush()
-
-
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        say("FAIL: " + what)
-
+sys.path.insert(0, os.path.join(os.environ["MM_TEST_DATA"], "..", "Python"))  # no __file__ here
+from mmtesting import check, failures, say, screen_pixels
 
 try:
     from paraview.simple import *
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
     import numpy as np
 
     data, out = os.environ["MM_TEST_DATA"], os.environ["MM_TEST_OUTPUT"]
@@ -67,10 +54,7 @@ try:
         check(None not in drawn and len(set(drawn)) == len(drawn), "%s: line colours %s" % (name, drawn))
         check(chart.LeftAxisTitle != "" and chart.BottomAxisTitle == "iteration", "%s: axis titles" % name)
         check((structures > 10) == ("of %d" % structures in chart.ChartTitle), "%s: title %r" % (name, chart.ChartTitle))
-        r = vtkPNGReader()
-        r.SetFileName(path)
-        r.Update()
-        px = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+        px = screen_pixels(path)
         pixels = [int(np.sum(np.all(np.abs(px - np.array(c) * 255) <= 24, axis=1))) for c in drawn if c]
         say("GUI chart: %s pixels per line colour %s" % (name, pixels))
         check(len(pixels) == len(visible) and min(pixels) >= 20, "%s: lines on screen %s" % (name, pixels))

@@ -15,25 +15,12 @@ import sys
 import traceback
 
 
-def say(text):
-    sys.__stdout__.write(text + "\n")
-    sys.__stdout__.flush()
-
-
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        say("FAIL: " + what)
-
+sys.path.insert(0, os.path.join(os.environ["MM_TEST_DATA"], "..", "Python"))  # no __file__ here
+from mmtesting import check, failures, say, screen_pixels
 
 try:
     from paraview.simple import *
     from paraview import servermanager as sm
-    from vtkmodules.vtkIOImage import vtkPNGReader
-    from vtkmodules.util.numpy_support import vtk_to_numpy
     import numpy as np
 
     data, out = os.environ["MM_TEST_DATA"], os.environ["MM_TEST_OUTPUT"]
@@ -66,10 +53,7 @@ try:
         lut = d.LookupTable
         bar = GetScalarBar(lut, view) if lut is not None else None
         legend = list(lut.Annotations)[1::2] if lut is not None else []
-        r = vtkPNGReader()
-        r.SetFileName(path)
-        r.Update()
-        px = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+        px = screen_pixels(path)
         pixels = {l: int(np.sum(np.all(np.abs(px - atlas[l]) <= 2, axis=1))) for l in (11, 12, 31, 32)}
         say("GUI legends: %-22s by %s, categorical %s, legend %s (visible %s), pixels %s"
             % (name, list(d.ColorArrayName), lut.InterpretValuesAsCategories if lut else None,

@@ -1,4 +1,6 @@
 """Helpers shared by the pvpython/pvbatch tests and the sample job."""
+import sys
+
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
@@ -51,3 +53,28 @@ def layout_colours(path):
     saturated = lambda a: (a.max(axis=2) - a.min(axis=2)) > 60
     bins = lambda a: len({tuple(c // 32) for c in a[saturated(a)].reshape(-1, 3)})
     return int(saturated(top).sum()), bins(top), int(saturated(bottom).sum()), bins(bottom)
+
+
+def say(text):
+    """Straight to the process's stdout (the GUI and pvpython route print() elsewhere)."""
+    sys.__stdout__.write(text + "\n")
+    sys.__stdout__.flush()
+
+
+failures = []
+
+
+def check(cond, what):
+    """Records and prints a failure (mmtesting.failures) unless cond holds."""
+    if not cond:
+        failures.append(what)
+        say("FAIL: " + what)
+
+
+def screen_pixels(path):
+    """The RGB pixels of a PNG screenshot, one row per pixel (ints)."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
