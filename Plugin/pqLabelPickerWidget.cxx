@@ -11,6 +11,8 @@
 #include <vtkSMProxy.h>
 
 #include <QColor>
+#include <QEvent>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QIcon>
@@ -18,10 +20,16 @@
 #include <QLineEdit>
 #include <QPixmap>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSet>
 #include <QShowEvent>
+#include <QStyle>
+#include <QTimer>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace
 {
@@ -64,7 +72,9 @@ pqLabelPickerWidget::pqLabelPickerWidget(
   : Superclass(proxy, parent)
 {
   this->setProperty(property);
-  this->setShowLabel(true);
+  // No label column beside it: the picker takes the panel's whole width (the property's group,
+  // or the search box, names it).
+  this->setShowLabel(false);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
@@ -83,10 +93,13 @@ pqLabelPickerWidget::pqLabelPickerWidget(
   refresh->setToolTip("List the labels of the input again (after the input changed)");
   layout->addWidget(this->Search);
   auto* row = new QHBoxLayout();
-  row->addWidget(all);
-  row->addWidget(none);
-  row->addWidget(refresh);
-  row->addStretch(1);
+  for (QPushButton* b : { all, none, refresh })
+  {
+    // Share the row, down to the text's width: the three fit a narrow panel.
+    b->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    b->setMinimumWidth(b->fontMetrics().horizontalAdvance(b->text()) + 12);
+    row->addWidget(b, 1);
+  }
   layout->addLayout(row);
   this->Tree = new QTreeWidget(this);
   this->Tree->setObjectName("LabelTree");
@@ -102,9 +115,16 @@ pqLabelPickerWidget::pqLabelPickerWidget(
   header->setStretchLastSection(false);
   header->setSectionResizeMode(QHeaderView::Interactive);
   header->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
-  header->resizeSection(ValueColumn, 58);
-  header->resizeSection(VoxelsColumn, 60);
-  header->resizeSection(VolumeColumn, 62);
+  // Widths from the font, so that they hold at any scaling: the header's text (and the sort
+  // arrow), the value column also its check box.
+  const QFontMetrics fm = header->fontMetrics();
+  const int arrow = this->style()->pixelMetric(QStyle::PM_HeaderMarkSize) + 4;
+  const int box = this->style()->pixelMetric(QStyle::PM_IndicatorWidth) + 6;
+  header->resizeSection(ValueColumn,
+    std::max(fm.horizontalAdvance("Value") + arrow, fm.horizontalAdvance("0000") + box));
+  header->resizeSection(VoxelsColumn, fm.horizontalAdvance("Voxels") + 10);
+  this->VolumeWidth = fm.horizontalAdvance("00000") + 10;
+  header->resizeSection(VolumeColumn, this->VolumeWidth);
   if (pqApplicationCore* core = pqApplicationCore::instance())
   {
     const QByteArray saved = core->settings()->value(HeaderKey).toByteArray();
@@ -127,6 +147,10 @@ pqLabelPickerWidget::pqLabelPickerWidget(
   this->Tree->setSortingEnabled(true);
   this->Tree->sortByColumn(ValueColumn, Qt::AscendingOrder);
   this->Tree->setMinimumHeight(160);
+  // Never a horizontal scroll bar: the name column gives way (elided), and below the width
+  // where it would drop under ten characters the mm³ column hides (the voxels stay).
+  this->Tree->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  this->Tree->viewport()->installEventFilter(this);
   layout->addWidget(this->Tree);
   this->Summary = new QLabel(this);
   this->Summary->setObjectName("Summary");
@@ -255,8 +279,15 @@ void pqLabelPickerWidget::refresh()
       it->setData(VoxelsColumn, Qt::UserRole, f[1].toDouble());
       it->setTextAlignment(VoxelsColumn, Qt::AlignRight | Qt::AlignVCenter);
       const double volume = unit * f[1].toDouble();
-      it->setText(VolumeColumn, unit > 0 ? QString::number(volume, 'f', 1) : QString());
+      // One decimal below 100 mm³, whole mm³ above (five digits fit the column).
+      it->setText(
+        VolumeColumn, unit > 0 ? QString::number(volume, 'f', volume < 100 ? 1 : 0) : QString());
       it->setData(VolumeColumn, Qt::UserRole, volume);
+      if (unit > 0) // the volume also where its column is hidden (a narrow panel)
+      {
+        it->setToolTip(
+          VoxelsColumn, QString("%1 voxels, %2 mm\u00b3").arg(f[1]).arg(volume, 0, 'f', 1));
+      }
       it->setTextAlignment(VolumeColumn, Qt::AlignRight | Qt::AlignVCenter);
       if (rgb.size() == 3)
       {
@@ -274,7 +305,8 @@ void pqLabelPickerWidget::refresh()
   {
     volumes = !this->Tree->topLevelItem(i)->text(VolumeColumn).isEmpty();
   }
-  this->Tree->setColumnHidden(VolumeColumn, !volumes);
+  this->HasVolumes = volumes;
+  this->fitColumns();
   this->filter(this->Search->text());
 }
 
@@ -306,8 +338,63 @@ void pqLabelPickerWidget::selectNone()
   Q_EMIT this->labelsChanged();
 }
 
+bool pqLabelPickerWidget::eventFilter(QObject* watched, QEvent* event)
+{
+  if (event->type() == QEvent::Resize && watched == this->Tree->viewport())
+  {
+    this->fitColumns();
+  }
+  else if (event->type() == QEvent::Resize && this->Panel && watched == this->Panel->viewport())
+  {
+    this->fitPanel();
+  }
+  return this->Superclass::eventFilter(watched, event);
+}
+
+void pqLabelPickerWidget::fitPanel()
+{
+  // ParaView's Properties panel can be wider than its dock (its Display section's rows need
+  // more than the default width): keep the picker inside the part that is in view.
+  if (!this->Panel)
+  {
+    return;
+  }
+  QWidget* viewport = this->Panel->viewport();
+  const int left =
+    this->mapTo(viewport, QPoint(0, 0)).x() + this->Panel->horizontalScrollBar()->value();
+  const int inView = viewport->width() - left - 2;
+  this->setMaximumWidth(inView > 120 ? inView : QWIDGETSIZE_MAX);
+}
+
+void pqLabelPickerWidget::fitColumns()
+{
+  const QHeaderView* header = this->Tree->header();
+  const int others = header->sectionSize(ValueColumn) + header->sectionSize(VoxelsColumn);
+  const int minimumName = header->fontMetrics().horizontalAdvance("L Subthala");
+  const int volume = this->Tree->isColumnHidden(VolumeColumn) ? this->VolumeWidth
+                                                              : header->sectionSize(VolumeColumn);
+  const bool room = this->Tree->viewport()->width() - others - volume >= minimumName;
+  const bool hide = !this->HasVolumes || !room;
+  if (this->Tree->isColumnHidden(VolumeColumn) != hide)
+  {
+    this->Tree->setColumnHidden(VolumeColumn, hide);
+  }
+}
+
 void pqLabelPickerWidget::showEvent(QShowEvent* event)
 {
+  if (!this->Panel)
+  {
+    for (QWidget* w = this->parentWidget(); w && !this->Panel; w = w->parentWidget())
+    {
+      this->Panel = qobject_cast<QScrollArea*>(w);
+    }
+    if (this->Panel)
+    {
+      this->Panel->viewport()->installEventFilter(this);
+      QTimer::singleShot(0, this, &pqLabelPickerWidget::fitPanel); // once laid out
+    }
+  }
   // The input may have been computed since the widget was built.
   if (this->Tree->topLevelItemCount() == 0)
   {

@@ -25,6 +25,7 @@
 #include <QVariant>
 
 class QLabel;
+class QScrollArea;
 class QLineEdit;
 class QTreeWidget;
 class QTreeWidgetItem;
@@ -57,6 +58,7 @@ public Q_SLOTS:
 
 protected:
   void showEvent(QShowEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
 private Q_SLOTS:
   void filter(const QString& text);
@@ -64,11 +66,16 @@ private Q_SLOTS:
 
 private:
   void updateSummary();
+  void fitColumns(); // hides the mm³ column when the name would get too narrow
+  void fitPanel();   // keeps the picker within the part of the Properties panel in view
 
   QTreeWidget* Tree;
   QLineEdit* Search;
   QLabel* Summary;
   bool Updating = false;
+  bool HasVolumes = false;      // the input is an image: the mm³ column has values
+  int VolumeWidth = 0;          // the mm³ column's width when shown
+  QScrollArea* Panel = nullptr; // the Properties panel's scroll area, if in one
 };
 
 #endif

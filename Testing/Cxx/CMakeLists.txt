@@ -113,4 +113,9 @@ if (TARGET ParaView::pqApplicationComponents AND TARGET MultiMaterialMeshing)
     COMMAND TestLabelPicker "$<TARGET_FILE:MultiMaterialMeshing>" "${PROJECT_SOURCE_DIR}/Testing/Data")
   set_tests_properties(GUI.TestLabelPicker PROPERTIES TIMEOUT 120
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  # The same at 200 % scaling (the panel's default width in logical pixels is the same).
+  add_test(NAME GUI.TestLabelPicker200
+    COMMAND TestLabelPicker "$<TARGET_FILE:MultiMaterialMeshing>" "${PROJECT_SOURCE_DIR}/Testing/Data")
+  set_tests_properties(GUI.TestLabelPicker200 PROPERTIES TIMEOUT 120
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=2")
 endif ()

@@ -13,6 +13,7 @@
 #include <pqObjectBuilder.h>
 #include <pqPVApplicationCore.h>
 #include <pqPipelineSource.h>
+#include <pqPropertiesPanel.h>
 #include <pqServer.h>
 #include <pqServerResource.h>
 #include <pqSettings.h>
@@ -31,13 +32,82 @@
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStringList>
+#include <QThread>
 #include <QTreeWidget>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
+
+/// ParaView's own Properties panel at its default width (measured in ParaView 5.11's window on
+/// first start: the dock is DefaultPanelWidth pixels wide at 100 %; at another QT_SCALE_FACTOR
+/// the same in logical pixels), showing the contouring's properties: the picker must fit. No
+/// horizontal scroll bar in the panel or in the list, the picker and its three buttons inside
+/// the panel, every shown column inside the list, and the name column wide enough for
+/// "L Subthala" (ten characters of a name, not "L…").
+constexpr int DefaultPanelWidth = 285;
+
+void PanelFits(QApplication& app, pqPipelineSource* dc)
+{
+  pqPropertiesPanel panel;
+  panel.resize(DefaultPanelWidth, 900);
+  panel.show();
+  panel.setPipelineProxy(dc);  // what selecting it in the Pipeline Browser does
+  for (int i = 0; i < 50; ++i) // the panel updates on a timer
+  {
+    app.processEvents();
+    QThread::msleep(10);
+  }
+  // The panel's picker comes from the plugin (its own copy of the class): found by class name.
+  QWidget* picker = nullptr;
+  for (QWidget* w : panel.findChildren<QWidget*>())
+    if (std::strcmp(w->metaObject()->className(), "pqLabelPickerWidget") == 0)
+      picker = w;
+  auto* area = panel.findChild<QScrollArea*>();
+  if (!picker)
+    for (QWidget* w : panel.findChildren<QWidget*>())
+      if (QString(w->metaObject()->className()).startsWith("pq"))
+        std::printf(
+          "  panel child %s %s\n", w->metaObject()->className(), qPrintable(w->objectName()));
+  EXPECT(picker && area, "no label picker in the Properties panel");
+  if (!picker || !area)
+    return;
+  auto* tree = picker->findChild<QTreeWidget*>("LabelTree");
+  const int inside = area->viewport()->width();
+  const int pickerRight = picker->mapTo(area->viewport(), QPoint(picker->width(), 0)).x();
+  int buttonsRight = 0;
+  for (QPushButton* b : picker->findChildren<QPushButton*>())
+    buttonsRight = std::max(buttonsRight, b->mapTo(picker, QPoint(b->width(), 0)).x());
+  int columnsRight = 0;
+  for (int c = 0; c < 4; ++c)
+    if (!tree->isColumnHidden(c))
+      columnsRight = std::max(
+        columnsRight, tree->header()->sectionViewportPosition(c) + tree->header()->sectionSize(c));
+  const int nameWidth = tree->header()->sectionSize(1);
+  const int nameNeeded = tree->header()->fontMetrics().horizontalAdvance("L Subthala");
+  std::printf("Properties panel %d px (scale %s): picker ends at %d of %d px, buttons at %d of %d, "
+              "columns at %d of %d (mm3 %s), name column %d px (needs %d), scroll bars: panel %d, "
+              "list %d\n",
+    DefaultPanelWidth,
+    qgetenv("QT_SCALE_FACTOR").isEmpty() ? "1" : qgetenv("QT_SCALE_FACTOR").data(), pickerRight,
+    inside, buttonsRight, picker->width(), columnsRight, tree->viewport()->width(),
+    tree->isColumnHidden(3) ? "hidden" : "shown", nameWidth, nameNeeded,
+    int(area->horizontalScrollBar()->isVisible()), int(tree->horizontalScrollBar()->isVisible()));
+  EXPECT(!area->horizontalScrollBar()->isVisible() && !tree->horizontalScrollBar()->isVisible(),
+    "a horizontal scroll bar at the default panel width");
+  EXPECT(pickerRight <= inside && buttonsRight <= picker->width(),
+    "the picker (%d) or its buttons (%d) pass the panel's edge (%d)", pickerRight, buttonsRight,
+    inside);
+  EXPECT(columnsRight <= tree->viewport()->width() + 1, "columns end at %d beyond the list's %d px",
+    columnsRight, tree->viewport()->width());
+  EXPECT(nameWidth >= nameNeeded, "the name column is %d px, names need %d", nameWidth, nameNeeded);
+  panel.setPipelineProxy(nullptr);
+}
 
 int main(int argc, char* argv[])
 {
@@ -130,13 +200,19 @@ int main(int argc, char* argv[])
     const QTreeWidgetItem* it = tree->topLevelItem(i);
     const double expectedVolume = it->text(2).toDouble() * voxel;
     volumes += std::fabs(it->text(3).toDouble() - expectedVolume) <= 0.05 + 1e-9 * expectedVolume;
-    tips += it->toolTip(1) == it->text(1);
+    tips += it->toolTip(1) == it->text(1) &&
+      it->toolTip(2) ==
+        QString("%1 voxels, %2 mm\u00b3").arg(it->text(2)).arg(expectedVolume, 0, 'f', 1);
   }
+  // Wide, the mm³ column is shown; at 300 px it may hide (the names keep ten characters),
+  // the volume then in the voxel count's tooltip.
+  widget.resize(400, 400);
+  widget.show();
+  app.processEvents();
   EXPECT(!tree->isColumnHidden(3) && tree->headerItem()->text(3) == QString::fromUtf8("mm\u00b3") &&
       volumes == 32 && tips == 32,
-    "volume column: %d of 32 right (voxel %g mm3), %d tooltips", volumes, voxel, tips);
+    "volume column at 400 px: %d of 32 right (voxel %g mm3), %d tooltips", volumes, voxel, tips);
   widget.resize(300, 400);
-  widget.show();
   app.processEvents();
   int right3 = 0;
   for (int c = 0; c < 4; ++c)
@@ -146,6 +222,7 @@ int main(int argc, char* argv[])
     "at 300 px the columns end at %d px, beyond the %d px view (sections %d %d %d %d)", right3,
     tree->viewport()->width(), tree->header()->sectionSize(0), tree->header()->sectionSize(1),
     tree->header()->sectionSize(2), tree->header()->sectionSize(3));
+  PanelFits(app, dc);
   // A width the user gives is there again in the next picker (and the next session).
   tree->header()->resizeSection(2, 77);
   {
