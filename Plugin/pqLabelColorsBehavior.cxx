@@ -126,6 +126,9 @@ bool UpstreamStructures(vtkSMProxy* proxy, double low, double high, Structures& 
   return false;
 }
 
+/// Above this many structures the legend gets a smaller font and the view's whole height.
+constexpr size_t ManyStructures = 12;
+
 /// Once per representation of a labelled mesh (BoundaryLabels on cells or points) that
 /// ParaView shows in a solid colour or in LabelRGB (its default): colour it by the structure
 /// (BoundaryLabels component 0) with a categorical colour map in the atlas colours, and show
@@ -190,6 +193,15 @@ void ShowStructures(pqDataRepresentation* data)
   {
     vtkSMPropertyHelper(bar, "Title").Set("Structure");
     vtkSMPropertyHelper(bar, "ComponentTitle").Set("");
+    // Many structures: a smaller font over the view's height, so that every name fits.
+    const size_t n = structures.Annotations.size() / 2;
+    if (n > ManyStructures)
+    {
+      vtkSMPropertyHelper(bar, "LabelFontSize").Set(n > 2 * ManyStructures ? 8 : 10);
+      vtkSMPropertyHelper(bar, "TitleFontSize").Set(12);
+      vtkSMPropertyHelper(bar, "ScalarBarLength").Set(0.95);
+      vtkSMPropertyHelper(bar, "WindowLocation").Set("Upper Right Corner");
+    }
     bar->UpdateVTKObjects();
   }
   proxy->UpdateVTKObjects();
