@@ -10,7 +10,8 @@ that accepts its data type: the consumer runs with no crash and no VTK error, an
 not empty (a writer: the file exists and is not empty). The consumers are Clean,
 vtkStaticCleanPolyData (through a Programmable Filter), Triangulate, Generate Surface Normals,
 Connectivity, Append Datasets, Threshold, Decimate (triangle meshes), Feature Edges, Extract
-Surface, Merge Blocks, Tetrahedralize, and Save Data to .vtp, .vtu, .ply, .stl (tables: .csv).
+Surface, Merge Blocks, Tetrahedralize, vtkCompositeDataGeometryFilter (blocks), and Save Data to
+.vtp, .vtu, .ply, .stl, .vtm (blocks) and .csv (tables).
 Prints the output x consumer table (ok, or - where the consumer does not take that data type)
 and "DOWNSTREAM PASS" or "DOWNSTREAM FAIL". Under MPI every rank runs the pipeline on its
 pieces; an error on rank 0 fails here, one on another rank fails the ctest (its "ERR|" line).
@@ -96,6 +97,13 @@ def outputs():
 
 
 PARALLEL_EXTENSIONS = {".vtp": ".pvtp", ".vtu": ".pvtu"}
+COMPOSITE_GEOMETRY = """
+from vtkmodules.vtkFiltersGeometry import vtkCompositeDataGeometryFilter
+f = vtkCompositeDataGeometryFilter()
+f.SetInputData(self.GetInputDataObject(0, 0))
+f.Update()
+self.GetOutputDataObject(0).ShallowCopy(f.GetOutput())
+"""
 TRIANGLE_MESHES = ("contouring", "smoothing", "round trip", "deformed to triangles", "parts")
 STATIC_CLEAN = """
 from vtkmodules.vtkFiltersCore import vtkStaticCleanPolyData
@@ -159,7 +167,9 @@ def consumers(kind, triangles):
         c += [(".vtp", lambda s: (s, ".vtp")), (".ply", lambda s: (s, ".ply")),
               (".stl", lambda s: (s, ".stl"))]
     if kind == "blocks":
-        c += [(".vtm", lambda s: (s, ".vtm"))]
+        c += [("CompositeGeometry", lambda s: ProgrammableFilter(Input=s, Script=COMPOSITE_GEOMETRY,
+                                                                 OutputDataSetType="vtkPolyData")),
+              (".vtm", lambda s: (s, ".vtm"))]
     if kind == "table":
         c += [(".csv", lambda s: (s, ".csv"))]
     return c
@@ -204,6 +214,7 @@ def run(oname, src, time, cname, make):
 
 names = ["Clean", "StaticClean", "Triangulate", "Normals", "FeatureEdges", "Decimate",
          "Connectivity", "Append", "Threshold", "ExtractSurface", "MergeBlocks", "Tetrahedralize",
+         "CompositeGeometry",
          ".vtp", ".vtu", ".ply", ".stl", ".vtm", ".csv"]
 table = []
 pairs = 0
