@@ -25,7 +25,8 @@ if (TARGET ParaView::pqComponents)
     INTERFACES picker_interfaces
     SOURCES picker_sources)
   list(APPEND interfaces ${picker_interfaces})
-  list(APPEND sources ${picker_sources} pqLabelPickerWidget.cxx pqLabelPickerWidget.h)
+  list(APPEND sources ${picker_sources} pqLabelPickerWidget.cxx pqLabelPickerWidget.h
+    pqLabelInventory.h)
   # Labelled meshes show in their atlas colours (LabelRGB, Map Scalars off) when shown.
   paraview_plugin_add_auto_start(
     CLASS_NAME pqLabelColorsBehavior

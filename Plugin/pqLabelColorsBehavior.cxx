@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqLabelColorsBehavior.h"
+#include "pqLabelInventory.h"
 
 #include <pqApplicationCore.h>
 #include <pqDataRepresentation.h>
@@ -16,7 +17,6 @@
 #include <vtkSMProxy.h>
 #include <vtkSMTransferFunctionProxy.h>
 
-#include <QStringList>
 #include <QVariant>
 
 #include <algorithm>
@@ -70,10 +70,7 @@ void DirectColours(pqDataRepresentation* data)
     proxy->UpdateVTKObjects();
   }
 }
-}
 
-namespace
-{
 /// The structures of a legend: label values (as text), names and colours.
 struct Structures
 {
@@ -97,26 +94,19 @@ bool UpstreamStructures(vtkSMProxy* proxy, double low, double high, Structures& 
         picked.insert(labels.GetAsDouble(i));
       }
     }
-    if (vtkSMProperty* info = proxy->GetProperty("LabelInventory"))
+    pqLabelInventory inventory;
+    if (ReadLabelInventory(proxy, inventory))
     {
-      proxy->UpdatePropertyInformation(info);
-      const char* text = vtkSMPropertyHelper(info).GetAsString();
-      for (const QString& line : QString(text ? text : "").split('\n', Qt::SkipEmptyParts))
+      for (const pqLabelInventoryEntry& e : inventory.Entries)
       {
-        const QStringList f = line.split('\t');
-        const QStringList rgb = f.size() >= 4 ? f[3].split(' ', Qt::SkipEmptyParts) : QStringList();
-        const double value = f[0].toDouble();
-        if (line.startsWith('#') || rgb.size() != 3 || value < low || value > high ||
-          (!picked.empty() && !picked.count(value)))
+        const double value = e.Value.toDouble();
+        if (!e.HasColor || value < low || value > high || (!picked.empty() && !picked.count(value)))
         {
           continue;
         }
-        out.Annotations.push_back(f[0].toStdString());
-        out.Annotations.push_back(f[2].toStdString());
-        for (const QString& c : rgb)
-        {
-          out.Colors.push_back(c.toDouble());
-        }
+        out.Annotations.push_back(e.Value.toStdString());
+        out.Annotations.push_back(e.Name.toStdString());
+        out.Colors.insert(out.Colors.end(), e.Color, e.Color + 3);
       }
       return !out.Annotations.empty();
     }
@@ -207,10 +197,7 @@ void ShowStructures(pqDataRepresentation* data)
   proxy->UpdateVTKObjects();
   data->renderViewEventually();
 }
-}
 
-namespace
-{
 /// At most this many structures are drawn by default in the convergence chart (the legend of
 /// more no longer fits a chart of a few hundred pixels); the others are in the Series list.
 constexpr size_t ChartSeries = 10;

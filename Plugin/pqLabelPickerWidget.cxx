@@ -3,6 +3,7 @@
 
 #include "pqApplicationCore.h"
 #include "pqCoreUtilities.h"
+#include "pqLabelInventory.h"
 #include "pqSettings.h"
 
 #include <vtkCommand.h>
@@ -240,62 +241,41 @@ QString pqLabelPickerWidget::listing() const
 
 void pqLabelPickerWidget::refresh()
 {
-  vtkSMProxy* proxy = this->proxy();
-  vtkSMProperty* info = proxy ? proxy->GetProperty("LabelInventory") : nullptr;
   const QList<QVariant> checked = this->labels();
   this->Updating = true;
   this->Tree->setSortingEnabled(false);
   this->Tree->clear();
-  if (info)
+  pqLabelInventory inventory;
+  ReadLabelInventory(this->proxy(), inventory);
+  this->Tree->headerItem()->setText(VoxelsColumn, inventory.Counted);
+  const double unit = inventory.Unit; // the volume of one counted item, 0: no volume column
+  for (const pqLabelInventoryEntry& e : inventory.Entries)
   {
-    proxy->UpdatePropertyInformation(info);
-    const char* text = vtkSMPropertyHelper(info).GetAsString();
-    const QStringList lines = QString(text ? text : "").split('\n', Qt::SkipEmptyParts);
-    this->Tree->headerItem()->setText(VoxelsColumn, "Voxels");
-    double unit = 0; // the volume of one counted item (a voxel), 0: no volume column
-    for (const QString& line : lines)
+    auto* it = new Item(this->Tree);
+    it->setText(ValueColumn, e.Value);
+    it->setData(ValueColumn, Qt::UserRole, e.Value.toDouble());
+    it->setText(NameColumn, e.Name);
+    it->setToolTip(NameColumn, e.Name);
+    it->setText(VoxelsColumn, e.Count);
+    it->setData(VoxelsColumn, Qt::UserRole, e.Count.toDouble());
+    it->setTextAlignment(VoxelsColumn, Qt::AlignRight | Qt::AlignVCenter);
+    const double volume = unit * e.Count.toDouble();
+    // One decimal below 100 mm³, whole mm³ above (five digits fit the column).
+    it->setText(
+      VolumeColumn, unit > 0 ? QString::number(volume, 'f', volume < 100 ? 1 : 0) : QString());
+    it->setData(VolumeColumn, Qt::UserRole, volume);
+    if (unit > 0) // the volume also where its column is hidden (a narrow panel)
     {
-      if (line.startsWith('#'))
-      {
-        // What the count column counts ("#Triangles" for a mesh input), and for voxels the
-        // volume of one ("#Voxels<TAB>0.125").
-        const QStringList head = line.mid(1).split('\t');
-        this->Tree->headerItem()->setText(VoxelsColumn, head[0].trimmed());
-        unit = head.size() > 1 ? head[1].toDouble() : 0.0;
-        continue;
-      }
-      const QStringList f = line.split('\t');
-      if (f.size() < 4)
-      {
-        continue;
-      }
-      const QStringList rgb = f[3].split(' ', Qt::SkipEmptyParts);
-      auto* it = new Item(this->Tree);
-      it->setText(ValueColumn, f[0]);
-      it->setData(ValueColumn, Qt::UserRole, f[0].toDouble());
-      it->setText(NameColumn, f[2]);
-      it->setToolTip(NameColumn, f[2]);
-      it->setText(VoxelsColumn, f[1]);
-      it->setData(VoxelsColumn, Qt::UserRole, f[1].toDouble());
-      it->setTextAlignment(VoxelsColumn, Qt::AlignRight | Qt::AlignVCenter);
-      const double volume = unit * f[1].toDouble();
-      // One decimal below 100 mm³, whole mm³ above (five digits fit the column).
-      it->setText(
-        VolumeColumn, unit > 0 ? QString::number(volume, 'f', volume < 100 ? 1 : 0) : QString());
-      it->setData(VolumeColumn, Qt::UserRole, volume);
-      if (unit > 0) // the volume also where its column is hidden (a narrow panel)
-      {
-        it->setToolTip(
-          VoxelsColumn, QString("%1 voxels, %2 mm\u00b3").arg(f[1]).arg(volume, 0, 'f', 1));
-      }
-      it->setTextAlignment(VolumeColumn, Qt::AlignRight | Qt::AlignVCenter);
-      if (rgb.size() == 3)
-      {
-        it->setIcon(NameColumn, Swatch(rgb[0].toDouble(), rgb[1].toDouble(), rgb[2].toDouble()));
-      }
-      it->setFlags(it->flags() | Qt::ItemIsUserCheckable);
-      it->setCheckState(ValueColumn, Qt::Unchecked);
+      it->setToolTip(
+        VoxelsColumn, QString("%1 voxels, %2 mm\u00b3").arg(e.Count).arg(volume, 0, 'f', 1));
     }
+    it->setTextAlignment(VolumeColumn, Qt::AlignRight | Qt::AlignVCenter);
+    if (e.HasColor)
+    {
+      it->setIcon(NameColumn, Swatch(e.Color[0], e.Color[1], e.Color[2]));
+    }
+    it->setFlags(it->flags() | Qt::ItemIsUserCheckable);
+    it->setCheckState(ValueColumn, Qt::Unchecked);
   }
   this->Tree->setSortingEnabled(true);
   this->Updating = false;
