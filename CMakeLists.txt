@@ -38,6 +38,9 @@ set(MM_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
 
 include(CTest)
 
+# The pure core first: the plugin's VTK module links it.
+add_subdirectory(Filters/Core)
+
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
   PROVIDES_PLUGINS plugins

@@ -12,47 +12,23 @@ set(classes
   vtkTetGenReader
   vtkTetGenWriter
   vtkTrianglesToSimplexMesh)
-# The pure C++ core (no pipeline code) is compiled into the module; its unit tests compile
-# the same sources directly (see Testing/Cxx).
-set(core_sources
-  Core/mmCubeTables.cxx
-  Core/mmLabelTable.cxx
-  Core/mmMeshCheck.cxx
-  Core/mmSimplexMesh.cxx
-  Core/mmSimplexTopology.cxx
-  Core/mmSimplexDeformation.cxx
-  Core/mmDualGuard.cxx
-  Core/mmSurfaceSmoothing.cxx
-  Core/mmTriangleGuard.cxx
-  Core/mmIntersections.cxx
-  Core/mmRegionPoints.cxx
-  Core/mmNiftiHeader.cxx)
-set(core_headers
-  Core/mmBoundaryFunction.h
-  Core/mmCubeTables.h
-  Core/mmDualContouring.h
-  Core/mmDualContouring.txx
-  Core/mmLabelTable.h
-  Core/mmMemory.h
-  Core/mmMeshCheck.h
-  Core/mmSimplexMesh.h
-  Core/mmSimplexTopology.h
-  Core/mmSimplexDeformation.h
-  Core/mmDualGuard.h
-  Core/mmSurfaceSmoothing.h
-  Core/mmTriangleGuard.h
-  Core/mmTriangleTests.h
-  Core/mmIntersections.h
-  Core/mmExactPredicates.h
-  Core/mmRegionPoints.h
-  Core/mmNiftiHeader.h
-  mmLabelList.h
-  vtkArrayMemory.h
-  vtkInputChecks.h
-  vtkLabelTableIO.h
-  vtkMaterialMeshInput.h
-  vtkSimplexMeshIO.h)
+# The VTK glue between the filters and the core (mmvtk:: functions, not VTK classes): input
+# checks, the labelled mesh and the simplex mesh in and out of vtkPolyData, label tables and
+# colours, array order, and the distributed gather.
+set(glue
+  mmvtkArrays
+  mmvtkInputChecks
+  mmvtkLabelTable
+  mmvtkMeshInput
+  mmvtkMPI
+  mmvtkSimplexMeshIO)
+set(glue_sources ${glue})
+list(TRANSFORM glue_sources APPEND ".cxx")
+set(glue_headers ${glue})
+list(TRANSFORM glue_headers APPEND ".h")
 vtk_module_add_module(MultiMaterialMeshing::Filters
   CLASSES ${classes}
-  SOURCES ${core_sources}
-  PRIVATE_HEADERS ${core_headers})
+  SOURCES ${glue_sources}
+  PRIVATE_HEADERS ${glue_headers} mmvtkLabelList.h)
+# The algorithms: the pure core (Filters/Core), its own library.
+vtk_module_link(MultiMaterialMeshing::Filters PRIVATE MultiMaterialMeshing::Core)

@@ -4,11 +4,11 @@
 // result as block "L" (or the label's name) of a multiblock.
 #include "vtkExtractMaterialSurfaces.h"
 
-#include "vtkInputChecks.h"
-#include "vtkLabelTableIO.h"
-#include "vtkMaterialMeshInput.h"
-#include "vtkMaterialMeshMPI.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkInputChecks.h"
+#include "mmvtkLabelTable.h"
+#include "mmvtkMeshInput.h"
+#include "mmvtkMPI.h"
+#include "mmvtkSimplexMeshIO.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

@@ -20,7 +20,7 @@
 #define vtkExtractMaterialSurfaces_h
 
 #include "MultiMaterialMeshingFiltersModule.h"
-#include "mmLabelList.h"
+#include "mmvtkLabelList.h"
 #include "vtkMultiBlockDataSetAlgorithm.h"
 
 #include <string>

@@ -3,7 +3,7 @@
 // vtkImageGradient, then the gradient rotated into world coordinates and its magnitude.
 #include "vtkImageEdgeMap.h"
 
-#include "vtkInputChecks.h"
+#include "mmvtkInputChecks.h"
 
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>

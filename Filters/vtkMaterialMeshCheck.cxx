@@ -5,10 +5,10 @@
 
 #include "Core/mmIntersections.h"
 #include "Core/mmMeshCheck.h"
-#include "vtkInputChecks.h"
-#include "vtkMaterialMeshInput.h"
-#include "vtkMaterialMeshMPI.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkInputChecks.h"
+#include "mmvtkMeshInput.h"
+#include "mmvtkMPI.h"
+#include "mmvtkSimplexMeshIO.h"
 
 #include <vtkFieldData.h>
 

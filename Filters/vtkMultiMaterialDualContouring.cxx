@@ -18,11 +18,11 @@
 #include "Core/mmBoundaryFunction.h"
 #include "Core/mmDualContouring.h"
 #include "Core/mmMemory.h"
-#include "vtkArrayMemory.h"
-#include "vtkInputChecks.h"
-#include "vtkLabelTableIO.h"
-#include "vtkMaterialMeshInput.h"
-#include "vtkMaterialMeshMPI.h"
+#include "mmvtkArrays.h"
+#include "mmvtkInputChecks.h"
+#include "mmvtkLabelTable.h"
+#include "mmvtkMeshInput.h"
+#include "mmvtkMPI.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

@@ -37,7 +37,7 @@
 #define vtkMultiMaterialDualContouring_h
 
 #include "MultiMaterialMeshingFiltersModule.h"
-#include "mmLabelList.h"
+#include "mmvtkLabelList.h"
 #include "vtkPolyDataAlgorithm.h"
 
 #include <map>

@@ -6,10 +6,10 @@
 
 #include "Core/mmSimplexDeformation.h"
 #include "vtkImageEdgeMap.h"
-#include "vtkInputChecks.h"
-#include "vtkMaterialMeshInput.h"
-#include "vtkMaterialMeshMPI.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkInputChecks.h"
+#include "mmvtkMeshInput.h"
+#include "mmvtkMPI.h"
+#include "mmvtkSimplexMeshIO.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>

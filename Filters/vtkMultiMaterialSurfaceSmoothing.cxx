@@ -5,10 +5,10 @@
 #include "vtkMultiMaterialSurfaceSmoothing.h"
 
 #include "Core/mmSurfaceSmoothing.h"
-#include "vtkInputChecks.h"
-#include "vtkMaterialMeshInput.h"
-#include "vtkMaterialMeshMPI.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkInputChecks.h"
+#include "mmvtkMeshInput.h"
+#include "mmvtkMPI.h"
+#include "mmvtkSimplexMeshIO.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>

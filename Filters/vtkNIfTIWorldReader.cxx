@@ -3,7 +3,7 @@
 #include "vtkNIfTIWorldReader.h"
 
 #include "Core/mmNiftiHeader.h"
-#include "vtkLabelTableIO.h"
+#include "mmvtkLabelTable.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkDataArray.h>

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// vtkSimplexMeshToTriangles: reads the simplex mesh (vtkSimplexMeshIO.h), runs
+// vtkSimplexMeshToTriangles: reads the simplex mesh (mmvtkSimplexMeshIO.h), runs
 // mm::SimplexMeshToTriangles and writes triangles with cell data BoundaryLabels.
 #include "vtkSimplexMeshToTriangles.h"
 
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkSimplexMeshIO.h"
 
-#include "vtkMaterialMeshMPI.h"
+#include "mmvtkMPI.h"
 
 #include <vtkCellData.h>
 #include <vtkFieldData.h>

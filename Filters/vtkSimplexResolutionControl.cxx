@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkSimplexResolutionControl: reads the simplex mesh, runs mm::ControlResolution
-// (Core/mmSimplexTopology.h) and writes the mesh and a before/after table.
+// (Core/mmResolutionControl.h) and writes the mesh and a before/after table.
 #include "vtkSimplexResolutionControl.h"
 
-#include "Core/mmSimplexTopology.h"
-#include "vtkSimplexMeshIO.h"
+#include "Core/mmResolutionControl.h"
+#include "mmvtkSimplexMeshIO.h"
 
-#include "vtkMaterialMeshMPI.h"
+#include "mmvtkMPI.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>

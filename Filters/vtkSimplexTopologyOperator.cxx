@@ -5,9 +5,9 @@
 #include "vtkSimplexTopologyOperator.h"
 
 #include "Core/mmSimplexTopology.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkSimplexMeshIO.h"
 
-#include "vtkMaterialMeshMPI.h"
+#include "mmvtkMPI.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>

@@ -3,8 +3,8 @@
 
 #include "Core/mmIntersections.h"
 #include "Core/mmRegionPoints.h"
-#include "vtkMaterialMeshInput.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkMeshInput.h"
+#include "mmvtkSimplexMeshIO.h"
 
 #include <vtkErrorCode.h>
 #include <vtkInformation.h>

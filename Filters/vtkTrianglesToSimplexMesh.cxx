@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkTrianglesToSimplexMesh: reads the labelled triangles, runs mm::BuildSimplexMesh
-// (Core/mmSimplexMesh.h) and writes the dual as polygons (vtkSimplexMeshIO.h).
+// (Core/mmSimplexMesh.h) and writes the dual as polygons (mmvtkSimplexMeshIO.h).
 #include "vtkTrianglesToSimplexMesh.h"
 
-#include "vtkMaterialMeshInput.h"
-#include "vtkMaterialMeshMPI.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkMeshInput.h"
+#include "mmvtkMPI.h"
+#include "mmvtkSimplexMeshIO.h"
 
 #include <vtkCellData.h>
 #include <vtkFieldData.h>

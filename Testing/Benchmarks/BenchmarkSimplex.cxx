@@ -15,6 +15,7 @@
 // Usage: BenchmarkSimplex [runs=7] [Testing/Data]
 #include "mmBenchmarkTiming.h"
 #include "mmSimplexMesh.h"
+#include "mmResolutionControl.h"
 #include "mmSimplexTopology.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkSimplexMeshToTriangles.h"

@@ -11,10 +11,10 @@
 #include "mmIntersections.h"
 #include "mmTestReaders.h"
 #include "mmTestSlicer.h"
-#include "vtkMaterialMeshInput.h"
+#include "mmvtkMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSurfaceSmoothing.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkSimplexMeshIO.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>

@@ -1,23 +1,10 @@
-# Unit tests of the pure core: the core sources are compiled once, into an object library that
-# every test links, so the sanitizer option instruments them (ParaView's own libraries are not
-# instrumented).
-set(core_dir "${PROJECT_SOURCE_DIR}/Filters/Core")
-set(core_sources "${core_dir}/mmCubeTables.cxx" "${core_dir}/mmMeshCheck.cxx"
-  "${core_dir}/mmSimplexMesh.cxx" "${core_dir}/mmSimplexTopology.cxx"
-  "${core_dir}/mmSimplexDeformation.cxx" "${core_dir}/mmDualGuard.cxx"
-  "${core_dir}/mmSurfaceSmoothing.cxx" "${core_dir}/mmTriangleGuard.cxx"
-  "${core_dir}/mmIntersections.cxx" "${core_dir}/mmRegionPoints.cxx"
-  "${core_dir}/mmLabelTable.cxx" "${core_dir}/mmNiftiHeader.cxx")
-add_library(mm_core_objects OBJECT ${core_sources})
-target_include_directories(mm_core_objects PRIVATE "${core_dir}")
-target_link_libraries(mm_core_objects PRIVATE VTK::CommonCore)
-if (MM_ENABLE_SANITIZERS)
-  target_compile_options(mm_core_objects PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-endif ()
+# Unit tests of the pure core link its library (MultiMaterialMeshing::Core); with
+# MM_ENABLE_SANITIZERS the core and these tests are built with -fsanitize=address,undefined
+# (ParaView's own libraries are not instrumented).
 function (mm_add_core_test name)
-  add_executable(${name} ${name}.cxx $<TARGET_OBJECTS:mm_core_objects>)
-  target_include_directories(${name} PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(${name} PRIVATE VTK::CommonCore)
+  add_executable(${name} ${name}.cxx)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE MultiMaterialMeshing::Core)
   if (MM_ENABLE_SANITIZERS)
     target_compile_options(${name} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
     target_link_options(${name} PRIVATE -fsanitize=address,undefined)
@@ -38,11 +25,10 @@ mm_add_core_test(TestLabelTable "${PROJECT_SOURCE_DIR}/Testing/Data")
 # Tests of the VTK filters (link the plugin's module).
 function (mm_add_vtk_test name)
   add_executable(${name} ${name}.cxx)
-  target_include_directories(${name} PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}"
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
     "${PROJECT_SOURCE_DIR}/Filters")
-  target_link_libraries(${name} PRIVATE MultiMaterialMeshing::Filters VTK::CommonCore
+  target_link_libraries(${name} PRIVATE MultiMaterialMeshing::Filters MultiMaterialMeshing::Core
     VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem VTK::IOImage VTK::IOXML)
-  target_sources(${name} PRIVATE $<TARGET_OBJECTS:mm_core_objects>)
   add_test(NAME Filters.${name} COMMAND ${name} ${ARGN})
 endfunction ()
 mm_add_vtk_test(TestMultiMaterialFilters)
@@ -103,12 +89,13 @@ target_link_libraries(TestSurfaceSmoothingFilter PRIVATE VTK::FiltersCore VTK::F
 if (TARGET ParaView::pqApplicationComponents AND TARGET MultiMaterialMeshing)
   add_executable(TestLabelPicker TestLabelPicker.cxx
     "${PROJECT_SOURCE_DIR}/Plugin/pqLabelPickerWidget.cxx"
-    "${PROJECT_SOURCE_DIR}/Plugin/pqLabelPickerWidget.h" "${core_dir}/mmLabelTable.cxx")
+    "${PROJECT_SOURCE_DIR}/Plugin/pqLabelPickerWidget.h")
   set_target_properties(TestLabelPicker PROPERTIES AUTOMOC ON)
-  target_include_directories(TestLabelPicker PRIVATE "${core_dir}" "${CMAKE_CURRENT_SOURCE_DIR}"
+  target_include_directories(TestLabelPicker PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
     "${PROJECT_SOURCE_DIR}/Plugin")
   target_link_libraries(TestLabelPicker PRIVATE ParaView::pqApplicationComponents
-    ParaView::pqComponents ParaView::pqCore ParaView::RemotingServerManager VTK::CommonCore)
+    ParaView::pqComponents ParaView::pqCore ParaView::RemotingServerManager
+    MultiMaterialMeshing::Core)
   add_test(NAME GUI.TestLabelPicker
     COMMAND TestLabelPicker "$<TARGET_FILE:MultiMaterialMeshing>" "${PROJECT_SOURCE_DIR}/Testing/Data")
   set_tests_properties(GUI.TestLabelPicker PROPERTIES TIMEOUT 120

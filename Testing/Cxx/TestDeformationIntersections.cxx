@@ -13,7 +13,7 @@
 #include "mmTestMacros.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSimplexDeformation.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkSimplexMeshIO.h"
 #include "vtkSimplexMeshToTriangles.h"
 #include "vtkTrianglesToSimplexMesh.h"
 

@@ -18,10 +18,10 @@
 #include "mmTestReaders.h"
 #include "mmTestVTK.h"
 #include "vtkMaterialMeshCheck.h"
-#include "vtkMaterialMeshInput.h"
+#include "mmvtkMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSurfaceSmoothing.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkSimplexMeshIO.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

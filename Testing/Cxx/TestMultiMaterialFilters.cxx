@@ -6,7 +6,7 @@
 #include "mmTestMacros.h"
 #include "vtkExtractMaterialSurfaces.h"
 #include "vtkMaterialMeshCheck.h"
-#include "vtkMaterialMeshInput.h"
+#include "mmvtkMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 
 #include <vtkCellArray.h>

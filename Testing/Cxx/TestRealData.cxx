@@ -8,7 +8,7 @@
 #include "mmTestErosion.h"
 #include "mmTestRandomOps.h"
 #include "mmTestReaders.h"
-#include "vtkMaterialMeshInput.h"
+#include "mmvtkMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 
 #include <vtkCellArray.h>

@@ -14,9 +14,9 @@
 #include "mmTestVTK.h"
 
 #include "vtkMaterialMeshCheck.h"
-#include "vtkMaterialMeshInput.h"
+#include "mmvtkMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkSimplexMeshIO.h"
 #include "vtkSimplexMeshToTriangles.h"
 #include "vtkSimplexResolutionControl.h"
 #include "vtkTrianglesToSimplexMesh.h"

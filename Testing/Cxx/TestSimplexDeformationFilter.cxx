@@ -15,11 +15,11 @@
 #include "mmTestVTK.h"
 
 #include "vtkMaterialMeshCheck.h"
-#include "vtkMaterialMeshInput.h"
+#include "mmvtkMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSimplexDeformation.h"
 #include "vtkMultiMaterialSurfaceSmoothing.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkSimplexMeshIO.h"
 #include "vtkSimplexMeshToTriangles.h"
 #include "vtkTrianglesToSimplexMesh.h"
 

@@ -13,7 +13,7 @@
 
 #include "vtkMaterialMeshCheck.h"
 #include "vtkMultiMaterialDualContouring.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkSimplexMeshIO.h"
 #include "vtkSimplexMeshToTriangles.h"
 #include "vtkSimplexResolutionControl.h"
 #include "vtkSimplexTopologyOperator.h"

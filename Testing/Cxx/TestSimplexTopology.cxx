@@ -9,6 +9,7 @@
 // commits (SetCheckEveryOperation).
 #include "mmMeshCheck.h"
 #include "mmSimplexMesh.h"
+#include "mmResolutionControl.h"
 #include "mmSimplexTopology.h"
 #include "mmTestMacros.h"
 #include "mmTestRandomOps.h"

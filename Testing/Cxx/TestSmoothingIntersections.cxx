@@ -14,10 +14,10 @@
 #include "mmTestCGAL.h"
 #include "mmTestMacros.h"
 #include "mmTestReaders.h"
-#include "vtkMaterialMeshInput.h"
+#include "mmvtkMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSurfaceSmoothing.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkSimplexMeshIO.h"
 
 #include <vtkFieldData.h>
 #include <vtkImageData.h>

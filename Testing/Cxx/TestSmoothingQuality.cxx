@@ -22,10 +22,10 @@
 #include "mmTestMacros.h"
 #include "mmTestReaders.h"
 #include "mmTestVTK.h"
-#include "vtkMaterialMeshInput.h"
+#include "mmvtkMeshInput.h"
 #include "vtkMultiMaterialDualContouring.h"
 #include "vtkMultiMaterialSurfaceSmoothing.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkSimplexMeshIO.h"
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>

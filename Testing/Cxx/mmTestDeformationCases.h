@@ -11,8 +11,8 @@
 #include "mmSimplexDeformation.h"
 #include "mmTestErosion.h"
 #include "vtkImageEdgeMap.h"
-#include "vtkMaterialMeshInput.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkMeshInput.h"
+#include "mmvtkSimplexMeshIO.h"
 #include "vtkSimplexMeshToTriangles.h"
 #ifdef MM_HAVE_CGAL
 #include "mmTestCGAL.h"

@@ -7,8 +7,8 @@
 #include "mmTestShapes.h"
 
 #include "vtkMaterialMeshCheck.h"
-#include "vtkMaterialMeshInput.h"
-#include "vtkSimplexMeshIO.h"
+#include "mmvtkMeshInput.h"
+#include "mmvtkSimplexMeshIO.h"
 
 #include <vtkCellArray.h>
 #include <vtkCommand.h>

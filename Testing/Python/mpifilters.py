@@ -13,7 +13,7 @@ RANKS = (2, 3)  # the MPI runs: the selection targets below depend on each rank'
 
 
 def share_start(n, rank, ranks):
-    """First cell of a rank's share of n cells (vtkMaterialMeshMPI.h ShareOf)."""
+    """First cell of a rank's share of n cells (mmvtkMPI.h ShareOf)."""
     return n * rank // ranks
 
 

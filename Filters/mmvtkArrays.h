@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
- * @file vtkArrayMemory.h
+ * @file mmvtkArrays.h
  * @brief Size a fresh output array in memory from mm::AllocateLarge (huge pages from 1 MB up),
  * and put an output's global ids after its other arrays.
  */
-#ifndef vtkArrayMemory_h
-#define vtkArrayMemory_h
+#ifndef mmvtkArrays_h
+#define mmvtkArrays_h
 
 #include "Core/mmMemory.h"
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Label names and colours as field data: "LabelValues" (int64), "LabelNames" (strings) and
 // "LabelColors" (3 doubles 0..1, one tuple per value). Every filter passes them on.
-#ifndef vtkLabelTableIO_h
-#define vtkLabelTableIO_h
+#ifndef mmvtkLabelTable_h
+#define mmvtkLabelTable_h
 
 #include "Core/mmLabelTable.h"
-#include "vtkArrayMemory.h"
+#include "mmvtkArrays.h"
 
 #include <vtkCellData.h>
 #include <vtkDataObject.h>
@@ -30,99 +30,19 @@
 namespace mmvtk
 {
 /// A distinct colour for the i-th label without one in its file (golden-angle hues).
-inline std::array<double, 3> DefaultLabelColor(size_t i)
-{
-  const double h = std::fmod(0.1 + 0.618033988749895 * static_cast<double>(i), 1.0) * 6.0;
-  const double s = 0.6, v = 0.95;
-  const int sector = static_cast<int>(h) % 6;
-  const double f = h - std::floor(h);
-  const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-  switch (sector)
-  {
-    case 0:
-      return { v, t, p };
-    case 1:
-      return { q, v, p };
-    case 2:
-      return { p, v, t };
-    case 3:
-      return { p, q, v };
-    case 4:
-      return { t, p, v };
-    default:
-      return { v, p, q };
-  }
-}
+std::array<double, 3> DefaultLabelColor(size_t i);
 
 /// Replaces the label arrays of fd by those of the entries.
-inline void SetLabelTable(const std::vector<mm::LabelEntry>& entries, vtkFieldData* fd)
-{
-  vtkNew<vtkTypeInt64Array> values;
-  values->SetName("LabelValues");
-  vtkNew<vtkStringArray> names;
-  names->SetName("LabelNames");
-  vtkNew<vtkDoubleArray> colors;
-  colors->SetName("LabelColors");
-  colors->SetNumberOfComponents(3);
-  for (size_t i = 0; i < entries.size(); ++i)
-  {
-    values->InsertNextValue(entries[i].Value);
-    names->InsertNextValue(entries[i].Name);
-    const auto c = DefaultLabelColor(i);
-    colors->InsertNextTuple(entries[i].HasColor ? entries[i].Color : c.data());
-  }
-  fd->AddArray(values);
-  fd->AddArray(names);
-  fd->AddArray(colors);
-}
+void SetLabelTable(const std::vector<mm::LabelEntry>& entries, vtkFieldData* fd);
 
 /// Reads a label names file into fd; "" or the error.
-inline std::string AttachLabelTable(const std::string& file, vtkFieldData* fd)
-{
-  std::vector<mm::LabelEntry> entries;
-  const std::string e = mm::ReadLabelTable(file, entries);
-  if (e.empty())
-  {
-    SetLabelTable(entries, fd);
-  }
-  return e;
-}
+std::string AttachLabelTable(const std::string& file, vtkFieldData* fd);
 
 /// Copies the label arrays (when present) from one field data to another.
-inline void PassLabelTable(vtkFieldData* from, vtkFieldData* to)
-{
-  if (!from || !to)
-  {
-    return;
-  }
-  for (const char* name : { "LabelValues", "LabelNames", "LabelColors" })
-  {
-    if (vtkAbstractArray* a = from->GetAbstractArray(name))
-    {
-      to->AddArray(a);
-    }
-  }
-}
+void PassLabelTable(vtkFieldData* from, vtkFieldData* to);
 
 /// Value -> colour from the field arrays (empty when absent).
-inline std::map<int64_t, std::array<double, 3>> LabelColors(vtkDataObject* obj)
-{
-  std::map<int64_t, std::array<double, 3>> out;
-  vtkFieldData* fd = obj ? obj->GetFieldData() : nullptr;
-  vtkDataArray* values = fd ? fd->GetArray("LabelValues") : nullptr;
-  vtkDataArray* colors = fd ? fd->GetArray("LabelColors") : nullptr;
-  if (values && colors && colors->GetNumberOfComponents() == 3 &&
-    colors->GetNumberOfTuples() == values->GetNumberOfTuples())
-  {
-    for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
-    {
-      std::array<double, 3> c;
-      colors->GetTuple(i, c.data());
-      out[static_cast<int64_t>(values->GetComponent(i, 0))] = c;
-    }
-  }
-  return out;
-}
+std::map<int64_t, std::array<double, 3>> LabelColors(vtkDataObject* obj);
 
 namespace detail
 {

@@ -1,36 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Private helpers shared by the filters that read a labelled triangle mesh.
-#ifndef vtkMaterialMeshInput_h
-#define vtkMaterialMeshInput_h
-
-#include "Core/mmMeshCheck.h"
-#include "vtkInputChecks.h"
-
-#include <vtkCellArray.h>
-#include <vtkCellData.h>
-#include <vtkDataArray.h>
-#include <vtkFieldData.h>
-#include <vtkIntArray.h>
-#include <vtkNew.h>
-#include <vtkPolyData.h>
-#include <vtkSmartPointer.h>
-#include <vtkStringArray.h>
-#include <vtkTypeInt64Array.h>
-
-#include <algorithm>
-#include <cstdint>
-#include <map>
-#include <sstream>
-#include <string>
-#include <vector>
+// Reading a labelled triangle mesh from a vtkPolyData into the core's flat arrays, with its
+// checks, the outward winding and the label names.
+#include "mmvtkMeshInput.h"
 
 namespace mmvtk
 {
-/**
- * Read the triangles of `mesh` and their "BoundaryLabels" into flat arrays. Returns an empty
- * string on success, else a message naming the problem and the fix.
- */
-inline std::string ReadLabeledTriangles(
+std::string ReadLabeledTriangles(
   vtkPolyData* mesh, std::vector<int64_t>& tris, std::vector<int64_t>& pairs)
 {
   tris.clear();
@@ -95,11 +70,7 @@ inline std::string ReadLabeledTriangles(
   return std::string();
 }
 
-/**
- * ReadLabeledTriangles, or, when `mesh` has no "BoundaryLabels", the mesh as one material:
- * label bg + 1 inside (the winding's normal side is outside), bg outside.
- */
-inline std::string ReadLabeledTrianglesOrOne(
+std::string ReadLabeledTrianglesOrOne(
   vtkPolyData* mesh, int64_t bg, std::vector<int64_t>& tris, std::vector<int64_t>& pairs)
 {
   if (mesh->GetCellData()->GetArray("BoundaryLabels"))
@@ -121,13 +92,7 @@ inline std::string ReadLabeledTrianglesOrOne(
   return ReadLabeledTriangles(copy, tris, pairs);
 }
 
-/**
- * Outward winding: when every closed label surface of the triangles `tris` (as read by
- * ReadLabeledTriangles) encloses a negative volume, reverse them all and set `warning`; when
- * some are inward and others outward, return an error. Open surfaces have no inside and are
- * left as they are.
- */
-inline std::string OrientOutward(vtkPolyData* mesh, int64_t bg, std::vector<int64_t>& tris,
+std::string OrientOutward(vtkPolyData* mesh, int64_t bg, std::vector<int64_t>& tris,
   const std::vector<int64_t>& pairs, std::string& warning)
 {
   warning.clear();
@@ -172,8 +137,7 @@ inline std::string OrientOutward(vtkPolyData* mesh, int64_t bg, std::vector<int6
   return std::string();
 }
 
-/// `tris` as the polygons of a new cell array (to replace a mesh's after OrientOutward).
-inline vtkSmartPointer<vtkCellArray> TrianglesAsCells(const std::vector<int64_t>& tris)
+vtkSmartPointer<vtkCellArray> TrianglesAsCells(const std::vector<int64_t>& tris)
 {
   vtkNew<vtkTypeInt64Array> conn, offsets;
   conn->SetNumberOfValues(static_cast<vtkIdType>(tris.size()));
@@ -189,8 +153,7 @@ inline vtkSmartPointer<vtkCellArray> TrianglesAsCells(const std::vector<int64_t>
   return cells;
 }
 
-/// Label names from the field arrays "LabelValues" (numeric) and "LabelNames" (strings).
-inline std::map<int64_t, std::string> LabelNames(vtkDataObject* obj)
+std::map<int64_t, std::string> LabelNames(vtkDataObject* obj)
 {
   std::map<int64_t, std::string> names;
   vtkFieldData* fd = obj ? obj->GetFieldData() : nullptr;
@@ -209,6 +172,5 @@ inline std::map<int64_t, std::string> LabelNames(vtkDataObject* obj)
   }
   return names;
 }
-}
 
-#endif
+}

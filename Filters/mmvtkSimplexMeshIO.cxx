@@ -1,47 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Private helpers: a multi-material 2-simplex mesh (mm::SimplexMesh) to and from vtkPolyData.
-//
-// Layout: points = simplex vertices; polygons = faces (a shared interface face once);
-// point data "BoundaryLabels" (2 components, the label pair of the triangle the vertex is dual
-// to); cell data "FaceLabels" (2 components: (m, n) for a face shared by labels m and n,
-// (m, background) for a face of label m alone) and "SourcePointIds" (the triangle-mesh vertex
-// each face is dual to, which the inverse conversion restores).
-#ifndef vtkSimplexMeshIO_h
-#define vtkSimplexMeshIO_h
-
-#include "Core/mmSimplexMesh.h"
-
-#include "vtkInputChecks.h"
-
-#include <vtkCellArray.h>
-#include <vtkCellData.h>
-#include <vtkDataArray.h>
-#include <vtkDoubleArray.h>
-#include <vtkIdTypeArray.h>
-#include <vtkIntArray.h>
-#include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkSMPTools.h>
-#include <vtkSmartPointer.h>
-#include <vtkTypeInt32Array.h>
-#include <vtkTypeInt64Array.h>
-
-#include <sstream>
-#include <string>
-#include <vector>
+// The 2-simplex mesh in a vtkPolyData (faces as polygons, per-vertex BoundaryLabels and
+// neighbours) read into mm::SimplexMesh and written back.
+#include "mmvtkSimplexMeshIO.h"
 
 namespace mmvtk
 {
-/// True when the mesh looks like a simplex mesh: point-data BoundaryLabels, no cell-data ones.
-inline bool IsSimplexMesh(vtkPolyData* mesh)
+bool IsSimplexMesh(vtkPolyData* mesh)
 {
   return mesh && mesh->GetPointData()->GetArray("BoundaryLabels") &&
     !mesh->GetCellData()->GetArray("BoundaryLabels");
 }
 
-inline void ReadPoints(vtkPolyData* mesh, std::vector<double>& coords)
+void ReadPoints(vtkPolyData* mesh, std::vector<double>& coords)
 {
   const vtkIdType n = mesh->GetNumberOfPoints();
   coords.resize(3 * n);
@@ -54,13 +24,7 @@ inline void ReadPoints(vtkPolyData* mesh, std::vector<double>& coords)
     });
 }
 
-/**
- * Read a simplex mesh. Without point data "BoundaryLabels" the mesh is taken as one material
- * (label background + 1); without "FaceLabels" the faces' labels are those common to their
- * vertices; without "SourcePointIds" the sources are derived. Returns an empty string, else
- * a message naming the problem and the fix.
- */
-inline std::string ReadSimplexMesh(vtkPolyData* mesh, int64_t background, mm::SimplexMesh& out)
+std::string ReadSimplexMesh(vtkPolyData* mesh, int64_t background, mm::SimplexMesh& out)
 {
   if (!mesh)
     return "No input.";
@@ -151,9 +115,7 @@ inline std::string ReadSimplexMesh(vtkPolyData* mesh, int64_t background, mm::Si
   return std::string();
 }
 
-/// A 2-component label-pair array of n tuples, of the type of `prototype` (vtkIntArray if null).
-inline vtkSmartPointer<vtkDataArray> NewLabelArray(
-  vtkDataArray* prototype, const char* name, vtkIdType n)
+vtkSmartPointer<vtkDataArray> NewLabelArray(vtkDataArray* prototype, const char* name, vtkIdType n)
 {
   vtkSmartPointer<vtkDataArray> a;
   if (prototype)
@@ -166,8 +128,7 @@ inline vtkSmartPointer<vtkDataArray> NewLabelArray(
   return a;
 }
 
-/// Write a simplex mesh; label arrays get the type of `prototype` (vtkIntArray if null).
-inline void WriteSimplexMesh(const mm::SimplexMesh& mesh, vtkDataArray* prototype, vtkPolyData* out)
+void WriteSimplexMesh(const mm::SimplexMesh& mesh, vtkDataArray* prototype, vtkPolyData* out)
 {
   const vtkIdType nv = mesh.NumberOfVertices();
   const vtkIdType nf = mesh.NumberOfFaces();
@@ -205,6 +166,5 @@ inline void WriteSimplexMesh(const mm::SimplexMesh& mesh, vtkDataArray* prototyp
   out->GetCellData()->AddArray(faceLabels);
   out->GetCellData()->AddArray(source);
 }
-}
 
-#endif
+}

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Private helper: a list of label values that ParaView sets element by element
 // (set_number_command + an indexed command), shared by the filters with a Labels property.
-#ifndef mmLabelList_h
-#define mmLabelList_h
+#ifndef mmvtkLabelList_h
+#define mmvtkLabelList_h
 
 #include <cstddef>
 #include <vector>
