@@ -17,11 +17,13 @@ set(classes
 # colours, array order, and the distributed gather.
 set(glue
   mmvtkArrays
+  mmvtkBlockOwnership
   mmvtkInputChecks
   mmvtkLabelTable
   mmvtkMeshInput
   mmvtkMPI
-  mmvtkSimplexMeshIO)
+  mmvtkSimplexMeshIO
+  mmvtkVoxelInventory)
 set(glue_sources ${glue})
 list(TRANSFORM glue_sources APPEND ".cxx")
 set(glue_headers ${glue})

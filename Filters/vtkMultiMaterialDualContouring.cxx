@@ -19,10 +19,12 @@
 #include "Core/mmDualContouring.h"
 #include "Core/mmMemory.h"
 #include "mmvtkArrays.h"
+#include "mmvtkBlockOwnership.h"
 #include "mmvtkInputChecks.h"
 #include "mmvtkLabelTable.h"
-#include "mmvtkMeshInput.h"
 #include "mmvtkMPI.h"
+#include "mmvtkMeshInput.h"
+#include "mmvtkVoxelInventory.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -639,123 +641,6 @@ bool RunCore(vtkMultiMaterialDualContouring* self, mm::LabelGrid<B>& grid, mm::P
   return true;
 }
 
-// Voxel counts per output label (value -> count), ghost samples skipped; labels outside a
-// non-empty selection count as background and are not reported. Iso mode: value >= iso is 1.
-template <typename T>
-void RawVoxelCounts(const T* v, const int dims[3], const int box[6], bool iso, double isoValue,
-  std::map<double, int64_t>& raw)
-{
-  raw.clear();
-  T last = T();
-  int64_t* slot = nullptr;
-  for (int k = box[4]; k <= box[5]; ++k)
-  {
-    for (int j = box[2]; j <= box[3]; ++j)
-    {
-      const T* row = v + dims[0] * (j + int64_t(dims[1]) * k);
-      for (int i = box[0]; i <= box[1]; ++i)
-      {
-        // Runs of one label (most of a label map): 16 samples per test, vectorised.
-        if (!iso && slot)
-        {
-          while (i + 16 <= box[1] + 1)
-          {
-            bool same = true;
-            for (int u = 0; u < 16; ++u)
-            {
-              same &= row[i + u] == last;
-            }
-            if (!same)
-            {
-              break;
-            }
-            *slot += 16;
-            i += 16;
-          }
-          if (i > box[1])
-          {
-            break;
-          }
-        }
-        if (iso)
-        {
-          raw[static_cast<double>(row[i]) >= isoValue ? 1.0 : 0.0]++;
-          continue;
-        }
-        if (!slot || row[i] != last)
-        {
-          last = row[i];
-          slot = &raw[static_cast<double>(row[i])];
-        }
-        ++*slot;
-      }
-    }
-  }
-}
-
-// The same over a whole array, samples marked as ghosts left out.
-template <typename T>
-void RawVoxelCounts(
-  const T* v, vtkIdType n, const unsigned char* ghosts, std::map<double, int64_t>& raw)
-{
-  raw.clear();
-  for (vtkIdType b = 0; b < n;)
-  {
-    if (ghosts && (ghosts[b] & (vtkDataSetAttributes::DUPLICATEPOINT)))
-    {
-      ++b;
-      continue;
-    }
-    vtkIdType e = b + 1; // a run of one value
-    while (e < n && v[e] == v[b] && !(ghosts && (ghosts[e] & vtkDataSetAttributes::DUPLICATEPOINT)))
-    {
-      ++e;
-    }
-    raw[static_cast<double>(v[b])] += e - b;
-    b = e;
-  }
-}
-
-// The counts of the labels contoured: background (iso: outside) and unselected labels left out.
-std::map<double, int64_t> ContouredCounts(
-  const std::map<double, int64_t>& raw, bool iso, double bg, const std::vector<double>& selected)
-{
-  std::map<double, int64_t> counts;
-  for (const auto& kv : raw)
-  {
-    const double value = kv.first;
-    if ((iso && value == 0.0) || (!iso && value == bg))
-    {
-      continue;
-    }
-    if (!iso && !selected.empty() && !std::binary_search(selected.begin(), selected.end(), value))
-    {
-      continue;
-    }
-    counts[value] += kv.second;
-  }
-  return counts;
-}
-
-// Field arrays LabelVoxelValues / LabelVoxelCounts (Multi-Material Surface Smoothing's Label
-// Voxels volume target), replaced if present.
-void SetVoxelCountArrays(vtkFieldData* fd, const std::map<double, int64_t>& counts)
-{
-  vtkNew<vtkDoubleArray> values;
-  values->SetName("LabelVoxelValues");
-  vtkNew<vtkTypeInt64Array> numbers;
-  numbers->SetName("LabelVoxelCounts");
-  for (const auto& kv : counts)
-  {
-    values->InsertNextValue(kv.first);
-    numbers->InsertNextValue(kv.second);
-  }
-  fd->RemoveArray("LabelVoxelValues");
-  fd->RemoveArray("LabelVoxelCounts");
-  fd->AddArray(values);
-  fd->AddArray(numbers);
-}
-
 bool IsIntegralType(int t)
 {
   switch (t)
@@ -847,8 +732,8 @@ int vtkMultiMaterialDualContouring::RequestData(
     vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
     if (counted && output)
     {
-      SetVoxelCountArrays(output->GetFieldData(),
-        ContouredCounts(raw, isoMode, this->BackgroundLabel, this->SelectedLabels()));
+      mmvtk::SetVoxelCountArrays(output->GetFieldData(),
+        mmvtk::ContouredCounts(raw, isoMode, this->BackgroundLabel, this->SelectedLabels()));
     }
     if (!isoMode && c->GetLocalProcessId() == 0 && result)
     {
@@ -871,8 +756,8 @@ int vtkMultiMaterialDualContouring::RequestData(
   }
   // The label picker reads these counts instead of counting the image again.
   const bool valid = !isoMode && input && (counted || c);
-  this->InventoryCounts =
-    valid ? ContouredCounts(raw, false, this->BackgroundLabel, {}) : std::map<double, int64_t>();
+  this->InventoryCounts = valid ? mmvtk::ContouredCounts(raw, false, this->BackgroundLabel, {})
+                                : std::map<double, int64_t>();
   this->InventoryInputTime = valid ? input->GetMTime() : 0;
   this->InventoryFilterTime = valid ? this->GetMTime() : 0;
   return result;
@@ -1140,85 +1025,6 @@ bool vtkMultiMaterialDualContouring::LayOutBlock(
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-// The box of non-ghost cells of an image piece (cell indices), or hi[0] < 0 if none.
-void OwnedCellBox(const unsigned char* g, const int cdims[3], int lo[3], int hi[3])
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    lo[a] = std::numeric_limits<int>::max();
-    hi[a] = -1;
-  }
-  auto ghost = [&](const int c[3])
-  {
-    return (g[c[0] + cdims[0] * (c[1] + int64_t(cdims[1]) * c[2])] &
-             vtkDataSetAttributes::DUPLICATECELL) != 0;
-  };
-  const int mid[3] = { cdims[0] / 2, cdims[1] / 2, cdims[2] / 2 };
-  if (!ghost(mid))
-  {
-    // Ghost layers wrap the owned box: walk from the middle cell along each axis.
-    for (int a = 0; a < 3; ++a)
-    {
-      int c[3] = { mid[0], mid[1], mid[2] };
-      for (c[a] = mid[a]; c[a] > 0; --c[a])
-      {
-        c[a] -= 1;
-        const bool out = ghost(c);
-        c[a] += 1;
-        if (out)
-          break;
-      }
-      lo[a] = c[a];
-      for (c[a] = mid[a]; c[a] < cdims[a] - 1; ++c[a])
-      {
-        c[a] += 1;
-        const bool out = ghost(c);
-        c[a] -= 1;
-        if (out)
-          break;
-      }
-      hi[a] = c[a];
-    }
-    return;
-  }
-  // A piece whose middle is a ghost (thin pieces): the bounding box of its owned cells.
-  for (int k = 0; k < cdims[2]; ++k)
-    for (int j = 0; j < cdims[1]; ++j)
-      for (int i = 0; i < cdims[0]; ++i)
-      {
-        const int c[3] = { i, j, k };
-        if (ghost(c))
-          continue;
-        for (int a = 0; a < 3; ++a)
-        {
-          lo[a] = std::min(lo[a], c[a]);
-          hi[a] = std::max(hi[a], c[a]);
-        }
-      }
-}
-
-// Global grid index -> physical point (3 rows of 4); label samples at cell centres for cell
-// labels.
-void WorldPlacement(vtkImageData* input, bool cellLabels, double world[12])
-{
-  vtkMatrix4x4* m = input->GetIndexToPhysicalMatrix();
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      world[4 * r + c] = m->GetElement(r, c);
-    }
-    if (cellLabels)
-    {
-      world[4 * r + 3] += 0.5 * (world[4 * r] + world[4 * r + 1] + world[4 * r + 2]);
-    }
-  }
-}
-}
-
-//------------------------------------------------------------------------------
 // Step 3: the cubes this piece emits (its non-ghost cells, plus the pad cubes at the whole
 // extent's border) and those its polygons may use; the samples it counts, so that the pieces'
 // counts add up to the whole image's. False when every cell is a ghost.
@@ -1234,7 +1040,7 @@ bool vtkMultiMaterialDualContouring::DecideOwnership(vtkImageData* input, PieceS
     piece.CountBox[2 * a] = 0;
     piece.CountBox[2 * a + 1] = layout.ArrayDims[a] - 1;
   }
-  WorldPlacement(input, piece.CellLabels, piece.World);
+  mmvtk::WorldPlacement(input, piece.CellLabels, piece.World);
   vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
   if (!ghosts)
   {
@@ -1248,7 +1054,7 @@ bool vtkMultiMaterialDualContouring::DecideOwnership(vtkImageData* input, PieceS
   {
     cdims[a] = std::max(ext[2 * a + 1] - ext[2 * a], 1);
   }
-  OwnedCellBox(ghosts->GetPointer(0), cdims, lo, hi);
+  mmvtk::OwnedCellBox(ghosts->GetPointer(0), cdims, lo, hi);
   if (hi[0] < 0)
   {
     return false;
@@ -1560,14 +1366,11 @@ void vtkMultiMaterialDualContouring::AddPieceArrays(vtkImageData* input, const P
   vtkDataArray* array = piece.Array;
   if (!counted) // a selection: count every label of the array, for the label picker
   {
-    switch (array->GetDataType())
-    {
-      vtkTemplateMacro(RawVoxelCounts(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
-        piece.Layout.ArrayDims, piece.CountBox, isoMode, this->IsoValue, rawCounts));
-    }
+    mmvtk::RawVoxelCounts(
+      array, piece.Layout.ArrayDims, piece.CountBox, isoMode, this->IsoValue, rawCounts);
   }
-  SetVoxelCountArrays(output->GetFieldData(),
-    ContouredCounts(rawCounts, isoMode, this->BackgroundLabel, this->SelectedLabels()));
+  mmvtk::SetVoxelCountArrays(output->GetFieldData(),
+    mmvtk::ContouredCounts(rawCounts, isoMode, this->BackgroundLabel, this->SelectedLabels()));
   if (!this->LabelNamesFile.empty())
   {
     mmvtk::SetLabelTable(labelTable, output->GetFieldData());
@@ -1618,36 +1421,11 @@ const char* vtkMultiMaterialDualContouring::GetLabelInventory()
   else
   {
     std::map<double, int64_t> raw;
-    switch (array->GetDataType())
-    {
-      vtkTemplateMacro(RawVoxelCounts(static_cast<const VTK_TT*>(array->GetVoidPointer(0)),
-        array->GetNumberOfTuples(), ghosts ? ghosts->GetPointer(0) : nullptr, raw));
-    }
-    counts = ContouredCounts(raw, false, this->BackgroundLabel, std::vector<double>());
+    mmvtk::RawVoxelCounts(array, ghosts ? ghosts->GetPointer(0) : nullptr, raw);
+    counts =
+      mmvtk::ContouredCounts(raw, false, this->BackgroundLabel, std::vector<double>());
   }
-  std::map<int64_t, std::string> names;
-  std::map<int64_t, std::array<double, 3>> colors;
-  std::vector<mm::LabelEntry> table;
-  if (!this->LabelNamesFile.empty() && mm::ReadLabelTable(this->LabelNamesFile, table).empty())
-  {
-    mmvtk::LabelMaps(table, names, colors);
-  }
-  else
-  {
-    names = mmvtk::LabelNames(input);
-    colors = mmvtk::LabelColors(input);
-  }
-  std::map<int64_t, int64_t> voxels;
-  for (const auto& kv : counts)
-  {
-    voxels[static_cast<int64_t>(kv.first)] += kv.second;
-  }
-  // The volume of one voxel (the direction matrix is orthonormal): the picker shows mm^3.
-  const double* sp = input->GetSpacing();
-  std::ostringstream head;
-  head.precision(17);
-  head << "Voxels\t" << std::fabs(sp[0] * sp[1] * sp[2]);
-  this->Inventory = mmvtk::LabelInventory(voxels, names, colors, head.str().c_str());
+  this->Inventory = mmvtk::VoxelInventory(input, counts, this->LabelNamesFile);
   return this->Inventory.c_str();
 }
 

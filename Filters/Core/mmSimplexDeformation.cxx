@@ -869,18 +869,262 @@ void SimplexDeformer::SetPartition(int64_t begin, int64_t end, Exchange exchange
   this->Share = std::move(exchange);
 }
 
+namespace
+{
+// Per thread: one search line's samples (edge values, then intensity values) and which of them
+// the current search has taken (Stamps[k] == Stamp).
+struct SearchScratch
+{
+  std::vector<double> Values;
+  std::vector<uint32_t> Stamps;
+  uint32_t Stamp = 0;
+};
+
+/**
+ * The image offset of one (vertex, label) from the edge map: the strongest edge of the right
+ * direction along the normal, searched coarse to fine over SearchSamples samples each way,
+ * located to a fraction of a sample, weighted by its contrast and confidence, less the dead
+ * band. Each sample is taken at most once (lazily); the caller sets the search line (C0, Dc)
+ * in index space.
+ */
+class EdgeSearch
+{
+public:
+  double C0[3], Dc[3]; ///< the line in index space: c(k) = C0 + k Dc
+
+  EdgeSearch(const DeformationParameters& prm, double offset, int polarity, SearchScratch& scratch,
+    const FieldSampler<1>& sample1, const FieldSampler<2>& sample2, int components)
+    : Prm(prm)
+    , Ns(prm.SearchSamples)
+    , H(prm.SearchDistance / prm.SearchSamples)
+    , Pol(polarity)
+    , Offset(offset)
+    , Prior(prm.PriorWidth > 0 ? 0.5 / (prm.PriorWidth * prm.PriorWidth) : 0)
+    , Sample1(sample1)
+    , Sample2(sample2)
+    , Components(components)
+  {
+    scratch.Values.resize(2 * (2 * this->Ns + 1));
+    this->Vals = scratch.Values.data();
+    this->IVals = this->Vals + 2 * this->Ns + 1;
+    if (scratch.Stamps.size() != size_t(2 * this->Ns + 1) || ++scratch.Stamp == 0)
+    {
+      scratch.Stamps.assign(2 * this->Ns + 1, 0);
+      scratch.Stamp = 1;
+    }
+    this->Stamps = scratch.Stamps.data();
+    this->Stamp = scratch.Stamp;
+  }
+  /// The step between samples (world units).
+  double Step() const { return this->H; }
+
+  /// The offset along the normal the image asks for (0: none).
+  double Run(int stride, double noise)
+  {
+    const int ns = this->Ns;
+    // A line wholly inside the grid needs no bounds checks per sample.
+    const double a[3] = { C0[0] - ns * Dc[0], C0[1] - ns * Dc[1], C0[2] - ns * Dc[2] };
+    const double b[3] = { C0[0] + ns * Dc[0], C0[1] + ns * Dc[1], C0[2] + ns * Dc[2] };
+    this->Interior = this->Sample2.Interior(a, b);
+    const int bestK = this->Strongest(stride);
+    this->Take(0);
+    this->Take(std::max(-1, -ns));
+    this->Take(std::min(1, ns));
+    const double bestS = this->Peak(bestK);
+    const double weight = this->Weight(bestK, noise);
+    // Dead band: an edge within DeadBand of the vertex is where it belongs (the voxel
+    // staircase itself departs from a smooth edge by half a voxel).
+    const double reach = std::max(0.0, std::fabs(bestS) - this->Prm.DeadBand);
+    return weight * (bestS < 0 ? -reach : reach);
+  }
+
+private:
+  const DeformationParameters& Prm;
+  const int Ns;
+  const double H;
+  const int Pol;
+  const double Offset, Prior;
+  const FieldSampler<1>& Sample1;
+  const FieldSampler<2>& Sample2;
+  const int Components;
+  bool Interior = false;
+  double *Vals, *IVals;
+  uint32_t* Stamps;
+  uint32_t Stamp;
+
+  inline __attribute__((always_inline)) void Take(int k)
+  {
+    const int ns = this->Ns;
+    if (this->Stamps[k + ns] == this->Stamp)
+      return;
+    const double c[3] = { C0[0] + k * Dc[0], C0[1] + k * Dc[1], C0[2] + k * Dc[2] };
+    double out[2];
+    if (this->Components == 2)
+      this->Interior ? this->Sample2.Unchecked(c, out) : this->Sample2(c, out);
+    else
+      this->Interior ? this->Sample1.Unchecked(c, out) : this->Sample1(c, out);
+    this->Vals[k + ns] = out[0];
+    this->IVals[k + ns] = out[1];
+    this->Stamps[k + ns] = this->Stamp;
+  }
+  /// Does the intensity fall outward (polarity +1) or rise (-1) between samples a < b?
+  bool RightWay(int a, int b) const
+  {
+    return !this->Pol || (this->IVals[a + this->Ns] - this->IVals[b + this->Ns]) * this->Pol > 0;
+  }
+  /// Edges far from the start count less (a Gaussian prior on the offset from the initial
+  /// position), so a surface that the image confirms is not pulled to a stronger edge nearby.
+  double Score(int k) const
+  {
+    const double o = this->Offset + this->H * k;
+    return this->Vals[k + this->Ns] * std::exp(-this->Prior * o * o);
+  }
+  /// The higher score wins, the nearer on ties (best > Ns: none yet).
+  bool Better(int k, int best) const
+  {
+    if (best > this->Ns)
+      return true;
+    const double a = this->Score(k), b = this->Score(best);
+    return a > b || (a == b && std::abs(k) < std::abs(best));
+  }
+  bool InRange(int k) const
+  {
+    return this->Prm.CaptureRange <= 0 ||
+      std::fabs(this->Offset + this->H * k) <= this->Prm.CaptureRange;
+  }
+  /**
+   * Coarse to fine: every stride-th sample (stride * h at most 0.4 voxel, so no edge of the
+   * edge map, at least a voxel wide, falls between them), then every sample around the best
+   * coarse one. The strongest edge of the right direction, the nearest on ties; 0 if none (no
+   * image force: its weight is 0).
+   */
+  int Strongest(int stride)
+  {
+    const int ns = this->Ns;
+    const int first = -(ns / stride) * stride;
+    for (int k = first; k <= ns; k += stride)
+      this->Take(k);
+    this->Take(-ns);
+    this->Take(ns);
+    int coarse = ns + 1;
+    for (int k = first; k <= ns; k += stride)
+    {
+      // The direction from the neighbouring coarse samples.
+      if (this->InRange(k) && this->RightWay(std::max(k - stride, -ns), std::min(k + stride, ns)) &&
+        this->Better(k, coarse))
+        coarse = k;
+    }
+    int bestK = ns + 1;
+    if (coarse <= ns)
+    {
+      const int lo = std::max(-ns, coarse - stride), hi = std::min(ns, coarse + stride);
+      for (int k = lo; k <= hi; ++k)
+        this->Take(k);
+      for (int k = lo; k <= hi; ++k)
+      {
+        if (this->InRange(k) && this->RightWay(std::max(k - 1, lo), std::min(k + 1, hi)) &&
+          this->Better(k, bestK))
+          bestK = k;
+      }
+    }
+    return bestK > ns ? 0 : bestK;
+  }
+  /// Sub-sample peak: the vertex of the parabola through the best sample and its neighbours.
+  double Peak(int bestK)
+  {
+    const int ns = this->Ns;
+    double bestS = this->H * bestK;
+    if (bestK > -ns && bestK < ns)
+    {
+      this->Take(bestK - 1);
+      this->Take(bestK + 1);
+      const double a = this->Vals[bestK + ns - 1], b = this->Vals[bestK + ns],
+                   c = this->Vals[bestK + ns + 1];
+      const double den = a - 2 * b + c;
+      if (den < 0 && b >= a && b >= c) // a local maximum: offset within half a step
+        bestS += this->H * 0.5 * (a - c) / den;
+    }
+    return bestS;
+  }
+  /**
+   * Weighted by the edge's contrast over the value here, so that a vertex already on the
+   * strongest edge, or in a region without a clear edge, is not pushed around. Where the value
+   * here belongs to an edge of the wrong direction, the contrast is taken over the mean of the
+   * samples taken instead. Confidence: an edge no stronger than EdgeContrast x the typical edge
+   * level near the surfaces (noise, texture) pulls with weight 0, one twice as strong fully.
+   */
+  double Weight(int bestK, double noise) const
+  {
+    const int ns = this->Ns;
+    const double top = this->Vals[bestK + ns];
+    double here = this->Vals[ns];
+    if (!this->RightWay(std::max(-1, -ns), std::min(1, ns)))
+    {
+      double sumv = 0, count = 0;
+      for (int k = 0; k <= 2 * ns; ++k)
+      {
+        if (this->Stamps[k] == this->Stamp)
+        {
+          sumv += this->Vals[k];
+          count += 1;
+        }
+      }
+      here = sumv / count;
+    }
+    double weight = top > 0 && bestK != 0 ? std::max(0.0, std::min(1.0, (top - here) / top)) : 0.0;
+    if (this->Prm.EdgeContrast > 0 && noise > 0)
+    {
+      const double c = this->Prm.EdgeContrast * noise;
+      weight *= std::max(0.0, std::min(1.0, (top - c) / c));
+    }
+    return weight;
+  }
+};
+}
+
+//------------------------------------------------------------------------------
+// One iteration, a time step. Its passes, in order:
+//  1. RefreshLevels     the region force's levels, every RegionUpdate iterations;
+//  2. ComputeFrames     each (vertex, label)'s local frame: centroid, normal, height;
+//  3. ReferenceHeights  the height each should keep (Rigidity rings' mean, or shape memory);
+//  4. ComputeForces     each (vertex, label)'s internal force and image offset;
+//  5. SmoothImageForce  the image offsets averaged over the surface (Gilles);
+//  6. UpdatePositions   the Newtonian step, averaged over the vertex's labels, then bounded;
+//  7. ShareUpdate       the other processes' vertices (distributed runs only);
+//  8. Finish            the collision guard undoes crossing moves; statistics; new positions.
 IterationStatistics SimplexDeformer::Step()
 {
   const int64_t nv = this->Mesh.NumberOfVertices();
+  const bool partitioned = static_cast<bool>(this->Share);
+  const int64_t first = partitioned ? std::max<int64_t>(0, this->Begin) : 0;
+  const int64_t last = std::max(first, partitioned ? std::min(nv, this->End) : nv);
+  const auto& prm = this->Params;
+  const double cooling = prm.CoolingStart > 0 && this->Done >= prm.CoolingStart
+    ? std::pow(prm.CoolingRate, this->Done - prm.CoolingStart + 1)
+    : 1.0;
+  this->RefreshLevels();
+  this->ComputeFrames();
+  this->ReferenceHeights();
+  this->ComputeForces(first, last);
+  this->SmoothImageForce(first, last);
+  this->UpdatePositions(first, last, cooling);
+  this->ShareUpdate(first, last);
+  return this->Finish();
+}
+
+void SimplexDeformer::RefreshLevels()
+{
   const int update = this->Params.RegionUpdate;
   if (update > 0 && this->Done > 0 && this->Done % update == 0 && !this->RegionWeight.empty() &&
     (this->Params.CoolingStart <= 0 || this->Done < this->Params.CoolingStart))
     this->UpdateLevels();
-  const bool partitioned = static_cast<bool>(this->Share);
-  const int64_t first = partitioned ? std::max<int64_t>(0, this->Begin) : 0;
-  const int64_t last = partitioned ? std::min(nv, this->End) : nv;
+}
+
+// Local frames (and normalised heights) per (vertex, slot).
+void SimplexDeformer::ComputeFrames()
+{
+  const int64_t nv = this->Mesh.NumberOfVertices();
   const auto& P = this->P;
-  // Local frames (and normalised heights) per (vertex, slot), used by both passes.
   std::vector<Frame>& frames = this->Work->Frames;
   frames.resize(2 * nv);
   vtkSMPTools::For(0, nv, LightGrain,
@@ -895,259 +1139,144 @@ IterationStatistics SimplexDeformer::Step()
           frames[2 * v + s] = FrameOf(&P[3 * v], &P[3 * nb[0]], &P[3 * nb[1]], &P[3 * nb[2]]);
         }
     });
-  // Reference heights: the mean psi over Rigidity rings (each ring one averaging pass over
-  // v and its three neighbours in the same label), or the initial psi (shape memory).
+}
+
+// Reference heights: the mean psi over Rigidity rings (each ring one averaging pass over v and
+// its three neighbours in the same label), or the initial psi (shape memory: nothing to do).
+void SimplexDeformer::ReferenceHeights()
+{
+  if (this->Params.ShapeMemory)
+    return;
+  const int64_t nv = this->Mesh.NumberOfVertices();
+  const std::vector<Frame>& frames = this->Work->Frames;
   std::vector<double>& psiRef = this->Work->PsiRef;
-  if (!this->Params.ShapeMemory)
+  std::vector<double>& cur = this->Work->Cur;
+  cur.assign(2 * nv, 0.0);
+  psiRef.resize(2 * nv);
+  for (int64_t i = 0; i < 2 * nv; ++i)
+    psiRef[i] = frames[i].Psi;
+  for (int ring = 0; ring < std::max(1, this->Params.Rigidity); ++ring)
   {
-    std::vector<double>& cur = this->Work->Cur;
-    cur.assign(2 * nv, 0.0);
-    psiRef.resize(2 * nv);
-    for (int64_t i = 0; i < 2 * nv; ++i)
-      psiRef[i] = frames[i].Psi;
-    for (int ring = 0; ring < std::max(1, this->Params.Rigidity); ++ring)
-    {
-      cur.swap(psiRef);
-      this->RingMean(cur, psiRef, 0, nv);
-    }
+    cur.swap(psiRef);
+    this->RingMean(cur, psiRef, 0, nv);
   }
-  std::vector<double>& next = this->Work->Next;
-  next.resize(3 * nv);
-  struct Scratch
+}
+
+// The internal force f of (v, s): toward the tangential target at the reference height, which
+// continues the neighbours' curvature, bounded by the local edge length (with nearly collinear
+// neighbours R is huge and target * R meaningless). Returns that mean edge length.
+double SimplexDeformer::InternalForce(int64_t v, int s, double f[3]) const
+{
+  const auto& P = this->P;
+  const int64_t* nb = &this->Ordered[6 * v + 3 * s];
+  const Frame& fr = this->Work->Frames[2 * v + s];
+  // Reference height and tangential target: the neighbourhood's mean psi and the centroid, or
+  // the initial psi and metric parameters (shape memory).
+  const double* mem = this->Params.ShapeMemory ? &this->Memory[8 * v + 4 * s] : nullptr;
+  const double target = mem ? mem[3] : this->Work->PsiRef[2 * v + s];
+  double tangent[3] = { fr.C[0], fr.C[1], fr.C[2] };
+  if (mem)
+    for (int d = 0; d < 3; ++d)
+      tangent[d] =
+        mem[0] * P[3 * nb[0] + d] + mem[1] * P[3 * nb[1] + d] + mem[2] * P[3 * nb[2] + d];
+  double edge = 0;
+  for (int k = 0; k < 3; ++k)
   {
-    std::vector<double> Values;   // edge, then intensity samples
-    std::vector<uint32_t> Stamps; // sample k is taken in this search if Stamps[k] == Stamp
-    uint32_t Stamp = 0;
-  };
-  vtkSMPThreadLocal<Scratch> samples;
+    const double* q = &P[3 * nb[k]];
+    edge += std::sqrt((q[0] - P[3 * v]) * (q[0] - P[3 * v]) +
+              (q[1] - P[3 * v + 1]) * (q[1] - P[3 * v + 1]) +
+              (q[2] - P[3 * v + 2]) * (q[2] - P[3 * v + 2])) /
+      3.0;
+  }
+  const double height = std::max(-edge, std::min(edge, target * fr.R));
+  for (int d = 0; d < 3; ++d)
+    f[d] = tangent[d] + height * fr.N[d] - P[3 * v + d];
+  return edge;
+}
+
+// The region force's offset of (v, s): where the transition lies within ConfirmBand of a vertex
+// that has not left its start, the image confirms the surface: no pull (hysteresis, so that a
+// vertex that moves goes all the way). `offset`: v's offset from its start along the normal.
+double SimplexDeformer::RegionPull(int64_t v, int s, const double n[3], double offset) const
+{
+  double w = 0;
+  const double target = this->RegionOffset(v, s, &this->P[3 * v], n, w);
+  const bool confirmed = std::fabs(target) < this->Params.ConfirmBand &&
+    std::fabs(offset) < 0.25 * this->Params.ConfirmBand;
+  return confirmed ? 0.0 : w * target;
+}
+
+// Per (vertex, label): the internal force (Intern), the image offset along the normal
+// (External) and the mean distance to the neighbours (Reach); per vertex the mean internal
+// force (Fint).
+void SimplexDeformer::ComputeForces(int64_t first, int64_t last)
+{
+  const int64_t nv = this->Mesh.NumberOfVertices();
+  Buffers& w = *this->Work;
+  w.Next.resize(3 * nv);
+  w.Fint.assign(nv, 0.0);
+  w.Fext.assign(nv, 0.0);
+  w.Intern.assign(6 * nv, 0.0);
+  w.External.assign(2 * nv, 0.0);
+  w.Reach.assign(nv, 0.0);
   const int noDims[3] = { 1, 1, 1 };
   const int* dims = this->Edges ? this->Edges->Dims : noDims;
   const FieldSampler<1> sample1(this->Field.data(), dims);
   const FieldSampler<2> sample2(this->Field.data(), dims);
-  std::vector<double>& fint = this->Work->Fint;
-  std::vector<double>& fext = this->Work->Fext;
-  fint.assign(nv, 0.0);
-  fext.assign(nv, 0.0);
-  std::vector<double>& intern = this->Work->Intern;
-  std::vector<double>& external = this->Work->External;
-  std::vector<double>& reach = this->Work->Reach; // mean distance to the neighbours
-  intern.assign(6 * nv, 0.0);
-  external.assign(2 * nv, 0.0);
-  reach.assign(nv, 0.0);
   const auto& prm = this->Params;
-  const double cooling = prm.CoolingStart > 0 && this->Done >= prm.CoolingStart
-    ? std::pow(prm.CoolingRate, this->Done - prm.CoolingStart + 1)
-    : 1.0;
-  vtkSMPTools::For(first, std::max(first, last), 1024, // at least ~0.3 ms of work per chunk
+  vtkSMPThreadLocal<SearchScratch> scratch;
+  vtkSMPTools::For(first, last, 1024, // at least ~0.3 ms of work per chunk
     [&](int64_t b, int64_t e)
     {
-      Scratch& scratch = samples.Local();
-      std::vector<double>& vals = scratch.Values;
+      SearchScratch& local = scratch.Local();
       for (int64_t v = b; v < e; ++v)
       {
         int copies = 0;
         double fi = 0;
         for (int s = 0; s < 2; ++s)
         {
-          const int64_t* nb = &this->Ordered[6 * v + 3 * s];
-          if (nb[0] < 0)
+          if (this->Ordered[6 * v + 3 * s] < 0)
             continue;
-          const int64_t m = this->Mesh.Pairs[2 * v + s];
-          const Frame& fr = frames[2 * v + s];
-          // Reference height and tangential target: the neighbourhood's mean psi and the
-          // centroid, or the initial psi and metric parameters (shape memory).
-          const double* mem = prm.ShapeMemory ? &this->Memory[8 * v + 4 * s] : nullptr;
-          const double target = mem ? mem[3] : psiRef[2 * v + s];
-          double tangent[3] = { fr.C[0], fr.C[1], fr.C[2] };
-          if (mem)
-            for (int d = 0; d < 3; ++d)
-              tangent[d] =
-                mem[0] * P[3 * nb[0] + d] + mem[1] * P[3 * nb[1] + d] + mem[2] * P[3 * nb[2] + d];
-          double f[3], gs = 0;
-          // The height that continues the neighbours' curvature, bounded by the local edge
-          // length: with nearly collinear neighbours R is huge and target * R meaningless.
-          double edge = 0;
-          for (int k = 0; k < 3; ++k)
-          {
-            const double* q = &P[3 * nb[k]];
-            edge += std::sqrt((q[0] - P[3 * v]) * (q[0] - P[3 * v]) +
-                      (q[1] - P[3 * v + 1]) * (q[1] - P[3 * v + 1]) +
-                      (q[2] - P[3 * v + 2]) * (q[2] - P[3 * v + 2])) /
-              3.0;
-          }
-          reach[v] += edge;
-          const double height = std::max(-edge, std::min(edge, target * fr.R));
-          for (int d = 0; d < 3; ++d)
-            f[d] = tangent[d] + height * fr.N[d] - P[3 * v + d];
+          const Frame& fr = w.Frames[2 * v + s];
+          double* f = &w.Intern[6 * v + 3 * s];
+          w.Reach[v] += this->InternalForce(v, s, f);
           // The current offset from the initial position along the normal (capture range,
           // confirmation).
           const double* p0 = &this->Mesh.Points[3 * v];
-          const double offset = (P[3 * v] - p0[0]) * fr.N[0] + (P[3 * v + 1] - p0[1]) * fr.N[1] +
-            (P[3 * v + 2] - p0[2]) * fr.N[2];
+          const double* p = &this->P[3 * v];
+          const double offset =
+            (p[0] - p0[0]) * fr.N[0] + (p[1] - p0[1]) * fr.N[1] + (p[2] - p0[2]) * fr.N[2];
+          double gs = 0;
           if (!this->RegionWeight.empty() && prm.Beta != 0)
-          {
-            // Where the transition lies within ConfirmBand of a vertex that has not left its
-            // start, the image confirms the surface: no pull (hysteresis, so that a vertex
-            // that moves goes all the way).
-            double w = 0;
-            const double target = this->RegionOffset(v, s, &P[3 * v], fr.N, w);
-            const bool confirmed =
-              std::fabs(target) < prm.ConfirmBand && std::fabs(offset) < 0.25 * prm.ConfirmBand;
-            gs = confirmed ? 0.0 : w * target;
-          }
+            gs = this->RegionPull(v, s, fr.N, offset);
           else if (this->Edges && prm.Beta != 0 && prm.SearchSamples > 0)
           {
-            const int ns = prm.SearchSamples;
-            const double h = prm.SearchDistance / ns;
-            const int pol = this->Polarity[2 * v + s];
-            vals.resize(2 * (2 * ns + 1));
-            double* ivals = vals.data() + 2 * ns + 1;
-            if (scratch.Stamps.size() != size_t(2 * ns + 1) || ++scratch.Stamp == 0)
-            {
-              scratch.Stamps.assign(2 * ns + 1, 0);
-              scratch.Stamp = 1;
-            }
-            uint32_t* stamps = scratch.Stamps.data();
-            const uint32_t stamp = scratch.Stamp;
-            // The search line in index space: c(k) = c0 + k dc.
-            double c0[3], dc[3];
-            this->IndexLine(&P[3 * v], fr.N, h, c0, dc);
-            // A line wholly inside the grid needs no bounds checks per sample.
-            const double lineA[3] = { c0[0] - ns * dc[0], c0[1] - ns * dc[1], c0[2] - ns * dc[2] };
-            const double lineB[3] = { c0[0] + ns * dc[0], c0[1] + ns * dc[1], c0[2] + ns * dc[2] };
-            const bool interior = sample2.Interior(lineA, lineB);
-            auto take = [&](int k) __attribute__((always_inline))
-            {
-              if (stamps[k + ns] == stamp)
-                return;
-              const double c[3] = { c0[0] + k * dc[0], c0[1] + k * dc[1], c0[2] + k * dc[2] };
-              double out[2];
-              if (this->FieldComponents == 2)
-                interior ? sample2.Unchecked(c, out) : sample2(c, out);
-              else
-                interior ? sample1.Unchecked(c, out) : sample1(c, out);
-              vals[k + ns] = out[0];
-              ivals[k + ns] = out[1];
-              stamps[k + ns] = stamp;
-            };
-            // Does the intensity fall outward (pol = +1) or rise (-1) between samples a < b?
-            auto rightWay = [&](int a, int b)
-            { return !pol || (ivals[a + ns] - ivals[b + ns]) * pol > 0; };
-            // Edges far from the start count less (a Gaussian prior on the offset from the
-            // initial position), so a surface that the image confirms is not pulled to a
-            // stronger edge nearby.
-            const double prior = prm.PriorWidth > 0 ? 0.5 / (prm.PriorWidth * prm.PriorWidth) : 0;
-            auto score = [&](int k)
-            {
-              const double o = offset + h * k;
-              return vals[k + ns] * std::exp(-prior * o * o);
-            };
-            auto better = [&](int k, int best)
-            {
-              if (best > ns)
-                return true;
-              const double a = score(k), b = score(best);
-              return a > b || (a == b && std::abs(k) < std::abs(best));
-            };
-            auto inRange = [&](int k)
-            { return prm.CaptureRange <= 0 || std::fabs(offset + h * k) <= prm.CaptureRange; };
-            // Coarse to fine: every stride-th sample (stride * h at most 0.4 voxel, so no edge
-            // of the edge map, at least a voxel wide, falls between them), then every sample
-            // around the best coarse one. The strongest edge of the right direction wins,
-            // the nearest on ties.
-            const int stride = this->Stride;
-            const int first = -(ns / stride) * stride;
-            for (int k = first; k <= ns; k += stride)
-              take(k);
-            take(-ns);
-            take(ns);
-            int coarse = ns + 1;
-            for (int k = first; k <= ns; k += stride)
-            {
-              // The direction from the neighbouring coarse samples.
-              if (inRange(k) && rightWay(std::max(k - stride, -ns), std::min(k + stride, ns)) &&
-                better(k, coarse))
-                coarse = k;
-            }
-            int bestK = ns + 1;
-            if (coarse <= ns)
-            {
-              const int lo = std::max(-ns, coarse - stride), hi = std::min(ns, coarse + stride);
-              for (int k = lo; k <= hi; ++k)
-                take(k);
-              for (int k = lo; k <= hi; ++k)
-              {
-                if (inRange(k) && rightWay(std::max(k - 1, lo), std::min(k + 1, hi)) &&
-                  better(k, bestK))
-                  bestK = k;
-              }
-            }
-            if (bestK > ns)
-              bestK = 0; // no edge of the right direction: no image force (weight 0 below)
-            take(0);
-            take(std::max(-1, -ns));
-            take(std::min(1, ns));
-            // Sub-sample peak: the vertex of the parabola through the best sample and its
-            // neighbours.
-            double bestS = h * bestK;
-            if (bestK > -ns && bestK < ns)
-            {
-              take(bestK - 1);
-              take(bestK + 1);
-              const double a = vals[bestK + ns - 1], b = vals[bestK + ns], c = vals[bestK + ns + 1];
-              const double den = a - 2 * b + c;
-              if (den < 0 && b >= a && b >= c) // a local maximum: offset within half a step
-                bestS += h * 0.5 * (a - c) / den;
-            }
-            // Weighted by the edge's contrast over the value here, so that a vertex already on
-            // the strongest edge, or in a region without a clear edge, is not pushed around.
-            // Where the value here belongs to an edge of the wrong direction, the contrast is
-            // taken over the mean of the samples taken instead.
-            const double top = vals[bestK + ns];
-            double here = vals[ns];
-            if (!rightWay(std::max(-1, -ns), std::min(1, ns)))
-            {
-              double sumv = 0, count = 0;
-              for (int k = 0; k <= 2 * ns; ++k)
-              {
-                if (stamps[k] == stamp)
-                {
-                  sumv += vals[k];
-                  count += 1;
-                }
-              }
-              here = sumv / count;
-            }
-            double weight =
-              top > 0 && bestK != 0 ? std::max(0.0, std::min(1.0, (top - here) / top)) : 0.0;
-            // Confidence: an edge no stronger than EdgeContrast x the typical edge level near
-            // the surfaces (noise, texture) pulls with weight 0, one twice as strong fully.
-            if (prm.EdgeContrast > 0 && this->Noise > 0)
-            {
-              const double c = prm.EdgeContrast * this->Noise;
-              weight *= std::max(0.0, std::min(1.0, (top - c) / c));
-            }
-            // Dead band: an edge within DeadBand of the vertex is where it belongs (the voxel
-            // staircase itself departs from a smooth edge by half a voxel).
-            const double reach = std::max(0.0, std::fabs(bestS) - prm.DeadBand);
-            gs = weight * (bestS < 0 ? -reach : reach);
+            EdgeSearch search(prm, offset, this->Polarity[2 * v + s], local, sample1, sample2,
+              this->FieldComponents);
+            this->IndexLine(p, fr.N, search.Step(), search.C0, search.Dc);
+            gs = search.Run(this->Stride, this->Noise);
           }
-          for (int d = 0; d < 3; ++d)
-            intern[6 * v + 3 * s + d] = f[d];
-          external[2 * v + s] = gs;
+          w.External[2 * v + s] = gs;
           fi += std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
           ++copies;
         }
-        fint[v] = copies ? fi / copies : 0;
-        reach[v] = copies ? reach[v] / copies : 0;
+        w.Fint[v] = copies ? fi / copies : 0;
+        w.Reach[v] = copies ? w.Reach[v] / copies : 0;
       }
     });
-  // The image force smoothed over the surface (Gilles): each (vertex, label) takes the mean
-  // of its own and its three neighbours' offsets, ExternalSmoothing times.
+}
+
+// The image force smoothed over the surface (Gilles): each (vertex, label) takes the mean of its
+// own and its three neighbours' offsets, ExternalSmoothing times (distributed: with the other
+// processes' offsets first).
+void SimplexDeformer::SmoothImageForce(int64_t first, int64_t last)
+{
+  const int64_t nv = this->Mesh.NumberOfVertices();
+  std::vector<double>& external = this->Work->External;
   std::vector<double>& smooth = this->Work->Smooth;
-  for (int pass = 0; pass < prm.ExternalSmoothing; ++pass)
+  for (int pass = 0; pass < this->Params.ExternalSmoothing; ++pass)
   {
-    if (partitioned)
+    if (this->Share)
     {
       std::vector<double>& values = this->Work->Shared;
       values.assign(5 * nv, 0.0);
@@ -1164,11 +1293,22 @@ IterationStatistics SimplexDeformer::Step()
       }
     }
     smooth.assign(2 * nv, 0.0);
-    this->RingMean(external, smooth, first, std::max(first, last));
+    this->RingMean(external, smooth, first, last);
     external.swap(smooth);
   }
-  // The update per label, averaged over the vertex's labels, then bounded.
-  vtkSMPTools::For(first, std::max(first, last), LightGrain,
+}
+
+// The new positions (Next): per label x + (1 - gamma)(x - x_prev) + alpha f_int + beta g n,
+// averaged over the vertex's labels. The image force's step is bounded by a fraction of the
+// typical edge length, so that the model advances evenly (the internal force keeps the cells
+// even), and the whole step by a fraction of the mean distance to the neighbours, both
+// shrinking geometrically once cooling has started. Fext: the mean image offset.
+void SimplexDeformer::UpdatePositions(int64_t first, int64_t last, double cooling)
+{
+  const auto& P = this->P;
+  const auto& prm = this->Params;
+  Buffers& w = *this->Work;
+  vtkSMPTools::For(first, last, LightGrain,
     [&](int64_t b, int64_t e)
     {
       for (int64_t v = b; v < e; ++v)
@@ -1176,67 +1316,81 @@ IterationStatistics SimplexDeformer::Step()
         double sum[3] = { 0, 0, 0 };
         int copies = 0;
         double fe = 0;
-        // The image force's step is bounded by a fraction of the typical edge length, so that
-        // the model advances evenly; the internal force keeps the cells even.
-        const double extLimit =
-          prm.StepLimit > 0 ? prm.StepLimit * std::min(reach[v], this->TypicalEdge) * cooling : -1;
+        const double extLimit = prm.StepLimit > 0
+          ? prm.StepLimit * std::min(w.Reach[v], this->TypicalEdge) * cooling
+          : -1;
         for (int s = 0; s < 2; ++s)
         {
           if (this->Ordered[6 * v + 3 * s] < 0)
             continue;
-          const double* n = frames[2 * v + s].N;
-          const double* f = &intern[6 * v + 3 * s];
+          const double* n = w.Frames[2 * v + s].N;
+          const double* f = &w.Intern[6 * v + 3 * s];
+          const double g = w.External[2 * v + s];
           const double gs = extLimit < 0 || prm.Beta == 0
-            ? external[2 * v + s]
-            : std::max(-extLimit / prm.Beta, std::min(extLimit / prm.Beta, external[2 * v + s]));
+            ? g
+            : std::max(-extLimit / prm.Beta, std::min(extLimit / prm.Beta, g));
           for (int d = 0; d < 3; ++d)
             sum[d] += P[3 * v + d] + (1.0 - prm.Gamma) * (P[3 * v + d] - this->Prev[3 * v + d]) +
               prm.Alpha * f[d] + prm.Beta * gs * n[d];
           fe += std::fabs(gs);
           ++copies;
         }
+        double* next = &w.Next[3 * v];
         for (int d = 0; d < 3; ++d)
-          next[3 * v + d] = copies ? sum[d] / copies : P[3 * v + d];
-        // The whole step's bound: a fraction of the mean distance to the neighbours, shrinking
-        // geometrically once cooling has started.
+          next[d] = copies ? sum[d] / copies : P[3 * v + d];
         if (copies && prm.StepLimit > 0)
         {
-          const double limit = MaxStep * reach[v] * cooling;
-          const double dx = next[3 * v] - P[3 * v], dy = next[3 * v + 1] - P[3 * v + 1],
-                       dz = next[3 * v + 2] - P[3 * v + 2];
+          const double limit = MaxStep * w.Reach[v] * cooling;
+          const double dx = next[0] - P[3 * v], dy = next[1] - P[3 * v + 1],
+                       dz = next[2] - P[3 * v + 2];
           const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
           if (len > limit)
           {
             const double f = limit / len;
-            next[3 * v] = P[3 * v] + f * dx;
-            next[3 * v + 1] = P[3 * v + 1] + f * dy;
-            next[3 * v + 2] = P[3 * v + 2] + f * dz;
+            next[0] = P[3 * v] + f * dx;
+            next[1] = P[3 * v + 1] + f * dy;
+            next[2] = P[3 * v + 2] + f * dz;
           }
         }
-        fext[v] = copies ? fe / copies : 0;
+        w.Fext[v] = copies ? fe / copies : 0;
       }
     });
-  if (partitioned)
+}
+
+// Distributed runs: the other processes' vertices, 5 values per vertex (the new position, the
+// mean internal and image forces) through the exchange.
+void SimplexDeformer::ShareUpdate(int64_t first, int64_t last)
+{
+  if (!this->Share)
+    return;
+  const int64_t nv = this->Mesh.NumberOfVertices();
+  Buffers& w = *this->Work;
+  std::vector<double>& values = w.Shared;
+  values.resize(5 * nv);
+  for (int64_t v = first; v < last; ++v)
   {
-    // The other processes' vertices: 5 values per vertex through the exchange.
-    std::vector<double>& values = this->Work->Shared;
-    values.resize(5 * nv);
-    for (int64_t v = first; v < last; ++v)
-    {
-      std::copy(&next[3 * v], &next[3 * v] + 3, &values[5 * v]);
-      values[5 * v + 3] = fint[v];
-      values[5 * v + 4] = fext[v];
-    }
-    this->Share(values);
-    for (int64_t v = 0; v < nv; ++v)
-    {
-      std::copy(&values[5 * v], &values[5 * v] + 3, &next[3 * v]);
-      fint[v] = values[5 * v + 3];
-      fext[v] = values[5 * v + 4];
-    }
+    std::copy(&w.Next[3 * v], &w.Next[3 * v] + 3, &values[5 * v]);
+    values[5 * v + 3] = w.Fint[v];
+    values[5 * v + 4] = w.Fext[v];
   }
+  this->Share(values);
+  for (int64_t v = 0; v < nv; ++v)
+  {
+    std::copy(&values[5 * v], &values[5 * v] + 3, &w.Next[3 * v]);
+    w.Fint[v] = values[5 * v + 3];
+    w.Fext[v] = values[5 * v + 4];
+  }
+}
+
+// Collisions and quality: moves that would cross or degrade the triangle dual are undone. Then
+// the iteration's statistics, and Next becomes the current positions.
+IterationStatistics SimplexDeformer::Finish()
+{
+  const int64_t nv = this->Mesh.NumberOfVertices();
+  const auto& P = this->P;
+  Buffers& w = *this->Work;
+  std::vector<double>& next = w.Next;
   IterationStatistics st;
-  // Collisions and quality: moves that would cross or degrade the triangle dual are undone.
   if (this->Guarding)
   {
     const GuardCounts g = this->Guarding->Apply(P, next);
@@ -1250,8 +1404,8 @@ IterationStatistics SimplexDeformer::Step()
     const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
     st.MeanDisplacement += d;
     st.MaxDisplacement = std::max(st.MaxDisplacement, d);
-    st.MeanInternal += fint[v];
-    st.MeanExternal += fext[v];
+    st.MeanInternal += w.Fint[v];
+    st.MeanExternal += w.Fext[v];
   }
   if (nv)
   {

@@ -230,6 +230,17 @@ private:
   /// Neighbourhood mean per (vertex, label slot) over vertices [first, last).
   void RingMean(
     const std::vector<double>& in, std::vector<double>& out, int64_t first, int64_t last) const;
+  // The passes of Step, in order (Step lists what each does).
+  void RefreshLevels();
+  void ComputeFrames();
+  void ReferenceHeights();
+  void ComputeForces(int64_t first, int64_t last);
+  double InternalForce(int64_t v, int s, double f[3]) const;
+  double RegionPull(int64_t v, int s, const double n[3], double offset) const;
+  void SmoothImageForce(int64_t first, int64_t last);
+  void UpdatePositions(int64_t first, int64_t last, double cooling);
+  void ShareUpdate(int64_t first, int64_t last);
+  IterationStatistics Finish();
 };
 }
 
