@@ -5,11 +5,11 @@
 #include "vtkMultiMaterialSimplexDeformation.h"
 
 #include "Core/mmSimplexDeformation.h"
-#include "vtkImageEdgeMap.h"
 #include "mmvtkInputChecks.h"
-#include "mmvtkMeshInput.h"
 #include "mmvtkMPI.h"
+#include "mmvtkMeshInput.h"
 #include "mmvtkSimplexMeshIO.h"
+#include "vtkImageEdgeMap.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -112,6 +112,15 @@ int vtkMultiMaterialSimplexDeformation::RequestUpdateExtent(
   return 1;
 }
 
+// The steps, in order:
+//  1. CheckProperties  every property in its range, an Image connected with a valid geometry;
+//  2. GatherIfStale    whether the inputs or properties changed (distributed: all ranks agree,
+//                      and the whole mesh is gathered on every rank);
+//  3. Prepare          (when stale) the simplex mesh, the edge map, the deformer;
+//  4. RequestedStep    the time step asked for;
+//  5. Advance          iterate from the nearest checkpoint to that step (progress, Abort);
+//  6. WriteMesh        the mesh at that step with its Displacement, the tables;
+//  7. ShareOutputs     (distributed) this rank's share of the mesh, the tables on rank 0.
 int vtkMultiMaterialSimplexDeformation::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -123,7 +132,34 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
   output->Initialize();
   table->Initialize();
   meshTable->Initialize();
-  // Parameters.
+  if (!this->CheckProperties(image))
+  {
+    return 0;
+  }
+  vtkMultiProcessController* controller = mmvtk::DistributedController();
+  if (this->GatherIfStale(input, image, controller) && !this->Prepare(input, image, controller))
+  {
+    return 0;
+  }
+  if (!this->Advance(this->RequestedStep(request, outputVector), controller))
+  {
+    this->State->Valid = false; // aborted: the partial run is not kept
+    output->Initialize();
+    return 1;
+  }
+  this->WriteMesh(input, output);
+  this->WriteTables(input, table, meshTable);
+  if (controller)
+  {
+    this->ShareOutputs(controller, output, table, meshTable);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMultiMaterialSimplexDeformation::CheckProperties(vtkImageData* image)
+{
   std::ostringstream bad;
   if (this->Iterations < 1 || this->Iterations > MaximumIterations)
     bad << "Iterations must be at least 1 and at most " << MaximumIterations << " (it is "
@@ -163,14 +199,21 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
   if (check.Failed())
   {
     vtkErrorMacro(<< check.GetMessage());
-    return 0;
+    return false;
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Distributed: the ranks agree on recomputing (MTimes are per process), then the whole input
+// mesh is gathered on every rank (collective) and the serial algorithm runs on it; `input`
+// becomes the gathered mesh. Returns whether the run must be prepared again.
+bool vtkMultiMaterialSimplexDeformation::GatherIfStale(
+  vtkPolyData*& input, vtkImageData* image, vtkMultiProcessController* controller)
+{
   Cache& c = *this->State;
   const vtkMTimeType key[3] = { input->GetMTime(), image->GetMTime(), this->GetMTime() };
   bool stale = !c.Valid || key[0] != c.Key[0] || key[1] != c.Key[1] || key[2] != c.Key[2];
-  // Distributed: the ranks agree on recomputing (MTimes are per process), then the whole
-  // input mesh is gathered on every rank (collective) and the serial algorithm runs on it.
-  vtkMultiProcessController* controller = mmvtk::DistributedController();
   vtkSmartPointer<vtkPolyData> whole = c.Whole;
   if (controller)
   {
@@ -189,159 +232,212 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     c.Whole = whole;
     std::copy(key, key + 3, c.Key);
     this->IterationsComputed = 0;
-    const std::string error =
-      mmvtk::ReadSimplexMesh(input, static_cast<int64_t>(this->BackgroundLabel), c.Mesh);
-    if (!error.empty())
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    // The edge magnitude: given, or computed from the raw image.
-    vtkSmartPointer<vtkImageData> edgeImage = image;
-    vtkDataArray* mag = image->GetPointData()->GetArray("EdgeMagnitude");
-    if (!mag)
-    {
-      vtkDataArray* raw = image->GetPointData()->GetScalars();
-      for (vtkIdType p = 0; raw && p < raw->GetNumberOfTuples(); ++p)
-        if (std::isnan(raw->GetComponent(p, 0)))
-        {
-          vtkErrorMacro(<< "The image holds NaN (point " << p << "); replace NaN values first.");
-          return 0;
-        }
-      vtkNew<vtkImageEdgeMap> edges;
-      edges->SetInputData(image);
-      edges->SetKeepDiffused(this->EdgePolarity || this->ImageForce == 1);
-      edges->Update();
-      edgeImage = edges->GetOutput();
-      mag = edgeImage->GetPointData()->GetArray("EdgeMagnitude");
-      if (!mag)
-      {
-        vtkErrorMacro(<< "The Image has no point scalars to compute an edge map from; give it "
-                         "an intensity image or the output of Image Edge Map.");
-        return 0;
-      }
-    }
-    const vtkIdType np = edgeImage->GetNumberOfPoints();
-    c.Edges.resize(np);
-    for (vtkIdType p = 0; p < np; ++p)
-    {
-      c.Edges[p] = mag->GetComponent(p, 0);
-      if (std::isnan(c.Edges[p]))
-      {
-        vtkErrorMacro(<< "The edge map holds NaN (point " << p << "); replace NaN values first.");
-        return 0;
-      }
-    }
-    vtkDataArray* diffused = this->EdgePolarity || this->ImageForce == 1
-      ? edgeImage->GetPointData()->GetArray("Diffused")
-      : nullptr;
-    if (diffused)
-    {
-      c.Diffused.resize(np);
-      for (vtkIdType p = 0; p < np; ++p)
-        c.Diffused[p] = diffused->GetComponent(p, 0);
-    }
-    int dims[3];
-    edgeImage->GetDimensions(dims);
-    for (int a = 0; a < 3; ++a)
-    {
-      c.Image.Dims[a] = dims[a];
-      c.Image.Origin[a] = edgeImage->GetOrigin()[a];
-      c.Image.Spacing[a] = edgeImage->GetSpacing()[a];
-      for (int b = 0; b < 3; ++b)
-        c.Image.Direction[3 * a + b] = edgeImage->GetDirectionMatrix()->GetElement(a, b);
-    }
-    // The grid's origin is its first point (index (0,0,0) of the extent).
-    int ext[6];
-    edgeImage->GetExtent(ext);
-    double first[3];
-    edgeImage->TransformIndexToPhysicalPoint(ext[0], ext[2], ext[4], first);
-    std::copy(first, first + 3, c.Image.Origin);
-    c.Image.Values = c.Edges.data();
-    c.Intensity = c.Image;
-    c.Intensity.Values = c.Diffused.data();
-    // Overlap.
-    double mb[6], ib[6];
-    input->GetBounds(mb);
-    edgeImage->GetBounds(ib);
-    if (mb[1] < ib[0] || mb[0] > ib[1] || mb[3] < ib[2] || mb[2] > ib[3] || mb[5] < ib[4] ||
-      mb[4] > ib[5])
-    {
-      vtkErrorMacro(<< "The mesh and the image do not overlap: mesh bounds [" << mb[0] << ", "
-                    << mb[1] << "] x [" << mb[2] << ", " << mb[3] << "] x [" << mb[4] << ", "
-                    << mb[5] << "], image bounds [" << ib[0] << ", " << ib[1] << "] x [" << ib[2]
-                    << ", " << ib[3] << "] x [" << ib[4] << ", " << ib[5]
-                    << "]. Check that both are in the same world coordinates.");
-      return 0;
-    }
-    mm::DeformationParameters prm;
-    prm.Alpha = this->Alpha;
-    prm.Beta = this->Beta;
-    prm.Gamma = this->Gamma;
-    prm.SearchSamples = this->SearchSamples;
-    const double meanSpacing = (c.Image.Spacing[0] + c.Image.Spacing[1] + c.Image.Spacing[2]) / 3.0;
-    prm.SearchDistance = this->SearchDistance > 0 ? this->SearchDistance : 2.0 * meanSpacing;
-    prm.PriorWidth = this->EdgePrior * meanSpacing;
-    prm.EdgeContrast = this->EdgeContrast;
-    prm.DeadBand = this->DeadBand * meanSpacing;
-    prm.ExternalSmoothing = this->ForceSmoothing;
-    prm.EdgePolarity = this->EdgePolarity && !c.Diffused.empty();
-    prm.Force = this->ImageForce == 1 ? mm::ImageForce::Region : mm::ImageForce::Edge;
-    if (prm.Force == mm::ImageForce::Region && c.Diffused.empty())
-    {
-      vtkWarningMacro(<< "ImageForce Region needs the image's intensity, and the Image is an "
-                         "edge map without it: the Edge force is used. Connect the raw image, or "
-                         "Image Edge Map with KeepDiffused on.");
-      prm.Force = mm::ImageForce::Edge;
-    }
-    prm.RegionDepth = this->RegionDepth * meanSpacing;
-    prm.RegionContrast = this->RegionContrast;
-    prm.ConfirmBand = this->ConfirmBand * meanSpacing;
-    prm.RegionUpdate = this->RegionUpdate;
-    prm.RegionSlide = this->RegionSlide * meanSpacing;
-    prm.RegionMoved = 0.5 * meanSpacing;
-    prm.CaptureRange = this->CaptureRange;
-    prm.Rigidity = this->Rigidity;
-    prm.ShapeMemory = this->ShapeMemory;
-    prm.StepLimit = this->StepLimit;
-    prm.CoolingStart = this->CoolingStart;
-    prm.Guard = this->CollisionGuard;
-    prm.MinRadiusRatio = this->MinRadiusRatio;
-    c.Voxel = std::min(c.Image.Spacing[0], std::min(c.Image.Spacing[1], c.Image.Spacing[2]));
-    prm.Clearance = 1e-3 * c.Voxel;
-    c.Deformer.reset(
-      new mm::SimplexDeformer(c.Mesh, &c.Image, prm, c.Diffused.empty() ? nullptr : &c.Intensity));
-    if (controller)
-    {
-      // Each rank updates an equal range of vertices per iteration; an all-gather gives every
-      // rank all the new positions (5 doubles per vertex: position and force norms).
-      const int ranks = controller->GetNumberOfProcesses(), me = controller->GetLocalProcessId();
-      const int64_t nv = c.Mesh.NumberOfVertices();
-      auto lo = [nv, ranks](int r) { return nv * r / ranks; };
-      c.Deformer->SetPartition(lo(me), lo(me + 1),
-        [controller, ranks, me, lo](std::vector<double>& values)
-        {
-          std::vector<vtkIdType> lengths(ranks), offsets(ranks);
-          for (int r = 0; r < ranks; ++r)
-          {
-            offsets[r] = 5 * lo(r);
-            lengths[r] = 5 * (lo(r + 1) - lo(r));
-          }
-          std::vector<double> mine(
-            values.begin() + offsets[me], values.begin() + offsets[me] + lengths[me]);
-          controller->AllGatherV(
-            mine.data(), values.data(), lengths[me], lengths.data(), offsets.data());
-        });
-    }
-    c.Checkpoints[0] = { c.Mesh.Points, c.Mesh.Points };
-    for (int64_t l : c.Mesh.Pairs)
-      if (l != c.Mesh.Background)
-        c.Labels.push_back(l);
-    std::sort(c.Labels.begin(), c.Labels.end());
-    c.Labels.erase(std::unique(c.Labels.begin(), c.Labels.end()), c.Labels.end());
-    c.Valid = true;
   }
-  // The time step asked for on the port being updated (the table's port may be asked alone).
+  return stale;
+}
+
+//------------------------------------------------------------------------------
+// A new run: the simplex mesh, the edge map (and the diffused intensity), the deformer at
+// iteration 0 and the labels the tables report.
+bool vtkMultiMaterialSimplexDeformation::Prepare(
+  vtkPolyData* input, vtkImageData* image, vtkMultiProcessController* controller)
+{
+  Cache& c = *this->State;
+  const std::string error =
+    mmvtk::ReadSimplexMesh(input, static_cast<int64_t>(this->BackgroundLabel), c.Mesh);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return false;
+  }
+  vtkSmartPointer<vtkImageData> edgeImage = this->EdgeImage(image);
+  if (!edgeImage || !this->ReadEdgeImage(edgeImage) || !this->CheckOverlap(input, edgeImage))
+  {
+    return false;
+  }
+  this->MakeDeformer(controller);
+  c.Checkpoints[0] = { c.Mesh.Points, c.Mesh.Points };
+  for (int64_t l : c.Mesh.Pairs)
+    if (l != c.Mesh.Background)
+      c.Labels.push_back(l);
+  std::sort(c.Labels.begin(), c.Labels.end());
+  c.Labels.erase(std::unique(c.Labels.begin(), c.Labels.end()), c.Labels.end());
+  c.Valid = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The edge magnitude: the Image itself when it has EdgeMagnitude, else Image Edge Map of it
+// (keeping the diffused intensity when the polarity test or the region force needs it). Null
+// after an error.
+vtkSmartPointer<vtkImageData> vtkMultiMaterialSimplexDeformation::EdgeImage(vtkImageData* image)
+{
+  if (image->GetPointData()->GetArray("EdgeMagnitude"))
+  {
+    return image;
+  }
+  vtkDataArray* raw = image->GetPointData()->GetScalars();
+  for (vtkIdType p = 0; raw && p < raw->GetNumberOfTuples(); ++p)
+    if (std::isnan(raw->GetComponent(p, 0)))
+    {
+      vtkErrorMacro(<< "The image holds NaN (point " << p << "); replace NaN values first.");
+      return nullptr;
+    }
+  vtkNew<vtkImageEdgeMap> edges;
+  edges->SetInputData(image);
+  edges->SetKeepDiffused(this->EdgePolarity || this->ImageForce == 1);
+  edges->Update();
+  vtkSmartPointer<vtkImageData> edgeImage = edges->GetOutput();
+  if (!edgeImage->GetPointData()->GetArray("EdgeMagnitude"))
+  {
+    vtkErrorMacro(<< "The Image has no point scalars to compute an edge map from; give it "
+                     "an intensity image or the output of Image Edge Map.");
+    return nullptr;
+  }
+  return edgeImage;
+}
+
+//------------------------------------------------------------------------------
+// The edge values (and the diffused intensity) and the grid's world geometry into the cache.
+bool vtkMultiMaterialSimplexDeformation::ReadEdgeImage(vtkImageData* edgeImage)
+{
+  Cache& c = *this->State;
+  vtkDataArray* mag = edgeImage->GetPointData()->GetArray("EdgeMagnitude");
+  const vtkIdType np = edgeImage->GetNumberOfPoints();
+  c.Edges.resize(np);
+  for (vtkIdType p = 0; p < np; ++p)
+  {
+    c.Edges[p] = mag->GetComponent(p, 0);
+    if (std::isnan(c.Edges[p]))
+    {
+      vtkErrorMacro(<< "The edge map holds NaN (point " << p << "); replace NaN values first.");
+      return false;
+    }
+  }
+  vtkDataArray* diffused = this->EdgePolarity || this->ImageForce == 1
+    ? edgeImage->GetPointData()->GetArray("Diffused")
+    : nullptr;
+  if (diffused)
+  {
+    c.Diffused.resize(np);
+    for (vtkIdType p = 0; p < np; ++p)
+      c.Diffused[p] = diffused->GetComponent(p, 0);
+  }
+  int dims[3];
+  edgeImage->GetDimensions(dims);
+  for (int a = 0; a < 3; ++a)
+  {
+    c.Image.Dims[a] = dims[a];
+    c.Image.Origin[a] = edgeImage->GetOrigin()[a];
+    c.Image.Spacing[a] = edgeImage->GetSpacing()[a];
+    for (int b = 0; b < 3; ++b)
+      c.Image.Direction[3 * a + b] = edgeImage->GetDirectionMatrix()->GetElement(a, b);
+  }
+  // The grid's origin is its first point (index (0,0,0) of the extent).
+  int ext[6];
+  edgeImage->GetExtent(ext);
+  double first[3];
+  edgeImage->TransformIndexToPhysicalPoint(ext[0], ext[2], ext[4], first);
+  std::copy(first, first + 3, c.Image.Origin);
+  c.Image.Values = c.Edges.data();
+  c.Intensity = c.Image;
+  c.Intensity.Values = c.Diffused.data();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMultiMaterialSimplexDeformation::CheckOverlap(vtkPolyData* input, vtkImageData* edgeImage)
+{
+  double mb[6], ib[6];
+  input->GetBounds(mb);
+  edgeImage->GetBounds(ib);
+  if (mb[1] < ib[0] || mb[0] > ib[1] || mb[3] < ib[2] || mb[2] > ib[3] || mb[5] < ib[4] ||
+    mb[4] > ib[5])
+  {
+    vtkErrorMacro(<< "The mesh and the image do not overlap: mesh bounds [" << mb[0] << ", "
+                  << mb[1] << "] x [" << mb[2] << ", " << mb[3] << "] x [" << mb[4] << ", " << mb[5]
+                  << "], image bounds [" << ib[0] << ", " << ib[1] << "] x [" << ib[2] << ", "
+                  << ib[3] << "] x [" << ib[4] << ", " << ib[5]
+                  << "]. Check that both are in the same world coordinates.");
+    return false;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The core's parameters from the properties (distances given in voxels become world units),
+// and the deformer; distributed, each rank updates an equal range of vertices per iteration and
+// an all-gather gives every rank all the new positions (5 doubles per vertex: position and
+// force norms).
+void vtkMultiMaterialSimplexDeformation::MakeDeformer(vtkMultiProcessController* controller)
+{
+  Cache& c = *this->State;
+  mm::DeformationParameters prm;
+  prm.Alpha = this->Alpha;
+  prm.Beta = this->Beta;
+  prm.Gamma = this->Gamma;
+  prm.SearchSamples = this->SearchSamples;
+  const double meanSpacing = (c.Image.Spacing[0] + c.Image.Spacing[1] + c.Image.Spacing[2]) / 3.0;
+  prm.SearchDistance = this->SearchDistance > 0 ? this->SearchDistance : 2.0 * meanSpacing;
+  prm.PriorWidth = this->EdgePrior * meanSpacing;
+  prm.EdgeContrast = this->EdgeContrast;
+  prm.DeadBand = this->DeadBand * meanSpacing;
+  prm.ExternalSmoothing = this->ForceSmoothing;
+  prm.EdgePolarity = this->EdgePolarity && !c.Diffused.empty();
+  prm.Force = this->ImageForce == 1 ? mm::ImageForce::Region : mm::ImageForce::Edge;
+  if (prm.Force == mm::ImageForce::Region && c.Diffused.empty())
+  {
+    vtkWarningMacro(<< "ImageForce Region needs the image's intensity, and the Image is an "
+                       "edge map without it: the Edge force is used. Connect the raw image, or "
+                       "Image Edge Map with KeepDiffused on.");
+    prm.Force = mm::ImageForce::Edge;
+  }
+  prm.RegionDepth = this->RegionDepth * meanSpacing;
+  prm.RegionContrast = this->RegionContrast;
+  prm.ConfirmBand = this->ConfirmBand * meanSpacing;
+  prm.RegionUpdate = this->RegionUpdate;
+  prm.RegionSlide = this->RegionSlide * meanSpacing;
+  prm.RegionMoved = 0.5 * meanSpacing;
+  prm.CaptureRange = this->CaptureRange;
+  prm.Rigidity = this->Rigidity;
+  prm.ShapeMemory = this->ShapeMemory;
+  prm.StepLimit = this->StepLimit;
+  prm.CoolingStart = this->CoolingStart;
+  prm.Guard = this->CollisionGuard;
+  prm.MinRadiusRatio = this->MinRadiusRatio;
+  c.Voxel = std::min(c.Image.Spacing[0], std::min(c.Image.Spacing[1], c.Image.Spacing[2]));
+  prm.Clearance = 1e-3 * c.Voxel;
+  c.Deformer.reset(
+    new mm::SimplexDeformer(c.Mesh, &c.Image, prm, c.Diffused.empty() ? nullptr : &c.Intensity));
+  if (!controller)
+  {
+    return;
+  }
+  const int ranks = controller->GetNumberOfProcesses(), me = controller->GetLocalProcessId();
+  const int64_t nv = c.Mesh.NumberOfVertices();
+  auto lo = [nv, ranks](int r) { return nv * r / ranks; };
+  c.Deformer->SetPartition(lo(me), lo(me + 1),
+    [controller, ranks, me, lo](std::vector<double>& values)
+    {
+      std::vector<vtkIdType> lengths(ranks), offsets(ranks);
+      for (int r = 0; r < ranks; ++r)
+      {
+        offsets[r] = 5 * lo(r);
+        lengths[r] = 5 * (lo(r + 1) - lo(r));
+      }
+      std::vector<double> mine(
+        values.begin() + offsets[me], values.begin() + offsets[me] + lengths[me]);
+      controller->AllGatherV(
+        mine.data(), values.data(), lengths[me], lengths.data(), offsets.data());
+    });
+}
+
+//------------------------------------------------------------------------------
+// The time step asked for on the port being updated (the table's port may be asked alone),
+// within 0..Iterations and not past convergence.
+int vtkMultiMaterialSimplexDeformation::RequestedStep(
+  vtkInformation* request, vtkInformationVector* outputVector)
+{
   int port = request->Has(vtkDemandDrivenPipeline::FROM_OUTPUT_PORT())
     ? request->Get(vtkDemandDrivenPipeline::FROM_OUTPUT_PORT())
     : 0;
@@ -355,19 +451,25 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     k = static_cast<int>(
       std::lround(outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())));
   k = std::max(0, std::min(k, this->Iterations));
-  if (c.Converged >= 0)
-    k = std::min(k, c.Converged);
-  // Start from the nearest state at or below k: the current one or a checkpoint.
+  const int converged = this->State->Converged;
+  return converged >= 0 ? std::min(k, converged) : k;
+}
+
+//------------------------------------------------------------------------------
+// From the nearest state at or below k (the current one or a checkpoint) to step k, or to
+// convergence. Each new iteration's statistics and per-label mean moves are kept. Returns false
+// when aborted (distributed: every rank stops together, the next iteration's gather being
+// collective).
+bool vtkMultiMaterialSimplexDeformation::Advance(int k, vtkMultiProcessController* controller)
+{
+  Cache& c = *this->State;
+  auto it = c.Checkpoints.upper_bound(k);
+  --it; // step 0 is always there
+  if (c.Current > k || it->first > c.Current)
   {
-    auto it = c.Checkpoints.upper_bound(k);
-    --it; // step 0 is always there
-    if (c.Current > k || it->first > c.Current)
-    {
-      c.Deformer->SetState(it->second.first, it->second.second, it->first);
-      c.Current = it->first;
-    }
+    c.Deformer->SetState(it->second.first, it->second.second, it->first);
+    c.Current = it->first;
   }
-  const int64_t nv = c.Mesh.NumberOfVertices();
   std::vector<double> before;
   const int start = c.Current;
   while (c.Current < k)
@@ -379,28 +481,7 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     if (static_cast<int>(c.Stats.size()) < c.Current)
     {
       c.Stats.push_back(st);
-      std::vector<double> sums(c.Labels.size(), 0.0), counts(c.Labels.size(), 0.0);
-      const auto& now = c.Deformer->Points();
-      for (int64_t v = 0; v < nv; ++v)
-      {
-        const double d = std::sqrt((now[3 * v] - before[3 * v]) * (now[3 * v] - before[3 * v]) +
-          (now[3 * v + 1] - before[3 * v + 1]) * (now[3 * v + 1] - before[3 * v + 1]) +
-          (now[3 * v + 2] - before[3 * v + 2]) * (now[3 * v + 2] - before[3 * v + 2]));
-        for (int s = 0; s < 2; ++s)
-        {
-          const int64_t l = c.Mesh.Pairs[2 * v + s];
-          auto it = std::lower_bound(c.Labels.begin(), c.Labels.end(), l);
-          if (l != c.Mesh.Background && it != c.Labels.end() && *it == l &&
-            !(s == 1 && l == c.Mesh.Pairs[2 * v]))
-          {
-            sums[it - c.Labels.begin()] += d;
-            counts[it - c.Labels.begin()] += 1;
-          }
-        }
-      }
-      for (size_t i = 0; i < sums.size(); ++i)
-        sums[i] = counts[i] > 0 ? sums[i] / counts[i] : 0.0;
-      c.LabelMeans.push_back(sums);
+      this->RecordLabelMeans(before);
     }
     if (c.Current % this->CheckpointInterval == 0)
       c.Checkpoints[c.Current] = { c.Deformer->Points(), c.Deformer->Previous() };
@@ -411,7 +492,6 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
       break;
     }
     this->UpdateProgress(double(c.Current - start) / double(std::max(1, k - start)));
-    // Distributed: every rank stops together (the next iteration's gather is collective).
     int stop = this->CheckAbort() ? 1 : 0;
     if (controller)
     {
@@ -421,12 +501,50 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     }
     if (stop)
     {
-      c.Valid = false; // the partial run is not kept
-      output->Initialize();
-      return 1;
+      return false;
     }
   }
-  // Output 0: the mesh at step c.Current.
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The last iteration's mean move of each label's vertices (the convergence table's columns).
+void vtkMultiMaterialSimplexDeformation::RecordLabelMeans(const std::vector<double>& before)
+{
+  Cache& c = *this->State;
+  const int64_t nv = c.Mesh.NumberOfVertices();
+  std::vector<double> sums(c.Labels.size(), 0.0), counts(c.Labels.size(), 0.0);
+  const auto& now = c.Deformer->Points();
+  for (int64_t v = 0; v < nv; ++v)
+  {
+    const double d = std::sqrt((now[3 * v] - before[3 * v]) * (now[3 * v] - before[3 * v]) +
+      (now[3 * v + 1] - before[3 * v + 1]) * (now[3 * v + 1] - before[3 * v + 1]) +
+      (now[3 * v + 2] - before[3 * v + 2]) * (now[3 * v + 2] - before[3 * v + 2]));
+    for (int s = 0; s < 2; ++s)
+    {
+      const int64_t l = c.Mesh.Pairs[2 * v + s];
+      auto it = std::lower_bound(c.Labels.begin(), c.Labels.end(), l);
+      if (l != c.Mesh.Background && it != c.Labels.end() && *it == l &&
+        !(s == 1 && l == c.Mesh.Pairs[2 * v]))
+      {
+        sums[it - c.Labels.begin()] += d;
+        counts[it - c.Labels.begin()] += 1;
+      }
+    }
+  }
+  for (size_t i = 0; i < sums.size(); ++i)
+    sums[i] = counts[i] > 0 ? sums[i] / counts[i] : 0.0;
+  c.LabelMeans.push_back(sums);
+}
+
+//------------------------------------------------------------------------------
+// Output 0: the input mesh at the deformer's step, with the Displacement from the start and,
+// when the guard ran, GuardedPlacement (Simplex Mesh To Triangles' Automatic placement follows
+// it; a field data of the output's own, the input's is shared).
+void vtkMultiMaterialSimplexDeformation::WriteMesh(vtkPolyData* input, vtkPolyData* output)
+{
+  Cache& c = *this->State;
+  const int64_t nv = c.Mesh.NumberOfVertices();
   output->ShallowCopy(input);
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
@@ -446,8 +564,6 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
   output->GetPointData()->AddArray(disp);
   if (this->CollisionGuard && c.Deformer->Guard())
   {
-    // The placement whose triangles the guard kept apart (Simplex Mesh To Triangles' Automatic
-    // placement follows it); a field data of the output's own, the input's is shared.
     vtkNew<vtkFieldData> fd;
     fd->ShallowCopy(input->GetFieldData());
     vtkNew<vtkIntArray> placement;
@@ -457,28 +573,29 @@ int vtkMultiMaterialSimplexDeformation::RequestData(
     output->SetFieldData(fd);
   }
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
-  this->WriteTables(input, table, meshTable);
-  if (controller)
-  {
-    // This rank's share of the mesh; the table (of the whole mesh) once, on rank 0.
-    vtkNew<vtkPolyData> all;
-    all->ShallowCopy(output);
-    mmvtk::ShareOf(
-      all, controller->GetLocalProcessId(), controller->GetNumberOfProcesses(), output);
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
-    if (controller->GetLocalProcessId() != 0)
-    {
-      for (vtkTable* t : { table, meshTable })
-      {
-        t->Initialize();
-        t->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), double(c.Current));
-      }
-    }
-  }
-  this->UpdateProgress(1.0);
-  return 1;
 }
 
+//------------------------------------------------------------------------------
+// Distributed: this rank's share of the mesh; the tables (of the whole mesh) once, on rank 0.
+void vtkMultiMaterialSimplexDeformation::ShareOutputs(
+  vtkMultiProcessController* controller, vtkPolyData* output, vtkTable* table, vtkTable* meshTable)
+{
+  const double step = double(this->State->Current);
+  vtkNew<vtkPolyData> all;
+  all->ShallowCopy(output);
+  mmvtk::ShareOf(all, controller->GetLocalProcessId(), controller->GetNumberOfProcesses(), output);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), step);
+  if (controller->GetLocalProcessId() != 0)
+  {
+    for (vtkTable* t : { table, meshTable })
+    {
+      t->Initialize();
+      t->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), step);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkMultiMaterialSimplexDeformation::WriteTables(
   vtkPolyData* input, vtkTable* table, vtkTable* meshTable)
 {

@@ -34,8 +34,13 @@
 #include "MultiMaterialMeshingFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
-#include <memory>
+#include <vtkSmartPointer.h>
 
+#include <memory>
+#include <vector>
+
+class vtkImageData;
+class vtkMultiProcessController;
 class vtkTable;
 
 class MULTIMATERIALMESHINGFILTERS_EXPORT vtkMultiMaterialSimplexDeformation
@@ -260,7 +265,22 @@ private:
   struct Cache;
   std::unique_ptr<Cache> State;
   /// Output 1 (Convergence: per structure) and 2 (Mesh Statistics) up to the current step.
+  // The steps of RequestData, in order (RequestData lists what each does).
+  bool CheckProperties(vtkImageData* image);
+  bool GatherIfStale(
+    vtkPolyData*& input, vtkImageData* image, vtkMultiProcessController* controller);
+  bool Prepare(vtkPolyData* input, vtkImageData* image, vtkMultiProcessController* controller);
+  vtkSmartPointer<vtkImageData> EdgeImage(vtkImageData* image);
+  bool ReadEdgeImage(vtkImageData* edgeImage);
+  bool CheckOverlap(vtkPolyData* input, vtkImageData* edgeImage);
+  void MakeDeformer(vtkMultiProcessController* controller);
+  int RequestedStep(vtkInformation* request, vtkInformationVector* outputVector);
+  bool Advance(int k, vtkMultiProcessController* controller);
+  void RecordLabelMeans(const std::vector<double>& before);
+  void WriteMesh(vtkPolyData* input, vtkPolyData* output);
   void WriteTables(vtkPolyData* input, vtkTable* table, vtkTable* meshTable);
+  void ShareOutputs(vtkMultiProcessController* controller, vtkPolyData* output, vtkTable* table,
+    vtkTable* meshTable);
 };
 
 #endif
