@@ -564,6 +564,24 @@ private:
   /// Writes the classified active cubes of cube row `row` (at most Nx - 1) to out; their number.
   int64_t ClassifyRow(int64_t row, Cube* out) const;
   bool PlaceVertices(const double indexToWorld[12], ProgressSink* progress, PointStorage* storage);
+  // PlaceVertices' steps (see PlaceVertices).
+  struct CubeCorners
+  {
+    T Lab[8];         // corner labels
+    int64_t Pid[8];   // corner sample indices
+    double Pos[8][3]; // corner positions (grid index space, with the block offset)
+  };
+  bool AllocateVertices(PointStorage* storage);
+  void PlaceRow(int64_t r, const double indexToWorld[12], const unsigned half[3],
+    const unsigned full[3], bool midPoints);
+  void SetVertex(int64_t id, const double indexToWorld[12], const double v[3], uint8_t type);
+  void MidPointMass(const CubeCorners& cc, double v[3]) const;
+  void CrossingPoint(const CubeCorners& cc, double v[3]) const;
+  void QEFPoint(const CubeCorners& cc, const double cross[12][3], const int crossEdge[12],
+    int count, const double mass[3], double v[3]) const;
+  bool CrossingNormal(const CubeCorners& cc, int e, const double x[3], double nn[3]) const;
+  void PlaceTetVertices(const Cube& cube, const CubeCorners& cc, int i, int j, int k, int64_t id,
+    const double indexToWorld[12]);
   /// Pass 3's counts: each block's first triangle and extra point.
   bool CountBlocks();
   // The emission's steps (Fill): one cube row; one cube's crossing edges (its grid edges, a

@@ -1005,236 +1005,306 @@ void DualContouring<T>::MidPointSums(const T* const rows[4], int64_t x, const un
 }
 
 //------------------------------------------------------------------------------
+// Pass 3a: dual vertex positions and node types, row by row; on the way, each row's triangles
+// and extra points are counted, for Fill() to write them in place. Its steps: AllocateVertices,
+// then per row PlaceRow (a simple cube's one vertex: MidPointMass or CrossingPoint, with
+// QEFPoint; a decomposed cube's one per tetrahedron: PlaceTetVertices).
 template <typename T>
 bool DualContouring<T>::PlaceVertices(
   const double m[12], ProgressSink* progress, PointStorage* storage)
 {
-  const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
-  if (storage)
+  if (!this->AllocateVertices(storage))
   {
-    // Every extra point lies on a crossing edge whose ring holds a decomposed cube: at most
-    // its 12 grid edges and 8 interior edges each (face diagonals give no fan).
-    this->MaxPoints = this->NumCubeVerts + 20 * this->Stats.DecomposedCubes;
-    if (!storage->Allocate(this->MaxPoints, this->Positions, this->VertTypes))
-    {
-      return false;
-    }
+    return false;
   }
-  else
-  {
-    this->OwnPositions.Allocate(3 * this->NumCubeVerts);
-    this->OwnVertTypes.Allocate(this->NumCubeVerts);
-    this->MaxPoints = this->NumCubeVerts;
-    this->Positions = this->OwnPositions.data();
-    this->VertTypes = this->OwnVertTypes.data();
-  }
-  // Pass 3a: dual vertex positions and node types.
   // The simple cubes' mass points with mid-point crossings from a 12-bit crossing mask: per
   // axis, the edges whose mid-point is at offset 1/2 (one end at 1) or 1 (both ends at 1).
   unsigned half[3], full[3];
   MidPointMasks(half, full);
   const bool midPoints = !this->G.Weights && this->Place == Placement::MassPoint;
-  // On the way, each row's triangles and extra points are counted, for Fill() to write them
-  // in place.
   this->RowTris.assign(static_cast<size_t>(this->NumRows), 0);
   this->RowExtras.assign(static_cast<size_t>(this->NumRows), 0);
   auto placeRows = [&](int64_t rb, int64_t re)
   {
     for (int64_t r = rb; r < re; ++r)
     {
-      const int j = static_cast<int>(r % this->CubeRowsY),
-                k = static_cast<int>(r / this->CubeRowsY);
-      const T* rows[4];
-      this->CubeRows(j, k, rows);
-      int64_t first = this->RowVertStart[r]; // numbers the row's cubes' vertices on the way
-      for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
-      {
-        const Cube& cube = this->Cubes[c];
-        this->VertOffset[c] = first;
-        first += VertexCount(cube);
-        const int i = cube.X;
-        const int64_t x = i - this->InLo[0];
-        if (cube.Kind == 1 && midPoints && i >= this->InLo[0] && i < this->InHi[0])
-        {
-          int count, sum[3];
-          MidPointSums(rows, x, half, full, count, sum);
-          const double v[3] = { double(i + ox) + sum[0] / (2.0 * count),
-            double(j + oy) + sum[1] / (2.0 * count), double(k + oz) + sum[2] / (2.0 * count) };
-          const int64_t id = this->VertOffset[c];
-          dc_detail::ToWorld(m, v, this->Positions + 3 * id);
-          this->VertTypes[id] = static_cast<uint8_t>(cube.TetMask >> 12);
-          continue;
-        }
-        T lab[8];
-        this->Corners(rows, i, lab);
-        int64_t pid[8];
-        double pos[8][3];
-        for (int n = 0; n < 8; ++n)
-        {
-          pid[n] =
-            PointIndex(i + CornerOffset[n][0], j + CornerOffset[n][1], k + CornerOffset[n][2]);
-          pos[n][0] = double(i + CornerOffset[n][0] + ox);
-          pos[n][1] = double(j + CornerOffset[n][1] + oy);
-          pos[n][2] = double(k + CornerOffset[n][2] + oz);
-        }
-        if (cube.Kind == 1 && !this->G.Weights && this->Place == Placement::MassPoint)
-        {
-          // Mid-point crossings: the mass point is the mean of the crossing edges' mid-points.
-          int sum[3] = { 0, 0, 0 }, count = 0;
-          for (int e = 0; e < 12; ++e)
-          {
-            const int a = CubeEdges[e][0], b = CubeEdges[e][1];
-            if (lab[a] != lab[b])
-            {
-              for (int d = 0; d < 3; ++d)
-              {
-                sum[d] += CornerOffset[a][d] + CornerOffset[b][d];
-              }
-              ++count;
-            }
-          }
-          const double v[3] = { pos[0][0] + sum[0] / (2.0 * count),
-            pos[0][1] + sum[1] / (2.0 * count), pos[0][2] + sum[2] / (2.0 * count) };
-          const int64_t id = this->VertOffset[c];
-          dc_detail::ToWorld(m, v, this->Positions + 3 * id);
-          this->VertTypes[id] = static_cast<uint8_t>(cube.TetMask >> 12);
-        }
-        else if (cube.Kind == 1)
-        {
-          double sum[3] = { 0, 0, 0 }, x[3];
-          int count = 0;
-          double A[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 }, rhs[3] = { 0, 0, 0 };
-          double cross[12][3];
-          int crossEdge[12];
-          for (int e = 0; e < 12; ++e)
-          {
-            const int a = CubeEdges[e][0], b = CubeEdges[e][1];
-            if (lab[a] == lab[b])
-            {
-              continue;
-            }
-            Crossing(pos[a], Weight(pid[a]), pos[b], Weight(pid[b]), x);
-            for (int d = 0; d < 3; ++d)
-            {
-              sum[d] += x[d];
-              cross[count][d] = x[d];
-            }
-            crossEdge[count++] = e;
-          }
-          double mass[3] = { sum[0] / count, sum[1] / count, sum[2] / count };
-          double v[3] = { mass[0], mass[1], mass[2] };
-          if (this->Place == Placement::QEF)
-          {
-            for (int n = 0; n < count; ++n)
-            {
-              const int a = CubeEdges[crossEdge[n]][0], b = CubeEdges[crossEdge[n]][1];
-              double val[8];
-              for (int q = 0; q < 8; ++q)
-              {
-                if (this->G.Signed)
-                {
-                  val[q] = this->G.Signed[pid[q]];
-                }
-                else
-                {
-                  val[q] =
-                    lab[q] == lab[a] ? Weight(pid[q]) : (lab[q] == lab[b] ? -Weight(pid[q]) : 0.0);
-                }
-              }
-              const double lx = cross[n][0] - pos[0][0], ly = cross[n][1] - pos[0][1],
-                           lz = cross[n][2] - pos[0][2];
-              double g[3] = { 0, 0, 0 };
-              for (int q = 0; q < 8; ++q)
-              {
-                const int qx = CornerOffset[q][0], qy = CornerOffset[q][1], qz = CornerOffset[q][2];
-                const double wx = qx ? lx : 1 - lx, wy = qy ? ly : 1 - ly, wz = qz ? lz : 1 - lz;
-                g[0] += val[q] * (qx ? 1 : -1) * wy * wz;
-                g[1] += val[q] * (qy ? 1 : -1) * wx * wz;
-                g[2] += val[q] * (qz ? 1 : -1) * wx * wy;
-              }
-              const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-              if (gn < 1e-12)
-              {
-                continue;
-              }
-              double nn[3] = { g[0] / gn, g[1] / gn, g[2] / gn };
-              const double dist = nn[0] * (cross[n][0] - mass[0]) +
-                nn[1] * (cross[n][1] - mass[1]) + nn[2] * (cross[n][2] - mass[2]);
-              for (int r0 = 0; r0 < 3; ++r0)
-              {
-                for (int c0 = 0; c0 < 3; ++c0)
-                {
-                  A[3 * r0 + c0] += nn[r0] * nn[c0];
-                }
-                rhs[r0] += nn[r0] * dist;
-              }
-            }
-            const double eps = 0.05 * count;
-            A[0] += eps;
-            A[4] += eps;
-            A[8] += eps;
-            double z[3];
-            if (dc_detail::Solve3(A, rhs, z))
-            {
-              double y[3] = { mass[0] + z[0], mass[1] + z[1], mass[2] + z[2] };
-              if (y[0] >= pos[0][0] && y[0] <= pos[7][0] && y[1] >= pos[0][1] &&
-                y[1] <= pos[7][1] && y[2] >= pos[0][2] && y[2] <= pos[7][2])
-              {
-                std::copy(y, y + 3, v);
-              }
-            }
-          }
-          const int64_t id = this->VertOffset[c];
-          dc_detail::ToWorld(m, v, this->Positions + 3 * id);
-          this->VertTypes[id] = static_cast<uint8_t>(cube.TetMask >> 12);
-        }
-        else
-        {
-          const T lc = CentreLabel(this->G, lab, i, j, k);
-          const double wc = CentreWeight(i, j, k);
-          const double pc[3] = { pos[0][0] + 0.5, pos[0][1] + 0.5, pos[0][2] + 0.5 };
-          int64_t id = this->VertOffset[c];
-          for (int t = 0; t < 12; ++t)
-          {
-            if (!(cube.TetMask & (1u << t)))
-            {
-              continue;
-            }
-            int tc[3];
-            TetCorners(t, (cube.Diag >> (t >> 1)) & 1, tc);
-            const T tl[4] = { lc, lab[tc[0]], lab[tc[1]], lab[tc[2]] };
-            const double* tp[4] = { pc, pos[tc[0]], pos[tc[1]], pos[tc[2]] };
-            const double tw[4] = { wc, Weight(pid[tc[0]]), Weight(pid[tc[1]]), Weight(pid[tc[2]]) };
-            double sum[3] = { 0, 0, 0 }, x[3];
-            int count = 0;
-            for (int a = 0; a < 4; ++a)
-            {
-              for (int b = a + 1; b < 4; ++b)
-              {
-                if (tl[a] != tl[b])
-                {
-                  Crossing(tp[a], tw[a], tp[b], tw[b], x);
-                  sum[0] += x[0];
-                  sum[1] += x[1];
-                  sum[2] += x[2];
-                  ++count;
-                }
-              }
-            }
-            const double v[3] = { sum[0] / count, sum[1] / count, sum[2] / count };
-            dc_detail::ToWorld(m, v, this->Positions + 3 * id);
-            this->VertTypes[id] = static_cast<uint8_t>(dc_detail::DistinctCount(tl, 4));
-            ++id;
-          }
-        }
-      }
-      int64_t tris = 0, extras = 0;
-      this->CountRow(r, tris, extras);
-      this->RowTris[r] = static_cast<int32_t>(tris);
-      this->RowExtras[r] = static_cast<int32_t>(extras);
+      this->PlaceRow(r, m, half, full, midPoints);
     }
   };
   return RunChunked(this->NumRows, 1, 0.35, 0.6, progress, placeRows);
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+bool DualContouring<T>::AllocateVertices(PointStorage* storage)
+{
+  if (storage)
+  {
+    // Every extra point lies on a crossing edge whose ring holds a decomposed cube: at most
+    // its 12 grid edges and 8 interior edges each (face diagonals give no fan).
+    this->MaxPoints = this->NumCubeVerts + 20 * this->Stats.DecomposedCubes;
+    return storage->Allocate(this->MaxPoints, this->Positions, this->VertTypes);
+  }
+  this->OwnPositions.Allocate(3 * this->NumCubeVerts);
+  this->OwnVertTypes.Allocate(this->NumCubeVerts);
+  this->MaxPoints = this->NumCubeVerts;
+  this->Positions = this->OwnPositions.data();
+  this->VertTypes = this->OwnVertTypes.data();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The vertices of row r's cubes (numbered on the way), then the row's triangle and extra-point
+// counts.
+template <typename T>
+void DualContouring<T>::PlaceRow(
+  int64_t r, const double m[12], const unsigned half[3], const unsigned full[3], bool midPoints)
+{
+  const int64_t ox = this->G.Offset[0], oy = this->G.Offset[1], oz = this->G.Offset[2];
+  const int j = static_cast<int>(r % this->CubeRowsY), k = static_cast<int>(r / this->CubeRowsY);
+  const T* rows[4];
+  this->CubeRows(j, k, rows);
+  int64_t first = this->RowVertStart[r];
+  for (int64_t c = this->RowStart[r]; c < this->RowStart[r + 1]; ++c)
+  {
+    const Cube& cube = this->Cubes[c];
+    this->VertOffset[c] = first;
+    first += VertexCount(cube);
+    const int i = cube.X;
+    const int64_t id = this->VertOffset[c];
+    const uint8_t simpleType = static_cast<uint8_t>(cube.TetMask >> 12);
+    if (cube.Kind == 1 && midPoints && i >= this->InLo[0] && i < this->InHi[0])
+    {
+      // The fast path: the crossing sums straight from the rows.
+      int count, sum[3];
+      MidPointSums(rows, i - this->InLo[0], half, full, count, sum);
+      const double v[3] = { double(i + ox) + sum[0] / (2.0 * count),
+        double(j + oy) + sum[1] / (2.0 * count), double(k + oz) + sum[2] / (2.0 * count) };
+      this->SetVertex(id, m, v, simpleType);
+      continue;
+    }
+    CubeCorners cc;
+    this->Corners(rows, i, cc.Lab);
+    for (int n = 0; n < 8; ++n)
+    {
+      cc.Pid[n] =
+        PointIndex(i + CornerOffset[n][0], j + CornerOffset[n][1], k + CornerOffset[n][2]);
+      cc.Pos[n][0] = double(i + CornerOffset[n][0] + ox);
+      cc.Pos[n][1] = double(j + CornerOffset[n][1] + oy);
+      cc.Pos[n][2] = double(k + CornerOffset[n][2] + oz);
+    }
+    if (cube.Kind != 1)
+    {
+      this->PlaceTetVertices(cube, cc, i, j, k, id, m);
+      continue;
+    }
+    double v[3];
+    if (midPoints)
+      this->MidPointMass(cc, v);
+    else
+      this->CrossingPoint(cc, v);
+    this->SetVertex(id, m, v, simpleType);
+  }
+  int64_t tris = 0, extras = 0;
+  this->CountRow(r, tris, extras);
+  this->RowTris[r] = static_cast<int32_t>(tris);
+  this->RowExtras[r] = static_cast<int32_t>(extras);
+}
+
+//------------------------------------------------------------------------------
+template <typename T>
+void DualContouring<T>::SetVertex(int64_t id, const double m[12], const double v[3], uint8_t type)
+{
+  dc_detail::ToWorld(m, v, this->Positions + 3 * id);
+  this->VertTypes[id] = type;
+}
+
+//------------------------------------------------------------------------------
+// Mid-point crossings: the mass point is the mean of the crossing edges' mid-points.
+template <typename T>
+void DualContouring<T>::MidPointMass(const CubeCorners& cc, double v[3]) const
+{
+  int sum[3] = { 0, 0, 0 }, count = 0;
+  for (int e = 0; e < 12; ++e)
+  {
+    const int a = CubeEdges[e][0], b = CubeEdges[e][1];
+    if (cc.Lab[a] != cc.Lab[b])
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        sum[d] += CornerOffset[a][d] + CornerOffset[b][d];
+      }
+      ++count;
+    }
+  }
+  for (int d = 0; d < 3; ++d)
+  {
+    v[d] = cc.Pos[0][d] + sum[d] / (2.0 * count);
+  }
+}
+
+//------------------------------------------------------------------------------
+// Weighted crossings: the mass point of the crossing points, or (QEF placement) the point
+// nearest their tangent planes when it stays inside the cube.
+template <typename T>
+void DualContouring<T>::CrossingPoint(const CubeCorners& cc, double v[3]) const
+{
+  double sum[3] = { 0, 0, 0 }, x[3];
+  int count = 0;
+  double cross[12][3];
+  int crossEdge[12];
+  for (int e = 0; e < 12; ++e)
+  {
+    const int a = CubeEdges[e][0], b = CubeEdges[e][1];
+    if (cc.Lab[a] == cc.Lab[b])
+    {
+      continue;
+    }
+    Crossing(cc.Pos[a], Weight(cc.Pid[a]), cc.Pos[b], Weight(cc.Pid[b]), x);
+    for (int d = 0; d < 3; ++d)
+    {
+      sum[d] += x[d];
+      cross[count][d] = x[d];
+    }
+    crossEdge[count++] = e;
+  }
+  const double mass[3] = { sum[0] / count, sum[1] / count, sum[2] / count };
+  std::copy(mass, mass + 3, v);
+  if (this->Place == Placement::QEF)
+  {
+    this->QEFPoint(cc, cross, crossEdge, count, mass, v);
+  }
+}
+
+//------------------------------------------------------------------------------
+// The regularised least-squares point of the crossings' tangent planes (normals from the
+// trilinear gradient of the signed field, or of the two labels' weights), kept only inside
+// the cube.
+template <typename T>
+void DualContouring<T>::QEFPoint(const CubeCorners& cc, const double cross[12][3],
+  const int crossEdge[12], int count, const double mass[3], double v[3]) const
+{
+  double A[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 0 }, rhs[3] = { 0, 0, 0 };
+  for (int n = 0; n < count; ++n)
+  {
+    double nn[3];
+    if (!this->CrossingNormal(cc, crossEdge[n], cross[n], nn))
+    {
+      continue;
+    }
+    const double dist = nn[0] * (cross[n][0] - mass[0]) + nn[1] * (cross[n][1] - mass[1]) +
+      nn[2] * (cross[n][2] - mass[2]);
+    for (int r0 = 0; r0 < 3; ++r0)
+    {
+      for (int c0 = 0; c0 < 3; ++c0)
+      {
+        A[3 * r0 + c0] += nn[r0] * nn[c0];
+      }
+      rhs[r0] += nn[r0] * dist;
+    }
+  }
+  const double eps = 0.05 * count;
+  A[0] += eps;
+  A[4] += eps;
+  A[8] += eps;
+  double z[3];
+  if (dc_detail::Solve3(A, rhs, z))
+  {
+    const double y[3] = { mass[0] + z[0], mass[1] + z[1], mass[2] + z[2] };
+    const double(&pos)[8][3] = cc.Pos;
+    if (y[0] >= pos[0][0] && y[0] <= pos[7][0] && y[1] >= pos[0][1] && y[1] <= pos[7][1] &&
+      y[2] >= pos[0][2] && y[2] <= pos[7][2])
+    {
+      std::copy(y, y + 3, v);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+// The unit normal at crossing x of cube edge e: the trilinear gradient of the signed field, or
+// of +weight on the first label's corners and -weight on the second's. False when it vanishes.
+template <typename T>
+bool DualContouring<T>::CrossingNormal(
+  const CubeCorners& cc, int e, const double x[3], double nn[3]) const
+{
+  const int a = CubeEdges[e][0], b = CubeEdges[e][1];
+  double val[8];
+  for (int q = 0; q < 8; ++q)
+  {
+    if (this->G.Signed)
+    {
+      val[q] = this->G.Signed[cc.Pid[q]];
+    }
+    else
+    {
+      val[q] = cc.Lab[q] == cc.Lab[a] ? Weight(cc.Pid[q])
+                                      : (cc.Lab[q] == cc.Lab[b] ? -Weight(cc.Pid[q]) : 0.0);
+    }
+  }
+  const double lx = x[0] - cc.Pos[0][0], ly = x[1] - cc.Pos[0][1], lz = x[2] - cc.Pos[0][2];
+  double g[3] = { 0, 0, 0 };
+  for (int q = 0; q < 8; ++q)
+  {
+    const int qx = CornerOffset[q][0], qy = CornerOffset[q][1], qz = CornerOffset[q][2];
+    const double wx = qx ? lx : 1 - lx, wy = qy ? ly : 1 - ly, wz = qz ? lz : 1 - lz;
+    g[0] += val[q] * (qx ? 1 : -1) * wy * wz;
+    g[1] += val[q] * (qy ? 1 : -1) * wx * wz;
+    g[2] += val[q] * (qz ? 1 : -1) * wx * wy;
+  }
+  const double gn = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  if (gn < 1e-12)
+  {
+    return false;
+  }
+  for (int d = 0; d < 3; ++d)
+  {
+    nn[d] = g[d] / gn;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// A decomposed cube: one vertex per tetrahedron of its 12 (those in TetMask), at the mean of
+// the tetrahedron's crossing points, numbered from `id`.
+template <typename T>
+void DualContouring<T>::PlaceTetVertices(
+  const Cube& cube, const CubeCorners& cc, int i, int j, int k, int64_t id, const double m[12])
+{
+  const T lc = CentreLabel(this->G, cc.Lab, i, j, k);
+  const double wc = CentreWeight(i, j, k);
+  const double pc[3] = { cc.Pos[0][0] + 0.5, cc.Pos[0][1] + 0.5, cc.Pos[0][2] + 0.5 };
+  for (int t = 0; t < 12; ++t)
+  {
+    if (!(cube.TetMask & (1u << t)))
+    {
+      continue;
+    }
+    int tc[3];
+    TetCorners(t, (cube.Diag >> (t >> 1)) & 1, tc);
+    const T tl[4] = { lc, cc.Lab[tc[0]], cc.Lab[tc[1]], cc.Lab[tc[2]] };
+    const double* tp[4] = { pc, cc.Pos[tc[0]], cc.Pos[tc[1]], cc.Pos[tc[2]] };
+    const double tw[4] = { wc, Weight(cc.Pid[tc[0]]), Weight(cc.Pid[tc[1]]),
+      Weight(cc.Pid[tc[2]]) };
+    double sum[3] = { 0, 0, 0 }, x[3];
+    int count = 0;
+    for (int a = 0; a < 4; ++a)
+    {
+      for (int b = a + 1; b < 4; ++b)
+      {
+        if (tl[a] != tl[b])
+        {
+          Crossing(tp[a], tw[a], tp[b], tw[b], x);
+          sum[0] += x[0];
+          sum[1] += x[1];
+          sum[2] += x[2];
+          ++count;
+        }
+      }
+    }
+    const double v[3] = { sum[0] / count, sum[1] / count, sum[2] / count };
+    this->SetVertex(id, m, v, static_cast<uint8_t>(dc_detail::DistinctCount(tl, 4)));
+    ++id;
+  }
 }
 
 template <typename T>
