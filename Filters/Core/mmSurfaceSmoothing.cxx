@@ -749,13 +749,12 @@ double WindowedSincCoefficients(int n, double passBand, std::vector<double>& c)
   return 0.5 * (lo + hi);
 }
 
-std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numTris,
-  const int64_t* tris, const int32_t* mats, int numMaterials, const SmoothingParameters& p,
-  double* out, SmoothingResult* result, const std::function<bool(double)>& progress)
+namespace
 {
-  SmoothingResult local;
-  SmoothingResult& r = result ? *result : local;
-  r = SmoothingResult();
+// SmoothMaterialSurface's steps (see it for the order).
+std::string CheckSmoothingParameters(
+  const SmoothingParameters& p, int64_t numPts, int64_t numTris, int numMaterials)
+{
   if (p.Iterations < 1)
     return "The number of iterations must be at least 1.";
   if (!(p.PassBand > 0 && p.PassBand < 2))
@@ -770,11 +769,15 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
     return "Min Radius Ratio must lie in [0, 0.5] (default 0.1; 1 is an equilateral triangle).";
   if (numPts < 0 || numTris < 0 || numMaterials < 0)
     return "Negative sizes.";
-  auto report = [&](double f) { return !progress || progress(f); };
+  return std::string();
+}
 
-  // Work relative to the bounding-box centre (the filter is translation invariant; this keeps
-  // the differences of large world coordinates exact).
-  double shift[3] = { 0, 0, 0 };
+// The points relative to the bounding-box centre `shift` (the filter is translation invariant;
+// this keeps the differences of large world coordinates exact).
+std::string CentredPoints(
+  int64_t numPts, const double* in, double shift[3], std::vector<double>& x0)
+{
+  shift[0] = shift[1] = shift[2] = 0;
   if (numPts)
   {
     double lo[3] = { in[0], in[1], in[2] }, hi[3] = { in[0], in[1], in[2] };
@@ -791,130 +794,99 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
     for (int a = 0; a < 3; ++a)
       shift[a] = 0.5 * (lo[a] + hi[a]);
   }
-  std::vector<double> x0(3 * numPts);
+  x0.resize(3 * numPts);
   for (int64_t i = 0; i < 3 * numPts; ++i)
     x0[i] = in[i] - shift[i % 3];
+  return std::string();
+}
 
-  Stencils s;
-  std::vector<char> closed;
-  std::string error =
-    BuildStencils(numPts, numTris, tris, mats, numMaterials, p.SmoothJunctionCurves, s, closed);
-  if (!error.empty())
-    return error;
+// The dual-cell and voxel constraints need an invertible index-to-world grid.
+std::string CheckDualCellGrid(const SmoothingParameters& p)
+{
+  if (p.Constraint != SmoothingParameters::DualCell &&
+    p.Constraint != SmoothingParameters::VoxelDistance)
+    return std::string();
+  const double* m = p.IndexToWorld;
+  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+    m[2] * (m[4] * m[9] - m[5] * m[8]);
+  if (!(std::fabs(det) > 0) || !std::isfinite(det))
+    return "The dual-cell grid is degenerate (zero spacing).";
+  return std::string();
+}
+
+// The volume each material is restored to: its volume before, or the target given.
+std::string TargetVolumes(
+  const SmoothingParameters& p, int numMaterials, std::vector<double>& target)
+{
+  if (p.TargetVolumes.empty())
+    return std::string();
+  if (static_cast<int>(p.TargetVolumes.size()) != numMaterials)
+    return "One target volume per material is needed.";
+  for (int m = 0; m < numMaterials; ++m)
+  {
+    if (!std::isnan(p.TargetVolumes[m]))
+    {
+      if (!(p.TargetVolumes[m] > 0) || !std::isfinite(p.TargetVolumes[m]))
+        return "Target volumes must be positive.";
+      target[m] = p.TargetVolumes[m];
+    }
+  }
+  return std::string();
+}
+
+/**
+ * The guard: every vertex as far along its move as keeps the mesh free of crossings, coincident
+ * vertices and needles; where it held vertices back, the volumes are restored again by the
+ * others, each step guarded too. Each round restores the volumes unguarded from the guarded
+ * state, then guards that move (one whole test per round; the moves, and what the guard holds
+ * back, shrink fast). When the same vertices are held again, the rounds go on with those
+ * vertices frozen, so that the others restore the volumes around them.
+ */
+void GuardMoves(const SmoothingParameters& p, int64_t numPts, int64_t numTris, const int64_t* tris,
+  const int32_t* mats, const Stencils& s, const std::vector<double>& x0, VolumeRestoration* restore,
+  int steps, int smoothSteps, std::vector<double>& x, SmoothingResult& r)
+{
+  TriangleGuardParameters gp;
+  gp.MinRadiusRatio = p.MinRadiusRatio;
+  TriangleGuard guard(numPts, numTris, tris, mats, gp);
+  std::vector<double> guarded(3 * numPts), previous, fraction;
+  TriangleGuardCounts c = guard.Limit(x0.data(), x.data(), guarded.data(), &fraction);
+  x.swap(guarded);
+  r.GuardFaults = c.Total();
+  std::vector<char> held(numPts, 0), stuck(numPts, 0);
   for (int64_t v = 0; v < numPts; ++v)
+    held[v] = fraction[v] < 1;
+  bool freeze = false;
+  for (int round = 0, before = -1; restore && c.HeldBack > 0 && round < 12; ++round)
   {
-    (s.Kind[v] == 1 ? r.InterfaceVertices : s.Kind[v] == 2 ? r.CurveVertices : r.FixedVertices)++;
-  }
-  r.Closed = closed;
-  Volumes(x0.data(), numTris, tris, mats, numMaterials, r.VolumeBefore);
-  if (p.Constraint == SmoothingParameters::DualCell ||
-    p.Constraint == SmoothingParameters::VoxelDistance)
-  {
-    double det = 0;
-    const double* m = p.IndexToWorld;
-    det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
-      m[2] * (m[4] * m[9] - m[5] * m[8]);
-    if (!(std::fabs(det) > 0) || !std::isfinite(det))
-      return "The dual-cell grid is degenerate (zero spacing).";
-  }
-  if (!report(0.05))
-    return "aborted";
-
-  // 1. The Chebyshev low-pass filter.
-  std::vector<double> coef, x(3 * numPts);
-  r.Sigma = WindowedSincCoefficients(p.Iterations, p.PassBand, coef);
-  if (!LowPass(s, coef, x0, x, [&](double f) { return report(0.05 + 0.75 * f); }))
-    return "aborted";
-  Clamp clamp(p, x0.data(), numPts, shift);
-  auto applyClamp = [&]()
-  {
-    vtkSMPTools::For(0, numPts, 4096,
-      [&](int64_t b, int64_t e)
-      {
-        for (int64_t v = b; v < e; ++v)
-          clamp.Apply(v, x.data() + 3 * v);
-      });
-  };
-  applyClamp();
-
-  // 2. Volume restoration, one pressure per closed non-background material.
-  std::vector<double> target(r.VolumeBefore);
-  if (!p.TargetVolumes.empty())
-  {
-    if (static_cast<int>(p.TargetVolumes.size()) != numMaterials)
-      return "One target volume per material is needed.";
-    for (int m = 0; m < numMaterials; ++m)
+    if (before >= 0 && c.HeldBack >= before)
     {
-      if (!std::isnan(p.TargetVolumes[m]))
-      {
-        if (!(p.TargetVolumes[m] > 0) || !std::isfinite(p.TargetVolumes[m]))
-          return "Target volumes must be positive.";
-        target[m] = p.TargetVolumes[m];
-      }
+      if (freeze)
+        break; // the others cannot do better
+      freeze = true;
     }
-  }
-  VolumeRestoration restore(
-    numPts, numTris, tris, mats, numMaterials, s, closed, target, clamp, x0.data());
-  const bool restoring = p.PreserveVolume && restore.NumSlots > 0;
-  // First VolumeIterations / 2 steps that inflate evenly (smoothed displacements), then up to
-  // VolumeIterations exact Newton steps.
-  const int smoothSteps = p.VolumeIterations / 2, steps = smoothSteps + p.VolumeIterations;
-  for (int it = 0; restoring && it < steps; ++it)
-  {
-    if (restore.Step(x, nullptr, it < smoothSteps) < 1e-12)
+    before = static_cast<int>(c.HeldBack);
+    previous = x;
+    for (int64_t v = 0; v < numPts; ++v)
+      stuck[v] = freeze && fraction[v] < 1;
+    int it = 0;
+    while (it < steps && restore->Step(x, freeze ? &stuck : nullptr, it < smoothSteps) >= 1e-12)
+      ++it;
+    if (it == 0)
       break;
-    if (!report(0.8 + 0.15 * (it + 1) / steps))
-      return "aborted";
-  }
-
-  // 3. The guard: every vertex as far along its move as keeps the mesh free of crossings,
-  // coincident vertices and needles; where it held vertices back, the volumes are restored
-  // again by the others, each step guarded too.
-  if (p.Guard)
-  {
-    TriangleGuardParameters gp;
-    gp.MinRadiusRatio = p.MinRadiusRatio;
-    TriangleGuard guard(numPts, numTris, tris, mats, gp);
-    std::vector<double> guarded(3 * numPts), previous, fraction;
-    TriangleGuardCounts c = guard.Limit(x0.data(), x.data(), guarded.data(), &fraction);
+    c = guard.Limit(previous.data(), x.data(), guarded.data(), &fraction);
     x.swap(guarded);
-    r.GuardFaults = c.Total();
-    std::vector<char> held(numPts, 0), stuck(numPts, 0);
-    for (int64_t v = 0; v < numPts; ++v)
-      held[v] = fraction[v] < 1;
-    // Each round restores the volumes unguarded from the guarded state, then guards that move
-    // (one whole test per round; the moves, and what the guard holds back, shrink fast). When
-    // the same vertices are held again, the rounds go on with those vertices frozen, so that
-    // the others restore the volumes around them.
-    bool freeze = false;
-    for (int round = 0, before = -1; restoring && c.HeldBack > 0 && round < 12; ++round)
-    {
-      if (before >= 0 && c.HeldBack >= before)
-      {
-        if (freeze)
-          break; // the others cannot do better
-        freeze = true;
-      }
-      before = static_cast<int>(c.HeldBack);
-      previous = x;
-      for (int64_t v = 0; v < numPts; ++v)
-        stuck[v] = freeze && fraction[v] < 1;
-      int it = 0;
-      while (it < steps && restore.Step(x, freeze ? &stuck : nullptr, it < smoothSteps) >= 1e-12)
-        ++it;
-      if (it == 0)
-        break;
-      c = guard.Limit(previous.data(), x.data(), guarded.data(), &fraction);
-      x.swap(guarded);
-    }
-    for (int64_t v = 0; v < numPts; ++v)
-      r.HeldBackVertices += held[v] && s.Kind[v] != 0;
   }
-  if (!report(0.98))
-    return "aborted";
+  for (int64_t v = 0; v < numPts; ++v)
+    r.HeldBackVertices += held[v] && s.Kind[v] != 0;
+}
 
-  // Results.
-  Volumes(x.data(), numTris, tris, mats, numMaterials, r.VolumeAfter);
+// The output points (in + the move, exact for vertices that did not move), the displacements,
+// the vertices on their constraint's boundary and the triangles whose normal turned over.
+void WriteResult(const SmoothingParameters& p, int64_t numPts, const double* in, int64_t numTris,
+  const int64_t* tris, const Stencils& s, const Clamp& clamp, const std::vector<double>& x0,
+  const std::vector<double>& x, double* out, SmoothingResult& r)
+{
   double sum2 = 0;
   for (int64_t v = 0; v < numPts; ++v)
   {
@@ -923,17 +895,16 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
     {
       const double d = x[3 * v + a] - x0[3 * v + a];
       d2 += d * d;
-      out[3 * v + a] = in[3 * v + a] + d; // exact for vertices that did not move
+      out[3 * v + a] = in[3 * v + a] + d;
     }
     sum2 += d2;
     r.MaxDisplacement = std::max(r.MaxDisplacement, std::sqrt(d2));
-    double probe[3] = { x[3 * v], x[3 * v + 1], x[3 * v + 2] };
     // A vertex on its constraint's boundary: nudging it outward would be clamped.
     if (p.Constraint != SmoothingParameters::NoConstraint && s.Kind[v] != 0)
     {
       double moved[3];
       for (int a = 0; a < 3; ++a)
-        moved[a] = probe[a] + 1e-9 * (probe[a] - x0[3 * v + a]);
+        moved[a] = x[3 * v + a] + 1e-9 * (x[3 * v + a] - x0[3 * v + a]);
       if (clamp.Apply(v, moved))
         ++r.ConstrainedVertices;
     }
@@ -958,6 +929,78 @@ std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numT
     if (n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2] <= 0)
       ++r.FlippedTriangles;
   }
+}
+}
+
+// The steps, in order: check the parameters; centre the points; build the stencils (interface,
+// junction-curve and fixed vertices) and measure the volumes; 1. the Chebyshev low-pass filter,
+// clamped to the constraint; 2. volume restoration, one pressure per closed non-background
+// material; 3. the guard (GuardMoves); the result (WriteResult).
+std::string SmoothMaterialSurface(int64_t numPts, const double* in, int64_t numTris,
+  const int64_t* tris, const int32_t* mats, int numMaterials, const SmoothingParameters& p,
+  double* out, SmoothingResult* result, const std::function<bool(double)>& progress)
+{
+  SmoothingResult local;
+  SmoothingResult& r = result ? *result : local;
+  r = SmoothingResult();
+  std::string error = CheckSmoothingParameters(p, numPts, numTris, numMaterials);
+  if (!error.empty())
+    return error;
+  auto report = [&](double f) { return !progress || progress(f); };
+  double shift[3];
+  std::vector<double> x0;
+  if (!(error = CentredPoints(numPts, in, shift, x0)).empty())
+    return error;
+  Stencils s;
+  std::vector<char> closed;
+  error =
+    BuildStencils(numPts, numTris, tris, mats, numMaterials, p.SmoothJunctionCurves, s, closed);
+  if (!error.empty())
+    return error;
+  for (int64_t v = 0; v < numPts; ++v)
+    (s.Kind[v] == 1 ? r.InterfaceVertices : s.Kind[v] == 2 ? r.CurveVertices : r.FixedVertices)++;
+  r.Closed = closed;
+  Volumes(x0.data(), numTris, tris, mats, numMaterials, r.VolumeBefore);
+  if (!(error = CheckDualCellGrid(p)).empty())
+    return error;
+  if (!report(0.05))
+    return "aborted";
+  // 1.
+  std::vector<double> coef, x(3 * numPts);
+  r.Sigma = WindowedSincCoefficients(p.Iterations, p.PassBand, coef);
+  if (!LowPass(s, coef, x0, x, [&](double f) { return report(0.05 + 0.75 * f); }))
+    return "aborted";
+  Clamp clamp(p, x0.data(), numPts, shift);
+  vtkSMPTools::For(0, numPts, 4096,
+    [&](int64_t b, int64_t e)
+    {
+      for (int64_t v = b; v < e; ++v)
+        clamp.Apply(v, x.data() + 3 * v);
+    });
+  // 2. First VolumeIterations / 2 steps that inflate evenly (smoothed displacements), then up
+  // to VolumeIterations exact Newton steps.
+  std::vector<double> target(r.VolumeBefore);
+  if (!(error = TargetVolumes(p, numMaterials, target)).empty())
+    return error;
+  VolumeRestoration restore(
+    numPts, numTris, tris, mats, numMaterials, s, closed, target, clamp, x0.data());
+  const bool restoring = p.PreserveVolume && restore.NumSlots > 0;
+  const int smoothSteps = p.VolumeIterations / 2, steps = smoothSteps + p.VolumeIterations;
+  for (int it = 0; restoring && it < steps; ++it)
+  {
+    if (restore.Step(x, nullptr, it < smoothSteps) < 1e-12)
+      break;
+    if (!report(0.8 + 0.15 * (it + 1) / steps))
+      return "aborted";
+  }
+  // 3.
+  if (p.Guard)
+    GuardMoves(p, numPts, numTris, tris, mats, s, x0, restoring ? &restore : nullptr, steps,
+      smoothSteps, x, r);
+  if (!report(0.98))
+    return "aborted";
+  Volumes(x.data(), numTris, tris, mats, numMaterials, r.VolumeAfter);
+  WriteResult(p, numPts, in, numTris, tris, s, clamp, x0, x, out, r);
   report(1.0);
   return std::string();
 }
