@@ -127,6 +127,56 @@ private:
   bool EdgeFaces(int64_t u, int64_t w, int64_t m, int64_t& uw, int64_t& wu) const;
   std::vector<int64_t> OutsideLabels(int64_t source, const std::vector<int64_t>& labels) const;
 
+  // Each operator TOk is "can TOk here?" (CanTOk: the refusal reason, empty when it can, and
+  // the plan of the edit) followed by the edit in one transaction (ApplyTOk).
+  struct TO2Plan
+  {
+    std::vector<int64_t> Faces, Labels, C; // the face in each material, their labels, its cycle
+    int Edge1 = 0;                         // the first cut edge's position in C
+    int64_t E[2][2];                       // the cut edges
+    int KeepSide = 0;                      // the half that keeps the face's triangle vertex
+    int64_t Pairs[2][2];                   // the new vertices' label pairs
+  };
+  std::string CanTO2(int64_t face, int edge1, int edge2, TO2Plan& plan) const;
+  void EvenestCut(const std::vector<int64_t>& C, int& edge1, int& edge2) const;
+  std::string ApplyTO2(const TO2Plan& plan);
+  struct TO3Merge
+  {
+    int64_t G, H;               // G keeps the merged cycle Verts, H goes
+    std::vector<int64_t> Verts; //
+    int64_t Source;             // the merged face's triangle vertex
+  };
+  struct TO3Plan
+  {
+    std::vector<int64_t> FacesA, FacesB, Labels, A, B;
+    int Best = 0; // the rotation pairing A's vertices with B's
+    std::vector<TO3Merge> Merges;
+  };
+  std::string CanTO3(int64_t faceA, int64_t faceB, TO3Plan& plan) const;
+  int64_t OuterNeighbour(int64_t v, const std::vector<int64_t>& ring, int64_t m) const;
+  std::string TO3Rotation(int64_t m0, TO3Plan& plan) const;
+  int64_t TO3Partner(const TO3Plan& plan, int64_t a) const;
+  std::string TO3Merges(int64_t faceB, TO3Plan& plan) const;
+  std::string ApplyTO3(const TO3Plan& plan, std::vector<int64_t>* ring);
+  struct TO4Plan
+  {
+    std::vector<int64_t> Ring, Labels, S, T;     // cut edge i runs S[i] -> T[i]
+    std::vector<std::vector<int64_t>> RingFaces; // per ring face, its face in each material
+    std::vector<int> KeepSide;
+  };
+  struct TO4Cut
+  {
+    std::vector<int64_t> X, Y, HalfSource; // per cut edge: new vertices, new halves' source
+    int64_t CapSource[2];
+  };
+  std::string CanTO4(const std::vector<int64_t>& ring, TO4Plan& plan) const;
+  std::string TO4CutEdges(TO4Plan& plan) const;
+  int TO4SideOf(const TO4Plan& plan, int64_t v) const;
+  std::string TO4Sides(TO4Plan& plan) const;
+  bool TO4Pair(const TO4Plan& plan, int64_t v, int64_t out[2]) const;
+  std::string ApplyTO4(const TO4Plan& plan);
+  std::string TO4CutMaterial(const TO4Plan& plan, const TO4Cut& cut, int64_t m);
+
   void Begin();
   void SaveFace(int64_t f);
   void SaveVertex(int64_t v);
