@@ -18,6 +18,7 @@ set(classes
 set(glue
   mmvtkArrays
   mmvtkBlockOwnership
+  mmvtkFilterOpening
   mmvtkInputChecks
   mmvtkLabelTable
   mmvtkMeshInput

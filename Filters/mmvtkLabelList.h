@@ -4,7 +4,10 @@
 #ifndef mmvtkLabelList_h
 #define mmvtkLabelList_h
 
+#include <vtkIndent.h>
+
 #include <cstddef>
+#include <ostream>
 #include <vector>
 
 namespace mmvtk
@@ -46,7 +49,51 @@ struct LabelList
     this->Values.clear();
     return changed;
   }
+  /// "Labels: 1 2 3" or "Labels: (all)", for PrintSelf.
+  void Print(std::ostream& os, vtkIndent indent) const
+  {
+    os << indent << "Labels:";
+    for (double l : this->Values)
+    {
+      os << " " << l;
+    }
+    os << (this->Values.empty() ? " (all)\n" : "\n");
+  }
 };
 }
+
+/**
+ * The Labels property's methods, for a class with a member `mmvtk::LabelList Labels`:
+ * SetNumberOfLabels, SetLabel, AddLabel, RemoveAllLabels (each calls Modified() when the list
+ * changes), GetNumberOfLabels and GetLabel.
+ */
+#define mmvtkLabelListMethods()                                                                    \
+  void SetNumberOfLabels(int n)                                                                    \
+  {                                                                                                \
+    if (this->Labels.Resize(n))                                                                    \
+      this->Modified();                                                                            \
+  }                                                                                                \
+  void SetLabel(int i, double value)                                                               \
+  {                                                                                                \
+    if (this->Labels.Set(i, value))                                                                \
+      this->Modified();                                                                            \
+  }                                                                                                \
+  void AddLabel(double value)                                                                      \
+  {                                                                                                \
+    this->SetLabel(this->GetNumberOfLabels(), value);                                              \
+  }                                                                                                \
+  void RemoveAllLabels()                                                                           \
+  {                                                                                                \
+    if (this->Labels.Clear())                                                                      \
+      this->Modified();                                                                            \
+  }                                                                                                \
+  int GetNumberOfLabels() const                                                                    \
+  {                                                                                                \
+    return static_cast<int>(this->Labels.Values.size());                                           \
+  }                                                                                                \
+  double GetLabel(int i) const                                                                     \
+  {                                                                                                \
+    return this->Labels.Values[i];                                                                 \
+  }
 
 #endif

@@ -4,10 +4,11 @@
 // result as block "L" (or the label's name) of a multiblock.
 #include "vtkExtractMaterialSurfaces.h"
 
+#include "mmvtkFilterOpening.h"
 #include "mmvtkInputChecks.h"
 #include "mmvtkLabelTable.h"
-#include "mmvtkMeshInput.h"
 #include "mmvtkMPI.h"
+#include "mmvtkMeshInput.h"
 #include "mmvtkSimplexMeshIO.h"
 
 #include <vtkCellArray.h>
@@ -83,26 +84,25 @@ int vtkExtractMaterialSurfaces::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector, 0);
   output->Initialize();
-  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
+  mmvtk::PropertyCheck check;
   check.Labels("Labels", this->Labels.Values).Label("BackgroundLabel", this->BackgroundLabel);
-  if (check.Failed())
-  {
-    vtkErrorMacro(<< check.GetMessage());
-    return 0;
-  }
   // Distributed: the whole mesh on every rank (collective, before any early return); each
   // block is then cut to this rank's share, so that a simplex mesh (not valid in pieces) works
   // too and every rank has every block.
-  const mmvtk::DistributedMesh distributed(input);
-  if (distributed.IsDistributed())
+  const mmvtk::MeshFilterOpening opening(this, check, input);
+  if (!opening.Ok())
+  {
+    return 0;
+  }
+  if (opening.Distributed().IsDistributed())
   {
     // The label picker's inventory on the root rank describes the whole mesh.
     this->WholeInventory =
-      InventoryOf(distributed.Input(input), static_cast<int64_t>(this->BackgroundLabel));
+      InventoryOf(opening.Input(), static_cast<int64_t>(this->BackgroundLabel));
     this->WholeInventoryTime = input ? input->GetMTime() : 0;
     this->WholeInventoryFilterTime = this->GetMTime();
   }
-  input = distributed.Input(input);
+  input = opening.Input();
   const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
   // Cells (triangles, or the faces of a simplex mesh) with their label pairs, as CSR.
   std::vector<int64_t> offsets, conn, pairs;
@@ -270,7 +270,7 @@ int vtkExtractMaterialSurfaces::RequestData(
       rgb->SetTypedTuple(t, bytes);
     }
     block->GetCellData()->AddArray(rgb);
-    distributed.Share(block);
+    opening.Distributed().Share(block);
     output->SetBlock(static_cast<unsigned int>(b), block);
     const auto it = names.find(L);
     const std::string blockName =
@@ -307,11 +307,6 @@ const char* vtkExtractMaterialSurfaces::GetLabelInventory()
 void vtkExtractMaterialSurfaces::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Labels:";
-  for (double l : this->Labels.Values)
-  {
-    os << " " << l;
-  }
-  os << (this->Labels.Values.empty() ? " (all)\n" : "\n");
+  this->Labels.Print(os, indent);
   os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
 }

@@ -37,24 +37,7 @@ public:
 
   ///@{
   /// Labels to extract; empty (default) = every label other than the background.
-  void SetNumberOfLabels(int n)
-  {
-    if (this->Labels.Resize(n))
-      this->Modified();
-  }
-  void SetLabel(int i, double value)
-  {
-    if (this->Labels.Set(i, value))
-      this->Modified();
-  }
-  void AddLabel(double value) { this->SetLabel(this->GetNumberOfLabels(), value); }
-  void RemoveAllLabels()
-  {
-    if (this->Labels.Clear())
-      this->Modified();
-  }
-  int GetNumberOfLabels() const { return static_cast<int>(this->Labels.Values.size()); }
-  double GetLabel(int i) const { return this->Labels.Values[i]; }
+  mmvtkLabelListMethods();
   ///@}
 
   ///@{

@@ -5,9 +5,10 @@
 
 #include "Core/mmIntersections.h"
 #include "Core/mmMeshCheck.h"
+#include "mmvtkFilterOpening.h"
 #include "mmvtkInputChecks.h"
-#include "mmvtkMeshInput.h"
 #include "mmvtkMPI.h"
+#include "mmvtkMeshInput.h"
 #include "mmvtkSimplexMeshIO.h"
 
 #include <vtkFieldData.h>
@@ -58,19 +59,18 @@ int vtkMaterialMeshCheck::RequestData(
   output->Initialize();
   mmvtk::PropertyCheck check;
   check.Label("BackgroundLabel", this->BackgroundLabel);
-  if (check.Failed())
-  {
-    vtkErrorMacro(<< check.GetMessage());
-    return 0;
-  }
   // A piece of a distributed mesh is open along its seams: the whole mesh is judged, and
   // reported once, on rank 0.
-  const mmvtk::DistributedMesh distributed(input);
-  input = distributed.Input(input);
+  const mmvtk::MeshFilterOpening opening(this, check, input);
+  if (!opening.Ok())
+  {
+    return 0;
+  }
+  input = opening.Input();
   if (mmvtk::IsSimplexMesh(input))
   {
     const int ok = this->CheckSimplexMesh(input, output);
-    if (distributed.Rank() != 0)
+    if (opening.Distributed().Rank() != 0)
     {
       output->Initialize();
     }
@@ -88,7 +88,7 @@ int vtkMaterialMeshCheck::RequestData(
   {
     input->GetPoint(p, coords.data() + 3 * p);
   }
-  const bool report = distributed.Rank() == 0;
+  const bool report = opening.Distributed().Rank() == 0;
   const int64_t numTris = static_cast<int64_t>(tris.size() / 3);
   this->UpdateProgress(0.2);
   std::vector<mm::LabelSurfaceStats> stats;

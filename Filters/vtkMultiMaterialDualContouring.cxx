@@ -1422,8 +1422,7 @@ const char* vtkMultiMaterialDualContouring::GetLabelInventory()
   {
     std::map<double, int64_t> raw;
     mmvtk::RawVoxelCounts(array, ghosts ? ghosts->GetPointer(0) : nullptr, raw);
-    counts =
-      mmvtk::ContouredCounts(raw, false, this->BackgroundLabel, std::vector<double>());
+    counts = mmvtk::ContouredCounts(raw, false, this->BackgroundLabel, std::vector<double>());
   }
   this->Inventory = mmvtk::VoxelInventory(input, counts, this->LabelNamesFile);
   return this->Inventory.c_str();
@@ -1433,12 +1432,7 @@ const char* vtkMultiMaterialDualContouring::GetLabelInventory()
 void vtkMultiMaterialDualContouring::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Labels:";
-  for (double l : this->Labels.Values)
-  {
-    os << " " << l;
-  }
-  os << (this->Labels.Values.empty() ? " (all)\n" : "\n");
+  this->Labels.Print(os, indent);
   os << indent << "BackgroundLabel: " << this->BackgroundLabel << "\n";
   os << indent << "ContourMode: " << (this->ContourMode == ISO_VALUE ? "IsoValue" : "Labels")
      << "\n";

@@ -70,24 +70,7 @@ public:
    * background. Labels not in a non-empty list are treated as background. Values are
    * exact up to 2^53.
    */
-  void SetNumberOfLabels(int n)
-  {
-    if (this->Labels.Resize(n))
-      this->Modified();
-  }
-  void SetLabel(int i, double value)
-  {
-    if (this->Labels.Set(i, value))
-      this->Modified();
-  }
-  void AddLabel(double value) { this->SetLabel(this->GetNumberOfLabels(), value); }
-  void RemoveAllLabels()
-  {
-    if (this->Labels.Clear())
-      this->Modified();
-  }
-  int GetNumberOfLabels() const { return static_cast<int>(this->Labels.Values.size()); }
-  double GetLabel(int i) const { return this->Labels.Values[i]; }
+  mmvtkLabelListMethods();
   ///@}
 
   ///@{

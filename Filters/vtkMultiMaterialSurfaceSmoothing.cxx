@@ -5,9 +5,10 @@
 #include "vtkMultiMaterialSurfaceSmoothing.h"
 
 #include "Core/mmSurfaceSmoothing.h"
+#include "mmvtkFilterOpening.h"
 #include "mmvtkInputChecks.h"
-#include "mmvtkMeshInput.h"
 #include "mmvtkMPI.h"
+#include "mmvtkMeshInput.h"
 #include "mmvtkSimplexMeshIO.h"
 
 #include <vtkCellData.h>
@@ -39,7 +40,7 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
-  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
+  mmvtk::PropertyCheck check;
   check.Range("NumberOfIterations", this->NumberOfIterations, 1, 200)
     .Range("PassBand", this->PassBand, 0.001, 1)
     .Choice("VolumeTarget", this->VolumeTarget, { "Input Mesh", "Label Voxels" })
@@ -48,20 +49,13 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
     .AtLeast("MaxVoxelDistance", this->MaxVoxelDistance, 0)
     .Range("MinRadiusRatio", this->MinRadiusRatio, 0, 0.5)
     .Label("BackgroundLabel", this->BackgroundLabel);
-  if (check.Failed())
+  const mmvtk::MeshFilterOpening opening(this, check, input,
+    "Give it the output of Multi-Material Dual Contouring (or any closed triangle mesh).");
+  if (!opening.Ok())
   {
-    vtkErrorMacro(<< check.GetMessage());
     return 0;
   }
-  // Distributed: the whole mesh on every rank (collective, so before any early return).
-  const mmvtk::DistributedMesh distributed(input);
-  input = distributed.Input(input);
-  if (!input || input->GetNumberOfPolys() == 0)
-  {
-    vtkErrorMacro(<< "The input has no triangles. Give it the output of Multi-Material Dual "
-                     "Contouring (or any closed triangle mesh).");
-    return 0;
-  }
+  input = opening.Input();
   if (mmvtk::IsSimplexMesh(input))
   {
     vtkErrorMacro(<< "The input is a 2-simplex mesh; this filter smooths triangle meshes. "
@@ -225,7 +219,7 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
                 << result.ConstrainedVertices << ", flipped " << result.FlippedTriangles
                 << ", guard faults " << result.GuardFaults << ", held back "
                 << result.HeldBackVertices);
-  distributed.Share(output);
+  opening.Distributed().Share(output);
   this->UpdateProgress(1.0);
   return 1;
 }

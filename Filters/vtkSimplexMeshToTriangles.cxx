@@ -5,6 +5,7 @@
 
 #include "mmvtkSimplexMeshIO.h"
 
+#include "mmvtkFilterOpening.h"
 #include "mmvtkMPI.h"
 
 #include <vtkCellData.h>
@@ -25,19 +26,17 @@ int vtkSimplexMeshToTriangles::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
-  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
+  mmvtk::PropertyCheck check;
   check
     .Choice(
       "VertexPlacement", this->VertexPlacement, { "Centroid", "Shape Preserving", "Automatic" })
     .Label("BackgroundLabel", this->BackgroundLabel);
-  if (check.Failed())
+  const mmvtk::MeshFilterOpening opening(this, check, input);
+  if (!opening.Ok())
   {
-    vtkErrorMacro(<< check.GetMessage());
     return 0;
   }
-  // Distributed: the whole mesh on every rank (collective, so before any early return).
-  const mmvtk::DistributedMesh distributed(input);
-  input = distributed.Input(input);
+  input = opening.Input();
   mm::SimplexMesh mesh;
   std::string error =
     mmvtk::ReadSimplexMesh(input, static_cast<int64_t>(this->BackgroundLabel), mesh);
@@ -104,7 +103,7 @@ int vtkSimplexMeshToTriangles::RequestData(
   }
   output->GetCellData()->AddArray(labels);
   output->GetFieldData()->PassData(input->GetFieldData());
-  distributed.Share(output);
+  opening.Distributed().Share(output);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -6,6 +6,7 @@
 #include "Core/mmResolutionControl.h"
 #include "mmvtkSimplexMeshIO.h"
 
+#include "mmvtkFilterOpening.h"
 #include "mmvtkMPI.h"
 
 #include <vtkDoubleArray.h>
@@ -140,20 +141,18 @@ int vtkSimplexResolutionControl::RequestData(
   vtkTable* table = vtkTable::GetData(outputVector, 1);
   output->Initialize();
   table->Initialize();
-  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
+  mmvtk::PropertyCheck check;
   check.Choice("TargetMode", this->TargetMode, { "Cell Count", "Cell Area" })
     .AtLeast("TargetCellCount", static_cast<double>(this->TargetCellCount), 0)
     .AtLeast("TargetCellArea", this->TargetCellArea, 0)
     .Range("MaximumPasses", this->MaximumPasses, 1, 1000)
     .Label("BackgroundLabel", this->BackgroundLabel);
-  if (check.Failed())
+  const mmvtk::MeshFilterOpening opening(this, check, input);
+  if (!opening.Ok())
   {
-    vtkErrorMacro(<< check.GetMessage());
     return 0;
   }
-  // Distributed: the whole mesh on every rank (collective, so before any early return).
-  const mmvtk::DistributedMesh distributed(input);
-  input = distributed.Input(input);
+  input = opening.Input();
   mm::SimplexMesh mesh;
   std::string error =
     mmvtk::ReadSimplexMesh(input, static_cast<int64_t>(this->BackgroundLabel), mesh);
@@ -172,7 +171,7 @@ int vtkSimplexResolutionControl::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  const bool report = distributed.Rank() == 0;
+  const bool report = opening.Distributed().Rank() == 0;
   if (report && this->TargetMode == CELL_COUNT && this->TargetCellArea > 0)
     vtkWarningMacro(<< "TargetCellArea (" << this->TargetCellArea
                     << ") is ignored: TargetMode is Cell Count. Set TargetMode to Cell Area to "
@@ -206,8 +205,8 @@ int vtkSimplexResolutionControl::RequestData(
   placement->InsertNextValue(0);
   output->GetFieldData()->AddArray(placement);
   FillTable(r, table);
-  distributed.Share(output);
-  if (distributed.Rank() != 0)
+  opening.Distributed().Share(output);
+  if (opening.Distributed().Rank() != 0)
   {
     table->Initialize(); // the statistics of the whole mesh, once
   }

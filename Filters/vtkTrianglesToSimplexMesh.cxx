@@ -3,8 +3,9 @@
 // (Core/mmSimplexMesh.h) and writes the dual as polygons (mmvtkSimplexMeshIO.h).
 #include "vtkTrianglesToSimplexMesh.h"
 
-#include "mmvtkMeshInput.h"
+#include "mmvtkFilterOpening.h"
 #include "mmvtkMPI.h"
+#include "mmvtkMeshInput.h"
 #include "mmvtkSimplexMeshIO.h"
 
 #include <vtkCellData.h>
@@ -25,23 +26,16 @@ int vtkTrianglesToSimplexMesh::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->Initialize();
-  mmvtk::PropertyCheck check; // the same on every rank: returning here is not collective
+  mmvtk::PropertyCheck check;
   check.Choice("VertexPlacement", this->VertexPlacement, { "Centroid", "Shape Preserving" })
     .Label("BackgroundLabel", this->BackgroundLabel);
-  if (check.Failed())
+  const mmvtk::MeshFilterOpening opening(this, check, input,
+    "Give it a closed triangle mesh, e.g. the output of Multi-Material Dual Contouring.");
+  if (!opening.Ok())
   {
-    vtkErrorMacro(<< check.GetMessage());
     return 0;
   }
-  // Distributed: the whole mesh on every rank (collective, so before any early return).
-  const mmvtk::DistributedMesh distributed(input);
-  input = distributed.Input(input);
-  if (!input || input->GetNumberOfPolys() == 0)
-  {
-    vtkErrorMacro(<< "The input has no triangles. Give it a closed triangle mesh, e.g. the "
-                     "output of Multi-Material Dual Contouring.");
-    return 0;
-  }
+  input = opening.Input();
   const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
   vtkDataArray* labelArray = input->GetCellData()->GetArray("BoundaryLabels");
   std::vector<int64_t> tris, pairs;
@@ -94,7 +88,7 @@ int vtkTrianglesToSimplexMesh::RequestData(
   }
   mmvtk::WriteSimplexMesh(mesh, labelArray, output);
   output->GetFieldData()->PassData(input->GetFieldData());
-  distributed.Share(output);
+  opening.Distributed().Share(output);
   this->UpdateProgress(1.0);
   return 1;
 }
