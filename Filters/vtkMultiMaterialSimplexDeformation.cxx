@@ -168,27 +168,27 @@ bool vtkMultiMaterialSimplexDeformation::CheckProperties(vtkImageData* image)
     bad << "No Image input: connect an image (raw, or the output of Image Edge Map).";
   mmvtk::PropertyCheck check;
   check.Require(bad.str().empty(), bad.str())
-    .Range("Alpha", this->Alpha, 0, 1)
-    .Range("Beta", this->Beta, 0, 1)
-    .Range("Gamma", this->Gamma, 0, 1)
-    .Range("Rigidity", this->Rigidity, 1, 100)
-    .AtLeast("SearchDistance", this->SearchDistance, 0)
-    .Range("SearchSamples", this->SearchSamples, 1, 1000)
-    .AtLeast("CaptureRange", this->CaptureRange, 0)
-    .Range("EdgePrior", this->EdgePrior, 0, 100)
-    .Choice("ImageForce", this->ImageForce, { "Edge", "Region" })
-    .Range("RegionDepth", this->RegionDepth, 0.5, 20)
-    .Range("RegionContrast", this->RegionContrast, 0, 100)
-    .Range("ConfirmBand", this->ConfirmBand, 0, 10)
-    .Range("RegionUpdate", this->RegionUpdate, 0, MaximumIterations)
-    .Range("RegionSlide", this->RegionSlide, 0, 10)
-    .Range("EdgeContrast", this->EdgeContrast, 0, 100)
-    .Range("DeadBand", this->DeadBand, 0, 10)
-    .Range("ForceSmoothing", this->ForceSmoothing, 0, 100)
+    .Range("Alpha", this->Parameters.Alpha, 0, 1)
+    .Range("Beta", this->Parameters.Beta, 0, 1)
+    .Range("Gamma", this->Parameters.Gamma, 0, 1)
+    .Range("Rigidity", this->Parameters.Rigidity, 1, 100)
+    .AtLeast("SearchDistance", this->Parameters.SearchDistance, 0)
+    .Range("SearchSamples", this->Parameters.SearchSamples, 1, 1000)
+    .AtLeast("CaptureRange", this->Parameters.CaptureRange, 0)
+    .Range("EdgePrior", this->Parameters.EdgePrior, 0, 100)
+    .Choice("ImageForce", this->GetImageForce(), { "Edge", "Region" })
+    .Range("RegionDepth", this->Parameters.RegionDepth, 0.5, 20)
+    .Range("RegionContrast", this->Parameters.RegionContrast, 0, 100)
+    .Range("ConfirmBand", this->Parameters.ConfirmBand, 0, 10)
+    .Range("RegionUpdate", this->Parameters.RegionUpdate, 0, MaximumIterations)
+    .Range("RegionSlide", this->Parameters.RegionSlide, 0, 10)
+    .Range("EdgeContrast", this->Parameters.EdgeContrast, 0, 100)
+    .Range("DeadBand", this->Parameters.DeadBand, 0, 10)
+    .Range("ForceSmoothing", this->Parameters.ForceSmoothing, 0, 100)
     .AtLeast("Tolerance", this->Tolerance, 0)
-    .Range("StepLimit", this->StepLimit, 0.001, 1)
-    .Range("CoolingStart", this->CoolingStart, 0, MaximumIterations)
-    .Range("MinRadiusRatio", this->MinRadiusRatio, 0, 0.99)
+    .Range("StepLimit", this->Parameters.StepLimit, 0.001, 1)
+    .Range("CoolingStart", this->Parameters.CoolingStart, 0, MaximumIterations)
+    .Range("MinRadiusRatio", this->Parameters.MinRadiusRatio, 0, 0.99)
     .Range("CheckpointInterval", this->CheckpointInterval, 1, MaximumIterations)
     .Label("BackgroundLabel", this->BackgroundLabel);
   if (image && !check.Failed())
@@ -285,7 +285,8 @@ vtkSmartPointer<vtkImageData> vtkMultiMaterialSimplexDeformation::EdgeImage(vtkI
     }
   vtkNew<vtkImageEdgeMap> edges;
   edges->SetInputData(image);
-  edges->SetKeepDiffused(this->EdgePolarity || this->ImageForce == 1);
+  edges->SetKeepDiffused(
+    this->Parameters.EdgePolarity || this->Parameters.ImageForce == mm::ImageForce::Region);
   edges->Update();
   vtkSmartPointer<vtkImageData> edgeImage = edges->GetOutput();
   if (!edgeImage->GetPointData()->GetArray("EdgeMagnitude"))
@@ -314,7 +315,8 @@ bool vtkMultiMaterialSimplexDeformation::ReadEdgeImage(vtkImageData* edgeImage)
       return false;
     }
   }
-  vtkDataArray* diffused = this->EdgePolarity || this->ImageForce == 1
+  vtkDataArray* diffused =
+    this->Parameters.EdgePolarity || this->Parameters.ImageForce == mm::ImageForce::Region
     ? edgeImage->GetPointData()->GetArray("Diffused")
     : nullptr;
   if (diffused)
@@ -365,48 +367,24 @@ bool vtkMultiMaterialSimplexDeformation::CheckOverlap(vtkPolyData* input, vtkIma
 }
 
 //------------------------------------------------------------------------------
-// The core's parameters from the properties (distances given in voxels become world units),
-// and the deformer; distributed, each rank updates an equal range of vertices per iteration and
-// an all-gather gives every rank all the new positions (5 doubles per vertex: position and
-// force norms).
+// The core's parameters are the properties (SimplexDeformer turns voxel distances into world
+// units), and the deformer; distributed, each rank updates an equal range of vertices per
+// iteration and an all-gather gives every rank all the new positions (5 doubles per vertex:
+// position and force norms).
 void vtkMultiMaterialSimplexDeformation::MakeDeformer(vtkMultiProcessController* controller)
 {
   Cache& c = *this->State;
-  mm::DeformationParameters prm;
-  prm.Alpha = this->Alpha;
-  prm.Beta = this->Beta;
-  prm.Gamma = this->Gamma;
-  prm.SearchSamples = this->SearchSamples;
-  const double meanSpacing = (c.Image.Spacing[0] + c.Image.Spacing[1] + c.Image.Spacing[2]) / 3.0;
-  prm.SearchDistance = this->SearchDistance > 0 ? this->SearchDistance : 2.0 * meanSpacing;
-  prm.PriorWidth = this->EdgePrior * meanSpacing;
-  prm.EdgeContrast = this->EdgeContrast;
-  prm.DeadBand = this->DeadBand * meanSpacing;
-  prm.ExternalSmoothing = this->ForceSmoothing;
-  prm.EdgePolarity = this->EdgePolarity && !c.Diffused.empty();
-  prm.Force = this->ImageForce == 1 ? mm::ImageForce::Region : mm::ImageForce::Edge;
-  if (prm.Force == mm::ImageForce::Region && c.Diffused.empty())
+  // Without the intensity there is no gradient-direction test and no region force.
+  mm::DeformationParameters prm = this->Parameters;
+  prm.EdgePolarity = prm.EdgePolarity && !c.Diffused.empty();
+  if (prm.ImageForce == mm::ImageForce::Region && c.Diffused.empty())
   {
     vtkWarningMacro(<< "ImageForce Region needs the image's intensity, and the Image is an "
                        "edge map without it: the Edge force is used. Connect the raw image, or "
                        "Image Edge Map with KeepDiffused on.");
-    prm.Force = mm::ImageForce::Edge;
+    prm.ImageForce = mm::ImageForce::Edge;
   }
-  prm.RegionDepth = this->RegionDepth * meanSpacing;
-  prm.RegionContrast = this->RegionContrast;
-  prm.ConfirmBand = this->ConfirmBand * meanSpacing;
-  prm.RegionUpdate = this->RegionUpdate;
-  prm.RegionSlide = this->RegionSlide * meanSpacing;
-  prm.RegionMoved = 0.5 * meanSpacing;
-  prm.CaptureRange = this->CaptureRange;
-  prm.Rigidity = this->Rigidity;
-  prm.ShapeMemory = this->ShapeMemory;
-  prm.StepLimit = this->StepLimit;
-  prm.CoolingStart = this->CoolingStart;
-  prm.Guard = this->CollisionGuard;
-  prm.MinRadiusRatio = this->MinRadiusRatio;
   c.Voxel = std::min(c.Image.Spacing[0], std::min(c.Image.Spacing[1], c.Image.Spacing[2]));
-  prm.Clearance = 1e-3 * c.Voxel;
   c.Deformer.reset(
     new mm::SimplexDeformer(c.Mesh, &c.Image, prm, c.Diffused.empty() ? nullptr : &c.Intensity));
   if (!controller)
@@ -562,7 +540,7 @@ void vtkMultiMaterialSimplexDeformation::WriteMesh(vtkPolyData* input, vtkPolyDa
   }
   output->SetPoints(pts);
   output->GetPointData()->AddArray(disp);
-  if (this->CollisionGuard && c.Deformer->Guard())
+  if (this->Parameters.CollisionGuard && c.Deformer->Guard())
   {
     vtkNew<vtkFieldData> fd;
     fd->ShallowCopy(input->GetFieldData());
@@ -656,17 +634,18 @@ void vtkMultiMaterialSimplexDeformation::PrintSelf(ostream& os, vtkIndent indent
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Iterations: " << this->Iterations << "\n";
-  os << indent << "Alpha: " << this->Alpha << " Beta: " << this->Beta << " Gamma: " << this->Gamma
-     << "\n";
-  os << indent << "EdgePolarity: " << this->EdgePolarity << "\n";
-  os << indent << "CaptureRange: " << this->CaptureRange << "\n";
-  os << indent << "Rigidity: " << this->Rigidity << "\n";
-  os << indent << "ShapeMemory: " << this->ShapeMemory << "\n";
-  os << indent << "SearchDistance: " << this->SearchDistance << " (" << this->SearchSamples
-     << " samples each way)\n";
-  os << indent << "ImageForce: " << this->ImageForce << " (RegionDepth " << this->RegionDepth
-     << ", RegionContrast " << this->RegionContrast << ", ConfirmBand " << this->ConfirmBand
-     << ", RegionUpdate " << this->RegionUpdate << ", RegionSlide " << this->RegionSlide << ")\n";
+  os << indent << "Alpha: " << this->Parameters.Alpha << " Beta: " << this->Parameters.Beta
+     << " Gamma: " << this->Parameters.Gamma << "\n";
+  os << indent << "EdgePolarity: " << this->Parameters.EdgePolarity << "\n";
+  os << indent << "CaptureRange: " << this->Parameters.CaptureRange << "\n";
+  os << indent << "Rigidity: " << this->Parameters.Rigidity << "\n";
+  os << indent << "ShapeMemory: " << this->Parameters.ShapeMemory << "\n";
+  os << indent << "SearchDistance: " << this->Parameters.SearchDistance << " ("
+     << this->Parameters.SearchSamples << " samples each way)\n";
+  os << indent << "ImageForce: " << this->GetImageForce() << " (RegionDepth "
+     << this->Parameters.RegionDepth << ", RegionContrast " << this->Parameters.RegionContrast
+     << ", ConfirmBand " << this->Parameters.ConfirmBand << ", RegionUpdate "
+     << this->Parameters.RegionUpdate << ", RegionSlide " << this->Parameters.RegionSlide << ")\n";
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "CheckpointInterval: " << this->CheckpointInterval << "\n";
 }

@@ -34,10 +34,30 @@
 #include "MultiMaterialMeshingFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include "Core/mmSimplexDeformation.h"
+
 #include <vtkSmartPointer.h>
 
 #include <memory>
 #include <vector>
+
+/**
+ * A property that is a field of Parameters (mm::DeformationParameters): one name, one type and
+ * one default from the XML to the core.
+ */
+#define mmvtkParameterMacro(name, type)                                                            \
+  virtual void Set##name(type value)                                                               \
+  {                                                                                                \
+    if (this->Parameters.name != value)                                                            \
+    {                                                                                              \
+      this->Parameters.name = value;                                                               \
+      this->Modified();                                                                            \
+    }                                                                                              \
+  }                                                                                                \
+  virtual type Get##name()                                                                         \
+  {                                                                                                \
+    return this->Parameters.name;                                                                  \
+  }
 
 class vtkImageData;
 class vtkMultiProcessController;
@@ -57,17 +77,12 @@ public:
   static constexpr int MaximumIterations = 10000;
   vtkSetMacro(Iterations, int);
   vtkGetMacro(Iterations, int);
-  vtkSetMacro(Alpha, double);
-  vtkGetMacro(Alpha, double);
-  vtkSetMacro(Beta, double);
-  vtkGetMacro(Beta, double);
-  vtkSetMacro(Gamma, double);
-  vtkGetMacro(Gamma, double);
+  mmvtkParameterMacro(Alpha, double);
+  mmvtkParameterMacro(Beta, double);
+  mmvtkParameterMacro(Gamma, double);
   /// World units each way along the normal; 0 (default) = 2 x the image's mean spacing.
-  vtkSetMacro(SearchDistance, double);
-  vtkGetMacro(SearchDistance, double);
-  vtkSetMacro(SearchSamples, int);
-  vtkGetMacro(SearchSamples, int);
+  mmvtkParameterMacro(SearchDistance, double);
+  mmvtkParameterMacro(SearchSamples, int);
   ///@}
   ///@{
   /**
@@ -77,8 +92,7 @@ public:
    * opposite contrast does not capture it. Uses the diffused image: a raw Image, or an Image
    * Edge Map output with Keep Diffused on (without its Diffused array the test is off).
    */
-  vtkSetMacro(EdgePolarity, bool);
-  vtkGetMacro(EdgePolarity, bool);
+  mmvtkParameterMacro(EdgePolarity, bool);
   vtkBooleanMacro(EdgePolarity, bool);
   ///@}
   ///@{
@@ -87,16 +101,14 @@ public:
    * this distance of each vertex's initial position along its normal, so a surface that
    * starts near its structure cannot walk on to a neighbour's edge.
    */
-  vtkSetMacro(CaptureRange, double);
-  vtkGetMacro(CaptureRange, double);
+  mmvtkParameterMacro(CaptureRange, double);
   ///@}
   ///@{
   /**
    * Rigidity (default 1, at least 1): the normal internal force continues the mean simplex
    * angle over this many rings of neighbours; larger is stiffer (smoother at a larger scale).
    */
-  vtkSetMacro(Rigidity, int);
-  vtkGetMacro(Rigidity, int);
+  mmvtkParameterMacro(Rigidity, int);
   ///@}
   ///@{
   /**
@@ -104,8 +116,7 @@ public:
    * metric parameters and height relative to its neighbours (Delingette; Gilles), so the model
    * keeps the input's shape (an atlas's) while it moves, instead of only being smoothed.
    */
-  vtkSetMacro(ShapeMemory, bool);
-  vtkGetMacro(ShapeMemory, bool);
+  mmvtkParameterMacro(ShapeMemory, bool);
   vtkBooleanMacro(ShapeMemory, bool);
   ///@}
   ///@{
@@ -117,8 +128,7 @@ public:
    * initial position, so that an atlas surface the image confirms is not pulled to a stronger
    * edge nearby; 0 = no prior.
    */
-  vtkSetMacro(EdgePrior, double);
-  vtkGetMacro(EdgePrior, double);
+  mmvtkParameterMacro(EdgePrior, double);
   ///@}
   ///@{
   /**
@@ -129,27 +139,29 @@ public:
    * image, or Image Edge Map with KeepDiffused; given an edge map without it, the filter
    * warns and uses Edge).
    */
-  vtkSetMacro(ImageForce, int);
-  vtkGetMacro(ImageForce, int);
+  virtual void SetImageForce(int value)
+  {
+    if (this->GetImageForce() != value)
+    {
+      this->Parameters.ImageForce = static_cast<mm::ImageForce>(value);
+      this->Modified();
+    }
+  }
+  virtual int GetImageForce() { return static_cast<int>(this->Parameters.ImageForce); }
   /// Region force: depth of the level windows, in voxels (default 2).
-  vtkSetMacro(RegionDepth, double);
-  vtkGetMacro(RegionDepth, double);
+  mmvtkParameterMacro(RegionDepth, double);
   /// Region force: contrast over noise below which the image does not pull (default 1).
-  vtkSetMacro(RegionContrast, double);
-  vtkGetMacro(RegionContrast, double);
+  mmvtkParameterMacro(RegionContrast, double);
   /// Region force: a transition within this many voxels of a vertex still at its start
   /// confirms the surface there, which then stays (default 0.7).
-  vtkSetMacro(ConfirmBand, double);
-  vtkGetMacro(ConfirmBand, double);
+  mmvtkParameterMacro(ConfirmBand, double);
   /// Region force: every this many iterations before cooling (default 0: measured once; e.g.
   /// 10), the levels of the vertices that have moved more than half a voxel are measured again
   /// where they are, and kept where they show more contrast.
-  vtkSetMacro(RegionUpdate, int);
-  vtkGetMacro(RegionUpdate, int);
+  mmvtkParameterMacro(RegionUpdate, int);
   /// Region force: how far, in voxels, the level windows may slide along the normal to see
   /// the edge whole when the start is off it (default 0: off; e.g. 1).
-  vtkSetMacro(RegionSlide, double);
-  vtkGetMacro(RegionSlide, double);
+  mmvtkParameterMacro(RegionSlide, double);
   ///@}
   ///@{
   /**
@@ -157,21 +169,18 @@ public:
    * times the typical edge level around the initial surfaces (the median of the edge map along the
    * search lines: texture and noise), fully from twice that; 0 = every edge pulls.
    */
-  vtkSetMacro(EdgeContrast, double);
-  vtkGetMacro(EdgeContrast, double);
+  mmvtkParameterMacro(EdgeContrast, double);
   ///@}
   ///@{
   /**
    * Dead band (default 0: off; e.g. 0.4 voxel): an edge found nearer than this along the normal
    * does not pull (a voxel staircase departs from a smooth edge by up to half a voxel).
    */
-  vtkSetMacro(DeadBand, double);
-  vtkGetMacro(DeadBand, double);
+  mmvtkParameterMacro(DeadBand, double);
   ///@}
   ///@{
   /// Passes of neighbour averaging of the image force (default 0; Gilles' force smoothing).
-  vtkSetMacro(ForceSmoothing, int);
-  vtkGetMacro(ForceSmoothing, int);
+  mmvtkParameterMacro(ForceSmoothing, int);
   ///@}
   ///@{
   /**
@@ -179,16 +188,14 @@ public:
    * most this fraction of its mean distance to its neighbours (or the mesh's typical one, if
    * smaller). The whole step is at most 0.8 times the vertex's mean neighbour distance.
    */
-  vtkSetMacro(StepLimit, double);
-  vtkGetMacro(StepLimit, double);
+  mmvtkParameterMacro(StepLimit, double);
   ///@}
   ///@{
   /**
    * Cooling (default 40): from this iteration on the step bound shrinks by 10 % per iteration,
    * so that every run comes to rest; 0 = never.
    */
-  vtkSetMacro(CoolingStart, int);
-  vtkGetMacro(CoolingStart, int);
+  mmvtkParameterMacro(CoolingStart, int);
   ///@}
   ///@{
   /**
@@ -196,11 +203,9 @@ public:
    * mesh's triangle dual cross (within a structure or between structures), or a triangle's
    * radius ratio fall below MinRadiusRatio, is undone (mmDualGuard.h).
    */
-  vtkSetMacro(CollisionGuard, bool);
-  vtkGetMacro(CollisionGuard, bool);
+  mmvtkParameterMacro(CollisionGuard, bool);
   vtkBooleanMacro(CollisionGuard, bool);
-  vtkSetMacro(MinRadiusRatio, double);
-  vtkGetMacro(MinRadiusRatio, double);
+  mmvtkParameterMacro(MinRadiusRatio, double);
   ///@}
   ///@{
   /**
@@ -231,33 +236,12 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Iterations = 100;
-  double Alpha = 0.3;
-  double Beta = 0.5;
-  double Gamma = 0.5;
-  double SearchDistance = 0;
-  int SearchSamples = 20;
-  bool EdgePolarity = true;
-  double CaptureRange = 0;
-  int Rigidity = 1;
-  bool ShapeMemory = true;
-  double EdgePrior = 0;
-  double EdgeContrast = 0;
-  int ImageForce = 1;
-  double RegionDepth = 2;
-  double RegionContrast = 1;
-  double ConfirmBand = 0.7;
-  int RegionUpdate = 0;
-  double RegionSlide = 0;
-  double DeadBand = 0;
-  int ForceSmoothing = 0;
-  double StepLimit = 0.3;
-  int CoolingStart = 40;
-  bool CollisionGuard = true;
-  double MinRadiusRatio = 0.1;
   double Tolerance = 0.01;
   int CheckpointInterval = 10;
   double BackgroundLabel = 0;
   int IterationsComputed = 0;
+  /// Every parameter of the deformation, with its default (mmSimplexDeformation.h).
+  mm::DeformationParameters Parameters;
 
 private:
   vtkMultiMaterialSimplexDeformation(const vtkMultiMaterialSimplexDeformation&) = delete;

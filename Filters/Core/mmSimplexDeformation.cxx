@@ -377,18 +377,43 @@ struct SimplexDeformer::Buffers
 
 SimplexDeformer::~SimplexDeformer() = default;
 
+namespace
+{
+// The parameters with their distances in world units: those given in voxels times the edge
+// image's mean spacing, the clearance times its smallest spacing, SearchDistance 0 as two mean
+// spacings. Without an image a voxel is one world unit.
+DeformationParameters InWorldUnits(const DeformationParameters& given, const WorldImage* edges)
+{
+  const double unit[3] = { 1, 1, 1 };
+  const double* s = edges ? edges->Spacing : unit;
+  const double mean = (s[0] + s[1] + s[2]) / 3.0;
+  const double smallest = std::min(s[0], std::min(s[1], s[2]));
+  DeformationParameters p = given;
+  p.SearchDistance = given.SearchDistance > 0 ? given.SearchDistance : 2.0 * mean;
+  p.EdgePrior = given.EdgePrior * mean;
+  p.DeadBand = given.DeadBand * mean;
+  p.RegionDepth = given.RegionDepth * mean;
+  p.ConfirmBand = given.ConfirmBand * mean;
+  p.RegionSlide = given.RegionSlide * mean;
+  p.RegionMoved = given.RegionMoved * mean;
+  p.Clearance = given.Clearance * smallest;
+  return p;
+}
+}
+
 SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edges,
-  const DeformationParameters& p, const WorldImage* intensity)
+  const DeformationParameters& given, const WorldImage* intensity)
   : Mesh(mesh)
   , Edges(edges)
-  , Intensity(p.EdgePolarity || p.Force == ImageForce::Region ? intensity : nullptr)
-  , Params(p)
+  , Intensity(given.EdgePolarity || given.ImageForce == ImageForce::Region ? intensity : nullptr)
+  , Params(InWorldUnits(given, edges))
   , Work(new Buffers)
   , P(mesh.Points)
   , Prev(mesh.Points)
 {
+  const DeformationParameters& p = this->Params;
   const int64_t nv = mesh.NumberOfVertices();
-  if (p.Guard && nv > 0)
+  if (p.CollisionGuard && nv > 0)
   {
     GuardParameters gp;
     gp.MinRadiusRatio = p.MinRadiusRatio;
@@ -550,7 +575,7 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
         this->Polarity[2 * v + s] = c > 0 ? 1 : (c < 0 ? -1 : 0);
       }
   }
-  if (p.Force == ImageForce::Region && this->FieldComponents == 2)
+  if (p.ImageForce == ImageForce::Region && this->FieldComponents == 2)
   {
     this->MeasureLevels();
     this->LevelHistory[0] = { this->Threshold, this->RegionWeight, this->Contrast,
@@ -899,7 +924,7 @@ public:
     , H(prm.SearchDistance / prm.SearchSamples)
     , Pol(polarity)
     , Offset(offset)
-    , Prior(prm.PriorWidth > 0 ? 0.5 / (prm.PriorWidth * prm.PriorWidth) : 0)
+    , Prior(prm.EdgePrior > 0 ? 0.5 / (prm.EdgePrior * prm.EdgePrior) : 0)
     , Sample1(sample1)
     , Sample2(sample2)
     , Components(components)
@@ -1274,7 +1299,7 @@ void SimplexDeformer::SmoothImageForce(int64_t first, int64_t last)
   const int64_t nv = this->Mesh.NumberOfVertices();
   std::vector<double>& external = this->Work->External;
   std::vector<double>& smooth = this->Work->Smooth;
-  for (int pass = 0; pass < this->Params.ExternalSmoothing; ++pass)
+  for (int pass = 0; pass < this->Params.ForceSmoothing; ++pass)
   {
     if (this->Share)
     {

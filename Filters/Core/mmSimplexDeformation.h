@@ -58,62 +58,71 @@ enum class ImageForce
   Region = 1
 };
 
+/**
+ * The deformation's parameters. The names, defaults and units are those of the Multi-Material
+ * Simplex Deformation filter's properties (XML/MultiMaterialSimplexDeformation.xml): the filter
+ * holds one of these and passes it on unchanged. Distances marked (voxels) are in units of the
+ * edge image's mean spacing (Clearance: its smallest spacing); SimplexDeformer turns them into
+ * world units. Without an image a voxel is one world unit.
+ */
 struct DeformationParameters
 {
-  ImageForce Force = ImageForce::Edge;
-  /// Region force: depth (world units) of the inside and outside level windows.
-  double RegionDepth = 3.0;
-  /// Region force: contrasts below this many times the structure's noise pull with weight 0,
-  /// twice as high with weight 1.
-  double RegionContrast = 1.0;
-  /// Region force: neighbourhood averaging passes of the levels.
-  int RegionSmoothing = 3;
-  /// Region force: a transition found nearer than this (world units) to a vertex still at its
-  /// start confirms the surface there (no pull); 0: off.
-  double ConfirmBand = 0;
-  /// Region force: every this many iterations before cooling starts, the levels of the vertices
-  /// that have left their start by more than RegionMoved (world units) are measured again
-  /// where they are, and kept where they show more contrast than those in force (a window
-  /// placed from a start that is off the edge straddles it: its level is biased toward the
-  /// other side, its contrast lower); 0: measured once.
-  int RegionUpdate = 0;
-  double RegionMoved = 0.5;
-  /// Region force: how far (world units) the level windows may slide along the normal, each
-  /// way, when the levels are measured. A start off the edge places the windows across it
-  /// (one level biased toward the other side, the surface stopping short); slid to where they
-  /// show the most contrast, they see the edge whole. Slid levels replace the vertex's own only
-  /// where those show more contrast than the structure's noise and the slid ones more still by
-  /// twice the noise, so a start on the edge, or a border with no contrast, keeps its own.
-  /// 0: off.
-  double RegionSlide = 0;
-  double Alpha = 0.3;          ///< internal force weight
-  double Beta = 0.5;           ///< external force weight
-  double Gamma = 0.5;          ///< damping: 1 = no inertia
-  double SearchDistance = 2.0; ///< world units along the normal, each way
-  int SearchSamples = 20;      ///< samples each way
-  /// Gradient-direction test: accept only edges whose intensity falls (or rises) outward as it
-  /// does for the material overall (needs the intensity image).
-  bool EdgePolarity = true;
-  /// If > 0: edges are looked for only within this distance (world units, along the normal)
-  /// of the vertex's initial position, so the surface cannot walk from edge to edge.
-  double CaptureRange = 0;
+  // ---- The model -----------------------------------------------------------------------------
+  double Alpha = 0.3; ///< internal force weight
+  double Beta = 0.5;  ///< image (external) force weight
+  double Gamma = 0.5; ///< damping: 1 = no inertia
   /// Size of the neighbourhood (rings) whose mean simplex angle the normal force continues:
   /// 1 (default) the three neighbours; larger is stiffer.
   int Rigidity = 1;
   /// Shape memory (Delingette; Gilles' height-based memory): the internal force pulls each
   /// vertex to its initial metric parameters and normalised height relative to its
   /// neighbours, so the model keeps its initial shape (an atlas's) instead of only smoothing.
-  bool ShapeMemory = false;
-  /// Width (world units, one standard deviation) of the prior on an edge's offset from the
-  /// vertex's initial position; 0: none.
-  double PriorWidth = 0;
+  bool ShapeMemory = true;
+
+  // ---- The image force -----------------------------------------------------------------------
+  mm::ImageForce ImageForce = mm::ImageForce::Region;
+  /// World units along the normal, each way; 0: two mean spacings.
+  double SearchDistance = 0;
+  int SearchSamples = 20; ///< samples each way
+  /// Gradient-direction test: accept only edges whose intensity falls (or rises) outward as it
+  /// does for the material overall (needs the intensity image).
+  bool EdgePolarity = true;
+  /// If > 0: edges are looked for only within this distance (world units, along the normal)
+  /// of the vertex's initial position, so the surface cannot walk from edge to edge.
+  double CaptureRange = 0;
+  /// Width (voxels, one standard deviation) of the prior on an edge's offset from the vertex's
+  /// initial position; 0: none.
+  double EdgePrior = 0;
   /// Edges weaker than this many times the typical edge level near the surfaces are ignored;
   /// 0: all count.
   double EdgeContrast = 0;
-  /// Edges nearer than this (world units) along the normal do not pull.
+  /// Edges nearer than this (voxels) along the normal do not pull.
   double DeadBand = 0;
-  /// Passes of neighbour averaging of the image force.
-  int ExternalSmoothing = 0;
+  /// Passes of neighbour averaging of the image force (Gilles).
+  int ForceSmoothing = 0;
+  /// Region force: depth (voxels) of the inside and outside level windows.
+  double RegionDepth = 2;
+  /// Region force: contrasts below this many times the structure's noise pull with weight 0,
+  /// twice as high with weight 1.
+  double RegionContrast = 1;
+  /// Region force: a transition found nearer than this (voxels) to a vertex still at its start
+  /// confirms the surface there (no pull); 0: off.
+  double ConfirmBand = 0.7;
+  /// Region force: every this many iterations before cooling starts, the levels of the vertices
+  /// that have left their start by more than RegionMoved (voxels) are measured again where
+  /// they are, and kept where they show more contrast than those in force (a window placed
+  /// from a start that is off the edge straddles it: its level is biased toward the other side,
+  /// its contrast lower); 0: measured once.
+  int RegionUpdate = 0;
+  /// Region force: how far (voxels) the level windows may slide along the normal, each way,
+  /// when the levels are measured. A start off the edge places the windows across it (one level
+  /// biased toward the other side, the surface stopping short); slid to where they show the
+  /// most contrast, they see the edge whole. Slid levels replace the vertex's own only where
+  /// those show more contrast than the structure's noise and the slid ones more still by twice
+  /// the noise, so a start on the edge, or a border with no contrast, keeps its own. 0: off.
+  double RegionSlide = 0;
+
+  // ---- Time stepping -------------------------------------------------------------------------
   /// Step bound of the image force: its share of a vertex's move is at most this fraction of
   /// the smaller of the vertex's mean distance to its neighbours and the mesh's typical one
   /// (so the model advances evenly and no setting can make it explode). The internal force is
@@ -122,12 +131,18 @@ struct DeformationParameters
   /// Cooling: from this iteration on (0: never) the step bound shrinks by CoolingRate per
   /// iteration, so every run comes to rest (an annealing schedule, as Gilles' alpha scheduling).
   int CoolingStart = 40;
-  double CoolingRate = 0.9;
+
+  // ---- Collisions ----------------------------------------------------------------------------
   /// Collision and quality guard on the triangle dual (mmDualGuard.h): moves that would make
   /// two triangles cross, or a triangle's radius ratio fall below MinRadiusRatio, are undone.
-  bool Guard = true;
+  bool CollisionGuard = true;
   double MinRadiusRatio = 0.1;
-  double Clearance = 1e-3; ///< world units between triangles that share no corner
+
+  // ---- The core's own (no property) ----------------------------------------------------------
+  int RegionSmoothing = 3;  ///< region force: neighbourhood averaging passes of the levels
+  double RegionMoved = 0.5; ///< region force: see RegionUpdate (voxels)
+  double CoolingRate = 0.9; ///< see CoolingStart
+  double Clearance = 1e-3;  ///< between triangles that share no corner (smallest spacings)
 };
 
 struct IterationStatistics
@@ -175,7 +190,7 @@ private:
   const SimplexMesh& Mesh;
   const WorldImage* Edges;
   const WorldImage* Intensity;
-  DeformationParameters Params;
+  DeformationParameters Params; ///< as given, with every distance in world units
   std::vector<signed char> Polarity;
   /// Shape memory per (vertex, slot): initial metric parameters eps1..3 and height psi.
   std::vector<double> Memory;

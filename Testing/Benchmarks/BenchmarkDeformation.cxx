@@ -7,7 +7,8 @@
 // own test applies a sigmoid whose parameters zero a 0..1 image, so it is replaced by the
 // rescale), gradient (sigma 1); Alpha 0.2, Beta 0.1, Gamma 0.05, Rigidity 1.
 // Ours: the same ball through vtkImageEdgeMap (defaults, diffused image kept for the
-// gradient-direction test) and mm::SimplexDeformer with its defaults.
+// gradient-direction test) and mm::SimplexDeformer with ITK's model: the edge force, no shape
+// memory (EdgeModel(); the core's defaults are the filter's, the region force with shape memory).
 // Prints: cost per vertex-iteration (median of 5 runs of 10 iterations after a warm-up run),
 // ours on 1 and 2 threads (collision guard on, the default) and on 1 thread with the guard off;
 // the mean |r - 20| after 25..400 iterations at 8,192 vertices.
@@ -246,8 +247,17 @@ double OurDeviation(const std::vector<double>& p)
   return dev / n;
 }
 
+// ITK's model: the edge force without shape memory, the rest our defaults.
+mm::DeformationParameters EdgeModel()
+{
+  mm::DeformationParameters p;
+  p.ImageForce = mm::ImageForce::Edge;
+  p.ShapeMemory = false;
+  return p;
+}
+
 double OurPerVertexIteration(const mm::SimplexMesh& mesh, const OurImage& img, int iterations,
-  const mm::DeformationParameters& prm = mm::DeformationParameters())
+  const mm::DeformationParameters& prm = EdgeModel())
 {
   std::unique_ptr<mm::SimplexDeformer> d;
   const double t = Median(
@@ -324,7 +334,7 @@ int main(int argc, char* argv[])
     OurImage img;
     OurEdges(img);
     const auto mesh = OurSimplex(Sphere(static_cast<unsigned>(std::atoi(argv[2]))));
-    mm::DeformationParameters internal;
+    mm::DeformationParameters internal = EdgeModel();
     internal.Beta = 0;
     std::printf("%lld vertices: internal only %.3f us, all %.3f us per vertex-iteration\n",
       (long long)mesh.NumberOfVertices(), 1e6 * OurPerVertexIteration(mesh, img, 10, internal),
@@ -338,13 +348,13 @@ int main(int argc, char* argv[])
     OurImage img;
     OurEdges(img);
     const auto mesh = OurSimplex(Sphere(5));
-    mm::DeformationParameters prm;
+    mm::DeformationParameters prm = EdgeModel();
     if (argc > 3)
       prm.StepLimit = std::atof(argv[3]);
     if (argc > 4)
       prm.CoolingStart = std::atoi(argv[4]);
     if (argc > 5)
-      prm.Guard = std::atoi(argv[5]) != 0;
+      prm.CollisionGuard = std::atoi(argv[5]) != 0;
     mm::SimplexDeformer d(mesh, &img.E, prm, &img.I);
     std::printf("| iteration | mean abs(r - 20) | max step | put back | failing tests |\n"
                 "|---|---|---|---|---|\n");
@@ -382,8 +392,8 @@ int main(int argc, char* argv[])
       (10 * nv);
     vtkSMPTools::SetBackend("Sequential");
     const double one = OurPerVertexIteration(ourMesh, ours, 10);
-    mm::DeformationParameters unguarded;
-    unguarded.Guard = false;
+    mm::DeformationParameters unguarded = EdgeModel();
+    unguarded.CollisionGuard = false;
     const double off = OurPerVertexIteration(ourMesh, ours, 10, unguarded);
     vtkSMPTools::SetBackend("STDThread");
     vtkSMPTools::Initialize(2);
@@ -396,9 +406,9 @@ int main(int argc, char* argv[])
   auto tri = Sphere(5);
   const auto ourMesh = OurSimplex(tri);
   std::printf("\nmean |r - 20| (voxels) from r = 14, %lld vertices\n| iterations | ITK Beta 0.1 | "
-              "ITK Beta 0.5 | ours (defaults) |\n|---|---|---|---|\n",
+              "ITK Beta 0.5 | ours (edge model) |\n|---|---|---|---|\n",
     (long long)ourMesh.NumberOfVertices());
-  mm::SimplexDeformer d(ourMesh, &ours.E, mm::DeformationParameters(), &ours.I);
+  mm::SimplexDeformer d(ourMesh, &ours.E, EdgeModel(), &ours.I);
   int done = 0;
   for (int its : { 25, 50, 100, 200, 400 })
   {

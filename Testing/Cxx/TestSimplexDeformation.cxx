@@ -16,6 +16,18 @@
 
 namespace
 {
+// The model these tests were written for: the edge force without shape memory, SearchDistance
+// 2 world units (the core's defaults are the filter's: the region force with shape memory, two
+// mean spacings).
+mm::DeformationParameters EdgeModel()
+{
+  mm::DeformationParameters p;
+  p.ImageForce = mm::ImageForce::Edge;
+  p.ShapeMemory = false;
+  p.SearchDistance = 2.0;
+  return p;
+}
+
 using mmtest::SphereDual;
 
 void Radii(const std::vector<double>& p, const double c[3], double& mean, double& lo, double& hi)
@@ -42,7 +54,7 @@ int main()
   // Outward normals.
   {
     const auto d = SphereDual(3, 10, centre);
-    mm::SimplexDeformer def(d, nullptr, mm::DeformationParameters());
+    mm::SimplexDeformer def(d, nullptr, EdgeModel());
     int outward = 0;
     for (int64_t v = 0; v < d.NumberOfVertices(); ++v)
     {
@@ -58,7 +70,7 @@ int main()
   // No external force: 1,000 iterations.
   {
     const auto d = SphereDual(3, 10, centre);
-    mm::DeformationParameters prm;
+    mm::DeformationParameters prm = EdgeModel();
     prm.Beta = 0;
     mm::SimplexDeformer def(d, nullptr, prm);
     for (int i = 0; i < 1000; ++i)
@@ -93,7 +105,7 @@ int main()
         worst = std::max(worst, std::fabs(p[i] - d.Points[i]));
       return worst;
     };
-    mm::DeformationParameters prm;
+    mm::DeformationParameters prm = EdgeModel();
     prm.Beta = 0;
     prm.ShapeMemory = true;
     mm::SimplexDeformer memory(d, nullptr, prm);
@@ -140,7 +152,7 @@ int main()
       spread(p));
     for (int rigidity : { 2, 4 })
     {
-      mm::DeformationParameters r;
+      mm::DeformationParameters r = EdgeModel();
       r.Beta = 0;
       r.Rigidity = rigidity;
       const auto sphere = SphereDual(3, 10, centre);
@@ -163,7 +175,7 @@ int main()
     std::vector<int64_t> pairs(mesh.Pairs.begin(), mesh.Pairs.end());
     mm::SimplexMesh d;
     mm::BuildSimplexMesh(mesh.Points.data(), mesh.Tris.data(), mesh.NumTris(), pairs.data(), 0, d);
-    mm::DeformationParameters prm;
+    mm::DeformationParameters prm = EdgeModel();
     prm.Beta = 0;
     mm::SimplexDeformer def(d, nullptr, prm);
     double lastMove = 0;
@@ -217,7 +229,7 @@ int main()
         }
     img.Values = values.data();
     const auto d = SphereDual(3, 14, centre);
-    mm::DeformationParameters prm;
+    mm::DeformationParameters prm = EdgeModel();
     mm::SimplexDeformer def(d, &img, prm);
     double mean = 0, lo = 0, hi = 0;
     int iterations = 0;
@@ -279,8 +291,8 @@ int main()
     intensity.Values = iv.data();
     mm::WorldImage uniform = edges;
     uniform.Values = flat.data();
-    mm::DeformationParameters prm;
-    prm.Force = mm::ImageForce::Region;
+    mm::DeformationParameters prm = EdgeModel();
+    prm.ImageForce = mm::ImageForce::Region;
     prm.ShapeMemory = true;
     prm.RegionDepth = 4.0;
     prm.ConfirmBand = 0.7;
