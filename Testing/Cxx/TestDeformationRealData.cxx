@@ -19,6 +19,7 @@
 // with --table prints the per-structure tables). For tuning, the environment overrides the
 // defaults (mmtest::ConfigureFromEnvironment; ctest sets none).
 #include "mmTestDeformationCases.h"
+#include "mmTestMacros.h"
 #include "mmTestReaders.h"
 
 #include <vtksys/SystemTools.hxx>
@@ -29,7 +30,6 @@
 
 namespace
 {
-int failures = 0;
 
 struct Dataset
 {
@@ -67,21 +67,10 @@ void Run(const std::string& dir, const Dataset& d, int change, bool table)
     (long long)r.GuardFailures);
   std::printf("crossing triangle pairs (CGAL, centroid dual, every 5 iterations): %s\n",
     oracle ? std::to_string(r.Crossings).c_str() : "not checked (no CGAL)");
-  if (r.Crossings)
-  {
-    std::printf("FAIL: crossing triangles\n");
-    ++failures;
-  }
-  if (r.Converged < 0 || r.Converged > iterations)
-  {
-    std::printf("FAIL: no convergence by iteration %d\n", iterations);
-    ++failures;
-  }
-  if (r.GuardFailures)
-  {
-    std::printf("FAIL: the triangle dual fails the guard's check\n");
-    ++failures;
-  }
+  EXPECT(r.Crossings == 0, "%lld crossing triangle pairs", (long long)r.Crossings);
+  EXPECT(
+    r.Converged >= 0 && r.Converged <= iterations, "no convergence by iteration %d", iterations);
+  EXPECT(r.GuardFailures == 0, "the triangle dual fails the guard's check");
   if (table)
     std::printf("| label | voxels | visibility | volume start (mm3) | end | change | moved "
                 "(voxel) | to truth before (voxel) | after | reduction | min radius ratio "
@@ -101,11 +90,7 @@ void Run(const std::string& dir, const Dataset& d, int change, bool table)
         s.Label, (long long)s.Voxels, s.Visibility, s.VolumeStart, s.VolumeEnd, 100 * dv,
         s.Moved / voxel, s.TrueBefore / voxel, s.TrueAfter / voxel, 100 * red, s.MinRatio,
         s.MinRatioShaped);
-    if (s.MinRatio < 0.1)
-    {
-      std::printf("FAIL: label %d: radius ratio %.3f < 0.1\n", s.Label, s.MinRatio);
-      ++failures;
-    }
+    EXPECT(s.MinRatio >= 0.1, "label %d: radius ratio %.3f < 0.1", s.Label, s.MinRatio);
     if (change == 0)
     {
       if (std::fabs(dv) > 0.10)
@@ -181,6 +166,6 @@ int main(int argc, char* argv[])
         (argc > 3 && std::strcmp(argv[3], "all") == 0))
         Run(dir, d, c, table);
   }
-  std::printf("\n%d failures\n", failures);
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  std::printf("\n%d failures\n", mmtest::Failures());
+  return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -3,6 +3,7 @@
 // into a 4x4x4 block: every label's surface is closed, 2-manifold, outward oriented, has no
 // duplicate triangles, and its Euler characteristic is 2 chi(K_L) (see mmTestUtilities.h).
 // Both connectivity rules (diagonal contacts joined, or kept apart) are checked.
+#include "mmTestMacros.h"
 #include "mmTestUtilities.h"
 
 #include <cstdlib>
@@ -10,7 +11,6 @@
 int main(int argc, char* argv[])
 {
   const int maxLabels = argc > 1 ? std::atoi(argv[1]) : 4;
-  int failures = 0;
   for (int join = 1; join >= 0; --join)
     for (int n = 2; n <= maxLabels; ++n)
     {
@@ -33,15 +33,16 @@ int main(int argc, char* argv[])
         decomposed += mm::DualContouring<int>::NeedsDecomposition(c8, 0) ? 1 : 0;
         const int f = mmtest::CheckBlock(mmtest::Pad(v), "config " + std::to_string(code), &tris,
           mm::Placement::MassPoint, join != 0);
+        EXPECT(f == 0, "%s, %d labels: configuration %lld",
+          join ? "join diagonals" : "face contacts only", n, (long long)code);
         localFailures += f;
         if (f && localFailures > 20)
           break;
       }
       std::printf("%s, %d labels: %lld configurations, %lld decomposed cubes, %lld triangles, "
-                  "%d failures\n",
+                  "%d violations\n",
         join ? "join diagonals" : "face contacts only", n, (long long)configs,
         (long long)decomposed, (long long)tris, localFailures);
-      failures += localFailures;
     }
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }

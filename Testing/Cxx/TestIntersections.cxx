@@ -12,6 +12,7 @@
 #include "mmExactPredicates.h"
 #include "mmIntersections.h"
 #include "mmRegionPoints.h"
+#include "mmTestMacros.h"
 
 #include <cmath>
 #include <cstdio>
@@ -20,18 +21,6 @@
 
 namespace
 {
-int failures = 0;
-#define CHECK(cond, ...)                                                                           \
-  do                                                                                               \
-  {                                                                                                \
-    if (!(cond))                                                                                   \
-    {                                                                                              \
-      std::printf("FAIL line %d: ", __LINE__);                                                     \
-      std::printf(__VA_ARGS__);                                                                    \
-      std::printf("\n");                                                                           \
-      ++failures;                                                                                  \
-    }                                                                                              \
-  } while (0)
 
 void Predicates()
 {
@@ -42,14 +31,14 @@ void Predicates()
     {
       const double p[2] = { 0.5 + i * u, 0.5 + j * u }, q[2] = { 12, 12 }, r[2] = { 24, 24 };
       const int expected = (j > i) - (j < i);
-      CHECK(mm::exact::Orient2D(p, q, r) == expected, "orient2d %d %d", i, j);
+      EXPECT(mm::exact::Orient2D(p, q, r) == expected, "orient2d %d %d", i, j);
       const double naive = (p[0] - r[0]) * (q[1] - r[1]) - (p[1] - r[1]) * (q[0] - r[0]);
       wrongNaive += ((naive > 0) - (naive < 0)) != expected;
     }
   const double a[3] = { 0, 0, 0 }, b[3] = { 1, 0, 0 }, c[3] = { 0, 1, 0 };
   const double up[3] = { 0.3, 0.3, std::ldexp(1.0, -60) }, down[3] = { 0.3, 0.3, -up[2] };
   const double on[3] = { 0.3, 0.3, 0 };
-  CHECK(mm::exact::Orient3D(a, b, c, up) == -1 && mm::exact::Orient3D(a, b, c, down) == 1 &&
+  EXPECT(mm::exact::Orient3D(a, b, c, up) == -1 && mm::exact::Orient3D(a, b, c, down) == 1 &&
       mm::exact::Orient3D(a, b, c, on) == 0,
     "orient3d above/below/on");
   std::printf("predicates: 65,536 near-degenerate orientations exact (plain doubles wrong on %d)\n",
@@ -81,7 +70,7 @@ void Pairs()
       false },
   };
   for (const Case& c : cases)
-    CHECK(mm::TrianglesCross(c.P.data(), c.T, c.T + 3) == c.Expected, "%s", c.Name);
+    EXPECT(mm::TrianglesCross(c.P.data(), c.T, c.T + 3) == c.Expected, "%s", c.Name);
   // The grid finds exactly the pairs that all-pairs testing finds.
   std::mt19937_64 rng(17);
   int64_t total = 0;
@@ -108,8 +97,8 @@ void Pairs()
       for (int64_t v = t + 1; v < static_cast<int64_t>(T.size() / 3); ++v)
         if (mm::TrianglesCross(P.data(), &T[3 * t], &T[3 * v]))
           brute.emplace_back(t, v);
-    CHECK(r.Crossings == brute, "soup %d: grid %zu pairs, all pairs %zu", round, r.Crossings.size(),
-      brute.size());
+    EXPECT(r.Crossings == brute, "soup %d: grid %zu pairs, all pairs %zu", round,
+      r.Crossings.size(), brute.size());
     total += static_cast<int64_t>(brute.size());
   }
   std::printf("pairs: hand-built cases right; 20 random soups, grid = all pairs (%lld pairs)\n",
@@ -141,7 +130,7 @@ void Regions()
   std::vector<mm::RegionPoint> out;
   const std::string error = mm::FindRegionPoints(P.data(), static_cast<int64_t>(P.size() / 3),
     T.data(), static_cast<int64_t>(T.size() / 3), L.data(), 0, out);
-  CHECK(error.empty(), "%s", error.c_str());
+  EXPECT(error.empty(), "%s", error.c_str());
   auto inCube = [](const double* x, double lo, double hi)
   { return x[0] > lo && x[0] < hi && x[1] > lo && x[1] < hi && x[2] > lo && x[2] < hi; };
   int ones = 0, twos = 0, zeros = 0;
@@ -150,21 +139,21 @@ void Regions()
     if (r.Label == 1)
     {
       ++ones;
-      CHECK(inCube(r.X, 0, 3) && !inCube(r.X, 1 - 1e-12, 2 + 1e-12), "label 1 point misplaced");
+      EXPECT(inCube(r.X, 0, 3) && !inCube(r.X, 1 - 1e-12, 2 + 1e-12), "label 1 point misplaced");
     }
     else if (r.Label == 2)
     {
       ++twos;
-      CHECK(inCube(r.X, 1, 2), "label 2 point misplaced");
+      EXPECT(inCube(r.X, 1, 2), "label 2 point misplaced");
     }
     else
     {
       ++zeros;
-      CHECK(r.Label == 0 && !inCube(r.X, 0, 3), "background point misplaced");
+      EXPECT(r.Label == 0 && !inCube(r.X, 0, 3), "background point misplaced");
     }
   }
-  CHECK(ones == 2 && twos == 1 && zeros == 1, "pieces: %d of label 1, %d of 2, %d background", ones,
-    twos, zeros);
+  EXPECT(ones == 2 && twos == 1 && zeros == 1, "pieces: %d of label 1, %d of 2, %d background",
+    ones, twos, zeros);
   std::printf("regions: nested cubes, %zu points, each strictly inside its label\n", out.size());
 }
 }
@@ -174,6 +163,6 @@ int main()
   Predicates();
   Pairs();
   Regions();
-  std::printf(failures ? "%d failures\n" : "all passed\n", failures);
-  return failures ? 1 : 0;
+  std::printf(mmtest::Failures() ? "%d failures\n" : "all passed\n", mmtest::Failures());
+  return mmtest::Failures() ? 1 : 0;
 }

@@ -40,7 +40,6 @@
 
 namespace
 {
-int failures = 0;
 
 vtkSmartPointer<vtkImageData> Read(const std::string& path)
 {
@@ -101,8 +100,7 @@ void RunCase(const std::string& dir, const Case& c)
   const std::string readError = mmvtk::ReadLabeledTriangles(mesh, tris, pairs);
   if (!readError.empty())
   {
-    std::printf("  %s\n", readError.c_str());
-    ++failures;
+    EXPECT(false, "%s", readError.c_str());
     return;
   }
   const int64_t nt = static_cast<int64_t>(pairs.size() / 2);
@@ -117,27 +115,24 @@ void RunCase(const std::string& dir, const Case& c)
   std::sort(sorted.begin(), sorted.end());
   const int64_t coincident = static_cast<int64_t>(sorted.size()) -
     static_cast<int64_t>(std::unique(sorted.begin(), sorted.end()) - sorted.begin());
-  int bad = 0, checkedVolumes = 0, poor = 0;
+  const int failuresBefore = mmtest::Failures();
+  int checkedVolumes = 0, poor = 0;
   double worst = 0, worstSmall = 0, worstDepth = 0;
   const double h = std::cbrt(voxel);
   for (const auto& s : stats)
   {
-    if (!(s.ClosedManifold() && s.Oriented && s.Volume > 0))
-    {
-      std::printf("  label %lld: boundary %lld, non-manifold edges %lld, vertices %lld, "
-                  "misoriented %lld, volume %g\n",
-        (long long)s.Label, (long long)s.BoundaryEdges, (long long)s.NonManifoldEdges,
-        (long long)s.NonManifoldVertices, (long long)s.MisorientedEdges, s.Volume);
-      ++bad;
-    }
+    EXPECT(s.ClosedManifold() && s.Oriented && s.Volume > 0,
+      "%s: label %lld: boundary %lld, non-manifold edges %lld, vertices %lld, misoriented %lld, "
+      "volume %g",
+      c.What, (long long)s.Label, (long long)s.BoundaryEdges, (long long)s.NonManifoldEdges,
+      (long long)s.NonManifoldVertices, (long long)s.MisorientedEdges, s.Volume);
     poor += static_cast<int>(s.PoorTriangles);
     if (c.Mode == 0)
     {
       const auto found = voxels.find(s.Label);
       if (found == voxels.end())
       {
-        std::printf("  label %lld has a surface but no voxels\n", (long long)s.Label);
-        ++bad;
+        EXPECT(false, "%s: label %lld has a surface but no voxels", c.What, (long long)s.Label);
         continue;
       }
       const int64_t count = found->second;
@@ -150,23 +145,16 @@ void RunCase(const std::string& dir, const Case& c)
       const double depth = std::fabs(s.Volume - expected) / (s.Area * h);
       if (count >= 100)
         worstDepth = std::max(worstDepth, depth);
-      if (depth > 0.34 && count >= 100)
-      {
-        std::printf("  label %lld: volume %.1f vs %.1f: mean depth %.2f voxel\n",
-          (long long)s.Label, s.Volume, expected, depth);
-        ++bad;
-      }
+      EXPECT(depth <= 0.34 || count < 100,
+        "%s: label %lld: volume %.1f vs %.1f: mean depth %.2f voxel", c.What, (long long)s.Label,
+        s.Volume, expected, depth);
       // Compact labels (volume / area above 2 voxels) must match within the tolerance.
       if (count >= c.MinVoxels && s.Volume / s.Area > 2 * h)
       {
         ++checkedVolumes;
         worst = std::max(worst, err);
-        if (err > c.Tolerance)
-        {
-          std::printf("  label %lld: volume %.1f vs %lld voxels (%.1f): %.1f %%\n",
-            (long long)s.Label, s.Volume, (long long)count, expected, 100 * err);
-          ++bad;
-        }
+        EXPECT(err <= c.Tolerance, "%s: label %lld: volume %.1f vs %lld voxels (%.1f): %.1f %%",
+          c.What, (long long)s.Label, s.Volume, (long long)count, expected, 100 * err);
       }
       else
       {
@@ -187,43 +175,26 @@ void RunCase(const std::string& dir, const Case& c)
     for (size_t i = 0; counts && i < subs.size(); ++i)
       counts = subs[i].Vertices == stats[i].Triangles && subs[i].Faces == stats[i].Points &&
         subs[i].Edges == stats[i].Edges;
-    if (!error.empty() || !counts)
-    {
-      std::printf("  simplex dual: %s%s\n", error.c_str(), counts ? "" : " (counts differ)");
-      ++bad;
-    }
+    EXPECT(error.empty() && counts, "%s: simplex dual: %s%s", c.What, error.c_str(),
+      counts ? "" : " (counts differ)");
     dualResult = std::to_string(dual.NumberOfFaces()) + " simplex faces, valid";
     if (c.RandomOps && error.empty())
     {
       // Random legal operations keep every sub-mesh a valid 2-simplex mesh (validated every 500
       // operations and at the end; each operation also checked locally).
-      const int before = mmtest::Failures();
       mmtest::RandomOperations(dual, c.RandomOps, 2024, c.What, 500);
-      bad += mmtest::Failures() - before;
     }
   }
-  if (c.Mode == 0 && stats.size() != voxels.size())
-  {
-    std::printf("  %zu surfaces for %zu labels\n", stats.size(), voxels.size());
-    ++bad;
-  }
-  if (coincident)
-  {
-    std::printf("  %lld coincident points\n", (long long)coincident);
-    ++bad;
-  }
-  if (dup)
-  {
-    std::printf("  %lld duplicate triangles\n", (long long)dup);
-    ++bad;
-  }
-  std::printf("%-28s %3zu labels, %9lld triangles, %8lld points, %.3f s, %d not closed-manifold-"
-              "oriented, duplicates %lld, poor %d, worst volume error %.2f %% (%d labels >= %lld "
+  EXPECT(c.Mode != 0 || stats.size() == voxels.size(), "%s: %zu surfaces for %zu labels", c.What,
+    stats.size(), voxels.size());
+  EXPECT(coincident == 0, "%s: %lld coincident points", c.What, (long long)coincident);
+  EXPECT(dup == 0, "%s: %lld duplicate triangles", c.What, (long long)dup);
+  std::printf("%-28s %3zu labels, %9lld triangles, %8lld points, %.3f s, %d failed checks, "
+              "duplicates %lld, poor %d, worst volume error %.2f %% (%d labels >= %lld "
               "voxels), smaller or thin labels %.1f %%, worst depth %.3f voxel; dual: %s\n",
-    c.What, stats.size(), (long long)nt, (long long)mesh->GetNumberOfPoints(), seconds, bad,
-    (long long)dup, poor, 100 * worst, checkedVolumes, (long long)c.MinVoxels, 100 * worstSmall,
-    worstDepth, dualResult.c_str());
-  failures += bad;
+    c.What, stats.size(), (long long)nt, (long long)mesh->GetNumberOfPoints(), seconds,
+    mmtest::Failures() - failuresBefore, (long long)dup, poor, 100 * worst, checkedVolumes,
+    (long long)c.MinVoxels, 100 * worstSmall, worstDepth, dualResult.c_str());
 }
 }
 
@@ -270,11 +241,7 @@ void DragonComparison(const std::string& dir)
   std::printf("dragon: volume %.0f vs original mesh %.0f (%.2f %%), vertex-to-original distance "
               "mean %.3f, 99th percentile %.3f, max %.3f voxel\n",
     ours->GetVolume(), truth->GetVolume(), 100 * volumeError, mean, p99, worst);
-  if (volumeError > 0.01 || mean > 0.5 || p99 > 1.0)
-  {
-    std::printf("  dragon comparison out of bounds\n");
-    ++failures;
-  }
+  EXPECT(volumeError <= 0.01 && mean <= 0.5 && p99 <= 1.0, "dragon comparison out of bounds");
 }
 
 // Deformation on real CT: TotalSegmentator organs and bones eroded by one voxel (3 mm),
@@ -330,19 +297,12 @@ void ErosionCT(const std::string& dir)
       (long long)r.Vertices, r.Before, r.After, 100 * r.Reduction());
     sumBefore += r.Vertices * r.Before;
     sumAfter += r.Vertices * r.After;
-    if (r.Reduction() < s->Required)
-    {
-      std::printf("FAIL: %s: reduction %.2f < %.2f\n", s->Name, r.Reduction(), s->Required);
-      ++failures;
-    }
+    EXPECT(r.Reduction() >= s->Required, "%s: reduction %.2f < %.2f", s->Name, r.Reduction(),
+      s->Required);
   }
   std::printf("| all (vertex-weighted) | | %.2f | %.2f | %.0f %% |\n", sumBefore / total,
     sumAfter / total, 100 * (1 - sumAfter / sumBefore));
-  if (result.size() != 7)
-  {
-    std::printf("FAIL: %zu structures survived the erosion\n", result.size());
-    ++failures;
-  }
+  EXPECT(result.size() == 7, "%zu structures survived the erosion", result.size());
 }
 
 // Every output array of one run, as doubles, by name (points and connectivity included).
@@ -420,7 +380,7 @@ void ThreadIndependence(const std::string& dir)
     std::printf("%-40s %s: %zu arrays, %zu triangles, 1 and 2 threads %s%s\n",
       n == 6 ? "AAL as int16" : files[n], n == 5 ? "iso 500" : "labels", runs[0].size(),
       runs[0]["Connectivity"].size() / 3, same ? "identical" : "DIFFER:", differ.c_str());
-    failures += same ? 0 : 1;
+    EXPECT(same, "%s: 1 and 2 threads differ", n == 6 ? "AAL as int16" : files[n]);
   }
   vtkSMPTools::SetBackend(before.c_str());
 }
@@ -451,6 +411,6 @@ int main(int argc, char* argv[])
   DragonComparison(dir);
   ErosionCT(dir);
   ThreadIndependence(dir);
-  std::printf("%d failures\n", failures);
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  std::printf("%d failures\n", mmtest::Failures());
+  return mmtest::Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }

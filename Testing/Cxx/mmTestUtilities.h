@@ -253,7 +253,8 @@ inline int64_t PredictSurfaceEuler(const mm::LabelGrid<int>& g, int L)
   return 2 * (V - E + F - C);
 }
 
-/// Checks every label of a padded block; returns the number of failures, printing each.
+/// Checks every label of a padded block: the number of violations, each printed (a test then
+/// EXPECTs 0).
 inline int CheckBlock(const Volume& padded, const std::string& what,
   int64_t* trianglesOut = nullptr, mm::Placement pl = mm::Placement::MassPoint,
   bool joinDiagonals = true)
@@ -262,12 +263,12 @@ inline int CheckBlock(const Volume& padded, const std::string& what,
   const Mesh m = Contour(g, pl);
   if (trianglesOut)
     *trianglesOut += m.NumTris();
-  int failures = 0;
+  int violations = 0;
   const int64_t dup = mm::CountDuplicateTriangles(m.Tris.data(), m.NumTris());
   if (dup)
   {
     std::printf("%s: %lld duplicate triangles\n", what.c_str(), (long long)dup);
-    ++failures;
+    ++violations;
   }
   std::set<int> present(padded.Labels.begin(), padded.Labels.end());
   present.erase(0);
@@ -281,7 +282,7 @@ inline int CheckBlock(const Volume& padded, const std::string& what,
     if (it == byLabel.end())
     {
       std::printf("%s: label %d has no surface\n", what.c_str(), L);
-      ++failures;
+      ++violations;
       continue;
     }
     const auto& s = it->second;
@@ -293,7 +294,7 @@ inline int CheckBlock(const Volume& padded, const std::string& what,
         what.c_str(), L, (long long)s.BoundaryEdges, (long long)s.NonManifoldEdges,
         (long long)s.NonManifoldVertices, (long long)s.MisorientedEdges,
         (long long)s.EulerCharacteristic, (long long)expected, s.Volume);
-      ++failures;
+      ++violations;
     }
   }
   for (const auto& s : stats)
@@ -301,10 +302,10 @@ inline int CheckBlock(const Volume& padded, const std::string& what,
     if (!present.count(static_cast<int>(s.Label)))
     {
       std::printf("%s: surface for absent label %lld\n", what.c_str(), (long long)s.Label);
-      ++failures;
+      ++violations;
     }
   }
-  return failures;
+  return violations;
 }
 }
 

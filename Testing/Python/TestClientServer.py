@@ -18,14 +18,7 @@ import time
 
 plugin, data, ref, work, pvserver, mpiexec, pvpython = sys.argv[1:8]
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-failures = []
-
-
-def check(cond, msg):
-    if not cond:
-        failures.append(msg)
-        print("FAIL " + msg)
-        sys.stdout.flush()
+from mmtesting import check, failures
 
 
 def client(port):

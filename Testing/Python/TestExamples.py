@@ -26,15 +26,10 @@ from paraview import servermanager as sm
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mmtesting import check, failures
 
 plugin, data, out, n, state = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5]
-failures = []
-
-
-def check(cond, msg):
-    if not cond:
-        failures.append(msg)
-        print("FAIL", msg)
 
 
 meshes = []

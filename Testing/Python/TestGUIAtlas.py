@@ -26,18 +26,8 @@ try:
     sys.path.insert(0, os.path.join(data, "..", "..", "Examples"))
     from mmcolors import ApplyLabelColors, LabelTable
 
-    failures = []
-
-    def say(msg):
-        # The GUI sends print() to its Output window: write to the process's stderr too.
-        print(msg)
-        sys.__stderr__.write(msg + "\n")
-        sys.__stderr__.flush()
-
-    def check(cond, msg):
-        if not cond:
-            failures.append(msg)
-            say("FAIL " + msg)
+    sys.path.insert(0, os.path.join(data, "..", "Python"))
+    from mmtesting import check, failures, say
 
     # 1. The reader factory (File > Open) offers our reader for .nii.gz.
     session = sm.ActiveConnection.Session

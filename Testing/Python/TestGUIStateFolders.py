@@ -15,20 +15,13 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mmtesting import layout_colours
+from mmtesting import check, failures, layout_colours
 
 paraview, root, work = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
 state = os.path.join(root, "Examples", "atlas_pipeline.py")
 elsewhere = os.path.join(work, "elsewhere")
 os.makedirs(elsewhere, exist_ok=True)
 env = {k: v for k, v in os.environ.items() if k != "PV_PLUGIN_PATH" and not k.startswith(("OMPI_", "PMIX_"))}
-failures = []
-
-
-def check(cond, msg):
-    if not cond:
-        failures.append(msg)
-        print("FAIL", msg)
 
 
 for name, cwd in (("clone root", root), ("Examples", os.path.join(root, "Examples")),

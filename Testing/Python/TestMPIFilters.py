@@ -21,24 +21,17 @@ import numpy as np
 plugin, data, ref, work = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4]
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from mpifilters import pipeline, canonical, close, share_start, DEFORM_STEPS
-from mmtesting import table_rows
+from mmtesting import check, failures, table_rows
 
 LoadPlugin(plugin, remote=False, ns=globals())
 controller = sm.vtkProcessModule.GetProcessModule().GetGlobalController()
 rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
-failures = []
 
 
 def report(msg):
     if rank == 0:
         print(msg)
         sys.stdout.flush()
-
-
-def check(cond, msg):
-    if not cond:
-        failures.append(msg)
-        report("FAIL " + msg)
 
 
 def read_vtp(path):

@@ -11,17 +11,10 @@ import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mmtesting import table_rows, bad_labels
+from mmtesting import bad_labels, check, failures, table_rows
 
 plugin, data = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
 
 
 labels = XMLImageDataReader(FileName=[os.path.join(data, "cit168_labels.vti")])

@@ -17,18 +17,13 @@ import subprocess
 import sys
 import tempfile
 import textwrap
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from mmtesting import check, failures
 
 readme, plugin, pvpython = sys.argv[1], sys.argv[2], sys.argv[3]
 root = os.path.dirname(os.path.abspath(readme))
 text = open(readme).read()
 snippets = [textwrap.dedent(m.group(2)) for m in re.finditer(r"^( *)```python\n(.*?)^\1```", text, re.S | re.M)]
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
 
 
 check(len(snippets) >= 2, "README has %d python snippets, expected the pvpython and TetGen ones" % len(snippets))

@@ -17,17 +17,10 @@ from vtkmodules.vtkCommonCore import vtkIntArray
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mmtesting import table_rows, bad_labels
+from mmtesting import bad_labels, check, failures, table_rows
 
 plugin, data = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
 
 
 def polys(pd):
