@@ -7,10 +7,17 @@
 #include "mmvtkInputChecks.h"
 #include "mmvtkMPI.h"
 
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 class vtkAlgorithm;
 class vtkPolyData;
+
+namespace mm
+{
+struct SimplexMesh;
+}
 
 namespace mmvtk
 {
@@ -23,7 +30,8 @@ namespace mmvtk
  *     Share, Rank, WholeCells);
  *  3. with `noTriangles`, an input without polygons is `self`'s error "The input has no
  *     triangles. " followed by `noTriangles` (what to give it instead).
- * Ok() is false after an error: RequestData then returns 0.
+ * Ok() is false after an error: RequestData then returns 0. The readers that follow report
+ * on `self` too.
  */
 class MeshFilterOpening
 {
@@ -34,7 +42,18 @@ public:
   vtkPolyData* Input() const { return this->Mesh; }
   const DistributedMesh& Distributed() const { return *this->Gather; }
 
+  /**
+   * Input()'s labelled triangles (mmvtk::ReadLabeledTrianglesOrOne: without "BoundaryLabels"
+   * one material), wound outward (mmvtk::OrientOutward; reversed with a warning when every
+   * closed surface was inward; `reversed` then says so). False after an error.
+   */
+  bool ReadTriangles(int64_t background, std::vector<int64_t>& tris, std::vector<int64_t>& pairs,
+    bool* reversed = nullptr) const;
+  /// Input() as a 2-simplex mesh (mmvtk::ReadSimplexMesh). False after an error.
+  bool ReadSimplex(int64_t background, mm::SimplexMesh& mesh) const;
+
 private:
+  vtkAlgorithm* Self;
   bool Passed = false;
   std::unique_ptr<DistributedMesh> Gather;
   vtkPolyData* Mesh = nullptr;

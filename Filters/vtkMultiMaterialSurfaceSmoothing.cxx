@@ -65,20 +65,10 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   }
   std::vector<int64_t> tris, pairs;
   const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
-  std::string error = mmvtk::ReadLabeledTrianglesOrOne(input, bg, tris, pairs);
-  std::string warning;
-  if (error.empty())
+  bool reversed = false;
+  if (!opening.ReadTriangles(bg, tris, pairs, &reversed))
   {
-    error = mmvtk::OrientOutward(input, bg, tris, pairs, warning);
-  }
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
     return 0;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro(<< warning);
   }
   // Dense material indices; the background is -1.
   std::vector<int64_t> values(pairs);
@@ -159,7 +149,7 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   mmvtk::ReadPoints(input, in);
   out.resize(in.size());
   mm::SmoothingResult result;
-  error = mm::SmoothMaterialSurface(input->GetNumberOfPoints(), in.data(),
+  std::string error = mm::SmoothMaterialSurface(input->GetNumberOfPoints(), in.data(),
     static_cast<int64_t>(tris.size() / 3), tris.data(), mats.data(),
     static_cast<int>(values.size()), p, out.data(), &result,
     [this](double f)
@@ -178,7 +168,7 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   }
 
   output->ShallowCopy(input);
-  if (!warning.empty())
+  if (reversed)
   {
     output->SetPolys(mmvtk::TrianglesAsCells(tris));
   }

@@ -38,13 +38,11 @@ int vtkSimplexMeshToTriangles::RequestData(
   }
   input = opening.Input();
   mm::SimplexMesh mesh;
-  std::string error =
-    mmvtk::ReadSimplexMesh(input, static_cast<int64_t>(this->BackgroundLabel), mesh);
-  if (!error.empty())
+  if (!opening.ReadSimplex(static_cast<int64_t>(this->BackgroundLabel), mesh))
   {
-    vtkErrorMacro(<< error);
     return 0;
   }
+  std::string error;
   this->UpdateProgress(0.3);
   std::vector<double> points;
   std::vector<int64_t> tris;

@@ -154,13 +154,11 @@ int vtkSimplexResolutionControl::RequestData(
   }
   input = opening.Input();
   mm::SimplexMesh mesh;
-  std::string error =
-    mmvtk::ReadSimplexMesh(input, static_cast<int64_t>(this->BackgroundLabel), mesh);
-  if (!error.empty())
+  if (!opening.ReadSimplex(static_cast<int64_t>(this->BackgroundLabel), mesh))
   {
-    vtkErrorMacro(<< error);
     return 0;
   }
+  std::string error;
   mm::SimplexEditor editor(mesh);
   int64_t count = 0;
   double area = 0;

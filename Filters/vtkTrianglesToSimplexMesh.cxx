@@ -39,20 +39,10 @@ int vtkTrianglesToSimplexMesh::RequestData(
   const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
   vtkDataArray* labelArray = input->GetCellData()->GetArray("BoundaryLabels");
   std::vector<int64_t> tris, pairs;
-  std::string error = mmvtk::ReadLabeledTrianglesOrOne(input, bg, tris, pairs);
-  std::string warning;
-  if (error.empty())
+  bool reversed = false;
+  if (!opening.ReadTriangles(bg, tris, pairs, &reversed))
   {
-    error = mmvtk::OrientOutward(input, bg, tris, pairs, warning);
-  }
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
     return 0;
-  }
-  if (!warning.empty())
-  {
-    vtkWarningMacro(<< warning);
   }
   this->UpdateProgress(0.1);
   std::vector<double> coords;
@@ -67,8 +57,8 @@ int vtkTrianglesToSimplexMesh::RequestData(
     }
   }
   mm::SimplexMesh mesh;
-  error = mm::BuildSimplexMesh(coords.data(), tris.data(), static_cast<int64_t>(pairs.size() / 2),
-    pairs.data(), bg, mesh,
+  std::string error = mm::BuildSimplexMesh(coords.data(), tris.data(),
+    static_cast<int64_t>(pairs.size() / 2), pairs.data(), bg, mesh,
     this->VertexPlacement == CENTROID ? mm::SimplexPlacement::Centroid
                                       : mm::SimplexPlacement::ShapePreserving);
   if (!error.empty())
