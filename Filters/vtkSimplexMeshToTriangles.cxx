@@ -32,16 +32,12 @@ int vtkSimplexMeshToTriangles::RequestData(
       "VertexPlacement", this->VertexPlacement, { "Centroid", "Shape Preserving", "Automatic" })
     .Label("BackgroundLabel", this->BackgroundLabel);
   const mmvtk::MeshFilterOpening opening(this, check, input);
-  if (!opening.Ok())
+  mm::SimplexMesh mesh;
+  if (!opening.Ok() || !opening.ReadSimplex(static_cast<int64_t>(this->BackgroundLabel), mesh))
   {
     return 0;
   }
   input = opening.Input();
-  mm::SimplexMesh mesh;
-  if (!opening.ReadSimplex(static_cast<int64_t>(this->BackgroundLabel), mesh))
-  {
-    return 0;
-  }
   std::string error;
   this->UpdateProgress(0.3);
   std::vector<double> points;

@@ -148,16 +148,12 @@ int vtkSimplexResolutionControl::RequestData(
     .Range("MaximumPasses", this->MaximumPasses, 1, 1000)
     .Label("BackgroundLabel", this->BackgroundLabel);
   const mmvtk::MeshFilterOpening opening(this, check, input);
-  if (!opening.Ok())
+  mm::SimplexMesh mesh;
+  if (!opening.Ok() || !opening.ReadSimplex(static_cast<int64_t>(this->BackgroundLabel), mesh))
   {
     return 0;
   }
   input = opening.Input();
-  mm::SimplexMesh mesh;
-  if (!opening.ReadSimplex(static_cast<int64_t>(this->BackgroundLabel), mesh))
-  {
-    return 0;
-  }
   std::string error;
   mm::SimplexEditor editor(mesh);
   int64_t count = 0;
