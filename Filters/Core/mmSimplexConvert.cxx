@@ -30,31 +30,43 @@ std::string SimplexMeshFromFaces(const double* points, int64_t numVerts, const i
   return SimplexMeshFromFaces(out, facePairs, faceSource);
 }
 
-std::string SimplexMeshFromFaces(
-  SimplexMesh& out, const int64_t* facePairs, const int64_t* faceSource)
+namespace
 {
-  const int64_t background = out.Background;
-  const int64_t numVerts = static_cast<int64_t>(out.Pairs.size() / 2);
-  const int64_t numFaces = static_cast<int64_t>(out.FaceOffsets.size()) - 1;
-  const int64_t* pairs = out.Pairs.data();
-  const int64_t* faceOffsets = out.FaceOffsets.data();
-  const int64_t* faceVerts = out.FaceVerts.data();
-  out.FacePairs.assign(2 * numFaces, background);
-  out.FaceSource.clear();
-  out.Neighbors.assign(6 * numVerts, -1);
+// SimplexMeshFromFaces' steps (see it for the order). The faces are counted by their offsets:
+// FaceSource, which NumberOfFaces() counts, is filled last.
+int64_t FaceCount(const SimplexMesh& m)
+{
+  return static_cast<int64_t>(m.FaceOffsets.size()) - 1;
+}
+
+// Every vertex has a label other than the background.
+std::string CheckVertexLabels(const SimplexMesh& out)
+{
   std::ostringstream os;
-  for (int64_t v = 0; v < numVerts; ++v)
+  const int64_t* pairs = out.Pairs.data();
+  for (int64_t v = 0; v < out.NumberOfVertices(); ++v)
   {
-    if (!IsLabelSlot(pairs, v, 0, background) && !IsLabelSlot(pairs, v, 1, background))
+    if (!IsLabelSlot(pairs, v, 0, out.Background) && !IsLabelSlot(pairs, v, 1, out.Background))
     {
       os << "vertex " << v << " has no label other than the background (" << pairs[2 * v] << ", "
          << pairs[2 * v + 1] << ")";
       return os.str();
     }
   }
-  for (int64_t f = 0; f < numFaces; ++f)
+  return std::string();
+}
+
+// Each face: at least 3 valid vertices, and its labels: given (facePairs, the background
+// second), else the labels common to all its vertices in the first vertex's slot order.
+std::string FaceLabels(SimplexMesh& out, const int64_t* facePairs)
+{
+  std::ostringstream os;
+  const int64_t background = out.Background, numVerts = out.NumberOfVertices();
+  const int64_t* pairs = out.Pairs.data();
+  const int64_t* faceVerts = out.FaceVerts.data();
+  for (int64_t f = 0; f < FaceCount(out); ++f)
   {
-    const int64_t b = faceOffsets[f], e = faceOffsets[f + 1];
+    const int64_t b = out.FaceOffsets[f], e = out.FaceOffsets[f + 1];
     if (e - b < 3)
     {
       os << "face " << f << " has " << (e - b) << " vertices (a simplex face needs at least 3)";
@@ -76,7 +88,6 @@ std::string SimplexMeshFromFaces(
         std::swap(out.FacePairs[2 * f], out.FacePairs[2 * f + 1]);
       continue;
     }
-    // The labels common to all the face's vertices, in the first vertex's slot order.
     int64_t common[2] = { background, background };
     int nc = 0;
     for (int s = 0; s < 2; ++s)
@@ -98,12 +109,21 @@ std::string SimplexMeshFromFaces(
     out.FacePairs[2 * f] = common[0];
     out.FacePairs[2 * f + 1] = common[1];
   }
-  // Neighbours: in label m, v's successors in its 3 faces of m (ValidateSimplexMesh then
-  // checks that they are also its predecessors, i.e. every edge is in 2 faces).
+  return std::string();
+}
+
+// Neighbours: in label m, v's successors in its 3 faces of m (ValidateSimplexMesh then checks
+// that they are also its predecessors, i.e. every edge is in 2 faces).
+std::string FaceNeighbours(SimplexMesh& out)
+{
+  std::ostringstream os;
+  const int64_t background = out.Background, numVerts = out.NumberOfVertices();
+  const int64_t* pairs = out.Pairs.data();
+  const int64_t* faceVerts = out.FaceVerts.data();
   std::vector<unsigned char> count(2 * numVerts, 0);
-  for (int64_t f = 0; f < numFaces; ++f)
+  for (int64_t f = 0; f < FaceCount(out); ++f)
   {
-    const int64_t b = faceOffsets[f], e = faceOffsets[f + 1];
+    const int64_t b = out.FaceOffsets[f], e = out.FaceOffsets[f + 1];
     for (int c = 0; c < 2; ++c)
     {
       const int64_t m = out.FacePairs[2 * f + c];
@@ -140,113 +160,165 @@ std::string SimplexMeshFromFaces(
            << pairs[2 * v + s] << " (a 2-simplex mesh needs exactly 3)";
         return os.str();
       }
-  if (faceSource)
+  return std::string();
+}
+
+// Union-find over the faces (path halving).
+struct FaceSets
+{
+  std::vector<int64_t> Parent;
+  explicit FaceSets(int64_t n)
+    : Parent(n)
   {
-    out.FaceSource.assign(faceSource, faceSource + numFaces);
+    std::iota(this->Parent.begin(), this->Parent.end(), 0);
   }
-  else
+  int64_t Root(int64_t x)
   {
-    // Derive the sources: faces of two labels that traverse an edge of both labels in
-    // opposite directions are dual to the same triangle-mesh vertex (union-find).
-    std::vector<int64_t> parent(numFaces);
-    std::iota(parent.begin(), parent.end(), 0);
-    std::function<int64_t(int64_t)> root = [&](int64_t x)
+    while (this->Parent[x] != x)
+      x = this->Parent[x] = this->Parent[this->Parent[x]];
+    return x;
+  }
+};
+
+// Faces of two labels that traverse an edge of both labels in opposite directions are dual to
+// the same triangle-mesh vertex.
+void JoinAcrossEdges(const SimplexMesh& out, FaceSets& sets)
+{
+  const int64_t background = out.Background;
+  const int64_t* pairs = out.Pairs.data();
+  const int64_t* faceVerts = out.FaceVerts.data();
+  std::vector<std::array<int64_t, 4>> dir; // (u, w, label, face): u -> w in label's orientation
+  for (int64_t f = 0; f < FaceCount(out); ++f)
+  {
+    if (out.FacePairs[2 * f + 1] != background)
+      continue; // a shared face is one face already
+    const int64_t b = out.FaceOffsets[f], e = out.FaceOffsets[f + 1];
+    for (int64_t i = b; i < e; ++i)
     {
-      while (parent[x] != x)
-        x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    std::vector<std::array<int64_t, 4>> dir; // (u, w, label, face): u -> w in label's orientation
-    for (int64_t f = 0; f < numFaces; ++f)
-    {
-      if (out.FacePairs[2 * f + 1] != background)
-        continue; // a shared face is one face already
-      const int64_t b = faceOffsets[f], e = faceOffsets[f + 1];
-      for (int64_t i = b; i < e; ++i)
-      {
-        const int64_t u = faceVerts[i], w = faceVerts[i + 1 < e ? i + 1 : b];
-        const bool twoLabels = IsLabelSlot(pairs, u, 0, background) &&
-          IsLabelSlot(pairs, u, 1, background) && IsLabelSlot(pairs, w, 0, background) &&
-          IsLabelSlot(pairs, w, 1, background);
-        if (twoLabels)
-          dir.push_back({ u, w, out.FacePairs[2 * f], f });
-      }
+      const int64_t u = faceVerts[i], w = faceVerts[i + 1 < e ? i + 1 : b];
+      const bool twoLabels = IsLabelSlot(pairs, u, 0, background) &&
+        IsLabelSlot(pairs, u, 1, background) && IsLabelSlot(pairs, w, 0, background) &&
+        IsLabelSlot(pairs, w, 1, background);
+      if (twoLabels)
+        dir.push_back({ u, w, out.FacePairs[2 * f], f });
     }
-    std::sort(dir.begin(), dir.end());
-    for (const auto& d : dir)
+  }
+  std::sort(dir.begin(), dir.end());
+  for (const auto& d : dir)
+  {
+    // The other label's face traversing w -> u.
+    auto it = std::lower_bound(dir.begin(), dir.end(), std::array<int64_t, 4>{ d[1], d[0], 0, 0 },
+      [](const std::array<int64_t, 4>& x, const std::array<int64_t, 4>& y)
+      { return x[0] != y[0] ? x[0] < y[0] : x[1] < y[1]; });
+    for (; it != dir.end() && (*it)[0] == d[1] && (*it)[1] == d[0]; ++it)
+      if ((*it)[2] != d[2])
+        sets.Parent[sets.Root((*it)[3])] = sets.Root(d[3]);
+  }
+}
+
+// The faces of label slot s around vertex t in cyclic order (false if they do not close).
+bool FaceCycle(
+  const SimplexMesh& out, const std::vector<int64_t>& vf, int64_t t, int s, int64_t f[3])
+{
+  const int64_t m = out.Pairs[2 * t + s];
+  int64_t pred[3], succ[3];
+  for (int j = 0; j < 3; ++j)
+    if (vf[6 * t + 3 * s + j] < 0 || !PredSucc(out, vf[6 * t + 3 * s + j], t, m, pred[j], succ[j]))
+      return false;
+  f[0] = vf[6 * t + 3 * s];
+  int cur = 0;
+  for (int c = 1; c < 3; ++c)
+  {
+    int next = -1;
+    for (int j = 0; j < 3; ++j)
+      if (succ[j] == pred[cur])
+        next = j;
+    if (next < 0)
+      return false;
+    f[c] = vf[6 * t + 3 * s + next];
+    cur = next;
+  }
+  return true;
+}
+
+// At a vertex on two labels, the two sub-meshes' faces are the same three triangle corners in
+// opposite cyclic order: one known pair fixes the others (until nothing changes).
+void JoinAtVertices(const SimplexMesh& out, FaceSets& sets)
+{
+  const int64_t background = out.Background;
+  const int64_t* pairs = out.Pairs.data();
+  const std::vector<int64_t> vf = VertexFaceTable(out);
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    for (int64_t t = 0; t < out.NumberOfVertices(); ++t)
     {
-      // The other label's face traversing w -> u.
-      auto it = std::lower_bound(dir.begin(), dir.end(), std::array<int64_t, 4>{ d[1], d[0], 0, 0 },
-        [](const std::array<int64_t, 4>& x, const std::array<int64_t, 4>& y)
-        { return x[0] != y[0] ? x[0] < y[0] : x[1] < y[1]; });
-      for (; it != dir.end() && (*it)[0] == d[1] && (*it)[1] == d[0]; ++it)
-        if ((*it)[2] != d[2])
-          parent[root((*it)[3])] = root(d[3]);
-    }
-    // At a vertex on two labels, the two sub-meshes' faces are the same three triangle
-    // corners in opposite cyclic order: one known pair fixes the others.
-    out.FaceSource.assign(numFaces, 0);
-    const std::vector<int64_t> vf = VertexFaceTable(out);
-    auto cycle = [&](int64_t t, int s, int64_t f[3])
-    {
-      const int64_t m = out.Pairs[2 * t + s];
-      int64_t pred[3], succ[3];
-      for (int j = 0; j < 3; ++j)
-        if (vf[6 * t + 3 * s + j] < 0 ||
-          !PredSucc(out, vf[6 * t + 3 * s + j], t, m, pred[j], succ[j]))
-          return false;
-      f[0] = vf[6 * t + 3 * s];
-      int cur = 0;
-      for (int c = 1; c < 3; ++c)
+      int64_t a[3], b[3];
+      if (!IsLabelSlot(pairs, t, 0, background) || !IsLabelSlot(pairs, t, 1, background) ||
+        !FaceCycle(out, vf, t, 0, a) || !FaceCycle(out, vf, t, 1, b))
+        continue;
+      for (int r = 0; r < 3; ++r)
       {
-        int next = -1;
-        for (int j = 0; j < 3; ++j)
-          if (succ[j] == pred[cur])
-            next = j;
-        if (next < 0)
-          return false;
-        f[c] = vf[6 * t + 3 * s + next];
-        cur = next;
-      }
-      return true;
-    };
-    for (bool changed = true; changed;)
-    {
-      changed = false;
-      for (int64_t t = 0; t < numVerts; ++t)
-      {
-        int64_t a[3], b[3];
-        if (!IsLabelSlot(pairs, t, 0, background) || !IsLabelSlot(pairs, t, 1, background) ||
-          !cycle(t, 0, a) || !cycle(t, 1, b))
+        // a[i] ~ b[(r - i) mod 3] (reversed order)
+        bool known = false;
+        for (int i = 0; i < 3 && !known; ++i)
+          known = sets.Root(a[i]) == sets.Root(b[(r - i + 3) % 3]);
+        if (!known)
           continue;
-        for (int r = 0; r < 3; ++r)
-        {
-          // a[i] ~ b[(r - i) mod 3] (reversed order)
-          bool known = false;
-          for (int i = 0; i < 3 && !known; ++i)
-            known = root(a[i]) == root(b[(r - i + 3) % 3]);
-          if (!known)
-            continue;
-          for (int i = 0; i < 3; ++i)
-            if (root(a[i]) != root(b[(r - i + 3) % 3]))
-            {
-              parent[root(b[(r - i + 3) % 3])] = root(a[i]);
-              changed = true;
-            }
-          break;
-        }
+        for (int i = 0; i < 3; ++i)
+          if (sets.Root(a[i]) != sets.Root(b[(r - i + 3) % 3]))
+          {
+            sets.Parent[sets.Root(b[(r - i + 3) % 3])] = sets.Root(a[i]);
+            changed = true;
+          }
+        break;
       }
     }
-    std::vector<int64_t> id(numFaces, -1);
-    int64_t next = 0;
-    for (int64_t f = 0; f < numFaces; ++f)
-    {
-      const int64_t r = root(f);
-      if (id[r] < 0)
-        id[r] = next++;
-      out.FaceSource[f] = id[r];
-    }
   }
+}
+
+// The faces' sources (the triangle-mesh vertex each is dual to), derived when not given: the
+// faces joined across edges and at two-label vertices, numbered in the order of first faces.
+void DeriveFaceSources(SimplexMesh& out)
+{
+  const int64_t numFaces = FaceCount(out);
+  FaceSets sets(numFaces);
+  JoinAcrossEdges(out, sets);
+  out.FaceSource.assign(numFaces, 0);
+  JoinAtVertices(out, sets);
+  std::vector<int64_t> id(numFaces, -1);
+  int64_t next = 0;
+  for (int64_t f = 0; f < numFaces; ++f)
+  {
+    const int64_t r = sets.Root(f);
+    if (id[r] < 0)
+      id[r] = next++;
+    out.FaceSource[f] = id[r];
+  }
+}
+}
+
+// The steps: CheckVertexLabels, FaceLabels, FaceNeighbours, the faces' sources (given, or
+// DeriveFaceSources), then ValidateSimplexMesh.
+std::string SimplexMeshFromFaces(
+  SimplexMesh& out, const int64_t* facePairs, const int64_t* faceSource)
+{
+  const int64_t numVerts = static_cast<int64_t>(out.Pairs.size() / 2);
+  const int64_t numFaces = static_cast<int64_t>(out.FaceOffsets.size()) - 1;
+  out.FacePairs.assign(2 * numFaces, out.Background);
+  out.FaceSource.clear();
+  out.Neighbors.assign(6 * numVerts, -1);
+  std::string error = CheckVertexLabels(out);
+  if (error.empty())
+    error = FaceLabels(out, facePairs);
+  if (error.empty())
+    error = FaceNeighbours(out);
+  if (!error.empty())
+    return error;
+  if (faceSource)
+    out.FaceSource.assign(faceSource, faceSource + numFaces);
+  else
+    DeriveFaceSources(out);
   return ValidateSimplexMesh(out);
 }
 
