@@ -34,48 +34,19 @@ vtkStandardNewMacro(vtkMultiMaterialSurfaceSmoothing);
 vtkMultiMaterialSurfaceSmoothing::vtkMultiMaterialSurfaceSmoothing() = default;
 vtkMultiMaterialSurfaceSmoothing::~vtkMultiMaterialSurfaceSmoothing() = default;
 
-int vtkMultiMaterialSurfaceSmoothing::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  output->Initialize();
-  mmvtk::PropertyCheck check;
-  check.Range("NumberOfIterations", this->NumberOfIterations, 1, 200)
-    .Range("PassBand", this->PassBand, 0.001, 1)
-    .Choice("VolumeTarget", this->VolumeTarget, { "Input Mesh", "Label Voxels" })
-    .Choice("Constraint", this->Constraint, { "None", "Dual Cell", "Distance", "Voxel Distance" })
-    .AtLeast("MaxDistance", this->MaxDistance, 0)
-    .AtLeast("MaxVoxelDistance", this->MaxVoxelDistance, 0)
-    .Range("MinRadiusRatio", this->MinRadiusRatio, 0, 0.5)
-    .Label("BackgroundLabel", this->BackgroundLabel);
-  const mmvtk::MeshFilterOpening opening(this, check, input,
-    "Give it the output of Multi-Material Dual Contouring (or any closed triangle mesh).");
-  if (!opening.Ok())
-  {
-    return 0;
-  }
-  input = opening.Input();
-  if (mmvtk::IsSimplexMesh(input))
-  {
-    vtkErrorMacro(<< "The input is a 2-simplex mesh; this filter smooths triangle meshes. "
-                     "Apply Simplex Mesh To Triangles first, or deform the simplex mesh with "
-                     "Multi-Material Simplex Deformation.");
-    return 0;
-  }
-  std::vector<int64_t> tris, pairs;
-  const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
-  bool reversed = false;
-  if (!opening.ReadTriangles(bg, tris, pairs, &reversed))
-  {
-    return 0;
-  }
-  // Dense material indices; the background is -1.
-  std::vector<int64_t> values(pairs);
+// RequestData's steps (see it for the order).
+
+// Dense material indices of the label pairs (the background -1), and the labels in their order.
+void DenseMaterials(const std::vector<int64_t>& pairs, int64_t bg, std::vector<int64_t>& values,
+  std::vector<int32_t>& mats)
+{
+  values = pairs;
   std::sort(values.begin(), values.end());
   values.erase(std::unique(values.begin(), values.end()), values.end());
   values.erase(std::remove(values.begin(), values.end(), bg), values.end());
-  std::vector<int32_t> mats(pairs.size());
+  mats.resize(pairs.size());
   for (size_t i = 0; i < pairs.size(); ++i)
   {
     mats[i] = pairs[i] == bg
@@ -83,90 +54,46 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
       : static_cast<int32_t>(
           std::lower_bound(values.begin(), values.end(), pairs[i]) - values.begin());
   }
+}
 
-  mm::SmoothingParameters p;
-  p.Iterations = this->NumberOfIterations;
-  p.PassBand = this->PassBand;
-  p.PreserveVolume = this->PreserveVolume;
-  p.Constraint = this->Constraint;
-  p.MaxDistance = this->MaxDistance;
-  p.MaxVoxels = this->MaxVoxelDistance;
-  p.SmoothJunctionCurves = this->SmoothJunctionCurves;
-  p.Guard = this->PreventIntersections;
-  p.MinRadiusRatio = this->MinRadiusRatio;
-  // The label-sample grid (index -> world), needed by the Dual Cell and Voxel Distance
-  // constraints and by the Label Voxels volume target.
-  vtkDataArray* grid = input->GetFieldData()->GetArray("DualCellGrid");
-  const bool haveGrid = grid && grid->GetNumberOfValues() == 12;
-  for (int i = 0; haveGrid && i < 12; ++i)
+// Label Voxels volume target: each material's voxel count (the contouring's LabelVoxelValues /
+// LabelVoxelCounts) times the voxel volume of the label-sample grid.
+std::string LabelVoxelVolumes(
+  vtkPolyData* input, bool haveGrid, const std::vector<int64_t>& values, mm::SmoothingParameters& p)
+{
+  vtkDataArray* lv = input->GetFieldData()->GetArray("LabelVoxelValues");
+  vtkDataArray* lc = input->GetFieldData()->GetArray("LabelVoxelCounts");
+  if (!haveGrid || !lv || !lc || lv->GetNumberOfTuples() != lc->GetNumberOfTuples())
+    return "Volume Target is Label Voxels but the input lacks the field arrays DualCellGrid, "
+           "LabelVoxelValues and LabelVoxelCounts (written by Multi-Material Dual Contouring). "
+           "Smooth the contouring's output directly, or set Volume Target to Input Mesh.";
+  const double* g = p.IndexToWorld;
+  const double voxel = std::fabs(g[0] * (g[5] * g[10] - g[6] * g[9]) -
+    g[1] * (g[4] * g[10] - g[6] * g[8]) + g[2] * (g[4] * g[9] - g[5] * g[8]));
+  std::map<int64_t, double> volumes;
+  for (vtkIdType i = 0; i < lv->GetNumberOfTuples(); ++i)
   {
-    p.IndexToWorld[i] =
-      grid->GetComponent(i / grid->GetNumberOfComponents(), i % grid->GetNumberOfComponents());
+    volumes[static_cast<int64_t>(lv->GetTuple1(i))] = voxel * lc->GetTuple1(i);
   }
-  if ((this->Constraint == DUAL_CELL || this->Constraint == VOXEL_DISTANCE) && !haveGrid)
+  p.TargetVolumes.resize(values.size());
+  for (size_t m = 0; m < values.size(); ++m)
   {
-    vtkErrorMacro(<< "Constraint is "
-                  << (this->Constraint == DUAL_CELL ? "Dual Cell" : "Voxel Distance")
-                  << " but the input has no field array 'DualCellGrid' (12 values, written by "
-                     "Multi-Material Dual Contouring). Smooth the contouring's output directly, "
-                     "or set Constraint to Distance (with MaxDistance in world units) or None.");
-    return 0;
+    auto it = volumes.find(values[m]);
+    if (it == volumes.end() || !(it->second > 0))
+      return "Label " + std::to_string(values[m]) +
+        " has no voxel count in LabelVoxelCounts; set Volume Target to Input Mesh.";
+    p.TargetVolumes[m] = it->second;
   }
-  if (this->PreserveVolume && this->VolumeTarget == LABEL_VOXELS)
-  {
-    vtkDataArray* lv = input->GetFieldData()->GetArray("LabelVoxelValues");
-    vtkDataArray* lc = input->GetFieldData()->GetArray("LabelVoxelCounts");
-    if (!haveGrid || !lv || !lc || lv->GetNumberOfTuples() != lc->GetNumberOfTuples())
-    {
-      vtkErrorMacro(<< "Volume Target is Label Voxels but the input lacks the field arrays "
-                       "DualCellGrid, LabelVoxelValues and LabelVoxelCounts (written by "
-                       "Multi-Material Dual Contouring). Smooth the contouring's output "
-                       "directly, or set Volume Target to Input Mesh.");
-      return 0;
-    }
-    const double* g = p.IndexToWorld;
-    const double voxel = std::fabs(g[0] * (g[5] * g[10] - g[6] * g[9]) -
-      g[1] * (g[4] * g[10] - g[6] * g[8]) + g[2] * (g[4] * g[9] - g[5] * g[8]));
-    std::map<int64_t, double> volumes;
-    for (vtkIdType i = 0; i < lv->GetNumberOfTuples(); ++i)
-    {
-      volumes[static_cast<int64_t>(lv->GetTuple1(i))] = voxel * lc->GetTuple1(i);
-    }
-    p.TargetVolumes.resize(values.size());
-    for (size_t m = 0; m < values.size(); ++m)
-    {
-      auto it = volumes.find(values[m]);
-      if (it == volumes.end() || !(it->second > 0))
-      {
-        vtkErrorMacro(<< "Label " << values[m] << " has no voxel count in LabelVoxelCounts; "
-                      << "set Volume Target to Input Mesh.");
-        return 0;
-      }
-      p.TargetVolumes[m] = it->second;
-    }
-  }
-  std::vector<double> in, out;
-  mmvtk::ReadPoints(input, in);
-  out.resize(in.size());
-  mm::SmoothingResult result;
-  std::string error = mm::SmoothMaterialSurface(input->GetNumberOfPoints(), in.data(),
-    static_cast<int64_t>(tris.size() / 3), tris.data(), mats.data(),
-    static_cast<int>(values.size()), p, out.data(), &result,
-    [this](double f)
-    {
-      this->UpdateProgress(f);
-      return !this->CheckAbort();
-    });
-  if (error == "aborted")
-  {
-    return 1;
-  }
-  if (!error.empty())
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
+  return std::string();
+}
 
+// The output: the input with the smoothed points (and the outward triangles when they were
+// reversed), SmoothingDisplacement per point, and the per-material volumes before and after
+// and the held-back vertex count as field arrays.
+void WriteSmoothed(vtkPolyData* input, const std::vector<int64_t>& tris, bool reversed,
+  const std::vector<double>& in, const std::vector<double>& out, const std::vector<int64_t>& values,
+  const mm::SmoothingResult& result, vtkPolyData* output)
+{
   output->ShallowCopy(input);
   if (reversed)
   {
@@ -204,6 +131,77 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   held->SetName("SmoothingHeldBackVertices");
   held->InsertNextValue(static_cast<vtkIdType>(result.HeldBackVertices));
   output->GetFieldData()->AddArray(held);
+}
+}
+
+// The steps: the opening (checks, gather, no triangles); the outward labelled triangles and
+// DenseMaterials; CoreParameters (with LabelVoxelVolumes); mm::SmoothMaterialSurface;
+// WriteSmoothed; distributed, this rank's share.
+int vtkMultiMaterialSurfaceSmoothing::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->Initialize();
+  mmvtk::PropertyCheck check;
+  check.Range("NumberOfIterations", this->NumberOfIterations, 1, 200)
+    .Range("PassBand", this->PassBand, 0.001, 1)
+    .Choice("VolumeTarget", this->VolumeTarget, { "Input Mesh", "Label Voxels" })
+    .Choice("Constraint", this->Constraint, { "None", "Dual Cell", "Distance", "Voxel Distance" })
+    .AtLeast("MaxDistance", this->MaxDistance, 0)
+    .AtLeast("MaxVoxelDistance", this->MaxVoxelDistance, 0)
+    .Range("MinRadiusRatio", this->MinRadiusRatio, 0, 0.5)
+    .Label("BackgroundLabel", this->BackgroundLabel);
+  const mmvtk::MeshFilterOpening opening(this, check, input,
+    "Give it the output of Multi-Material Dual Contouring (or any closed triangle mesh).");
+  if (!opening.Ok())
+  {
+    return 0;
+  }
+  input = opening.Input();
+  if (mmvtk::IsSimplexMesh(input))
+  {
+    vtkErrorMacro(<< "The input is a 2-simplex mesh; this filter smooths triangle meshes. "
+                     "Apply Simplex Mesh To Triangles first, or deform the simplex mesh with "
+                     "Multi-Material Simplex Deformation.");
+    return 0;
+  }
+  std::vector<int64_t> tris, pairs, values;
+  std::vector<int32_t> mats;
+  const int64_t bg = static_cast<int64_t>(this->BackgroundLabel);
+  bool reversed = false;
+  mm::SmoothingParameters p;
+  if (!opening.ReadTriangles(bg, tris, pairs, &reversed))
+  {
+    return 0;
+  }
+  DenseMaterials(pairs, bg, values, mats);
+  if (!this->CoreParameters(input, values, p))
+  {
+    return 0;
+  }
+  std::vector<double> in, out;
+  mmvtk::ReadPoints(input, in);
+  out.resize(in.size());
+  mm::SmoothingResult result;
+  std::string error = mm::SmoothMaterialSurface(input->GetNumberOfPoints(), in.data(),
+    static_cast<int64_t>(tris.size() / 3), tris.data(), mats.data(),
+    static_cast<int>(values.size()), p, out.data(), &result,
+    [this](double f)
+    {
+      this->UpdateProgress(f);
+      return !this->CheckAbort();
+    });
+  if (error == "aborted")
+  {
+    return 1;
+  }
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  WriteSmoothed(input, tris, reversed, in, out, values, result, output);
   vtkDebugMacro(<< "interface " << result.InterfaceVertices << ", curve " << result.CurveVertices
                 << ", fixed " << result.FixedVertices << ", constrained "
                 << result.ConstrainedVertices << ", flipped " << result.FlippedTriangles
@@ -212,6 +210,49 @@ int vtkMultiMaterialSurfaceSmoothing::RequestData(
   opening.Distributed().Share(output);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+// The core's parameters from the properties, with the label-sample grid (index -> world) the
+// Dual Cell and Voxel Distance constraints and the Label Voxels volume target need. False
+// after an error.
+bool vtkMultiMaterialSurfaceSmoothing::CoreParameters(
+  vtkPolyData* input, const std::vector<int64_t>& values, mm::SmoothingParameters& p)
+{
+  p.Iterations = this->NumberOfIterations;
+  p.PassBand = this->PassBand;
+  p.PreserveVolume = this->PreserveVolume;
+  p.Constraint = this->Constraint;
+  p.MaxDistance = this->MaxDistance;
+  p.MaxVoxels = this->MaxVoxelDistance;
+  p.SmoothJunctionCurves = this->SmoothJunctionCurves;
+  p.Guard = this->PreventIntersections;
+  p.MinRadiusRatio = this->MinRadiusRatio;
+  vtkDataArray* grid = input->GetFieldData()->GetArray("DualCellGrid");
+  const bool haveGrid = grid && grid->GetNumberOfValues() == 12;
+  for (int i = 0; haveGrid && i < 12; ++i)
+  {
+    p.IndexToWorld[i] =
+      grid->GetComponent(i / grid->GetNumberOfComponents(), i % grid->GetNumberOfComponents());
+  }
+  if ((this->Constraint == DUAL_CELL || this->Constraint == VOXEL_DISTANCE) && !haveGrid)
+  {
+    vtkErrorMacro(<< "Constraint is "
+                  << (this->Constraint == DUAL_CELL ? "Dual Cell" : "Voxel Distance")
+                  << " but the input has no field array 'DualCellGrid' (12 values, written by "
+                     "Multi-Material Dual Contouring). Smooth the contouring's output directly, "
+                     "or set Constraint to Distance (with MaxDistance in world units) or None.");
+    return false;
+  }
+  if (this->PreserveVolume && this->VolumeTarget == LABEL_VOXELS)
+  {
+    const std::string error = LabelVoxelVolumes(input, haveGrid, values, p);
+    if (!error.empty())
+    {
+      vtkErrorMacro(<< error);
+      return false;
+    }
+  }
+  return true;
 }
 
 void vtkMultiMaterialSurfaceSmoothing::PrintSelf(ostream& os, vtkIndent indent)

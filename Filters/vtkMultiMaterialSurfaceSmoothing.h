@@ -33,6 +33,14 @@
 #include "MultiMaterialMeshingFiltersModule.h"
 #include "vtkPolyDataAlgorithm.h"
 
+#include <cstdint>
+#include <vector>
+
+namespace mm
+{
+struct SmoothingParameters;
+}
+
 class MULTIMATERIALMESHINGFILTERS_EXPORT vtkMultiMaterialSurfaceSmoothing
   : public vtkPolyDataAlgorithm
 {
@@ -143,6 +151,8 @@ protected:
 private:
   vtkMultiMaterialSurfaceSmoothing(const vtkMultiMaterialSurfaceSmoothing&) = delete;
   void operator=(const vtkMultiMaterialSurfaceSmoothing&) = delete;
+  bool CoreParameters(
+    vtkPolyData* input, const std::vector<int64_t>& values, mm::SmoothingParameters& p);
 };
 
 #endif
