@@ -401,6 +401,9 @@ DeformationParameters InWorldUnits(const DeformationParameters& given, const Wor
 }
 }
 
+// The set-up, in order: SetUpGuard, OrderAllNeighbours, MeasureTypicalEdge, RememberShape
+// (shape memory), SampleField (with an image), MeasureNoise (EdgeContrast), MeasurePolarity,
+// and for the region force the levels (MeasureLevels).
 SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edges,
   const DeformationParameters& given, const WorldImage* intensity)
   : Mesh(mesh)
@@ -412,6 +415,26 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
   , Prev(mesh.Points)
 {
   const DeformationParameters& p = this->Params;
+  this->SetUpGuard();
+  this->OrderAllNeighbours();
+  this->MeasureTypicalEdge();
+  this->RememberShape();
+  this->SampleField();
+  this->MeasureNoise();
+  this->MeasurePolarity();
+  if (p.ImageForce == ImageForce::Region && this->FieldComponents == 2)
+  {
+    this->MeasureLevels();
+    this->LevelHistory[0] = { this->Threshold, this->RegionWeight, this->Contrast,
+      this->RegionSign };
+  }
+}
+
+// The collision and quality guard of the triangle dual (when on).
+void SimplexDeformer::SetUpGuard()
+{
+  const DeformationParameters& p = this->Params;
+  const SimplexMesh& mesh = this->Mesh;
   const int64_t nv = mesh.NumberOfVertices();
   if (p.CollisionGuard && nv > 0)
   {
@@ -422,6 +445,13 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
     if (!this->Guarding->Error().empty())
       this->Guarding.reset();
   }
+}
+
+// Each (vertex, label)'s three neighbours, counter-clockwise seen from outside.
+void SimplexDeformer::OrderAllNeighbours()
+{
+  const SimplexMesh& mesh = this->Mesh;
+  const int64_t nv = mesh.NumberOfVertices();
   this->Ordered.assign(6 * nv, -1);
   const std::vector<int64_t> vf = VertexFaceTable(mesh);
   vtkSMPTools::For(0, nv, 2048,
@@ -432,7 +462,13 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
           if (vf[6 * v + 3 * s] >= 0)
             OrderNeighbours(mesh, vf, v, s, &this->Ordered[6 * v + 3 * s]);
     });
-  // The typical edge length: the mean initial distance of a vertex to its neighbours.
+}
+
+// The typical edge length: the mean initial distance of a vertex to its neighbours.
+void SimplexDeformer::MeasureTypicalEdge()
+{
+  const SimplexMesh& mesh = this->Mesh;
+  const int64_t nv = mesh.NumberOfVertices();
   {
     double sum = 0;
     int64_t count = 0;
@@ -448,8 +484,15 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
         }
     this->TypicalEdge = count ? sum / double(count) : 0.0;
   }
-  // Shape memory: the initial metric parameters (barycentric coordinates of the vertex's
-  // projection on its neighbours' plane) and normalised height.
+}
+
+// Shape memory: the initial metric parameters (barycentric coordinates of the vertex's
+// projection on its neighbours' plane) and normalised height.
+void SimplexDeformer::RememberShape()
+{
+  const DeformationParameters& p = this->Params;
+  const SimplexMesh& mesh = this->Mesh;
+  const int64_t nv = mesh.NumberOfVertices();
   if (p.ShapeMemory)
   {
     this->Memory.assign(8 * nv, 0.0);
@@ -473,8 +516,14 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
           }
       });
   }
-  // The sampled field: the edge map, interleaved with the intensity when the test is on (the
-  // two must share their grid).
+}
+
+// The sampled field: the edge map, interleaved with the intensity when the test is on (the
+// two must share their grid); the coarse search stride; world to index.
+void SimplexDeformer::SampleField()
+{
+  const DeformationParameters& p = this->Params;
+  const WorldImage* edges = this->Edges;
   if (edges)
   {
     bool same = this->Intensity != nullptr;
@@ -515,8 +564,16 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
       for (int b = 0; b < 3; ++b)
         this->ToIndex[3 * a + b] = edges->Direction[3 * b + a] / edges->Spacing[a];
   }
-  // The typical edge level near the surfaces (for EdgeContrast): the median of the edge map
-  // along the search lines (every 7th vertex, every other sample).
+}
+
+// The typical edge level near the surfaces (for EdgeContrast): the median of the edge map
+// along the search lines (every 7th vertex, every other sample).
+void SimplexDeformer::MeasureNoise()
+{
+  const DeformationParameters& p = this->Params;
+  const SimplexMesh& mesh = this->Mesh;
+  const int64_t nv = mesh.NumberOfVertices();
+  const WorldImage* edges = this->Edges;
   if (edges && p.EdgeContrast > 0 && p.SearchSamples > 0 && p.SearchDistance > 0)
   {
     std::vector<double> samples;
@@ -541,8 +598,15 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
       this->Noise = samples[samples.size() / 2];
     }
   }
-  // Polarity per material: the sign of (inside - outside) intensity across the initial
-  // surface, summed over the material's vertices and the search window.
+}
+
+// Polarity per material: the sign of (inside - outside) intensity across the initial
+// surface, summed over the material's vertices and the search window.
+void SimplexDeformer::MeasurePolarity()
+{
+  const DeformationParameters& p = this->Params;
+  const SimplexMesh& mesh = this->Mesh;
+  const int64_t nv = mesh.NumberOfVertices();
   this->Polarity.assign(2 * nv, 0);
   if (this->Intensity && p.SearchSamples > 0 && p.SearchDistance > 0)
   {
@@ -574,12 +638,6 @@ SimplexDeformer::SimplexDeformer(const SimplexMesh& mesh, const WorldImage* edge
         const double c = contrast[mesh.Pairs[2 * v + s]];
         this->Polarity[2 * v + s] = c > 0 ? 1 : (c < 0 ? -1 : 0);
       }
-  }
-  if (p.ImageForce == ImageForce::Region && this->FieldComponents == 2)
-  {
-    this->MeasureLevels();
-    this->LevelHistory[0] = { this->Threshold, this->RegionWeight, this->Contrast,
-      this->RegionSign };
   }
 }
 

@@ -245,6 +245,14 @@ private:
   /// Neighbourhood mean per (vertex, label slot) over vertices [first, last).
   void RingMean(
     const std::vector<double>& in, std::vector<double>& out, int64_t first, int64_t last) const;
+  // The set-up steps of the constructor, in order.
+  void SetUpGuard();
+  void OrderAllNeighbours();
+  void MeasureTypicalEdge();
+  void RememberShape();
+  void SampleField();
+  void MeasureNoise();
+  void MeasurePolarity();
   // The passes of Step, in order (Step lists what each does).
   void RefreshLevels();
   void ComputeFrames();
