@@ -18,6 +18,211 @@ namespace mm
 {
 using namespace detail;
 
+namespace
+{
+// BuildSimplexMesh's steps (see it for the order).
+
+// Corners by vertex (a counting sort): for vertex v, Corners[Offsets[v] .. Offsets[v + 1]) hold
+// 2 * (3 * t + c) + s for every triangle t with v at corner c and every label slot s of t.
+struct CornerTable
+{
+  int64_t NumPoints = 0;
+  std::vector<int64_t> Offsets, Corners;
+};
+
+std::string CornersByVertex(const int64_t* tris, int64_t numTris, const int64_t* pairs,
+  int64_t background, CornerTable& table)
+{
+  int64_t numPoints = 0;
+  for (int64_t i = 0; i < 3 * numTris; ++i)
+  {
+    if (tris[i] < 0)
+      return "a triangle refers to a negative point id";
+    numPoints = std::max(numPoints, tris[i] + 1);
+  }
+  table.NumPoints = numPoints;
+  std::vector<int64_t>& offsets = table.Offsets;
+  offsets.assign(numPoints + 1, 0);
+  for (int64_t t = 0; t < numTris; ++t)
+    for (int s = 0; s < 2; ++s)
+      if (IsLabelSlot(pairs, t, s, background))
+        for (int c = 0; c < 3; ++c)
+          ++offsets[tris[3 * t + c] + 1];
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  table.Corners.resize(offsets[numPoints]);
+  std::vector<int64_t> fill(offsets.begin(), offsets.end() - 1);
+  for (int64_t t = 0; t < numTris; ++t)
+    for (int s = 0; s < 2; ++s)
+      if (IsLabelSlot(pairs, t, s, background))
+        for (int c = 0; c < 3; ++c)
+          table.Corners[fill[tris[3 * t + c]]++] = 2 * (3 * t + c) + s;
+  return std::string();
+}
+
+// One of label Label's triangles T (slot S) around a vertex at its oriented corner K, with the
+// corners after (Next) and before (Prev) the vertex.
+struct FanItem
+{
+  int64_t Label, T, Next, Prev;
+  int S, K;
+};
+
+// The faces one chunk of vertices makes, in vertex order, and its first error.
+struct ChunkFaces
+{
+  std::vector<int64_t> Verts, Offsets{ 0 }, Pairs, Source;
+  std::string Error;
+  std::vector<FanItem> Items; // scratch
+  std::vector<int64_t> Cycle;
+  std::vector<size_t> Succ;
+};
+
+// The fan of label m around v (items[a, b)): for each triangle, the neighbour across the edge
+// leaving v (the triangle whose Prev is its Next), written to out.Neighbors once, from the
+// edge's first vertex; and its successor counter-clockwise seen from outside m (the triangle
+// whose Next is its Prev), in Succ. An edge not in exactly two of m's triangles is an error.
+std::string LinkFan(int64_t v, size_t a, size_t b, ChunkFaces& chunk, SimplexMesh& out)
+{
+  const std::vector<FanItem>& items = chunk.Items;
+  const int64_t m = items[a].Label;
+  chunk.Succ.assign(b - a, SIZE_MAX);
+  for (size_t i = a; i < b; ++i)
+  {
+    size_t across = SIZE_MAX, after = SIZE_MAX;
+    int nAcross = 0, nAfter = 0;
+    for (size_t j = a; j < b; ++j)
+    {
+      if (j == i)
+        continue;
+      if (items[j].Prev == items[i].Next)
+      {
+        across = j;
+        ++nAcross;
+      }
+      if (items[j].Next == items[i].Prev)
+      {
+        after = j;
+        ++nAfter;
+      }
+    }
+    if (nAcross != 1 || nAfter != 1)
+    {
+      std::ostringstream os;
+      const int64_t w = nAcross != 1 ? items[i].Next : items[i].Prev;
+      os << "The surface of label " << m << " is not closed and 2-manifold: edge ("
+         << std::min(v, w) << ", " << std::max(v, w) << ") is used by "
+         << (1 + (nAcross != 1 ? nAcross : nAfter)) << " of its triangles instead of 2.";
+      return os.str();
+    }
+    out.Neighbors[6 * items[i].T + 3 * items[i].S + items[i].K] = items[across].T;
+    chunk.Succ[i - a] = after - a;
+  }
+  return std::string();
+}
+
+// The face of label m at v: the fan's triangles in order (one cycle, else an error), stored
+// unless it is a shared interface face (every triangle around v separating m from the same
+// label n) and m is the larger label (n stores it).
+std::string FanFace(
+  int64_t v, size_t a, size_t b, const int64_t* pairs, int64_t background, ChunkFaces& chunk)
+{
+  const std::vector<FanItem>& items = chunk.Items;
+  const int64_t m = items[a].Label;
+  int64_t other = -1;
+  bool shared = true;
+  for (size_t i = a; i < b && shared; ++i)
+  {
+    const int64_t n = pairs[2 * items[i].T + 1 - items[i].S];
+    shared = n != background && n != m && (i == a || n == other);
+    other = n;
+  }
+  chunk.Cycle.clear();
+  size_t cur = 0;
+  for (size_t step = 0; step < b - a; ++step)
+  {
+    chunk.Cycle.push_back(items[a + cur].T);
+    cur = chunk.Succ[cur];
+    if (cur == 0)
+      break;
+  }
+  if (chunk.Cycle.size() != b - a || cur != 0)
+  {
+    std::ostringstream os;
+    os << "The surface of label " << m << " is not 2-manifold at vertex " << v << ": its "
+       << (b - a) << " triangles there form more than one fan.";
+    return os.str();
+  }
+  if (!(shared && m > other))
+  {
+    chunk.Verts.insert(chunk.Verts.end(), chunk.Cycle.begin(), chunk.Cycle.end());
+    chunk.Offsets.push_back(static_cast<int64_t>(chunk.Verts.size()));
+    chunk.Pairs.push_back(m);
+    chunk.Pairs.push_back(shared ? other : background);
+    chunk.Source.push_back(v);
+  }
+  return std::string();
+}
+
+// Vertex v's faces, one per label of the triangles around it (LinkFan, then FanFace).
+void VertexFaces(int64_t v, const CornerTable& table, const int64_t* tris, const int64_t* pairs,
+  int64_t background, ChunkFaces& chunk, SimplexMesh& out)
+{
+  std::vector<FanItem>& items = chunk.Items;
+  items.clear();
+  for (int64_t i = table.Offsets[v]; i < table.Offsets[v + 1]; ++i)
+  {
+    const int64_t e = table.Corners[i];
+    const int s = static_cast<int>(e & 1);
+    const int64_t t = (e >> 1) / 3;
+    const auto tv = Oriented(tris, t, s);
+    const int k = tv[0] == v ? 0 : (tv[1] == v ? 1 : 2);
+    items.push_back({ pairs[2 * t + s], t, tv[(k + 1) % 3], tv[(k + 2) % 3], s, k });
+  }
+  std::sort(items.begin(), items.end(),
+    [](const FanItem& x, const FanItem& y)
+    { return x.Label != y.Label ? x.Label < y.Label : x.T < y.T; });
+  for (size_t a = 0; a < items.size() && chunk.Error.empty();)
+  {
+    size_t b = a;
+    while (b < items.size() && items[b].Label == items[a].Label)
+      ++b;
+    chunk.Error = LinkFan(v, a, b, chunk, out);
+    if (chunk.Error.empty())
+      chunk.Error = FanFace(v, a, b, pairs, background, chunk);
+    a = b;
+  }
+}
+
+// The chunks' faces concatenated in vertex order.
+void ConcatenateFaces(const std::vector<ChunkFaces>& chunks, SimplexMesh& out)
+{
+  int64_t nf = 0, nfv = 0;
+  for (const ChunkFaces& c : chunks)
+  {
+    nf += static_cast<int64_t>(c.Source.size());
+    nfv += static_cast<int64_t>(c.Verts.size());
+  }
+  out.FaceOffsets.reserve(nf + 1);
+  out.FaceVerts.reserve(nfv);
+  out.FacePairs.reserve(2 * nf);
+  out.FaceSource.reserve(nf);
+  out.FaceOffsets.push_back(0);
+  for (const ChunkFaces& c : chunks)
+  {
+    const int64_t base = static_cast<int64_t>(out.FaceVerts.size());
+    out.FaceVerts.insert(out.FaceVerts.end(), c.Verts.begin(), c.Verts.end());
+    for (size_t i = 1; i < c.Offsets.size(); ++i)
+      out.FaceOffsets.push_back(base + c.Offsets[i]);
+    out.FacePairs.insert(out.FacePairs.end(), c.Pairs.begin(), c.Pairs.end());
+    out.FaceSource.insert(out.FaceSource.end(), c.Source.begin(), c.Source.end());
+  }
+}
+}
+
+// The steps: CornersByVertex; per chunk of 4,096 vertices in parallel, each vertex's faces
+// (VertexFaces: one fan per label, LinkFan and FanFace; each (triangle, slot, edge) is written
+// once, from the edge's first vertex, so vertices can be processed in parallel);
+// ConcatenateFaces; then the vertices placed (PlaceSimplexVertices).
 template <typename PointT>
 std::string BuildSimplexMesh(const PointT* points, const int64_t* tris, int64_t numTris,
   const int64_t* pairs, int64_t background, SimplexMesh& out, SimplexPlacement placement)
@@ -27,181 +232,27 @@ std::string BuildSimplexMesh(const PointT* points, const int64_t* tris, int64_t 
   out.Pairs.assign(pairs, pairs + 2 * numTris);
   out.Neighbors.assign(6 * numTris, -1);
   out.Points.resize(3 * numTris);
-  int64_t numPoints = 0;
-  for (int64_t i = 0; i < 3 * numTris; ++i)
-  {
-    if (tris[i] < 0)
-      return "a triangle refers to a negative point id";
-    numPoints = std::max(numPoints, tris[i] + 1);
-  }
-  // Corners by vertex (counting sort): entry = 2 * (3 * t + c) + s for every label slot s.
-  std::vector<int64_t> offsets(numPoints + 1, 0);
-  for (int64_t t = 0; t < numTris; ++t)
-    for (int s = 0; s < 2; ++s)
-      if (IsLabelSlot(pairs, t, s, background))
-        for (int c = 0; c < 3; ++c)
-          ++offsets[tris[3 * t + c] + 1];
-  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-  std::vector<int64_t> corners(offsets[numPoints]);
-  {
-    std::vector<int64_t> fill(offsets.begin(), offsets.end() - 1);
-    for (int64_t t = 0; t < numTris; ++t)
-      for (int s = 0; s < 2; ++s)
-        if (IsLabelSlot(pairs, t, s, background))
-          for (int c = 0; c < 3; ++c)
-            corners[fill[tris[3 * t + c]]++] = 2 * (3 * t + c) + s;
-  }
-  // Per vertex and label: the fan. For each of the label's triangles t around v, with v at
-  // oriented corner k, next = the corner after v and prev = the one before: the triangle
-  // across t's edge k (v -> next) is the one whose prev is next; the fan continues
-  // counter-clockwise (seen from outside the label) across edge (prev -> v), to the triangle
-  // whose next is prev. Each (t, slot, edge) is written once, from the edge's first vertex,
-  // so vertices can be processed in parallel.
-  struct Item
-  {
-    int64_t Label, T, Next, Prev;
-    int S, K;
-  };
+  CornerTable table;
+  std::string error = CornersByVertex(tris, numTris, pairs, background, table);
+  if (!error.empty())
+    return error;
+  const int64_t numPoints = table.NumPoints;
   const int64_t grain = 4096;
-  const int64_t numChunks = (numPoints + grain - 1) / grain;
-  std::vector<std::vector<int64_t>> chunkVerts(numChunks), chunkOffsets(numChunks),
-    chunkPairs(numChunks), chunkSource(numChunks);
-  std::vector<std::string> chunkError(numChunks);
-  vtkSMPTools::For(0, numChunks, 1,
+  std::vector<ChunkFaces> chunks((numPoints + grain - 1) / grain);
+  vtkSMPTools::For(0, static_cast<int64_t>(chunks.size()), 1,
     [&](int64_t cb, int64_t ce)
     {
-      std::vector<Item> items;
-      std::vector<int64_t> cycle;
-      std::vector<size_t> succ;
-      for (int64_t chunk = cb; chunk < ce; ++chunk)
+      for (int64_t c = cb; c < ce; ++c)
       {
-        auto& fv = chunkVerts[chunk];
-        auto& fo = chunkOffsets[chunk];
-        auto& fp = chunkPairs[chunk];
-        auto& fs = chunkSource[chunk];
-        fo.push_back(0);
-        const int64_t vb = chunk * grain, ve = std::min(numPoints, vb + grain);
-        for (int64_t v = vb; v < ve && chunkError[chunk].empty(); ++v)
-        {
-          items.clear();
-          for (int64_t i = offsets[v]; i < offsets[v + 1]; ++i)
-          {
-            const int64_t e = corners[i];
-            const int s = static_cast<int>(e & 1);
-            const int64_t t = (e >> 1) / 3;
-            const auto tv = Oriented(tris, t, s);
-            const int k = tv[0] == v ? 0 : (tv[1] == v ? 1 : 2);
-            items.push_back({ pairs[2 * t + s], t, tv[(k + 1) % 3], tv[(k + 2) % 3], s, k });
-          }
-          std::sort(items.begin(), items.end(),
-            [](const Item& x, const Item& y)
-            { return x.Label != y.Label ? x.Label < y.Label : x.T < y.T; });
-          for (size_t a = 0; a < items.size() && chunkError[chunk].empty();)
-          {
-            size_t b = a;
-            while (b < items.size() && items[b].Label == items[a].Label)
-              ++b;
-            const int64_t m = items[a].Label;
-            // Neighbours across the edges leaving v; the fan's successor of each item.
-            succ.assign(b - a, SIZE_MAX);
-            for (size_t i = a; i < b; ++i)
-            {
-              size_t across = SIZE_MAX, after = SIZE_MAX;
-              int nAcross = 0, nAfter = 0;
-              for (size_t j = a; j < b; ++j)
-              {
-                if (j == i)
-                  continue;
-                if (items[j].Prev == items[i].Next)
-                {
-                  across = j;
-                  ++nAcross;
-                }
-                if (items[j].Next == items[i].Prev)
-                {
-                  after = j;
-                  ++nAfter;
-                }
-              }
-              if (nAcross != 1 || nAfter != 1)
-              {
-                std::ostringstream os;
-                const int64_t w = nAcross != 1 ? items[i].Next : items[i].Prev;
-                os << "The surface of label " << m << " is not closed and 2-manifold: edge ("
-                   << std::min(v, w) << ", " << std::max(v, w) << ") is used by "
-                   << (1 + (nAcross != 1 ? nAcross : nAfter)) << " of its triangles instead of 2.";
-                chunkError[chunk] = os.str();
-                break;
-              }
-              out.Neighbors[6 * items[i].T + 3 * items[i].S + items[i].K] = items[across].T;
-              succ[i - a] = after - a;
-            }
-            if (!chunkError[chunk].empty())
-              break;
-            // Shared interface face: every triangle around v separates m from the same n.
-            int64_t other = -1;
-            bool shared = true;
-            for (size_t i = a; i < b && shared; ++i)
-            {
-              const int64_t t = items[i].T;
-              const int64_t n = pairs[2 * t + 1 - items[i].S];
-              shared = n != background && n != m && (i == a || n == other);
-              other = n;
-            }
-            cycle.clear();
-            size_t cur = 0;
-            for (size_t step = 0; step < b - a; ++step)
-            {
-              cycle.push_back(items[a + cur].T);
-              cur = succ[cur];
-              if (cur == 0)
-                break;
-            }
-            if (cycle.size() != b - a || cur != 0)
-            {
-              std::ostringstream os;
-              os << "The surface of label " << m << " is not 2-manifold at vertex " << v << ": its "
-                 << (b - a) << " triangles there form more than one fan.";
-              chunkError[chunk] = os.str();
-              break;
-            }
-            if (!(shared && m > other))
-            {
-              fv.insert(fv.end(), cycle.begin(), cycle.end());
-              fo.push_back(static_cast<int64_t>(fv.size()));
-              fp.push_back(m);
-              fp.push_back(shared ? other : background);
-              fs.push_back(v);
-            }
-            a = b;
-          }
-        }
+        const int64_t vb = c * grain, ve = std::min(numPoints, vb + grain);
+        for (int64_t v = vb; v < ve && chunks[c].Error.empty(); ++v)
+          VertexFaces(v, table, tris, pairs, background, chunks[c], out);
       }
     });
-  for (const auto& e : chunkError)
-    if (!e.empty())
-      return e;
-  // Concatenate the chunks' faces in vertex order.
-  int64_t nf = 0, nfv = 0;
-  for (int64_t c = 0; c < numChunks; ++c)
-  {
-    nf += static_cast<int64_t>(chunkSource[c].size());
-    nfv += static_cast<int64_t>(chunkVerts[c].size());
-  }
-  out.FaceOffsets.reserve(nf + 1);
-  out.FaceVerts.reserve(nfv);
-  out.FacePairs.reserve(2 * nf);
-  out.FaceSource.reserve(nf);
-  out.FaceOffsets.push_back(0);
-  for (int64_t c = 0; c < numChunks; ++c)
-  {
-    const int64_t base = static_cast<int64_t>(out.FaceVerts.size());
-    out.FaceVerts.insert(out.FaceVerts.end(), chunkVerts[c].begin(), chunkVerts[c].end());
-    for (size_t i = 1; i < chunkOffsets[c].size(); ++i)
-      out.FaceOffsets.push_back(base + chunkOffsets[c][i]);
-    out.FacePairs.insert(out.FacePairs.end(), chunkPairs[c].begin(), chunkPairs[c].end());
-    out.FaceSource.insert(out.FaceSource.end(), chunkSource[c].begin(), chunkSource[c].end());
-  }
+  for (const ChunkFaces& c : chunks)
+    if (!c.Error.empty())
+      return c.Error;
+  ConcatenateFaces(chunks, out);
   std::vector<double> p(3 * numPoints);
   for (int64_t i = 0; i < 3 * numPoints; ++i)
     p[i] = double(points[i]);
