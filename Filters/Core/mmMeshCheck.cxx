@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <numeric>
 
@@ -143,32 +144,28 @@ double DihedralAngle(
   return h <= 0 ? 180.0 - turn : 180.0 + turn;
 }
 
-template <typename PointT>
-void AnalyzeOne(const PointT* points, const int64_t* tris, const int64_t* pairs,
-  const std::vector<int64_t>& triIds, const std::vector<int8_t>& flips, LabelSurfaceStats& s)
+// AnalyzeOne's steps (see it for the order).
+using Triangles = std::vector<std::array<int64_t, 3>>;
+
+// The label's distinct points, ascending.
+std::vector<int64_t> SurfacePoints(const Triangles& t)
 {
-  const int64_t nt = static_cast<int64_t>(triIds.size());
-  s.Triangles = nt;
-  std::vector<std::array<int64_t, 3>> t(nt);
-  for (int64_t n = 0; n < nt; ++n)
-  {
-    const int64_t* tri = tris + 3 * triIds[n];
-    t[n] = flips[n] ? std::array<int64_t, 3>{ tri[0], tri[2], tri[1] }
-                    : std::array<int64_t, 3>{ tri[0], tri[1], tri[2] };
-  }
-  // Points.
   std::vector<int64_t> verts;
-  verts.reserve(3 * nt);
+  verts.reserve(3 * t.size());
   for (const auto& tri : t)
-  {
     verts.insert(verts.end(), tri.begin(), tri.end());
-  }
   std::sort(verts.begin(), verts.end());
   verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
-  s.Points = static_cast<int64_t>(verts.size());
-  auto local = [&](int64_t v)
-  { return static_cast<int64_t>(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin()); };
-  // Edges: (min, max, direction).
+  return verts;
+}
+
+// Edges by use: boundary (1 use), non-manifold (3+), misoriented (2 in the same direction), and
+// for the others the dihedral angle and, inside one interface patch (both triangles with the
+// same other label), whether it is a crease. Degenerate triangles counted on the way.
+template <typename PointT, typename OtherLabel>
+void EdgeCounts(const PointT* points, const Triangles& t, const OtherLabel& other,
+  LabelSurfaceStats& s, std::vector<double>& dihedral, int64_t& patchEdges)
+{
   struct E
   {
     int64_t A, B;
@@ -176,23 +173,18 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const int64_t* pairs,
     int64_t Tri;
   };
   std::vector<E> edges;
-  edges.reserve(3 * nt);
-  for (int64_t n = 0; n < nt; ++n)
+  edges.reserve(3 * t.size());
+  for (int64_t n = 0; n < static_cast<int64_t>(t.size()); ++n)
   {
     const auto& tri = t[n];
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
-    {
       ++s.DegenerateTriangles;
-    }
     for (int c = 0; c < 3; ++c)
     {
       const int64_t a = tri[c], b = tri[(c + 1) % 3];
       edges.push_back(a < b ? E{ a, b, 1, n } : E{ b, a, -1, n });
     }
   }
-  std::vector<double> dihedral;
-  int64_t patchEdges = 0; // 2-use edges whose triangles have one label pair: inside a patch
-  auto other = [&](int64_t n) { return pairs[2 * triIds[n] + (flips[n] ? 0 : 1)]; };
   std::sort(edges.begin(), edges.end(),
     [](const E& x, const E& y) { return x.A < y.A || (x.A == y.A && x.B < y.B); });
   for (size_t a = 0; a < edges.size();)
@@ -200,24 +192,15 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const int64_t* pairs,
     size_t b = a;
     int dirSum = 0;
     while (b < edges.size() && edges[b].A == edges[a].A && edges[b].B == edges[a].B)
-    {
-      dirSum += edges[b].Dir;
-      ++b;
-    }
+      dirSum += edges[b++].Dir;
     const size_t uses = b - a;
     ++s.Edges;
     if (uses == 1)
-    {
       ++s.BoundaryEdges;
-    }
     else if (uses > 2)
-    {
       ++s.NonManifoldEdges;
-    }
     else if (dirSum != 0)
-    {
       ++s.MisorientedEdges;
-    }
     else
     {
       dihedral.push_back(DihedralAngle(points, t[edges[a].Tri], t[edges[a + 1].Tri]));
@@ -229,9 +212,13 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const int64_t* pairs,
     }
     a = b;
   }
-  s.Oriented = s.MisorientedEdges == 0 && s.NonManifoldEdges == 0;
-  s.EulerCharacteristic = s.Points - s.Edges + nt;
-  // Components (vertex-connected).
+}
+
+// Components (vertex-connected) and genus.
+void Components(const Triangles& t, const std::vector<int64_t>& verts, LabelSurfaceStats& s)
+{
+  auto local = [&](int64_t v)
+  { return static_cast<int64_t>(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin()); };
   DisjointSets ds(s.Points);
   for (const auto& tri : t)
   {
@@ -240,13 +227,15 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const int64_t* pairs,
     ds.Union(a, local(tri[2]));
   }
   for (int64_t v = 0; v < s.Points; ++v)
-  {
     s.Components += ds.Find(v) == v ? 1 : 0;
-  }
   s.Genus = (2.0 * s.Components - s.EulerCharacteristic) / 2.0;
-  // Vertex links.
+}
+
+// Vertices whose link is neither a disk nor a half disk.
+void VertexLinks(const Triangles& t, LabelSurfaceStats& s)
+{
   std::vector<std::array<int64_t, 3>> corners; // (vertex, opposite a, opposite b)
-  corners.reserve(3 * nt);
+  corners.reserve(3 * t.size());
   for (const auto& tri : t)
   {
     for (int c = 0; c < 3; ++c)
@@ -267,25 +256,24 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const int64_t* pairs,
       ++b;
     }
     if (!LinkIsDiskOrHalfDisk(link))
-    {
       ++s.NonManifoldVertices;
-    }
     a = b;
   }
-  // Geometry.
+}
+
+// Volume, area and the triangles' radius ratios.
+template <typename PointT>
+void Geometry(
+  const PointT* points, const Triangles& t, LabelSurfaceStats& s, std::vector<double>& ratios)
+{
   double volume = 0, area = 0;
-  std::vector<double> ratios;
-  ratios.reserve(nt);
+  ratios.reserve(t.size());
   for (const auto& tri : t)
   {
     double p[3][3];
     for (int c = 0; c < 3; ++c)
-    {
       for (int d = 0; d < 3; ++d)
-      {
         p[c][d] = static_cast<double>(points[3 * tri[c] + d]);
-      }
-    }
     const double u[3] = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
     const double v[3] = { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] };
     const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
@@ -302,9 +290,38 @@ void AnalyzeOne(const PointT* points, const int64_t* tris, const int64_t* pairs,
   }
   s.Volume = volume;
   s.Area = area;
-  // Oriented means outward: a closed surface wound consistently but inward encloses a
-  // negative volume.
-  s.Oriented = s.Oriented && (s.BoundaryEdges > 0 || volume > 0);
+}
+
+// One label's surface (its triangles triIds, flipped where `flips` says so, to face outward):
+// SurfacePoints, EdgeCounts, the Euler characteristic, Components, VertexLinks, Geometry, and
+// the quantiles. Oriented means consistently wound and outward: a closed surface wound
+// consistently but inward encloses a negative volume.
+template <typename PointT>
+void AnalyzeOne(const PointT* points, const int64_t* tris, const int64_t* pairs,
+  const std::vector<int64_t>& triIds, const std::vector<int8_t>& flips, LabelSurfaceStats& s)
+{
+  const int64_t nt = static_cast<int64_t>(triIds.size());
+  s.Triangles = nt;
+  Triangles t(nt);
+  for (int64_t n = 0; n < nt; ++n)
+  {
+    const int64_t* tri = tris + 3 * triIds[n];
+    t[n] = flips[n] ? std::array<int64_t, 3>{ tri[0], tri[2], tri[1] }
+                    : std::array<int64_t, 3>{ tri[0], tri[1], tri[2] };
+  }
+  const std::vector<int64_t> verts = SurfacePoints(t);
+  s.Points = static_cast<int64_t>(verts.size());
+  std::vector<double> dihedral, ratios;
+  int64_t patchEdges = 0; // 2-use edges whose triangles have one label pair: inside a patch
+  EdgeCounts(
+    points, t, [&](int64_t n) { return pairs[2 * triIds[n] + (flips[n] ? 0 : 1)]; }, s, dihedral,
+    patchEdges);
+  s.Oriented = s.MisorientedEdges == 0 && s.NonManifoldEdges == 0;
+  s.EulerCharacteristic = s.Points - s.Edges + nt;
+  Components(t, verts, s);
+  VertexLinks(t, s);
+  Geometry(points, t, s, ratios);
+  s.Oriented = s.Oriented && (s.BoundaryEdges > 0 || s.Volume > 0);
   s.RadiusRatioP05 = Quantile(ratios, 0.05, 1.0);
   s.MedianRadiusRatio = Quantile(ratios, 0.5, 1.0);
   s.DihedralAngleP05 = Quantile(dihedral, 0.05, 180.0);
