@@ -17,18 +17,20 @@ namespace mm
 {
 using namespace detail;
 
-std::string ValidateSimplexMesh(const SimplexMesh& mesh)
+namespace
+{
+// ValidateSimplexMesh's checks, in order; each returns the first violation.
+
+// Each (vertex, label) has 3 distinct neighbours that name it back.
+std::string CheckNeighbours(const SimplexMesh& mesh)
 {
   std::ostringstream os;
   const int64_t nv = mesh.NumberOfVertices();
   for (int64_t v = 0; v < nv; ++v)
-  {
     for (int s = 0; s < 2; ++s)
     {
       if (!IsLabelSlot(mesh.Pairs.data(), v, s, mesh.Background))
-      {
         continue;
-      }
       const int64_t m = mesh.Pairs[2 * v + s];
       const int64_t* n = &mesh.Neighbors[6 * v + 3 * s];
       for (int k = 0; k < 3; ++k)
@@ -47,11 +49,16 @@ std::string ValidateSimplexMesh(const SimplexMesh& mesh)
         }
       }
     }
-  }
-  // Faces: simple cycles of at least 3 neighbours.
-  const int64_t nf = mesh.NumberOfFaces();
-  std::vector<unsigned char> memberships(2 * nv, 0);
-  for (int64_t f = 0; f < nf; ++f)
+  return std::string();
+}
+
+// Faces are cycles of at least 3 neighbours; `memberships` counts each (vertex, label)'s faces.
+std::string CheckFaceCycles(const SimplexMesh& mesh, std::vector<unsigned char>& memberships)
+{
+  std::ostringstream os;
+  const int64_t nv = mesh.NumberOfVertices();
+  memberships.assign(2 * nv, 0);
+  for (int64_t f = 0; f < mesh.NumberOfFaces(); ++f)
   {
     const int64_t b = mesh.FaceOffsets[f], e = mesh.FaceOffsets[f + 1];
     if (e - b < 3)
@@ -80,11 +87,16 @@ std::string ValidateSimplexMesh(const SimplexMesh& mesh)
       }
     }
   }
-  // Each vertex in exactly 3 faces per label, whose successors and predecessors of it are its
-  // 3 neighbours: then every sub-mesh edge lies in exactly 2 faces, traversed once each way.
-  const std::vector<int64_t> vf = VertexFaceTable(mesh);
-  for (int64_t v = 0; v < nv; ++v)
-  {
+  return std::string();
+}
+
+// Each vertex in exactly 3 faces per label, whose successors and predecessors of it are its 3
+// neighbours: then every sub-mesh edge lies in exactly 2 faces, traversed once each way.
+std::string CheckVertexFaces(const SimplexMesh& mesh, const std::vector<unsigned char>& memberships,
+  const std::vector<int64_t>& vf)
+{
+  std::ostringstream os;
+  for (int64_t v = 0; v < mesh.NumberOfVertices(); ++v)
     for (int s = 0; s < 2; ++s)
     {
       if (!IsLabelSlot(mesh.Pairs.data(), v, s, mesh.Background))
@@ -113,8 +125,14 @@ std::string ValidateSimplexMesh(const SimplexMesh& mesh)
         return os.str();
       }
     }
-  }
-  // Sources: distinct per label; a vertex on two labels is the same triangle in both.
+  return std::string();
+}
+
+// Sources are non-negative and distinct per label (faces grouped by source, counting sort).
+std::string CheckSourcesDistinct(const SimplexMesh& mesh)
+{
+  std::ostringstream os;
+  const int64_t nf = mesh.NumberOfFaces();
   int64_t numSources = 0;
   for (int64_t src : mesh.FaceSource)
   {
@@ -125,53 +143,76 @@ std::string ValidateSimplexMesh(const SimplexMesh& mesh)
     }
     numSources = std::max(numSources, src + 1);
   }
-  {
-    std::vector<int64_t> so(numSources + 1, 0), sf(nf);
-    for (int64_t f = 0; f < nf; ++f)
-      ++so[mesh.FaceSource[f] + 1];
-    std::partial_sum(so.begin(), so.end(), so.begin());
-    std::vector<int64_t> fill(so.begin(), so.end() - 1);
-    for (int64_t f = 0; f < nf; ++f)
-      sf[fill[mesh.FaceSource[f]]++] = f;
-    for (int64_t src = 0; src < numSources; ++src)
-      for (int64_t i = so[src]; i < so[src + 1]; ++i)
-        for (int64_t j = so[src]; j < i; ++j)
-          for (int ci = 0; ci < 2; ++ci)
-            for (int cj = 0; cj < 2; ++cj)
+  std::vector<int64_t> so(numSources + 1, 0), sf(nf);
+  for (int64_t f = 0; f < nf; ++f)
+    ++so[mesh.FaceSource[f] + 1];
+  std::partial_sum(so.begin(), so.end(), so.begin());
+  std::vector<int64_t> fill(so.begin(), so.end() - 1);
+  for (int64_t f = 0; f < nf; ++f)
+    sf[fill[mesh.FaceSource[f]]++] = f;
+  for (int64_t src = 0; src < numSources; ++src)
+    for (int64_t i = so[src]; i < so[src + 1]; ++i)
+      for (int64_t j = so[src]; j < i; ++j)
+        for (int ci = 0; ci < 2; ++ci)
+          for (int cj = 0; cj < 2; ++cj)
+          {
+            const int64_t li = mesh.FacePairs[2 * sf[i] + ci], lj = mesh.FacePairs[2 * sf[j] + cj];
+            if (li == lj && li != mesh.Background)
             {
-              const int64_t li = mesh.FacePairs[2 * sf[i] + ci],
-                            lj = mesh.FacePairs[2 * sf[j] + cj];
-              if (li == lj && li != mesh.Background)
-              {
-                os << "faces " << sf[j] << " and " << sf[i] << " of label " << li
-                   << " are dual to the same triangle-mesh vertex " << src;
-                return os.str();
-              }
+              os << "faces " << sf[j] << " and " << sf[i] << " of label " << li
+                 << " are dual to the same triangle-mesh vertex " << src;
+              return os.str();
             }
-  }
-  for (int64_t v = 0; v < nv; ++v)
+          }
+  return std::string();
+}
+
+// A vertex on two labels is the same triangle in both sub-meshes: its faces there are dual to
+// the same three triangle-mesh vertices.
+std::string CheckSharedVertices(const SimplexMesh& mesh, const std::vector<int64_t>& vf)
+{
+  std::ostringstream os;
+  for (int64_t v = 0; v < mesh.NumberOfVertices(); ++v)
   {
-    if (IsLabelSlot(mesh.Pairs.data(), v, 0, mesh.Background) &&
-      IsLabelSlot(mesh.Pairs.data(), v, 1, mesh.Background))
+    if (!IsLabelSlot(mesh.Pairs.data(), v, 0, mesh.Background) ||
+      !IsLabelSlot(mesh.Pairs.data(), v, 1, mesh.Background))
+      continue;
+    int64_t a[3], b[3];
+    for (int j = 0; j < 3; ++j)
     {
-      int64_t a[3], b[3];
-      for (int j = 0; j < 3; ++j)
-      {
-        a[j] = mesh.FaceSource[vf[6 * v + j]];
-        b[j] = mesh.FaceSource[vf[6 * v + 3 + j]];
-      }
-      std::sort(a, a + 3);
-      std::sort(b, b + 3);
-      if (!std::equal(a, a + 3, b))
-      {
-        os << "vertex " << v << " on labels " << mesh.Pairs[2 * v] << " and "
-           << mesh.Pairs[2 * v + 1]
-           << " is not the same triangle in both sub-meshes (their faces are dual to different "
-              "triangle-mesh vertices)";
-        return os.str();
-      }
+      a[j] = mesh.FaceSource[vf[6 * v + j]];
+      b[j] = mesh.FaceSource[vf[6 * v + 3 + j]];
+    }
+    std::sort(a, a + 3);
+    std::sort(b, b + 3);
+    if (!std::equal(a, a + 3, b))
+    {
+      os << "vertex " << v << " on labels " << mesh.Pairs[2 * v] << " and " << mesh.Pairs[2 * v + 1]
+         << " is not the same triangle in both sub-meshes (their faces are dual to different "
+            "triangle-mesh vertices)";
+      return os.str();
     }
   }
   return std::string();
+}
+}
+
+// The checks, in order: CheckNeighbours, CheckFaceCycles, CheckVertexFaces,
+// CheckSourcesDistinct, CheckSharedVertices.
+std::string ValidateSimplexMesh(const SimplexMesh& mesh)
+{
+  std::vector<unsigned char> memberships;
+  std::string error = CheckNeighbours(mesh);
+  if (error.empty())
+    error = CheckFaceCycles(mesh, memberships);
+  if (!error.empty())
+    return error;
+  const std::vector<int64_t> vf = VertexFaceTable(mesh);
+  error = CheckVertexFaces(mesh, memberships, vf);
+  if (error.empty())
+    error = CheckSourcesDistinct(mesh);
+  if (error.empty())
+    error = CheckSharedVertices(mesh, vf);
+  return error;
 }
 }
