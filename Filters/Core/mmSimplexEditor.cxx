@@ -376,6 +376,11 @@ void SimplexEditor::Rollback()
   this->EndTransaction();
 }
 
+// Commit's steps, in order: RefreshVertexFaces, CheckTouchedFaces, CheckTouchedVertices (the
+// local validity of the result: faces simple with >= 3 vertices; each live touched vertex with 3
+// faces per label, 3 distinct neighbours each in exactly 2 of them, once each way; sources
+// distinct per label and the same on both labels of a vertex), then the crossing guard and the
+// round-trip check when on. Any failure rolls the transaction back.
 std::string SimplexEditor::Commit()
 {
   auto& tv = this->Tx.TouchedVerts;
@@ -384,8 +389,45 @@ std::string SimplexEditor::Commit()
   auto& tf = this->Tx.TouchedFaces;
   std::sort(tf.begin(), tf.end());
   tf.erase(std::unique(tf.begin(), tf.end()), tf.end());
+  std::string error = this->RefreshVertexFaces();
+  if (error.empty())
+    error = this->CheckTouchedFaces();
+  if (error.empty())
+    error = this->CheckTouchedVertices();
+  if (!error.empty())
+  {
+    this->Rollback();
+    return "the result would not be a valid 2-simplex mesh (" + error + ")";
+  }
+  if (this->GuardCrossings)
+  {
+    const std::string crossing = this->CheckDualCrossings();
+    if (!crossing.empty())
+    {
+      this->Rollback();
+      return crossing;
+    }
+  }
+  if (this->CheckEvery)
+  {
+    const int64_t faults = RoundTripFaults(*this);
+    if (faults > this->Faults)
+    {
+      this->Rollback();
+      return "it would make triangles of the triangle dual cross or degenerate";
+    }
+    this->Faults = faults;
+  }
+  this->EndTransaction();
+  return std::string();
+}
+
+// Each touched vertex's faces again: its old faces and the touched ones that hold it.
+std::string SimplexEditor::RefreshVertexFaces()
+{
+  const auto& tv = this->Tx.TouchedVerts;
+  const auto& tf = this->Tx.TouchedFaces;
   std::string error;
-  // Refresh each touched vertex's faces: its old faces and the touched ones that hold it.
   for (int64_t v : tv)
   {
     std::vector<int64_t> candidates(&this->VF[6 * v], &this->VF[6 * v] + 6);
@@ -417,9 +459,15 @@ std::string SimplexEditor::Commit()
     if (!error.empty())
       break;
   }
-  // Check locally: faces simple with >= 3 vertices; each live touched vertex has 3 faces per
-  // label, 3 distinct neighbours each in exactly 2 of them (once each way); sources distinct
-  // per label and the same on both labels of a vertex.
+  return error;
+}
+
+// The touched faces: simple, at least 3 vertices, one per label and source, and sharing exactly
+// one edge with each face they meet at a vertex (else the dual would have a double edge).
+std::string SimplexEditor::CheckTouchedFaces()
+{
+  const auto& tf = this->Tx.TouchedFaces;
+  std::string error;
   for (size_t i = 0; error.empty() && i < tf.size(); ++i)
   {
     const int64_t f = tf[i];
@@ -440,8 +488,6 @@ std::string SimplexEditor::Commit()
     for (int64_t g : this->SourceFaces[this->FS[f]])
       if (g != f && this->FAlive[g] && this->FL[g] == this->FL[f])
         error = "two faces of label " + Str(this->FL[f]) + " would be dual to one triangle vertex";
-    // Two faces meeting at a vertex share exactly that vertex's edge (2 vertices): otherwise
-    // the dual triangle mesh would have a double edge.
     for (int64_t v : this->FV[f])
     {
       const int s = this->Slot(v, this->FL[f]);
@@ -458,6 +504,15 @@ std::string SimplexEditor::Commit()
       }
     }
   }
+  return error;
+}
+
+// The touched live vertices: 3 faces per label, 3 distinct neighbours, each once each way, and
+// the same sources on both labels.
+std::string SimplexEditor::CheckTouchedVertices()
+{
+  const auto& tv = this->Tx.TouchedVerts;
+  std::string error;
   for (size_t i = 0; error.empty() && i < tv.size(); ++i)
   {
     const int64_t v = tv[i];
@@ -496,32 +551,7 @@ std::string SimplexEditor::Commit()
       error = "vertex " + Str(v) + " would not be the same triangle in labels " + Str(l[0]) +
         " and " + Str(l[1]);
   }
-  if (!error.empty())
-  {
-    this->Rollback();
-    return "the result would not be a valid 2-simplex mesh (" + error + ")";
-  }
-  if (this->GuardCrossings)
-  {
-    const std::string crossing = this->CheckDualCrossings();
-    if (!crossing.empty())
-    {
-      this->Rollback();
-      return crossing;
-    }
-  }
-  if (this->CheckEvery)
-  {
-    const int64_t faults = RoundTripFaults(*this);
-    if (faults > this->Faults)
-    {
-      this->Rollback();
-      return "it would make triangles of the triangle dual cross or degenerate";
-    }
-    this->Faults = faults;
-  }
-  this->EndTransaction();
-  return std::string();
+  return error;
 }
 
 SimplexMesh SimplexEditor::Mesh() const

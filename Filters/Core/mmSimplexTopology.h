@@ -189,6 +189,9 @@ private:
   int64_t NewVertex(const double p[3], const int64_t pair[2]);
   void KillVertex(int64_t v);
   std::string Commit(); // refresh vertex faces, check locally; roll back on failure
+  std::string RefreshVertexFaces();
+  std::string CheckTouchedFaces();
+  std::string CheckTouchedVertices();
   void Rollback();
   void EndTransaction(); // forget the saved state
 
