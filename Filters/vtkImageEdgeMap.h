@@ -21,6 +21,8 @@
 #include "MultiMaterialMeshingFiltersModule.h"
 #include "vtkImageAlgorithm.h"
 
+#include <vtkSmartPointer.h>
+
 class MULTIMATERIALMESHINGFILTERS_EXPORT vtkImageEdgeMap : public vtkImageAlgorithm
 {
 public:
@@ -63,6 +65,8 @@ protected:
 private:
   vtkImageEdgeMap(const vtkImageEdgeMap&) = delete;
   void operator=(const vtkImageEdgeMap&) = delete;
+  vtkDataArray* CheckInput(vtkInformationVector** inputVector, vtkImageData* input);
+  vtkSmartPointer<vtkImageData> Diffuse(vtkImageData* input, vtkDataArray* scalars);
 };
 
 #endif
