@@ -322,68 +322,61 @@ std::string SimplexMeshFromFaces(
   return ValidateSimplexMesh(out);
 }
 
-std::string SimplexMeshToTriangles(const SimplexMesh& mesh, int64_t numSourcePoints,
-  std::vector<double>& points, std::vector<int64_t>& tris, SimplexPlacement placement)
+namespace
+{
+// SimplexMeshToTriangles' steps (see it for the order).
+
+// Triangle t: the sources of the three faces around simplex vertex t in its first label, in
+// cyclic order (the face after F is the one whose successor of t is F's predecessor), starting
+// with the face whose successor is the neighbour across the triangle's edge 2, so that a round
+// trip keeps each triangle's first corner. False if they are not three consistently ordered
+// faces.
+bool DualTriangle(const SimplexMesh& mesh, const std::vector<int64_t>& vf, int64_t t, int64_t* tri)
+{
+  const int s = IsLabelSlot(mesh.Pairs.data(), t, 0, mesh.Background) ? 0 : 1;
+  const int64_t m = mesh.Pairs[2 * t + s];
+  int64_t pred[3], succ[3], face[3];
+  bool ok = m != mesh.Background;
+  for (int j = 0; j < 3 && ok; ++j)
+  {
+    face[j] = vf[6 * t + 3 * s + j];
+    ok = face[j] >= 0 && PredSucc(mesh, face[j], t, m, pred[j], succ[j]);
+  }
+  if (!ok)
+    return false;
+  int order[3] = { 0, -1, -1 };
+  for (int j = 0; j < 3; ++j)
+    if (succ[j] == mesh.Neighbors[6 * t + 3 * s + 2])
+      order[0] = j;
+  for (int c = 1; c < 3 && ok; ++c)
+  {
+    int next = -1;
+    for (int j = 0; j < 3; ++j)
+      if (succ[j] == pred[order[c - 1]])
+        next = j;
+    ok = next >= 0 && next != order[0];
+    order[c] = next;
+  }
+  if (!(ok && order[1] != order[2] && succ[order[0]] == pred[order[2]]))
+    return false;
+  const int64_t o[3] = { mesh.FaceSource[face[order[0]]], mesh.FaceSource[face[order[1]]],
+    mesh.FaceSource[face[order[2]]] };
+  tri[0] = o[0];
+  tri[1] = s == 0 ? o[1] : o[2];
+  tri[2] = s == 0 ? o[2] : o[1];
+  return true;
+}
+
+std::string DualTopology(
+  const SimplexMesh& mesh, const std::vector<int64_t>& vf, std::vector<int64_t>& tris)
 {
   const int64_t nv = mesh.NumberOfVertices();
-  const int64_t nf = mesh.NumberOfFaces();
-  if (numSourcePoints < 0)
-  {
-    numSourcePoints = 0;
-    for (int64_t src : mesh.FaceSource)
-      numSourcePoints = std::max(numSourcePoints, src + 1);
-  }
-  tris.assign(3 * nv, -1);
-  points.assign(3 * numSourcePoints, 0.0);
-  const std::vector<int64_t> vf = VertexFaceTable(mesh);
-  // Topology: the three faces around t in its first label, in cyclic order (the face after F
-  // is the one whose successor of t is F's predecessor), starting with the face whose
-  // successor is the neighbour across the triangle's edge 2, so that a round trip keeps each
-  // triangle's first corner.
   std::vector<unsigned char> bad(nv, 0);
   vtkSMPTools::For(0, nv, 2048,
     [&](int64_t first, int64_t last)
     {
       for (int64_t t = first; t < last; ++t)
-      {
-        const int s = IsLabelSlot(mesh.Pairs.data(), t, 0, mesh.Background) ? 0 : 1;
-        const int64_t m = mesh.Pairs[2 * t + s];
-        int64_t pred[3], succ[3], face[3];
-        bool ok = m != mesh.Background;
-        for (int j = 0; j < 3 && ok; ++j)
-        {
-          face[j] = vf[6 * t + 3 * s + j];
-          ok = face[j] >= 0 && PredSucc(mesh, face[j], t, m, pred[j], succ[j]);
-        }
-        int order[3] = { -1, -1, -1 };
-        if (ok)
-        {
-          order[0] = 0;
-          for (int j = 0; j < 3; ++j)
-            if (succ[j] == mesh.Neighbors[6 * t + 3 * s + 2])
-              order[0] = j;
-          for (int c = 1; c < 3 && ok; ++c)
-          {
-            int next = -1;
-            for (int j = 0; j < 3; ++j)
-              if (succ[j] == pred[order[c - 1]])
-                next = j;
-            ok = next >= 0 && next != order[0];
-            order[c] = next;
-          }
-          ok = ok && order[1] != order[2] && succ[order[0]] == pred[order[2]];
-        }
-        if (!ok)
-        {
-          bad[t] = 1;
-          continue;
-        }
-        const int64_t o[3] = { mesh.FaceSource[face[order[0]]], mesh.FaceSource[face[order[1]]],
-          mesh.FaceSource[face[order[2]]] };
-        tris[3 * t] = o[0];
-        tris[3 * t + 1] = s == 0 ? o[1] : o[2];
-        tris[3 * t + 2] = s == 0 ? o[2] : o[1];
-      }
+        bad[t] = DualTriangle(mesh, vf, t, &tris[3 * t]) ? 0 : 1;
     });
   for (int64_t t = 0; t < nv; ++t)
   {
@@ -395,34 +388,54 @@ std::string SimplexMeshToTriangles(const SimplexMesh& mesh, int64_t numSourcePoi
       return os.str();
     }
   }
-  // Faces by source vertex (CSR).
-  std::vector<int64_t> srcOffsets(numSourcePoints + 1, 0), srcFaces(nf);
-  for (int64_t f = 0; f < nf; ++f)
-    ++srcOffsets[mesh.FaceSource[f] + 1];
-  std::partial_sum(srcOffsets.begin(), srcOffsets.end(), srcOffsets.begin());
+  return std::string();
+}
+
+// The faces by source vertex (CSR).
+struct SourceFaces
+{
+  std::vector<int64_t> Offsets, Faces;
+  SourceFaces(const SimplexMesh& mesh, int64_t numSourcePoints)
+    : Offsets(numSourcePoints + 1, 0)
+    , Faces(mesh.NumberOfFaces())
   {
-    std::vector<int64_t> fill(srcOffsets.begin(), srcOffsets.end() - 1);
+    const int64_t nf = mesh.NumberOfFaces();
     for (int64_t f = 0; f < nf; ++f)
-      srcFaces[fill[mesh.FaceSource[f]]++] = f;
+      ++this->Offsets[mesh.FaceSource[f] + 1];
+    std::partial_sum(this->Offsets.begin(), this->Offsets.end(), this->Offsets.begin());
+    std::vector<int64_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
+    for (int64_t f = 0; f < nf; ++f)
+      this->Faces[fill[mesh.FaceSource[f]]++] = f;
   }
-  // Simplex normal of each vertex per label slot: the normal of the plane through its three
-  // neighbours (Delingette).
+};
+
+// Simplex normal of each vertex per label slot: the normal of the plane through its three
+// neighbours (Delingette).
+std::vector<double> SimplexNormals(const SimplexMesh& mesh)
+{
+  const int64_t nv = mesh.NumberOfVertices();
   std::vector<double> vn(6 * nv, 0.0);
-  if (placement == SimplexPlacement::ShapePreserving)
-  {
-    vtkSMPTools::For(0, nv, 2048,
-      [&](int64_t first, int64_t last)
-      {
-        for (int64_t t = first; t < last; ++t)
-          for (int s = 0; s < 2; ++s)
-            if (IsLabelSlot(mesh.Pairs.data(), t, s, mesh.Background))
-            {
-              const int64_t* n = &mesh.Neighbors[6 * t + 3 * s];
-              Cross(&mesh.Points[3 * n[0]], &mesh.Points[3 * n[1]], &mesh.Points[3 * n[2]],
-                &vn[6 * t + 3 * s]);
-            }
-      });
-  }
+  vtkSMPTools::For(0, nv, 2048,
+    [&](int64_t first, int64_t last)
+    {
+      for (int64_t t = first; t < last; ++t)
+        for (int s = 0; s < 2; ++s)
+          if (IsLabelSlot(mesh.Pairs.data(), t, s, mesh.Background))
+          {
+            const int64_t* n = &mesh.Neighbors[6 * t + 3 * s];
+            Cross(&mesh.Points[3 * n[0]], &mesh.Points[3 * n[1]], &mesh.Points[3 * n[2]],
+              &vn[6 * t + 3 * s]);
+          }
+    });
+  return vn;
+}
+
+// Each triangle-mesh point: the centroid of its faces' vertices, or (shape preserving) the
+// tangent-plane fit of those vertices and their simplex normals.
+void PlacePoints(const SimplexMesh& mesh, const SourceFaces& sf, const std::vector<double>& vn,
+  SimplexPlacement placement, std::vector<double>& points)
+{
+  const int64_t numSourcePoints = static_cast<int64_t>(sf.Offsets.size()) - 1;
   auto slotOf = [&](int64_t t, int64_t m) { return mesh.Pairs[2 * t] == m ? 0 : 1; };
   vtkSMPTools::For(0, numSourcePoints, 2048,
     [&](int64_t first, int64_t last)
@@ -430,9 +443,9 @@ std::string SimplexMeshToTriangles(const SimplexMesh& mesh, int64_t numSourcePoi
       for (int64_t p = first; p < last; ++p)
       {
         PlaneFit fit;
-        for (int64_t k = srcOffsets[p]; k < srcOffsets[p + 1]; ++k)
+        for (int64_t k = sf.Offsets[p]; k < sf.Offsets[p + 1]; ++k)
         {
-          const int64_t f = srcFaces[k];
+          const int64_t f = sf.Faces[k];
           for (int64_t i = mesh.FaceOffsets[f]; i < mesh.FaceOffsets[f + 1]; ++i)
             fit.AddPoint(&mesh.Points[3 * mesh.FaceVerts[i]]);
         }
@@ -443,9 +456,9 @@ std::string SimplexMeshToTriangles(const SimplexMesh& mesh, int64_t numSourcePoi
           std::copy(c, c + 3, &points[3 * p]);
           continue;
         }
-        for (int64_t k = srcOffsets[p]; k < srcOffsets[p + 1]; ++k)
+        for (int64_t k = sf.Offsets[p]; k < sf.Offsets[p + 1]; ++k)
         {
-          const int64_t f = srcFaces[k];
+          const int64_t f = sf.Faces[k];
           const int64_t m = mesh.FacePairs[2 * f];
           for (int64_t i = mesh.FaceOffsets[f]; i < mesh.FaceOffsets[f + 1]; ++i)
           {
@@ -457,40 +470,71 @@ std::string SimplexMeshToTriangles(const SimplexMesh& mesh, int64_t numSourcePoi
         fit.Solve(c, &points[3 * p]);
       }
     });
-  if (placement == SimplexPlacement::ShapePreserving)
+}
+
+// Refine (shape preserving): move each triangle vertex by the mean residual (simplex position
+// minus the position the forward conversion gives from the current triangles) of its faces'
+// vertices, so that the triangles convert back to the simplex mesh (a damped fixed-point
+// iteration of the inverse problem), twice.
+void RefineInverse(const SimplexMesh& mesh, const SourceFaces& sf, const std::vector<int64_t>& vf,
+  const std::vector<int64_t>& tris, SimplexPlacement placement, std::vector<double>& points)
+{
+  const int64_t numSourcePoints = static_cast<int64_t>(sf.Offsets.size()) - 1;
+  std::vector<double> forward(mesh.Points.size());
+  for (int iteration = 0; iteration < 2; ++iteration)
   {
-    // Refine: move each triangle vertex by the mean residual (simplex position minus the
-    // position the forward conversion gives from the current triangles) of its faces'
-    // vertices, so that the triangles convert back to the simplex mesh (a damped fixed-point
-    // iteration of the inverse problem).
-    std::vector<double> forward(mesh.Points.size());
-    for (int iteration = 0; iteration < 2; ++iteration)
-    {
-      PlaceVertices(mesh, points.data(), tris.data(), placement, forward.data(), &vf);
-      vtkSMPTools::For(0, numSourcePoints, 2048,
-        [&](int64_t first, int64_t last)
+    PlaceVertices(mesh, points.data(), tris.data(), placement, forward.data(), &vf);
+    vtkSMPTools::For(0, numSourcePoints, 2048,
+      [&](int64_t first, int64_t last)
+      {
+        for (int64_t p = first; p < last; ++p)
         {
-          for (int64_t p = first; p < last; ++p)
+          double r[3] = { 0, 0, 0 };
+          int64_t count = 0;
+          for (int64_t k = sf.Offsets[p]; k < sf.Offsets[p + 1]; ++k)
           {
-            double r[3] = { 0, 0, 0 };
-            int64_t count = 0;
-            for (int64_t k = srcOffsets[p]; k < srcOffsets[p + 1]; ++k)
+            const int64_t f = sf.Faces[k];
+            for (int64_t i = mesh.FaceOffsets[f]; i < mesh.FaceOffsets[f + 1]; ++i)
             {
-              const int64_t f = srcFaces[k];
-              for (int64_t i = mesh.FaceOffsets[f]; i < mesh.FaceOffsets[f + 1]; ++i)
-              {
-                const int64_t t = mesh.FaceVerts[i];
-                for (int d = 0; d < 3; ++d)
-                  r[d] += mesh.Points[3 * t + d] - forward[3 * t + d];
-                ++count;
-              }
+              const int64_t t = mesh.FaceVerts[i];
+              for (int d = 0; d < 3; ++d)
+                r[d] += mesh.Points[3 * t + d] - forward[3 * t + d];
+              ++count;
             }
-            for (int d = 0; d < 3 && count; ++d)
-              points[3 * p + d] += r[d] / double(count);
           }
-        });
-    }
+          for (int d = 0; d < 3 && count; ++d)
+            points[3 * p + d] += r[d] / double(count);
+        }
+      });
   }
+}
+}
+
+// The steps: DualTopology (one triangle per simplex vertex); the faces by source
+// (SourceFaces); PlacePoints (with the SimplexNormals for shape preserving); RefineInverse
+// (shape preserving).
+std::string SimplexMeshToTriangles(const SimplexMesh& mesh, int64_t numSourcePoints,
+  std::vector<double>& points, std::vector<int64_t>& tris, SimplexPlacement placement)
+{
+  if (numSourcePoints < 0)
+  {
+    numSourcePoints = 0;
+    for (int64_t src : mesh.FaceSource)
+      numSourcePoints = std::max(numSourcePoints, src + 1);
+  }
+  tris.assign(3 * mesh.NumberOfVertices(), -1);
+  points.assign(3 * numSourcePoints, 0.0);
+  const std::vector<int64_t> vf = VertexFaceTable(mesh);
+  const std::string error = DualTopology(mesh, vf, tris);
+  if (!error.empty())
+    return error;
+  const SourceFaces sf(mesh, numSourcePoints);
+  const bool shaped = placement == SimplexPlacement::ShapePreserving;
+  PlacePoints(mesh, sf,
+    shaped ? SimplexNormals(mesh) : std::vector<double>(6 * mesh.NumberOfVertices(), 0.0),
+    placement, points);
+  if (shaped)
+    RefineInverse(mesh, sf, vf, tris, placement, points);
   return std::string();
 }
 }
