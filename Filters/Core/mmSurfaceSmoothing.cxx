@@ -36,12 +36,12 @@ struct Stencils
   std::vector<char> Kind;                // 0 fixed, 1 interface, 2 curve
 };
 
-// Neighbours, edge multiplicities, vertex classes, and which materials are closed.
-std::string BuildStencils(int64_t numPts, int64_t numTris, const int64_t* tris, const int32_t* mats,
-  int numMaterials, bool curves, Stencils& s, std::vector<char>& closed)
+// BuildStencils' steps (see it for the order).
+
+// Every point id valid, every material index in range, every triangle between two labels.
+std::string CheckTriangles(
+  int64_t numPts, int64_t numTris, const int64_t* tris, const int32_t* mats, int numMaterials)
 {
-  // Triangles per vertex (counting sort).
-  s.TriOffsets.assign(numPts + 1, 0);
   for (int64_t i = 0; i < 3 * numTris; ++i)
   {
     if (tris[i] < 0 || tris[i] >= numPts)
@@ -51,17 +51,12 @@ std::string BuildStencils(int64_t numPts, int64_t numTris, const int64_t* tris, 
          << " points.";
       return os.str();
     }
-    ++s.TriOffsets[tris[i] + 1];
   }
   for (int64_t t = 0; t < numTris; ++t)
   {
     for (int k = 0; k < 2; ++k)
-    {
       if (mats[2 * t + k] < -1 || mats[2 * t + k] >= numMaterials)
-      {
         return "A triangle's material index is out of range.";
-      }
-    }
     if (mats[2 * t] == mats[2 * t + 1])
     {
       std::ostringstream os;
@@ -70,147 +65,145 @@ std::string BuildStencils(int64_t numPts, int64_t numTris, const int64_t* tris, 
       return os.str();
     }
   }
+  return std::string();
+}
+
+// Triangles per vertex (counting sort) into s.TriOffsets / s.Tris.
+void TrianglesByVertex(int64_t numPts, int64_t numTris, const int64_t* tris, Stencils& s)
+{
+  s.TriOffsets.assign(numPts + 1, 0);
+  for (int64_t i = 0; i < 3 * numTris; ++i)
+    ++s.TriOffsets[tris[i] + 1];
   for (int64_t v = 0; v < numPts; ++v)
-  {
     s.TriOffsets[v + 1] += s.TriOffsets[v];
-  }
   s.Tris.resize(3 * numTris);
+  std::vector<int64_t> fill(s.TriOffsets.begin(), s.TriOffsets.end() - 1);
+  for (int64_t t = 0; t < numTris; ++t)
+    for (int k = 0; k < 3; ++k)
+      s.Tris[fill[tris[3 * t + k]]++] = t;
+}
+
+// Per thread: vertex v's half-edges (neighbour, triangle), its junction-curve and all
+// neighbours, and per material a parity count.
+struct VertexScratch
+{
+  std::vector<std::pair<int64_t, int64_t>> Half;
+  std::vector<int64_t> Junction, All;
+  std::vector<int> Count;
+};
+
+// Vertex v's class and stencil: an interface vertex (two labels, every edge in two triangles)
+// averages all its neighbours; with curves, a junction-curve vertex averages its neighbours
+// along the curves (so a curve is smoothed as a curve), and a vertex where a curve ends or
+// labels touch only at it averages all (a fixed vertex there would stay a spike of the
+// staircase); the others stay fixed. The stencil goes to `ids`; an edge seen an odd number of
+// times by a material marks that material open.
+void ClassifyVertex(int64_t v, Stencils& s, const int64_t* tris, const int32_t* mats, bool curves,
+  VertexScratch& w, std::vector<int64_t>& ids, std::vector<char>& open)
+{
+  w.Half.clear();
+  w.Junction.clear();
+  w.All.clear();
+  int32_t labels[3] = { -2, -2, -2 };
+  int numLabels = 0;
+  for (int64_t i = s.TriOffsets[v]; i < s.TriOffsets[v + 1]; ++i)
   {
-    std::vector<int64_t> fill(s.TriOffsets.begin(), s.TriOffsets.end() - 1);
-    for (int64_t t = 0; t < numTris; ++t)
+    const int64_t t = s.Tris[i];
+    for (int k = 0; k < 3; ++k)
+      if (tris[3 * t + k] != v)
+        w.Half.emplace_back(tris[3 * t + k], t);
+    for (int k = 0; k < 2; ++k)
     {
-      for (int k = 0; k < 3; ++k)
+      const int32_t m = mats[2 * t + k];
+      int j = 0;
+      while (j < std::min(numLabels, 3) && labels[j] != m)
+        ++j;
+      if (j == std::min(numLabels, 3))
       {
-        s.Tris[fill[tris[3 * t + k]]++] = t;
+        if (numLabels < 3)
+          labels[numLabels] = m;
+        ++numLabels;
       }
     }
   }
+  std::sort(w.Half.begin(), w.Half.end());
+  bool boundary = false;
+  for (size_t a = 0; a < w.Half.size();)
+  {
+    size_t b = a;
+    while (b < w.Half.size() && w.Half[b].first == w.Half[a].first)
+      ++b;
+    const size_t mult = b - a;
+    w.All.push_back(w.Half[a].first);
+    if (mult == 1)
+      boundary = true;
+    else if (mult >= 3)
+      w.Junction.push_back(w.Half[a].first);
+    if (w.Half[a].first > v) // each edge once: which materials see it an odd number of times
+    {
+      for (size_t e = a; e < b; ++e)
+        for (int k = 0; k < 2; ++k)
+          ++w.Count[mats[2 * w.Half[e].second + k] + 1];
+      for (size_t e = a; e < b; ++e)
+        for (int k = 0; k < 2; ++k)
+        {
+          int& n = w.Count[mats[2 * w.Half[e].second + k] + 1];
+          if (n % 2 && mats[2 * w.Half[e].second + k] >= 0)
+            open[mats[2 * w.Half[e].second + k]] = 1;
+          n = 0;
+        }
+    }
+    a = b;
+  }
+  char kind = 0;
+  const std::vector<int64_t>* stencil = nullptr;
+  if (!boundary && w.Junction.empty() && numLabels == 2 && !w.All.empty())
+    kind = 1, stencil = &w.All;
+  else if (!boundary && w.Junction.size() >= 2 && curves)
+    kind = 2, stencil = &w.Junction;
+  else if (!boundary && curves && !w.All.empty())
+    kind = 2, stencil = &w.All;
+  s.Kind[v] = kind;
+  s.Offsets[v + 1] = stencil ? static_cast<int64_t>(stencil->size()) : 0;
+  if (stencil)
+    ids.insert(ids.end(), stencil->begin(), stencil->end());
+}
+
+// Neighbours, edge multiplicities, vertex classes, and which materials are closed. The steps:
+// CheckTriangles, TrianglesByVertex, ClassifyVertex per chunk of 4,096 vertices in parallel,
+// then the chunks' stencils concatenated and their open materials merged.
+std::string BuildStencils(int64_t numPts, int64_t numTris, const int64_t* tris, const int32_t* mats,
+  int numMaterials, bool curves, Stencils& s, std::vector<char>& closed)
+{
+  const std::string error = CheckTriangles(numPts, numTris, tris, mats, numMaterials);
+  if (!error.empty())
+    return error;
+  TrianglesByVertex(numPts, numTris, tris, s);
   s.Kind.assign(numPts, 0);
   s.Offsets.assign(numPts + 1, 0);
-  std::vector<std::vector<int64_t>> chunkIds;
   const int64_t chunk = 4096;
   const int64_t numChunks = (numPts + chunk - 1) / chunk;
-  chunkIds.resize(numChunks);
+  std::vector<std::vector<int64_t>> chunkIds(numChunks);
   std::vector<std::vector<char>> chunkOpen(numChunks, std::vector<char>(numMaterials, 0));
   vtkSMPTools::For(0, numChunks, 1,
     [&](int64_t cb, int64_t ce)
     {
-      std::vector<std::pair<int64_t, int64_t>> half; // (neighbour, triangle)
-      std::vector<int64_t> junction, all;
-      std::vector<int> count(numMaterials + 1, 0);
+      VertexScratch w;
+      w.Count.assign(numMaterials + 1, 0);
       for (int64_t c = cb; c < ce; ++c)
-      {
-        auto& ids = chunkIds[c];
         for (int64_t v = c * chunk; v < std::min(numPts, (c + 1) * chunk); ++v)
-        {
-          half.clear();
-          junction.clear();
-          all.clear();
-          int32_t labels[3] = { -2, -2, -2 };
-          int numLabels = 0;
-          for (int64_t i = s.TriOffsets[v]; i < s.TriOffsets[v + 1]; ++i)
-          {
-            const int64_t t = s.Tris[i];
-            for (int k = 0; k < 3; ++k)
-            {
-              if (tris[3 * t + k] != v)
-              {
-                half.emplace_back(tris[3 * t + k], t);
-              }
-            }
-            for (int k = 0; k < 2; ++k)
-            {
-              const int32_t m = mats[2 * t + k];
-              int j = 0;
-              while (j < std::min(numLabels, 3) && labels[j] != m)
-                ++j;
-              if (j == std::min(numLabels, 3))
-              {
-                if (numLabels < 3)
-                  labels[numLabels] = m;
-                ++numLabels;
-              }
-            }
-          }
-          std::sort(half.begin(), half.end());
-          bool boundary = false;
-          for (size_t a = 0; a < half.size();)
-          {
-            size_t b = a;
-            while (b < half.size() && half[b].first == half[a].first)
-              ++b;
-            const size_t mult = b - a;
-            all.push_back(half[a].first);
-            if (mult == 1)
-              boundary = true;
-            else if (mult >= 3)
-              junction.push_back(half[a].first);
-            if (half[a].first > v) // each edge once: which materials see it an odd number of times
-            {
-              for (size_t e = a; e < b; ++e)
-              {
-                for (int k = 0; k < 2; ++k)
-                  ++count[mats[2 * half[e].second + k] + 1];
-              }
-              for (size_t e = a; e < b; ++e)
-              {
-                for (int k = 0; k < 2; ++k)
-                {
-                  int& n = count[mats[2 * half[e].second + k] + 1];
-                  if (n % 2 && mats[2 * half[e].second + k] >= 0)
-                    chunkOpen[c][mats[2 * half[e].second + k]] = 1;
-                  n = 0;
-                }
-              }
-            }
-            a = b;
-          }
-          char kind = 0;
-          const std::vector<int64_t>* stencil = nullptr;
-          if (!boundary && junction.empty() && numLabels == 2 && !all.empty())
-          {
-            kind = 1;
-            stencil = &all;
-          }
-          else if (!boundary && junction.size() >= 2 && curves)
-          {
-            // A junction curve (two curve edges), or where curves meet or branch: the vertex
-            // averages its neighbours along the curves, so a curve is smoothed as a curve.
-            kind = 2;
-            stencil = &junction;
-          }
-          else if (!boundary && curves && !all.empty())
-          {
-            // Where a curve ends, or labels touch only at this vertex: no curve to follow; a
-            // fixed vertex there would stay a spike of the staircase.
-            kind = 2;
-            stencil = &all;
-          }
-          s.Kind[v] = kind;
-          s.Offsets[v + 1] = stencil ? static_cast<int64_t>(stencil->size()) : 0;
-          if (stencil)
-            ids.insert(ids.end(), stencil->begin(), stencil->end());
-        }
-      }
+          ClassifyVertex(v, s, tris, mats, curves, w, chunkIds[c], chunkOpen[c]);
     });
   for (int64_t v = 0; v < numPts; ++v)
-  {
     s.Offsets[v + 1] += s.Offsets[v];
-  }
   s.Ids.resize(s.Offsets[numPts]);
   for (int64_t c = 0; c < numChunks; ++c)
-  {
     std::copy(chunkIds[c].begin(), chunkIds[c].end(), s.Ids.begin() + s.Offsets[c * chunk]);
-  }
   closed.assign(numMaterials, 1);
   for (const auto& o : chunkOpen)
-  {
     for (int m = 0; m < numMaterials; ++m)
-    {
       if (o[m])
         closed[m] = 0;
-    }
-  }
   return std::string();
 }
 
