@@ -74,8 +74,95 @@ bool NextLine(std::ifstream& in, std::istringstream& line)
   }
   return false;
 }
+
+// The points of a .node file (after its header): consecutive ids from `first`, finite
+// coordinates. A count the file cannot hold (at least 8 bytes per point) is refused before
+// anything is allocated.
+std::string ReadNodes(std::ifstream& nodes, const std::string& stem, vtkPoints* points,
+  long long& numNodes, long long& first)
+{
+  std::istringstream line;
+  long long dim = 0;
+  if (!NextLine(nodes, line) || !(line >> numNodes >> dim) || numNodes < 0 || dim != 3)
+    return stem + ".node does not start with '<points> 3 ...'.";
+  const unsigned long long nodeBytes = vtksys::SystemTools::FileLength(stem + ".node");
+  if (static_cast<unsigned long long>(numNodes) > nodeBytes / 8 + 1)
+    return stem + ".node: the header announces " + std::to_string(numNodes) +
+      " points, but the file has " + std::to_string(nodeBytes) +
+      " bytes (at least 8 per point): it is truncated or corrupt.";
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(numNodes);
+  first = -1;
+  for (long long i = 0; i < numNodes; ++i)
+  {
+    long long id;
+    double x[3];
+    if (!NextLine(nodes, line) || !(line >> id >> x[0] >> x[1] >> x[2]))
+      return stem + ".node ends early or is malformed at point " + std::to_string(i) + ".";
+    if (!(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2])))
+      return stem + ".node: point " + std::to_string(id) + " is not finite.";
+    if (i == 0)
+      first = id;
+    if (id - first != i)
+      return stem + ".node: point ids must be consecutive (found " + std::to_string(id) + ").";
+    points->SetPoint(i, x);
+  }
+  return std::string();
 }
 
+// The .ele header: the count (refused when the file cannot hold it), 4 or 10 nodes per
+// tetrahedron, the number of attributes.
+std::string ReadEleHeader(std::ifstream& eles, const std::string& stem, long long& numTets,
+  long long& perTet, long long& tetAttrs)
+{
+  std::istringstream line;
+  if (!NextLine(eles, line) || !(line >> numTets >> perTet) || numTets < 0 ||
+    (perTet != 4 && perTet != 10))
+    return stem + ".ele does not start with '<tetrahedra> 4|10 <attributes>'.";
+  line >> tetAttrs;
+  const unsigned long long eleBytes = vtksys::SystemTools::FileLength(stem + ".ele");
+  if (static_cast<unsigned long long>(numTets) > eleBytes / (2 * (perTet + 1)) + 1)
+    return stem + ".ele: the header announces " + std::to_string(numTets) +
+      " tetrahedra, but the file has " + std::to_string(eleBytes) + " bytes (at least " +
+      std::to_string(2 * (perTet + 1)) + " per tetrahedron): it is truncated or corrupt.";
+  return std::string();
+}
+
+// One tetrahedron line: its first four nodes (as point indices, in VTK's orientation: the
+// fourth on the positive side of the first three) and its region attribute.
+std::string ReadTetrahedron(std::ifstream& eles, const std::string& stem, long long t,
+  long long perTet, long long first, long long numNodes, vtkPoints* points, vtkIdType q[4],
+  double& attribute)
+{
+  std::istringstream line;
+  long long id, n[10];
+  if (!NextLine(eles, line) || !(line >> id))
+    return stem + ".ele ends early at tetrahedron " + std::to_string(t) + ".";
+  for (long long k = 0; k < perTet; ++k)
+    if (!(line >> n[k]) || n[k] - first < 0 || n[k] - first >= numNodes)
+      return stem + ".ele: tetrahedron " + std::to_string(id) + " refers to a missing point.";
+  for (int k = 0; k < 4; ++k)
+    q[k] = n[k] - first;
+  double p[4][3];
+  for (int k = 0; k < 4; ++k)
+    points->GetPoint(q[k], p[k]);
+  double e[3][3];
+  for (int k = 0; k < 3; ++k)
+    for (int a = 0; a < 3; ++a)
+      e[k][a] = p[k + 1][a] - p[0][a];
+  const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+    e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+    e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  if (det < 0)
+    std::swap(q[1], q[2]);
+  attribute = 0;
+  line >> attribute;
+  return std::string();
+}
+}
+
+// The steps: ReadNodes, ReadEleHeader, ReadTetrahedron per line (progress and Abort every
+// 65,536), the cell array Label from the region attribute (tetgen -A).
 int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out)
 {
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(out, 0);
@@ -89,65 +176,14 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
                      "and name.1.ele).");
     return 0;
   }
-  std::istringstream line;
-  long long numNodes = -1, dim = 0, nodeAttrs = 0, nodeMarkers = 0;
-  if (!NextLine(nodes, line) || !(line >> numNodes >> dim) || numNodes < 0 || dim != 3)
-  {
-    vtkErrorMacro(<< stem << ".node does not start with '<points> 3 ...'.");
-    return 0;
-  }
-  line >> nodeAttrs >> nodeMarkers;
-  // Each point line holds at least 4 numbers ("1 0 0 0\n", 8 bytes): a count the file cannot
-  // hold is refused before anything is allocated.
-  const unsigned long long nodeBytes = vtksys::SystemTools::FileLength(stem + ".node");
-  if (static_cast<unsigned long long>(numNodes) > nodeBytes / 8 + 1)
-  {
-    vtkErrorMacro(<< stem << ".node: the header announces " << numNodes
-                  << " points, but the file has " << nodeBytes
-                  << " bytes (at least 8 per point): it is truncated or corrupt.");
-    return 0;
-  }
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(numNodes);
-  long long first = -1;
-  for (long long i = 0; i < numNodes; ++i)
+  long long numNodes = -1, first = -1, numTets = -1, perTet = 0, tetAttrs = 0;
+  std::string error = ReadNodes(nodes, stem, points, numNodes, first);
+  if (error.empty())
+    error = ReadEleHeader(eles, stem, numTets, perTet, tetAttrs);
+  if (!error.empty())
   {
-    long long id;
-    double x[3];
-    if (!NextLine(nodes, line) || !(line >> id >> x[0] >> x[1] >> x[2]))
-    {
-      vtkErrorMacro(<< stem << ".node ends early or is malformed at point " << i << ".");
-      return 0;
-    }
-    if (!(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2])))
-    {
-      vtkErrorMacro(<< stem << ".node: point " << id << " is not finite.");
-      return 0;
-    }
-    if (i == 0)
-      first = id;
-    if (id - first != i)
-    {
-      vtkErrorMacro(<< stem << ".node: point ids must be consecutive (found " << id << ").");
-      return 0;
-    }
-    points->SetPoint(i, x);
-  }
-  long long numTets = -1, perTet = 0, tetAttrs = 0;
-  if (!NextLine(eles, line) || !(line >> numTets >> perTet) || numTets < 0 ||
-    (perTet != 4 && perTet != 10))
-  {
-    vtkErrorMacro(<< stem << ".ele does not start with '<tetrahedra> 4|10 <attributes>'.");
-    return 0;
-  }
-  line >> tetAttrs;
-  const unsigned long long eleBytes = vtksys::SystemTools::FileLength(stem + ".ele");
-  if (static_cast<unsigned long long>(numTets) > eleBytes / (2 * (perTet + 1)) + 1)
-  {
-    vtkErrorMacro(<< stem << ".ele: the header announces " << numTets
-                  << " tetrahedra, but the file has " << eleBytes << " bytes (at least "
-                  << 2 * (perTet + 1) << " per tetrahedron): it is truncated or corrupt.");
+    vtkErrorMacro(<< error);
     return 0;
   }
   if (tetAttrs < 1)
@@ -171,41 +207,17 @@ int vtkTetGenReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInf
         return 1;
       }
     }
-    long long id, n[10];
-    if (!NextLine(eles, line) || !(line >> id))
+    vtkIdType q[4];
+    double attribute;
+    error = ReadTetrahedron(eles, stem, t, perTet, first, numNodes, points, q, attribute);
+    if (!error.empty())
     {
-      vtkErrorMacro(<< stem << ".ele ends early at tetrahedron " << t << ".");
+      vtkErrorMacro(<< error);
       return 0;
     }
-    for (long long k = 0; k < perTet; ++k)
-    {
-      if (!(line >> n[k]) || n[k] - first < 0 || n[k] - first >= numNodes)
-      {
-        vtkErrorMacro(<< stem << ".ele: tetrahedron " << id << " refers to a missing point.");
-        return 0;
-      }
-    }
-    vtkIdType q[4] = { n[0] - first, n[1] - first, n[2] - first, n[3] - first };
-    // VTK's orientation: the fourth point on the positive side of the first three.
-    double p[4][3];
-    for (int k = 0; k < 4; ++k)
-      points->GetPoint(q[k], p[k]);
-    double e[3][3];
-    for (int k = 0; k < 3; ++k)
-      for (int a = 0; a < 3; ++a)
-        e[k][a] = p[k + 1][a] - p[0][a];
-    const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-    if (det < 0)
-      std::swap(q[1], q[2]);
     cells->InsertNextCell(4, q);
     if (tetAttrs >= 1)
-    {
-      double a = 0;
-      line >> a;
-      labels->SetValue(t, static_cast<int>(std::lround(a)));
-    }
+      labels->SetValue(t, static_cast<int>(std::lround(attribute)));
   }
   output->SetPoints(points);
   output->SetCells(VTK_TETRA, cells);
