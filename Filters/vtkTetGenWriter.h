@@ -19,6 +19,11 @@
 #include "MultiMaterialMeshingFiltersModule.h"
 #include "vtkWriter.h"
 
+#include <cstdint>
+#include <vector>
+
+class vtkPolyData;
+
 class MULTIMATERIALMESHINGFILTERS_EXPORT vtkTetGenWriter : public vtkWriter
 {
 public:
@@ -59,6 +64,8 @@ protected:
 private:
   vtkTetGenWriter(const vtkTetGenWriter&) = delete;
   void operator=(const vtkTetGenWriter&) = delete;
+  bool ReadInput(vtkPolyData* input, std::vector<int64_t>& tris, std::vector<int64_t>& pairs);
+  bool WarnCrossings(const std::vector<double>& P, const std::vector<int64_t>& tris);
 };
 
 #endif
