@@ -24,21 +24,35 @@ void ReadPoints(vtkPolyData* mesh, std::vector<double>& coords)
     });
 }
 
-std::string ReadSimplexMesh(vtkPolyData* mesh, int64_t background, mm::SimplexMesh& out)
+std::vector<int64_t> ReadFaceLabels(vtkPolyData* mesh)
 {
-  if (!mesh)
-    return "No input.";
+  std::vector<int64_t> facePairs;
+  const vtkIdType nf = mesh->GetNumberOfPolys();
+  vtkDataArray* fl = mesh->GetCellData()->GetArray("FaceLabels");
+  if (fl && fl->GetNumberOfComponents() == 2 && fl->GetNumberOfTuples() == nf)
+  {
+    facePairs.resize(2 * nf);
+    for (vtkIdType f = 0; f < nf; ++f)
+    {
+      facePairs[2 * f] = static_cast<int64_t>(fl->GetComponent(f, 0));
+      facePairs[2 * f + 1] = static_cast<int64_t>(fl->GetComponent(f, 1));
+    }
+  }
+  return facePairs;
+}
+
+namespace
+{
+/// Step 1: polygons only, some points and polygons, a 2-component per-point BoundaryLabels
+/// (or none), finite points and integer labels.
+std::string CheckSimplexInput(vtkPolyData* mesh, vtkDataArray* labels)
+{
   if (mesh->GetNumberOfVerts() || mesh->GetNumberOfLines() || mesh->GetNumberOfStrips())
     return "The input has vertex, line or strip cells; a simplex mesh has polygons only. "
            "Produce it with Triangles To Simplex Mesh.";
-  const vtkIdType nv = mesh->GetNumberOfPoints();
-  const vtkIdType nf = mesh->GetNumberOfPolys();
-  if (nv == 0 || nf == 0)
+  if (mesh->GetNumberOfPoints() == 0 || mesh->GetNumberOfPolys() == 0)
     return "The input has no points or no polygons; give it a simplex mesh (the output of "
            "Triangles To Simplex Mesh).";
-  out = mm::SimplexMesh();
-  out.Background = background;
-  vtkDataArray* labels = mesh->GetPointData()->GetArray("BoundaryLabels");
   if (labels && labels->GetNumberOfComponents() != 2)
   {
     std::ostringstream os;
@@ -53,46 +67,52 @@ std::string ReadSimplexMesh(vtkPolyData* mesh, int64_t background, mm::SimplexMe
   std::string bad = CheckPointsFinite(mesh->GetPoints());
   if (bad.empty() && labels)
     bad = CheckLabelValues(labels);
-  if (!bad.empty())
-    return bad;
+  return bad;
+}
+
+/// Step 2: the vertices' label pairs (without BoundaryLabels: one material on the background).
+void ReadVertexPairs(vtkDataArray* labels, vtkIdType nv, mm::SimplexMesh& out)
+{
   out.Pairs.resize(2 * nv);
   for (vtkIdType v = 0; v < nv; ++v)
   {
-    out.Pairs[2 * v] = labels ? static_cast<int64_t>(labels->GetComponent(v, 0)) : background + 1;
-    out.Pairs[2 * v + 1] = labels ? static_cast<int64_t>(labels->GetComponent(v, 1)) : background;
+    out.Pairs[2 * v] =
+      labels ? static_cast<int64_t>(labels->GetComponent(v, 0)) : out.Background + 1;
+    out.Pairs[2 * v + 1] =
+      labels ? static_cast<int64_t>(labels->GetComponent(v, 1)) : out.Background;
   }
+}
+
+/// Step 3: the faces' offsets and connectivity straight from the cell array.
+std::string ReadFaces(vtkPolyData* mesh, mm::SimplexMesh& out)
+{
+  const vtkIdType nv = mesh->GetNumberOfPoints(), nf = mesh->GetNumberOfPolys();
+  vtkCellArray* polys = mesh->GetPolys();
+  if (polys->IsStorage64Bit())
   {
-    // Faces: offsets and connectivity straight from the cell array.
-    vtkCellArray* polys = mesh->GetPolys();
-    if (polys->IsStorage64Bit())
-    {
-      const auto* o = polys->GetOffsetsArray64()->GetPointer(0);
-      const auto* c = polys->GetConnectivityArray64()->GetPointer(0);
-      out.FaceOffsets.assign(o, o + nf + 1);
-      out.FaceVerts.assign(c, c + o[nf]);
-    }
-    else
-    {
-      const auto* o = polys->GetOffsetsArray32()->GetPointer(0);
-      const auto* c = polys->GetConnectivityArray32()->GetPointer(0);
-      out.FaceOffsets.assign(o, o + nf + 1);
-      out.FaceVerts.assign(c, c + o[nf]);
-    }
-    for (int64_t id : out.FaceVerts)
-      if (id < 0 || id >= nv)
-        return "A polygon refers to a point that does not exist.";
+    const auto* o = polys->GetOffsetsArray64()->GetPointer(0);
+    const auto* c = polys->GetConnectivityArray64()->GetPointer(0);
+    out.FaceOffsets.assign(o, o + nf + 1);
+    out.FaceVerts.assign(c, c + o[nf]);
   }
-  std::vector<int64_t> facePairs, faceSource;
-  vtkDataArray* fl = mesh->GetCellData()->GetArray("FaceLabels");
-  if (fl && fl->GetNumberOfComponents() == 2 && fl->GetNumberOfTuples() == nf)
+  else
   {
-    facePairs.resize(2 * nf);
-    for (vtkIdType f = 0; f < nf; ++f)
-    {
-      facePairs[2 * f] = static_cast<int64_t>(fl->GetComponent(f, 0));
-      facePairs[2 * f + 1] = static_cast<int64_t>(fl->GetComponent(f, 1));
-    }
+    const auto* o = polys->GetOffsetsArray32()->GetPointer(0);
+    const auto* c = polys->GetConnectivityArray32()->GetPointer(0);
+    out.FaceOffsets.assign(o, o + nf + 1);
+    out.FaceVerts.assign(c, c + o[nf]);
   }
+  for (int64_t id : out.FaceVerts)
+    if (id < 0 || id >= nv)
+      return "A polygon refers to a point that does not exist.";
+  return std::string();
+}
+
+/// The cell array SourcePointIds (one per polygon), else empty.
+std::vector<int64_t> ReadFaceSources(vtkPolyData* mesh)
+{
+  std::vector<int64_t> faceSource;
+  const vtkIdType nf = mesh->GetNumberOfPolys();
   vtkDataArray* src = mesh->GetCellData()->GetArray("SourcePointIds");
   if (src && src->GetNumberOfComponents() == 1 && src->GetNumberOfTuples() == nf)
   {
@@ -100,10 +120,31 @@ std::string ReadSimplexMesh(vtkPolyData* mesh, int64_t background, mm::SimplexMe
     for (vtkIdType f = 0; f < nf; ++f)
       faceSource[f] = static_cast<int64_t>(src->GetComponent(f, 0));
   }
+  return faceSource;
+}
+}
+
+std::string ReadSimplexMesh(vtkPolyData* mesh, int64_t background, mm::SimplexMesh& out)
+{
+  if (!mesh)
+    return "No input.";
+  if (mesh->GetNumberOfPoints() && mesh->GetNumberOfPolys())
+  {
+    out = mm::SimplexMesh();
+    out.Background = background;
+  }
+  vtkDataArray* labels = mesh->GetPointData()->GetArray("BoundaryLabels");
+  std::string error = CheckSimplexInput(mesh, labels);
+  if (!error.empty())
+    return error;
+  ReadVertexPairs(labels, mesh->GetNumberOfPoints(), out);
+  error = ReadFaces(mesh, out);
+  if (!error.empty())
+    return error;
+  const std::vector<int64_t> facePairs = ReadFaceLabels(mesh), faceSource = ReadFaceSources(mesh);
   ReadPoints(mesh, out.Points);
-  const std::string error =
-    mm::SimplexMeshFromFaces(out, facePairs.empty() ? nullptr : facePairs.data(),
-      faceSource.empty() ? nullptr : faceSource.data());
+  error = mm::SimplexMeshFromFaces(out, facePairs.empty() ? nullptr : facePairs.data(),
+    faceSource.empty() ? nullptr : faceSource.data());
   if (!error.empty())
   {
     std::string fix = "Produce it with Triangles To Simplex Mesh";

@@ -39,6 +39,10 @@ bool IsSimplexMesh(vtkPolyData* mesh);
 
 void ReadPoints(vtkPolyData* mesh, std::vector<double>& coords);
 
+/// The cell array FaceLabels as label pairs (2 per polygon) when it has one 2-component tuple
+/// per polygon, else empty.
+std::vector<int64_t> ReadFaceLabels(vtkPolyData* mesh);
+
 /**
  * Read a simplex mesh. Without point data "BoundaryLabels" the mesh is taken as one material
  * (label background + 1); without "FaceLabels" the faces' labels are those common to their

@@ -31,6 +31,8 @@
 
 vtkStandardNewMacro(vtkMaterialMeshCheck);
 
+namespace
+{
 // Append a column of n values to the table.
 template <typename ArrayT>
 ArrayT* AddColumn(vtkTable* table, const char* name, size_t n)
@@ -40,6 +42,116 @@ ArrayT* AddColumn(vtkTable* table, const char* name, size_t n)
   a->SetNumberOfValues(static_cast<vtkIdType>(n));
   table->AddColumn(a);
   return a.GetPointer();
+}
+
+/// One table column of a per-label statistic: an integer or a real value of S.
+template <typename S>
+struct StatColumn
+{
+  const char* Name;
+  vtkTypeInt64 (*Int)(const S&);
+  double (*Real)(const S&);
+};
+#define MM_INT_COLUMN(S, field)                                                                    \
+  StatColumn<S>                                                                                    \
+  {                                                                                                \
+#field, [](const S& s) -> vtkTypeInt64 { return s.field; }, nullptr                            \
+  }
+#define MM_REAL_COLUMN(S, field)                                                                   \
+  StatColumn<S>                                                                                    \
+  {                                                                                                \
+#field, nullptr, [](const S& s) -> double { return s.field; }                                  \
+  }
+
+/// One row per label: the columns Label and Name, then the given columns in order.
+template <typename S>
+void WriteStatsTable(const std::vector<S>& stats, const std::map<int64_t, std::string>& names,
+  const std::vector<StatColumn<S>>& columns, vtkTable* output)
+{
+  auto* label = AddColumn<vtkTypeInt64Array>(output, "Label", stats.size());
+  auto* name = AddColumn<vtkStringArray>(output, "Name", stats.size());
+  for (size_t r = 0; r < stats.size(); ++r)
+  {
+    label->SetValue(static_cast<vtkIdType>(r), stats[r].Label);
+    const auto it = names.find(stats[r].Label);
+    name->SetValue(static_cast<vtkIdType>(r), it != names.end() ? it->second : std::string());
+  }
+  for (const auto& c : columns)
+  {
+    if (c.Int)
+    {
+      auto* a = AddColumn<vtkTypeInt64Array>(output, c.Name, stats.size());
+      for (size_t r = 0; r < stats.size(); ++r)
+        a->SetValue(static_cast<vtkIdType>(r), c.Int(stats[r]));
+    }
+    else
+    {
+      auto* a = AddColumn<vtkDoubleArray>(output, c.Name, stats.size());
+      for (size_t r = 0; r < stats.size(); ++r)
+        a->SetValue(static_cast<vtkIdType>(r), c.Real(stats[r]));
+    }
+  }
+}
+
+/// The triangle surfaces' table: topology, volume, area and quality per label.
+void WriteSurfaceTable(const std::vector<mm::LabelSurfaceStats>& stats,
+  const std::map<int64_t, std::string>& names, vtkTable* output)
+{
+  using S = mm::LabelSurfaceStats;
+  WriteStatsTable<S>(stats, names,
+    { MM_INT_COLUMN(S, Triangles), MM_INT_COLUMN(S, Points), MM_INT_COLUMN(S, BoundaryEdges),
+      MM_INT_COLUMN(S, NonManifoldEdges), MM_INT_COLUMN(S, NonManifoldVertices),
+      MM_INT_COLUMN(S, Oriented), MM_INT_COLUMN(S, Components),
+      MM_INT_COLUMN(S, EulerCharacteristic), MM_REAL_COLUMN(S, Genus), MM_REAL_COLUMN(S, Volume),
+      MM_REAL_COLUMN(S, Area), MM_REAL_COLUMN(S, MinRadiusRatio), MM_INT_COLUMN(S, PoorTriangles),
+      MM_REAL_COLUMN(S, RadiusRatioP05), MM_REAL_COLUMN(S, MedianRadiusRatio),
+      MM_REAL_COLUMN(S, MinDihedralAngle), MM_REAL_COLUMN(S, DihedralAngleP05),
+      MM_REAL_COLUMN(S, MaxDihedralAngle), MM_REAL_COLUMN(S, CreaseFraction) },
+    output);
+}
+
+/// The simplex sub-meshes' table: counts, topology, area and validity per label.
+void WriteSimplexTable(const std::vector<mm::SimplexSubMeshStats>& stats,
+  const std::map<int64_t, std::string>& names, vtkTable* output)
+{
+  using S = mm::SimplexSubMeshStats;
+  WriteStatsTable<S>(stats, names,
+    { MM_INT_COLUMN(S, Vertices), MM_INT_COLUMN(S, Edges), MM_INT_COLUMN(S, Faces),
+      MM_INT_COLUMN(S, VerticesNotDegree3), MM_INT_COLUMN(S, NonSimpleFaces),
+      MM_INT_COLUMN(S, EdgesNotInTwoFaces), MM_INT_COLUMN(S, Components),
+      MM_INT_COLUMN(S, EulerCharacteristic), MM_REAL_COLUMN(S, Genus), MM_REAL_COLUMN(S, Area),
+      StatColumn<S>{ "Valid",
+        [](const S& s) -> vtkTypeInt64
+        { return s.VerticesNotDegree3 == 0 && s.NonSimpleFaces == 0 && s.EdgesNotInTwoFaces == 0; },
+        nullptr } },
+    output);
+}
+#undef MM_INT_COLUMN
+#undef MM_REAL_COLUMN
+
+/// A simplex mesh's faces as offsets and vertex lists, its vertex label pairs and (when the
+/// cell array FaceLabels has one pair per face) its face label pairs.
+void ReadSimplexFaces(vtkPolyData* input, vtkDataArray* labels, std::vector<int64_t>& pairs,
+  std::vector<int64_t>& offsets, std::vector<int64_t>& verts, std::vector<int64_t>& facePairs)
+{
+  const vtkIdType nv = input->GetNumberOfPoints();
+  pairs.resize(2 * nv);
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    pairs[2 * v] = static_cast<int64_t>(labels->GetComponent(v, 0));
+    pairs[2 * v + 1] = static_cast<int64_t>(labels->GetComponent(v, 1));
+  }
+  offsets.assign(1, 0);
+  vtkIdType npts;
+  const vtkIdType* pts;
+  vtkCellArray* polys = input->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+  {
+    verts.insert(verts.end(), pts, pts + npts);
+    offsets.push_back(static_cast<int64_t>(verts.size()));
+  }
+  facePairs = mmvtk::ReadFaceLabels(input);
+}
 }
 
 vtkMaterialMeshCheck::vtkMaterialMeshCheck() = default;
@@ -106,65 +218,17 @@ int vtkMaterialMeshCheck::RequestData(
       return 1; // aborted
   }
 
-  auto intColumn = [&](const char* name)
-  { return AddColumn<vtkTypeInt64Array>(output, name, stats.size()); };
-  auto realColumn = [&](const char* name)
-  { return AddColumn<vtkDoubleArray>(output, name, stats.size()); };
-  auto* label = intColumn("Label");
-  auto* name = AddColumn<vtkStringArray>(output, "Name", stats.size());
-  auto* triangles = intColumn("Triangles");
-  auto* points = intColumn("Points");
-  auto* boundary = intColumn("BoundaryEdges");
-  auto* nmEdges = intColumn("NonManifoldEdges");
-  auto* nmVerts = intColumn("NonManifoldVertices");
-  auto* oriented = intColumn("Oriented");
-  auto* components = intColumn("Components");
-  auto* euler = intColumn("EulerCharacteristic");
-  auto* genus = realColumn("Genus");
-  auto* volume = realColumn("Volume");
-  auto* area = realColumn("Area");
-  auto* minRatio = realColumn("MinRadiusRatio");
-  auto* poor = intColumn("PoorTriangles");
-  auto* ratioP05 = realColumn("RadiusRatioP05");
-  auto* ratioMedian = realColumn("MedianRadiusRatio");
-  auto* dihedralMin = realColumn("MinDihedralAngle");
-  auto* dihedralP05 = realColumn("DihedralAngleP05");
-  auto* dihedralMax = realColumn("MaxDihedralAngle");
-  auto* crease = realColumn("CreaseFraction");
-  std::array<vtkTypeInt64Array*, 4> faultColumns = { nullptr, nullptr, nullptr, nullptr };
+  WriteSurfaceTable(stats, names, output);
   if (this->CheckIntersections)
   {
-    faultColumns = { intColumn("SelfCrossingPairs"), intColumn("CrossingPairsWithOthers"),
-      intColumn("ZeroAreaTriangles"), intColumn("CoincidentVertices") };
-  }
-  for (size_t r = 0; r < stats.size(); ++r)
-  {
-    const auto& s = stats[r];
-    const vtkIdType row = static_cast<vtkIdType>(r);
-    label->SetValue(row, s.Label);
-    const auto it = names.find(s.Label);
-    name->SetValue(row, it != names.end() ? it->second : std::string());
-    triangles->SetValue(row, s.Triangles);
-    points->SetValue(row, s.Points);
-    boundary->SetValue(row, s.BoundaryEdges);
-    nmEdges->SetValue(row, s.NonManifoldEdges);
-    nmVerts->SetValue(row, s.NonManifoldVertices);
-    oriented->SetValue(row, s.Oriented ? 1 : 0);
-    components->SetValue(row, s.Components);
-    euler->SetValue(row, s.EulerCharacteristic);
-    genus->SetValue(row, s.Genus);
-    volume->SetValue(row, s.Volume);
-    area->SetValue(row, s.Area);
-    minRatio->SetValue(row, s.MinRadiusRatio);
-    poor->SetValue(row, s.PoorTriangles);
-    ratioP05->SetValue(row, s.RadiusRatioP05);
-    ratioMedian->SetValue(row, s.MedianRadiusRatio);
-    dihedralMin->SetValue(row, s.MinDihedralAngle);
-    dihedralP05->SetValue(row, s.DihedralAngleP05);
-    dihedralMax->SetValue(row, s.MaxDihedralAngle);
-    crease->SetValue(row, s.CreaseFraction);
-    for (int c = 0; c < 4 && this->CheckIntersections; ++c)
-      faultColumns[c]->SetValue(row, faults[s.Label][c]);
+    const char* faultNames[4] = { "SelfCrossingPairs", "CrossingPairsWithOthers",
+      "ZeroAreaTriangles", "CoincidentVertices" };
+    for (int c = 0; c < 4; ++c)
+    {
+      auto* a = AddColumn<vtkTypeInt64Array>(output, faultNames[c], stats.size());
+      for (size_t r = 0; r < stats.size(); ++r)
+        a->SetValue(static_cast<vtkIdType>(r), faults[stats[r].Label][c]);
+    }
   }
   this->UpdateProgress(1.0);
   return 1;
@@ -267,32 +331,9 @@ int vtkMaterialMeshCheck::CheckSimplexMesh(vtkPolyData* input, vtkTable* output)
     return 0;
   }
   const vtkIdType nv = input->GetNumberOfPoints();
-  std::vector<int64_t> pairs(2 * nv);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    pairs[2 * v] = static_cast<int64_t>(labels->GetComponent(v, 0));
-    pairs[2 * v + 1] = static_cast<int64_t>(labels->GetComponent(v, 1));
-  }
-  std::vector<int64_t> offsets(1, 0), verts, facePairs;
-  vtkIdType npts;
-  const vtkIdType* pts;
-  vtkCellArray* polys = input->GetPolys();
-  for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
-  {
-    verts.insert(verts.end(), pts, pts + npts);
-    offsets.push_back(static_cast<int64_t>(verts.size()));
-  }
+  std::vector<int64_t> pairs, offsets, verts, facePairs;
+  ReadSimplexFaces(input, labels, pairs, offsets, verts, facePairs);
   const int64_t nf = static_cast<int64_t>(offsets.size()) - 1;
-  vtkDataArray* fl = input->GetCellData()->GetArray("FaceLabels");
-  if (fl && fl->GetNumberOfComponents() == 2 && fl->GetNumberOfTuples() == nf)
-  {
-    facePairs.resize(2 * nf);
-    for (int64_t f = 0; f < nf; ++f)
-    {
-      facePairs[2 * f] = static_cast<int64_t>(fl->GetComponent(f, 0));
-      facePairs[2 * f + 1] = static_cast<int64_t>(fl->GetComponent(f, 1));
-    }
-  }
   std::vector<double> coords;
   mmvtk::ReadPoints(input, coords);
   this->UpdateProgress(0.3);
@@ -301,41 +342,7 @@ int vtkMaterialMeshCheck::CheckSimplexMesh(vtkPolyData* input, vtkTable* output)
   mm::SimplexMesh mesh;
   const std::string validation = mmvtk::ReadSimplexMesh(input, bg, mesh);
   const auto names = mmvtk::LabelNames(input);
-  auto intColumn = [&](const char* name)
-  { return AddColumn<vtkTypeInt64Array>(output, name, stats.size()); };
-  auto* label = intColumn("Label");
-  auto* name = AddColumn<vtkStringArray>(output, "Name", stats.size());
-  auto* vertices = intColumn("Vertices");
-  auto* edges = intColumn("Edges");
-  auto* faces = intColumn("Faces");
-  auto* degree = intColumn("VerticesNotDegree3");
-  auto* nonSimple = intColumn("NonSimpleFaces");
-  auto* badEdges = intColumn("EdgesNotInTwoFaces");
-  auto* components = intColumn("Components");
-  auto* euler = intColumn("EulerCharacteristic");
-  auto* genus = AddColumn<vtkDoubleArray>(output, "Genus", stats.size());
-  auto* area = AddColumn<vtkDoubleArray>(output, "Area", stats.size());
-  auto* valid = intColumn("Valid");
-  for (size_t r = 0; r < stats.size(); ++r)
-  {
-    const auto& s = stats[r];
-    const vtkIdType row = static_cast<vtkIdType>(r);
-    label->SetValue(row, s.Label);
-    const auto it = names.find(s.Label);
-    name->SetValue(row, it != names.end() ? it->second : std::string());
-    vertices->SetValue(row, s.Vertices);
-    edges->SetValue(row, s.Edges);
-    faces->SetValue(row, s.Faces);
-    degree->SetValue(row, s.VerticesNotDegree3);
-    nonSimple->SetValue(row, s.NonSimpleFaces);
-    badEdges->SetValue(row, s.EdgesNotInTwoFaces);
-    components->SetValue(row, s.Components);
-    euler->SetValue(row, s.EulerCharacteristic);
-    genus->SetValue(row, s.Genus);
-    area->SetValue(row, s.Area);
-    valid->SetValue(
-      row, s.VerticesNotDegree3 == 0 && s.NonSimpleFaces == 0 && s.EdgesNotInTwoFaces == 0);
-  }
+  WriteSimplexTable(stats, names, output);
   vtkNew<vtkStringArray> report;
   report->SetName("SimplexMeshValidation");
   report->InsertNextValue(validation.empty() ? "valid multi-material 2-simplex mesh" : validation);

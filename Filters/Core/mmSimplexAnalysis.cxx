@@ -17,66 +17,117 @@ namespace mm
 {
 using namespace detail;
 
-std::vector<SimplexSubMeshStats> AnalyzeSimplexSubMeshes(const double* points, int64_t numVerts,
-  const int64_t* pairs, const int64_t* faceOffsets, const int64_t* faceVerts, int64_t numFaces,
-  const int64_t* facePairs, int64_t background)
+namespace
+{
+/// The analysis' inputs, as AnalyzeSimplexSubMeshes receives them.
+struct SubMeshInput
+{
+  const double* Points;
+  int64_t NumVerts;
+  const int64_t* Pairs;
+  const int64_t* FaceOffsets;
+  const int64_t* FaceVerts;
+  int64_t NumFaces;
+  const int64_t* FacePairs;
+  int64_t Background;
+};
+
+/// Pass 1: the sorted distinct labels named by any vertex's label slots.
+std::vector<int64_t> CollectLabels(const SubMeshInput& in)
 {
   std::vector<int64_t> labels;
-  for (int64_t v = 0; v < numVerts; ++v)
+  for (int64_t v = 0; v < in.NumVerts; ++v)
     for (int s = 0; s < 2; ++s)
-      if (IsLabelSlot(pairs, v, s, background))
-        labels.push_back(pairs[2 * v + s]);
+      if (IsLabelSlot(in.Pairs, v, s, in.Background))
+        labels.push_back(in.Pairs[2 * v + s]);
   std::sort(labels.begin(), labels.end());
   labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+  return labels;
+}
+
+/// The two labels face f separates: its FacePairs entry, or else the labels its first vertex
+/// shares with every other vertex of the face.
+void FaceLabels(const SubMeshInput& in, int64_t f, int64_t fl[2])
+{
+  const int64_t b = in.FaceOffsets[f], e = in.FaceOffsets[f + 1];
+  fl[0] = fl[1] = in.Background;
+  if (in.FacePairs)
+  {
+    fl[0] = in.FacePairs[2 * f];
+    fl[1] = in.FacePairs[2 * f + 1];
+    return;
+  }
+  if (!(e > b && in.FaceVerts[b] >= 0 && in.FaceVerts[b] < in.NumVerts))
+    return;
+  int n = 0;
+  for (int s = 0; s < 2; ++s)
+  {
+    const int64_t m = in.Pairs[2 * in.FaceVerts[b] + s];
+    if (!IsLabelSlot(in.Pairs, in.FaceVerts[b], s, in.Background))
+      continue;
+    bool all = true;
+    for (int64_t i = b; i < e && all; ++i)
+      all = in.FaceVerts[i] >= 0 && in.FaceVerts[i] < in.NumVerts &&
+        (in.Pairs[2 * in.FaceVerts[i]] == m || in.Pairs[2 * in.FaceVerts[i] + 1] == m);
+    if (all)
+      fl[n++] = m;
+  }
+}
+
+/// Whether face f has at least 3 distinct, valid vertices.
+bool IsSimpleFace(const SubMeshInput& in, int64_t f)
+{
+  const int64_t b = in.FaceOffsets[f], e = in.FaceOffsets[f + 1];
+  std::vector<int64_t> sorted(in.FaceVerts + b, in.FaceVerts + e);
+  std::sort(sorted.begin(), sorted.end());
+  return e - b >= 3 && std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end() &&
+    (sorted.empty() || (sorted.front() >= 0 && sorted.back() < in.NumVerts));
+}
+
+/// Adds face f's area to `area`, triangle by triangle (a fan from its vertex centroid).
+void AddFaceArea(const SubMeshInput& in, int64_t f, double& area)
+{
+  const int64_t b = in.FaceOffsets[f], e = in.FaceOffsets[f + 1];
+  const int64_t* fv = in.FaceVerts;
+  double m[3] = { 0, 0, 0 };
+  for (int64_t i = b; i < e; ++i)
+    for (int d = 0; d < 3; ++d)
+      m[d] += in.Points[3 * fv[i] + d] / double(e - b);
+  for (int64_t i = b; i < e; ++i)
+  {
+    double n[3];
+    Cross(m, in.Points + 3 * fv[i], in.Points + 3 * fv[i + 1 < e ? i + 1 : b], n);
+    area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+}
+
+/// Pass 2: every face counted for the (one or two) labels it bounds, its edges recorded as
+/// (label index, min, max) and its area added; a face not on its label is non-simple.
+void CountFaces(const SubMeshInput& in, const std::vector<int64_t>& labels,
+  std::vector<SimplexSubMeshStats>& out, std::vector<std::array<int64_t, 3>>& edges)
+{
   auto index = [&](int64_t l) -> int64_t
   {
     auto it = std::lower_bound(labels.begin(), labels.end(), l);
     return it != labels.end() && *it == l ? it - labels.begin() : -1;
   };
-  std::vector<SimplexSubMeshStats> out(labels.size());
-  for (size_t i = 0; i < labels.size(); ++i)
-    out[i].Label = labels[i];
-  // (label index, vertex) -> membership; edges as (label index, min, max).
-  std::vector<std::array<int64_t, 3>> edges;
-  for (int64_t f = 0; f < numFaces; ++f)
+  for (int64_t f = 0; f < in.NumFaces; ++f)
   {
-    const int64_t b = faceOffsets[f], e = faceOffsets[f + 1];
-    int64_t fl[2] = { background, background };
-    if (facePairs)
-    {
-      fl[0] = facePairs[2 * f];
-      fl[1] = facePairs[2 * f + 1];
-    }
-    else if (e > b && faceVerts[b] >= 0 && faceVerts[b] < numVerts)
-    {
-      int n = 0;
-      for (int s = 0; s < 2; ++s)
-      {
-        const int64_t m = pairs[2 * faceVerts[b] + s];
-        if (!IsLabelSlot(pairs, faceVerts[b], s, background))
-          continue;
-        bool all = true;
-        for (int64_t i = b; i < e && all; ++i)
-          all = faceVerts[i] >= 0 && faceVerts[i] < numVerts &&
-            (pairs[2 * faceVerts[i]] == m || pairs[2 * faceVerts[i] + 1] == m);
-        if (all)
-          fl[n++] = m;
-      }
-    }
-    std::vector<int64_t> sorted(faceVerts + b, faceVerts + e);
-    std::sort(sorted.begin(), sorted.end());
-    bool simple = e - b >= 3 && std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end() &&
-      (sorted.empty() || (sorted.front() >= 0 && sorted.back() < numVerts));
+    const int64_t b = in.FaceOffsets[f], e = in.FaceOffsets[f + 1];
+    int64_t fl[2];
+    FaceLabels(in, f, fl);
+    const bool simple = IsSimpleFace(in, f);
     for (int c = 0; c < 2; ++c)
     {
-      const int64_t li = fl[c] == background ? -1 : index(fl[c]);
+      const int64_t li = fl[c] == in.Background ? -1 : index(fl[c]);
       if (li < 0)
         continue;
       auto& st = out[li];
       ++st.Faces;
       bool onLabel = simple;
       for (int64_t i = b; i < e && onLabel; ++i)
-        onLabel = pairs[2 * faceVerts[i]] == fl[c] || pairs[2 * faceVerts[i] + 1] == fl[c];
+        onLabel =
+          in.Pairs[2 * in.FaceVerts[i]] == fl[c] || in.Pairs[2 * in.FaceVerts[i] + 1] == fl[c];
       if (!onLabel)
       {
         ++st.NonSimpleFaces;
@@ -84,25 +135,21 @@ std::vector<SimplexSubMeshStats> AnalyzeSimplexSubMeshes(const double* points, i
       }
       for (int64_t i = b; i < e; ++i)
       {
-        const int64_t u = faceVerts[i], w = faceVerts[i + 1 < e ? i + 1 : b];
+        const int64_t u = in.FaceVerts[i], w = in.FaceVerts[i + 1 < e ? i + 1 : b];
         edges.push_back({ li, std::min(u, w), std::max(u, w) });
       }
-      // Area: fan from the vertex centroid.
-      double m[3] = { 0, 0, 0 };
-      for (int64_t i = b; i < e; ++i)
-        for (int d = 0; d < 3; ++d)
-          m[d] += points[3 * faceVerts[i] + d] / double(e - b);
-      for (int64_t i = b; i < e; ++i)
-      {
-        double n[3];
-        Cross(m, points + 3 * faceVerts[i], points + 3 * faceVerts[i + 1 < e ? i + 1 : b], n);
-        st.Area += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      }
+      AddFaceArea(in, f, st.Area);
     }
   }
+}
+
+/// Pass 3: distinct edges per label (and those not in exactly two faces); returns the sorted
+/// (label index, vertex, neighbour) adjacency.
+std::vector<std::array<int64_t, 3>> CountEdges(
+  std::vector<std::array<int64_t, 3>>& edges, std::vector<SimplexSubMeshStats>& out)
+{
   std::sort(edges.begin(), edges.end());
-  // Per (label, vertex): distinct neighbours; union-find for components.
-  std::vector<std::array<int64_t, 3>> nb; // (label index, vertex, neighbour)
+  std::vector<std::array<int64_t, 3>> nb;
   for (size_t a = 0; a < edges.size();)
   {
     size_t b = a;
@@ -117,47 +164,69 @@ std::vector<SimplexSubMeshStats> AnalyzeSimplexSubMeshes(const double* points, i
     a = b;
   }
   std::sort(nb.begin(), nb.end());
-  for (size_t li = 0; li < labels.size(); ++li)
+  return nb;
+}
+
+/// Pass 4, per label: its vertices, their degrees (on the label's sub-mesh) and components
+/// (union-find over the adjacency), then the Euler characteristic and genus.
+void CountVertices(const SubMeshInput& in, int64_t li, int64_t label,
+  const std::vector<std::array<int64_t, 3>>& nb, SimplexSubMeshStats& st)
+{
+  std::vector<int64_t> verts;
+  for (int64_t v = 0; v < in.NumVerts; ++v)
+    if (IsLabelSlot(in.Pairs, v, 0, in.Background) && in.Pairs[2 * v] == label)
+      verts.push_back(v);
+    else if (IsLabelSlot(in.Pairs, v, 1, in.Background) && in.Pairs[2 * v + 1] == label)
+      verts.push_back(v);
+  st.Vertices = static_cast<int64_t>(verts.size());
+  std::vector<int64_t> uf(verts.size());
+  std::iota(uf.begin(), uf.end(), 0);
+  auto root = [&](int64_t x)
   {
-    auto& st = out[li];
-    std::vector<int64_t> verts;
-    for (int64_t v = 0; v < numVerts; ++v)
-      if (IsLabelSlot(pairs, v, 0, background) && pairs[2 * v] == labels[li])
-        verts.push_back(v);
-      else if (IsLabelSlot(pairs, v, 1, background) && pairs[2 * v + 1] == labels[li])
-        verts.push_back(v);
-    st.Vertices = static_cast<int64_t>(verts.size());
-    std::vector<int64_t> uf(verts.size());
-    std::iota(uf.begin(), uf.end(), 0);
-    std::function<int64_t(int64_t)> root = [&](int64_t x)
-    {
-      while (uf[x] != x)
-        x = uf[x] = uf[uf[x]];
-      return x;
-    };
-    auto local = [&](int64_t v)
-    {
-      auto it = std::lower_bound(verts.begin(), verts.end(), v);
-      return it != verts.end() && *it == v ? it - verts.begin() : -1;
-    };
-    auto lo = std::lower_bound(nb.begin(), nb.end(), std::array<int64_t, 3>{ int64_t(li), -1, -1 });
-    std::vector<int64_t> degree(verts.size(), 0);
-    for (auto it = lo; it != nb.end() && (*it)[0] == int64_t(li); ++it)
-    {
-      const int64_t a = local((*it)[1]), b = local((*it)[2]);
-      if (a < 0 || b < 0)
-        continue;
-      ++degree[a];
-      uf[root(a)] = root(b);
-    }
-    for (size_t i = 0; i < verts.size(); ++i)
-    {
-      st.VerticesNotDegree3 += degree[i] != 3;
-      st.Components += root(static_cast<int64_t>(i)) == static_cast<int64_t>(i);
-    }
-    st.EulerCharacteristic = st.Vertices - st.Edges + st.Faces;
-    st.Genus = 0.5 * double(2 * st.Components - st.EulerCharacteristic);
+    while (uf[x] != x)
+      x = uf[x] = uf[uf[x]];
+    return x;
+  };
+  auto local = [&](int64_t v)
+  {
+    auto it = std::lower_bound(verts.begin(), verts.end(), v);
+    return it != verts.end() && *it == v ? it - verts.begin() : -1;
+  };
+  auto lo = std::lower_bound(nb.begin(), nb.end(), std::array<int64_t, 3>{ li, -1, -1 });
+  std::vector<int64_t> degree(verts.size(), 0);
+  for (auto it = lo; it != nb.end() && (*it)[0] == li; ++it)
+  {
+    const int64_t a = local((*it)[1]), b = local((*it)[2]);
+    if (a < 0 || b < 0)
+      continue;
+    ++degree[a];
+    uf[root(a)] = root(b);
   }
+  for (size_t i = 0; i < verts.size(); ++i)
+  {
+    st.VerticesNotDegree3 += degree[i] != 3;
+    st.Components += root(static_cast<int64_t>(i)) == static_cast<int64_t>(i);
+  }
+  st.EulerCharacteristic = st.Vertices - st.Edges + st.Faces;
+  st.Genus = 0.5 * double(2 * st.Components - st.EulerCharacteristic);
+}
+} // namespace
+
+std::vector<SimplexSubMeshStats> AnalyzeSimplexSubMeshes(const double* points, int64_t numVerts,
+  const int64_t* pairs, const int64_t* faceOffsets, const int64_t* faceVerts, int64_t numFaces,
+  const int64_t* facePairs, int64_t background)
+{
+  const SubMeshInput in{ points, numVerts, pairs, faceOffsets, faceVerts, numFaces, facePairs,
+    background };
+  const std::vector<int64_t> labels = CollectLabels(in);
+  std::vector<SimplexSubMeshStats> out(labels.size());
+  for (size_t i = 0; i < labels.size(); ++i)
+    out[i].Label = labels[i];
+  std::vector<std::array<int64_t, 3>> edges;
+  CountFaces(in, labels, out, edges);
+  const auto nb = CountEdges(edges, out);
+  for (size_t li = 0; li < labels.size(); ++li)
+    CountVertices(in, static_cast<int64_t>(li), labels[li], nb, out[li]);
   return out;
 }
 
