@@ -75,6 +75,91 @@ uint64_t PhysicalMemory()
   const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
   return pages > 0 && page > 0 ? static_cast<uint64_t>(pages) * static_cast<uint64_t>(page) : 0;
 }
+
+/// The placement matrix m applied to VTK's grid (origin o0, spacing s0): the world origin, the
+/// axes (column a of m times s0[a]) and their lengths. Returns the first axis of zero or invalid
+/// length, else -1.
+int PlacedAxes(vtkMatrix4x4* m, const double o0[3], const double s0[3], double origin[3],
+  double axis[3][3], double length[3])
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    origin[r] = m->GetElement(r, 3);
+    for (int c = 0; c < 3; ++c)
+      origin[r] += m->GetElement(r, c) * o0[c];
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int r = 0; r < 3; ++r)
+      axis[a][r] = m->GetElement(r, a) * s0[a];
+    length[a] =
+      std::sqrt(axis[a][0] * axis[a][0] + axis[a][1] * axis[a][1] + axis[a][2] * axis[a][2]);
+    if (!(length[a] > 0) || !std::isfinite(length[a]))
+      return a;
+  }
+  return -1;
+}
+
+/// Orthonormal axes from the placement's axes (Gram-Schmidt, in axis order); returns the
+/// largest axis cosine removed (the shear).
+double Orthonormalize(const double axis[3][3], const double length[3], double u[3][3])
+{
+  for (int a = 0; a < 3; ++a)
+    for (int r = 0; r < 3; ++r)
+      u[a][r] = axis[a][r] / length[a];
+  double shear = 0;
+  for (int a = 1; a < 3; ++a)
+  {
+    for (int b = 0; b < a; ++b)
+    {
+      const double d = u[a][0] * u[b][0] + u[a][1] * u[b][1] + u[a][2] * u[b][2];
+      shear = std::max(shear, std::fabs(d));
+      for (int r = 0; r < 3; ++r)
+        u[a][r] -= d * u[b][r];
+    }
+    const double n = std::sqrt(u[a][0] * u[a][0] + u[a][1] * u[a][1] + u[a][2] * u[a][2]);
+    for (int r = 0; r < 3; ++r)
+      u[a][r] /= n;
+  }
+  return shear;
+}
+
+/// The sub-extent ext of image's scalars (when the reader gave more than was asked for).
+vtkSmartPointer<vtkDataArray> CopyExtent(
+  vtkImageData* image, vtkDataArray* stored, const int ext[6], vtkIdType count)
+{
+  vtkSmartPointer<vtkDataArray> part = vtk::TakeSmartPointer(stored->NewInstance());
+  part->SetNumberOfComponents(stored->GetNumberOfComponents());
+  part->SetNumberOfTuples(count);
+  vtkIdType n = 0;
+  for (int k = ext[4]; k <= ext[5]; ++k)
+    for (int j = ext[2]; j <= ext[3]; ++j)
+      for (int i = ext[0]; i <= ext[1]; ++i)
+      {
+        int ijk[3] = { i, j, k };
+        part->SetTuple(n++, image->ComputePointId(ijk), stored);
+      }
+  return part;
+}
+
+/// slope * value + intercept, as float (double stays double).
+vtkSmartPointer<vtkDataArray> Rescaled(vtkDataArray* values, double slope, double inter)
+{
+  vtkSmartPointer<vtkDataArray> scaled = values->GetDataType() == VTK_DOUBLE
+    ? vtk::TakeSmartPointer(values->NewInstance())
+    : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkFloatArray>::New());
+  const int comps = values->GetNumberOfComponents();
+  scaled->SetNumberOfComponents(comps);
+  scaled->SetNumberOfTuples(values->GetNumberOfTuples());
+  vtkSMPTools::For(0, values->GetNumberOfTuples(), 65536,
+    [&](vtkIdType b, vtkIdType e)
+    {
+      for (vtkIdType i = b; i < e; ++i)
+        for (int c = 0; c < comps; ++c)
+          scaled->SetComponent(i, c, slope * values->GetComponent(i, c) + inter);
+    });
+  return scaled;
+}
 }
 
 vtkStandardNewMacro(vtkNIfTIWorldReader);
@@ -140,60 +225,19 @@ bool vtkNIfTIWorldReader::Placed(double origin[3], double spacing[3], double dir
     return true;
   }
   // World of index ijk: M (o0 + s0 * ijk). Axis a of the grid is column a of M times s0[a].
-  for (int r = 0; r < 3; ++r)
-  {
-    origin[r] = m->GetElement(r, 3);
-    for (int c = 0; c < 3; ++c)
-    {
-      origin[r] += m->GetElement(r, c) * o0[c];
-    }
-  }
   double axis[3][3];
-  for (int a = 0; a < 3; ++a)
+  const int bad = PlacedAxes(m, o0, s0, origin, axis, spacing);
+  if (bad >= 0)
   {
-    for (int r = 0; r < 3; ++r)
-    {
-      axis[a][r] = m->GetElement(r, a) * s0[a];
-    }
-    spacing[a] =
-      std::sqrt(axis[a][0] * axis[a][0] + axis[a][1] * axis[a][1] + axis[a][2] * axis[a][2]);
-    if (!(spacing[a] > 0) || !std::isfinite(spacing[a]))
-    {
-      vtkErrorMacro(<< "The " << this->Placement << " of '" << this->FileName << "' gives axis "
-                    << a
-                    << " zero or invalid length: the header is corrupt (check it with fslhd or "
-                       "nibabel).");
-      return false;
-    }
+    vtkErrorMacro(<< "The " << this->Placement << " of '" << this->FileName << "' gives axis "
+                  << bad
+                  << " zero or invalid length: the header is corrupt (check it with fslhd or "
+                     "nibabel).");
+    return false;
   }
-  // Orthonormal axes (Gram-Schmidt); shear is reported with the largest position error it
-  // causes over the image.
+  // Orthonormal axes; shear is reported with the largest position error it causes.
   double u[3][3];
-  for (int a = 0; a < 3; ++a)
-  {
-    for (int r = 0; r < 3; ++r)
-    {
-      u[a][r] = axis[a][r] / spacing[a];
-    }
-  }
-  double shear = 0;
-  for (int a = 1; a < 3; ++a)
-  {
-    for (int b = 0; b < a; ++b)
-    {
-      const double d = u[a][0] * u[b][0] + u[a][1] * u[b][1] + u[a][2] * u[b][2];
-      shear = std::max(shear, std::fabs(d));
-      for (int r = 0; r < 3; ++r)
-      {
-        u[a][r] -= d * u[b][r];
-      }
-    }
-    const double n = std::sqrt(u[a][0] * u[a][0] + u[a][1] * u[a][1] + u[a][2] * u[a][2]);
-    for (int r = 0; r < 3; ++r)
-    {
-      u[a][r] /= n;
-    }
-  }
+  const double shear = Orthonormalize(axis, spacing, u);
   if (shear > 1e-4)
   {
     int ext[6];
@@ -417,21 +461,7 @@ int vtkNIfTIWorldReader::RequestData(
   {
     // The reader gave more than was asked for: keep the requested sub-extent.
     output->SetExtent(ext);
-    vtkSmartPointer<vtkDataArray> part = vtk::TakeSmartPointer(stored->NewInstance());
-    part->SetNumberOfComponents(stored->GetNumberOfComponents());
-    part->SetNumberOfTuples(output->GetNumberOfPoints());
-    vtkIdType n = 0;
-    for (int k = ext[4]; k <= ext[5]; ++k)
-    {
-      for (int j = ext[2]; j <= ext[3]; ++j)
-      {
-        for (int i = ext[0]; i <= ext[1]; ++i)
-        {
-          int ijk[3] = { i, j, k };
-          part->SetTuple(n++, image->ComputePointId(ijk), stored);
-        }
-      }
-    }
+    auto part = CopyExtent(image, stored, ext, output->GetNumberOfPoints());
     output->GetPointData()->SetScalars(part);
   }
   output->SetOrigin(this->Origin);
@@ -441,23 +471,7 @@ int vtkNIfTIWorldReader::RequestData(
   const double slope = this->Reader->GetRescaleSlope(), inter = this->Reader->GetRescaleIntercept();
   if (this->ApplyRescale && slope != 0 && (slope != 1 || inter != 0))
   {
-    vtkSmartPointer<vtkDataArray> scaled = values->GetDataType() == VTK_DOUBLE
-      ? vtk::TakeSmartPointer(values->NewInstance())
-      : vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkFloatArray>::New());
-    const int comps = values->GetNumberOfComponents();
-    scaled->SetNumberOfComponents(comps);
-    scaled->SetNumberOfTuples(values->GetNumberOfTuples());
-    vtkSMPTools::For(0, values->GetNumberOfTuples(), 65536,
-      [&](vtkIdType b, vtkIdType e)
-      {
-        for (vtkIdType i = b; i < e; ++i)
-        {
-          for (int c = 0; c < comps; ++c)
-          {
-            scaled->SetComponent(i, c, slope * values->GetComponent(i, c) + inter);
-          }
-        }
-      });
+    auto scaled = Rescaled(values, slope, inter);
     output->GetPointData()->SetScalars(scaled);
     values = scaled;
   }

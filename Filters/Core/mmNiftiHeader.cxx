@@ -145,20 +145,26 @@ std::string CheckPlacement(
   }
   return std::string();
 }
-}
-
-std::string CheckNiftiHeader(const unsigned char* bytes, std::size_t n, NiftiHeader& h)
+/// The header's raw fields the checks read (NIfTI-1 and -2 alike, as int64 and double).
+struct RawFields
 {
-  h = NiftiHeader();
+  int Bitpix;
+  int64_t Dim[8];
+  double Pixdim[4], VoxOffset, Quatern[6], Srow[12];
+};
+
+/// Step 1: the header size (348 or 540, in either byte order, setting b.Swap), the version and
+/// the magic string ("n+1"/"ni1", single file or pair); size and single returned.
+std::string CheckVersion(
+  const unsigned char* bytes, std::size_t n, NiftiHeader& h, Bytes& b, int32_t& size, bool& single)
+{
   std::ostringstream os;
   if (n < 348)
   {
     os << "The file is " << n << " bytes long, shorter than a NIfTI header (348 bytes).";
     return os.str();
   }
-  int32_t size;
   std::memcpy(&size, bytes, 4);
-  Bytes b{ bytes, false };
   if (size != 348 && size != 540)
   {
     b.Swap = true;
@@ -177,14 +183,20 @@ std::string CheckNiftiHeader(const unsigned char* bytes, std::size_t n, NiftiHea
     return os.str();
   }
   const char* magic = reinterpret_cast<const char*>(bytes + (h.Version == 1 ? 344 : 4));
-  const bool single = magic[0] == 'n' && magic[1] == '+';
+  single = magic[0] == 'n' && magic[1] == '+';
   if (!(single || (magic[0] == 'n' && magic[1] == 'i')) || magic[2] != '0' + h.Version)
   {
     os << "The magic string is not \"n+" << h.Version << "\" or \"ni" << h.Version
        << "\": this is not a valid NIfTI-" << h.Version << " header (an ANALYZE 7.5 file?).";
     return os.str();
   }
-  // Field offsets and sizes: NIfTI-1 (int16 dims, float reals) or NIfTI-2 (int64, double).
+  return std::string();
+}
+
+/// Step 2: the fields, at NIfTI-1 (int16 dims, float reals) or NIfTI-2 (int64, double) offsets;
+/// sets the datatype and the form codes.
+RawFields ReadFields(const Bytes& b, NiftiHeader& h)
+{
   const bool v1 = h.Version == 1;
   const std::size_t intSize = v1 ? 2 : 8, realSize = v1 ? 4 : 8, codeSize = v1 ? 2 : 4;
   auto integer = [&](std::size_t at, std::size_t size) -> int64_t {
@@ -192,30 +204,28 @@ std::string CheckNiftiHeader(const unsigned char* bytes, std::size_t n, NiftiHea
   };
   auto real = [&](std::size_t at) -> double
   { return v1 ? static_cast<double>(b.Get<float>(at)) : b.Get<double>(at); };
+  RawFields f;
   h.Datatype = b.Get<int16_t>(v1 ? 70 : 12);
-  const int bitpix = b.Get<int16_t>(v1 ? 72 : 14);
-  int64_t dim[8];
-  double pixdim[4], quatern[6], srow[12];
+  f.Bitpix = b.Get<int16_t>(v1 ? 72 : 14);
   for (int i = 0; i < 8; ++i)
-  {
-    dim[i] = integer((v1 ? 40 : 16) + intSize * i, intSize);
-  }
+    f.Dim[i] = integer((v1 ? 40 : 16) + intSize * i, intSize);
   for (int i = 0; i < 4; ++i)
-  {
-    pixdim[i] = real((v1 ? 76 : 104) + realSize * i);
-  }
-  const double voxOffset =
+    f.Pixdim[i] = real((v1 ? 76 : 104) + realSize * i);
+  f.VoxOffset =
     v1 ? real(108) : static_cast<double>(integer(168, 8)); // float in NIfTI-1, int64 in -2
   h.QFormCode = static_cast<int>(integer(v1 ? 252 : 344, codeSize));
   h.SFormCode = static_cast<int>(integer(v1 ? 254 : 348, codeSize));
   for (int i = 0; i < 6; ++i)
-  {
-    quatern[i] = real((v1 ? 256 : 352) + realSize * i);
-  }
+    f.Quatern[i] = real((v1 ? 256 : 352) + realSize * i);
   for (int i = 0; i < 12; ++i)
-  {
-    srow[i] = real((v1 ? 280 : 400) + realSize * i);
-  }
+    f.Srow[i] = real((v1 ? 280 : 400) + realSize * i);
+  return f;
+}
+
+/// Step 3: a datatype VTK reads, with the bitpix it implies.
+std::string CheckDatatype(const NiftiHeader& h, int bitpix)
+{
+  std::ostringstream os;
   if (BitsOf(h.Datatype) && bitpix != BitsOf(h.Datatype))
   {
     os << "bitpix is " << bitpix << " but datatype " << h.Datatype << " has " << BitsOf(h.Datatype)
@@ -236,8 +246,15 @@ std::string CheckNiftiHeader(const unsigned char* bytes, std::size_t n, NiftiHea
       os << "The datatype code " << h.Datatype << " is not a NIfTI datatype: the header is corrupt"
          << Fix << ".";
     }
-    return os.str();
   }
+  return os.str();
+}
+
+/// Step 4: 1 to 7 dimensions, each 1 to 2^31-1, under 2^64 bytes in all; sets Dims and
+/// VoxelBytes.
+std::string CheckDimensions(NiftiHeader& h, const int64_t dim[8])
+{
+  std::ostringstream os;
   if (dim[0] < 1 || dim[0] > 7)
   {
     os << "dim[0] (the number of dimensions) is " << dim[0] << "; it must be 1 to 7" << Fix << ".";
@@ -262,15 +279,41 @@ std::string CheckNiftiHeader(const unsigned char* bytes, std::size_t n, NiftiHea
     return os.str();
   }
   h.VoxelBytes = static_cast<uint64_t>(total);
+  return std::string();
+}
+
+/// Step 5: where the voxels start (after the header in a single file); sets VoxelOffset.
+std::string CheckVoxelOffset(NiftiHeader& h, double voxOffset, bool single, int32_t size)
+{
   if (!std::isfinite(voxOffset) || voxOffset < 0 || (single && voxOffset < size) ||
     voxOffset > 9.0e18)
   {
+    std::ostringstream os;
     os << "vox_offset (where the voxels start) is " << voxOffset << "; it must be at least "
        << (single ? size : 0) << Fix << ".";
     return os.str();
   }
   h.VoxelOffset = static_cast<int64_t>(voxOffset);
-  return CheckPlacement(h, pixdim, quatern, srow);
+  return std::string();
+}
+}
+
+std::string CheckNiftiHeader(const unsigned char* bytes, std::size_t n, NiftiHeader& h)
+{
+  h = NiftiHeader();
+  Bytes b{ bytes, false };
+  int32_t size = 0;
+  bool single = false;
+  std::string error = CheckVersion(bytes, n, h, b, size, single);
+  if (!error.empty())
+    return error;
+  const RawFields f = ReadFields(b, h);
+  error = CheckDatatype(h, f.Bitpix);
+  if (error.empty())
+    error = CheckDimensions(h, f.Dim);
+  if (error.empty())
+    error = CheckVoxelOffset(h, f.VoxOffset, single, size);
+  return error.empty() ? CheckPlacement(h, f.Pixdim, f.Quatern, f.Srow) : error;
 }
 
 std::string CheckNiftiSize(const NiftiHeader& h, uint64_t dataBytes, bool compressed,
