@@ -161,6 +161,113 @@ std::vector<vtkIdType> SelectedCells(vtkPolyData* mesh, vtkSelection* selection,
 }
 }
 
+namespace
+{
+const char* const OperatorNames[] = { "TO1 (merge two cells)", "TO2 (split a cell)",
+  "TO3 (handle or bridge)", "TO4 (cut a tube)" };
+
+/// Why the target cells cannot be used with operator op (empty if they can): a cell that does
+/// not exist, or the wrong number of cells.
+std::string CheckTargets(int op, const std::vector<int64_t>& ids, int64_t numFaces)
+{
+  std::ostringstream os;
+  for (int64_t id : ids)
+  {
+    if (id < 0 || id >= numFaces)
+    {
+      os << OperatorNames[op] << ": cell " << id << " does not exist (the mesh has " << numFaces
+         << " cells)";
+      return os.str();
+    }
+  }
+  const size_t needed[] = { 2, 1, 2, 0 };
+  const bool isTO4 = op == vtkSimplexTopologyOperator::TO4;
+  if ((!isTO4 && ids.size() != needed[op]) || (isTO4 && ids.size() < 3))
+  {
+    os << OperatorNames[op] << " needs ";
+    if (isTO4)
+      os << "at least 3 cells (the ring around the tube)";
+    else
+      os << needed[op] << (needed[op] == 1 ? " cell" : " cells");
+    os << "; " << ids.size() << " given (CellIds or the selection)";
+  }
+  return os.str();
+}
+
+/// The placement Simplex Mesh To Triangles' Automatic mode will convert the output with: the
+/// input's GuardedPlacement, which the output keeps.
+mm::SimplexPlacement DualPlacement(vtkPolyData* input)
+{
+  vtkDataArray* guarded = input->GetFieldData()->GetArray("GuardedPlacement");
+  return guarded && guarded->GetNumberOfTuples() == 1 && guarded->GetTuple1(0) == 0
+    ? mm::SimplexPlacement::Centroid
+    : mm::SimplexPlacement::ShapePreserving;
+}
+
+/// Runs operator op on the cells ids (mesh cell ids) in the editor; the refusal reason or "".
+std::string ApplyOperator(int op, const int edgeIndices[2], const mm::SimplexMesh& mesh,
+  const std::vector<int64_t>& ids, mm::SimplexEditor& editor)
+{
+  std::vector<int64_t> targets;
+  for (int64_t id : ids)
+    targets.push_back(editor.EditorFace(id));
+  switch (op)
+  {
+    case vtkSimplexTopologyOperator::TO1:
+      return editor.TO1(targets[0], targets[1]);
+    case vtkSimplexTopologyOperator::TO2:
+      return editor.TO2(targets[0], edgeIndices[0], edgeIndices[1]);
+    case vtkSimplexTopologyOperator::TO3:
+      return editor.TO3(targets[0], targets[1]);
+    default:
+    {
+      std::vector<int64_t> ring = ids;
+      if (!OrderRing(mesh, ring))
+        return "TO4: the cells do not form a ring (each must share an edge with exactly two "
+               "others)";
+      targets.clear();
+      for (int64_t id : ring)
+        targets.push_back(editor.EditorFace(id));
+      return editor.TO4(targets);
+    }
+  }
+}
+
+/// The refusal when the operation made the triangle dual's faults (crossing pairs, zero-area
+/// triangles, coincident vertices) more than before, else "".
+std::string CheckDualFaults(int op, int64_t before, int64_t after)
+{
+  if (after <= before)
+    return {};
+  std::ostringstream os;
+  os << OperatorNames[op] << " refused: it would make the triangles of the mesh's "
+     << "triangle dual (Simplex Mesh To Triangles) cross or degenerate (" << after
+     << " crossing pairs, zero-area triangles and coincident vertices; the input has " << before
+     << "). Choose other cells, or apply it to a finer mesh";
+  return os.str();
+}
+
+/// The edited mesh as the output: the input's field data and a TopologyOperation record.
+void WriteEdited(int op, vtkPolyData* input, const mm::SimplexMesh& before,
+  const mm::SimplexMesh& after, const std::vector<int64_t>& ids, vtkPolyData* output)
+{
+  vtkNew<vtkPolyData> edited;
+  mmvtk::WriteSimplexMesh(after, input->GetPointData()->GetArray("BoundaryLabels"), edited);
+  edited->GetFieldData()->PassData(input->GetFieldData());
+  vtkNew<vtkStringArray> record;
+  record->SetName("TopologyOperation");
+  std::ostringstream os;
+  os << OperatorNames[op] << " on cells";
+  for (int64_t id : ids)
+    os << " " << id;
+  os << ": vertices " << before.NumberOfVertices() << " -> " << after.NumberOfVertices()
+     << ", cells " << before.NumberOfFaces() << " -> " << after.NumberOfFaces();
+  record->InsertNextValue(os.str());
+  edited->GetFieldData()->AddArray(record);
+  output->ShallowCopy(edited);
+}
+}
+
 int vtkSimplexTopologyOperator::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -200,8 +307,6 @@ int vtkSimplexTopologyOperator::Operate(vtkPolyData* input, vtkSelection* select
     vtkErrorMacro(<< check.GetMessage() << " The output is the input unchanged.");
     return 1;
   }
-  const char* names[] = { "TO1 (merge two cells)", "TO2 (split a cell)", "TO3 (handle or bridge)",
-    "TO4 (cut a tube)" };
   mm::SimplexMesh mesh;
   std::string error =
     mmvtk::ReadSimplexMesh(input, static_cast<int64_t>(this->BackgroundLabel), mesh);
@@ -217,80 +322,17 @@ int vtkSimplexTopologyOperator::Operate(vtkPolyData* input, vtkSelection* select
   ids.assign(selected.begin(), selected.end());
   if (ids.empty())
     ids.assign(this->CellIds.begin(), this->CellIds.end());
-  const int64_t nf = mesh.NumberOfFaces();
-  for (int64_t id : ids)
-  {
-    if (id < 0 || id >= nf)
-    {
-      vtkErrorMacro(<< names[this->Operator] << ": cell " << id << " does not exist (the mesh has "
-                    << nf << " cells). The output is the input unchanged.");
-      return 1;
-    }
-  }
-  const size_t needed[] = { 2, 1, 2, 0 };
-  if ((this->Operator != TO4 && ids.size() != needed[this->Operator]) ||
-    (this->Operator == TO4 && ids.size() < 3))
-  {
-    std::ostringstream os;
-    if (this->Operator == TO4)
-      os << "at least 3 cells (the ring around the tube)";
-    else
-      os << needed[this->Operator] << (needed[this->Operator] == 1 ? " cell" : " cells");
-    vtkErrorMacro(<< names[this->Operator] << " needs " << os.str() << "; " << ids.size()
-                  << " given (CellIds or the selection). The output is the input unchanged.");
-    return 1;
-  }
+  error = CheckTargets(this->Operator, ids, mesh.NumberOfFaces());
   mm::SimplexEditor editor(mesh);
-  // The triangle dual's faults before (crossing pairs, zero-area triangles, coincident
-  // vertices): the operation is refused if it adds any.
-  // (In the placement Simplex Mesh To Triangles' Automatic mode will convert the output with:
-  // the input's GuardedPlacement, which the output keeps.)
-  vtkDataArray* guarded = input->GetFieldData()->GetArray("GuardedPlacement");
-  const auto placement = guarded && guarded->GetNumberOfTuples() == 1 && guarded->GetTuple1(0) == 0
-    ? mm::SimplexPlacement::Centroid
-    : mm::SimplexPlacement::ShapePreserving;
-  const int64_t faultsBefore = mm::RoundTripFaults(editor, nullptr, placement);
-  std::vector<int64_t> targets;
-  for (int64_t id : ids)
-    targets.push_back(editor.EditorFace(id));
-  switch (this->Operator)
-  {
-    case TO1:
-      error = editor.TO1(targets[0], targets[1]);
-      break;
-    case TO2:
-      error = editor.TO2(targets[0], this->EdgeIndices[0], this->EdgeIndices[1]);
-      break;
-    case TO3:
-      error = editor.TO3(targets[0], targets[1]);
-      break;
-    default:
-    {
-      std::vector<int64_t> ring = ids;
-      if (!OrderRing(mesh, ring))
-      {
-        error = "TO4: the cells do not form a ring (each must share an edge with exactly two "
-                "others)";
-        break;
-      }
-      targets.clear();
-      for (int64_t id : ring)
-        targets.push_back(editor.EditorFace(id));
-      error = editor.TO4(targets);
-    }
-  }
   if (error.empty())
   {
-    const int64_t faultsAfter = mm::RoundTripFaults(editor, nullptr, placement);
-    if (faultsAfter > faultsBefore)
-    {
-      std::ostringstream os;
-      os << names[this->Operator] << " refused: it would make the triangles of the mesh's "
-         << "triangle dual (Simplex Mesh To Triangles) cross or degenerate (" << faultsAfter
-         << " crossing pairs, zero-area triangles and coincident vertices; the input has "
-         << faultsBefore << "). Choose other cells, or apply it to a finer mesh";
-      error = os.str();
-    }
+    // The operation is refused if it adds faults to the triangle dual.
+    const auto placement = DualPlacement(input);
+    const int64_t faultsBefore = mm::RoundTripFaults(editor, nullptr, placement);
+    error = ApplyOperator(this->Operator, this->EdgeIndices, mesh, ids, editor);
+    if (error.empty())
+      error = CheckDualFaults(
+        this->Operator, faultsBefore, mm::RoundTripFaults(editor, nullptr, placement));
   }
   if (!error.empty())
   {
@@ -298,21 +340,7 @@ int vtkSimplexTopologyOperator::Operate(vtkPolyData* input, vtkSelection* select
     return 1;
   }
   this->UpdateProgress(0.8);
-  const mm::SimplexMesh result = editor.Mesh();
-  vtkNew<vtkPolyData> edited;
-  mmvtk::WriteSimplexMesh(result, input->GetPointData()->GetArray("BoundaryLabels"), edited);
-  edited->GetFieldData()->PassData(input->GetFieldData());
-  vtkNew<vtkStringArray> record;
-  record->SetName("TopologyOperation");
-  std::ostringstream os;
-  os << names[this->Operator] << " on cells";
-  for (int64_t id : ids)
-    os << " " << id;
-  os << ": vertices " << mesh.NumberOfVertices() << " -> " << result.NumberOfVertices()
-     << ", cells " << mesh.NumberOfFaces() << " -> " << result.NumberOfFaces();
-  record->InsertNextValue(os.str());
-  edited->GetFieldData()->AddArray(record);
-  output->ShallowCopy(edited);
+  WriteEdited(this->Operator, input, mesh, editor.Mesh(), ids, output);
   this->UpdateProgress(1.0);
   return 1;
 }

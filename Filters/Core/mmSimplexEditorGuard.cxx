@@ -211,33 +211,75 @@ std::string SimplexEditor::CheckDualCrossings()
   return std::string();
 }
 
+namespace
+{
+/// The bounding box of the triangle t of source points.
+void TriangleBox(const std::vector<double>& points, const int64_t t[3], std::array<double, 6>& box)
+{
+  const double* p[3] = { &points[3 * t[0]], &points[3 * t[1]], &points[3 * t[2]] };
+  for (int a = 0; a < 3; ++a)
+  {
+    box[2 * a] = std::min(p[0][a], std::min(p[1][a], p[2][a]));
+    box[2 * a + 1] = std::max(p[0][a], std::max(p[1][a], p[2][a]));
+  }
+}
+
+bool BoxesApart(const std::array<double, 6>& a, const std::array<double, 6>& b)
+{
+  for (int d = 0; d < 3; ++d)
+    if (b[2 * d + 1] < a[2 * d] || b[2 * d] > a[2 * d + 1])
+      return true;
+  return false;
+}
+
+/// Whether triangles t and w of source points (a shared source is a shared corner) cross
+/// exactly, or have two distinct corners at the same position.
+bool PairFault(const std::vector<double>& points, const int64_t t[3], const int64_t w[3])
+{
+  auto at = [&](int64_t src) { return &points[3 * src]; };
+  double local[18];
+  int64_t ids[6], n = 0;
+  auto id = [&](int64_t src)
+  {
+    for (int64_t i = 0; i < n; ++i)
+      if (ids[i] == src)
+        return i;
+    ids[n] = src;
+    std::copy(at(src), at(src) + 3, local + 3 * n);
+    return n++;
+  };
+  const int64_t a3[3] = { id(t[0]), id(t[1]), id(t[2]) };
+  const int64_t b3[3] = { id(w[0]), id(w[1]), id(w[2]) };
+  if (TrianglesCross(local, a3, b3))
+    return true;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (t[i] != w[j] && at(t[i])[0] == at(w[j])[0] && at(t[i])[1] == at(w[j])[1] &&
+        at(t[i])[2] == at(w[j])[2])
+        return true;
+  return false;
+}
+}
+
 // Each changed triangle against the triangles filed in its cells and the other changed ones.
 std::string SimplexEditor::TestChanged(const std::vector<int64_t>& changed, int64_t changedMark,
   std::vector<std::pair<int64_t, std::array<double, 6>>>& accepted)
 {
   const std::string fault = "it would make triangles of the triangle dual cross or degenerate";
-  auto at = [&](int64_t src) { return &this->SourcePoints[3 * src]; };
-  auto boxOf = [&](const int64_t t[3], std::array<double, 6>& box)
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      box[2 * a] = std::min(at(t[0])[a], std::min(at(t[1])[a], at(t[2])[a]));
-      box[2 * a + 1] = std::max(at(t[0])[a], std::max(at(t[1])[a], at(t[2])[a]));
-    }
-  };
-  double local[18];
+  const std::vector<double>& pts = this->SourcePoints;
   for (int64_t v : changed)
   {
     int64_t t[3];
     if (!this->DualTriangle(v, t))
       continue;
-    if (exact::Degenerate(at(t[0]), at(t[1]), at(t[2])))
+    if (exact::Degenerate(&pts[3 * t[0]], &pts[3 * t[1]], &pts[3 * t[2]]))
       return fault;
     std::array<double, 6> box;
-    boxOf(t, box);
+    TriangleBox(pts, t, box);
     int64_t lo[3], hi[3];
     this->CellRange(box.data(), lo, hi);
     const int64_t seen = ++this->StampCount;
+    // Whether v's triangle may stay beside u's.
     auto test = [&](int64_t u)
     {
       if (u == v || this->Stamp[u] == seen)
@@ -250,33 +292,10 @@ std::string SimplexEditor::TestChanged(const std::vector<int64_t>& changed, int6
         return true;
       std::array<double, 6> ub;
       if (isChanged)
-        boxOf(w, ub);
+        TriangleBox(pts, w, ub);
       else
         ub = this->TriangleBoxes[u];
-      for (int a = 0; a < 3; ++a)
-        if (ub[2 * a + 1] < box[2 * a] || ub[2 * a] > box[2 * a + 1])
-          return true;
-      // The pair's corners, a shared source sharing an id.
-      int64_t ids[6], n = 0;
-      auto id = [&](int64_t src)
-      {
-        for (int64_t i = 0; i < n; ++i)
-          if (ids[i] == src)
-            return i;
-        ids[n] = src;
-        std::copy(at(src), at(src) + 3, local + 3 * n);
-        return n++;
-      };
-      const int64_t a3[3] = { id(t[0]), id(t[1]), id(t[2]) };
-      const int64_t b3[3] = { id(w[0]), id(w[1]), id(w[2]) };
-      if (TrianglesCross(local, a3, b3))
-        return false;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          if (t[i] != w[j] && at(t[i])[0] == at(w[j])[0] && at(t[i])[1] == at(w[j])[1] &&
-            at(t[i])[2] == at(w[j])[2])
-            return false;
-      return true;
+      return BoxesApart(box, ub) || !PairFault(pts, t, w);
     };
     for (int64_t i = lo[0]; i <= hi[0]; ++i)
       for (int64_t j = lo[1]; j <= hi[1]; ++j)
