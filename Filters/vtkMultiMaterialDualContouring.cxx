@@ -1238,6 +1238,37 @@ bool vtkMultiMaterialDualContouring::RunIsoValue(
     });
 }
 
+// Step 4a, Labels mode: the label grid of type B over the block: the bytes BlockRange already
+// filled, else the array read in place (virtual background layers), else a padded copy.
+template <typename B>
+bool SetUpLabelGrid(vtkAlgorithm* self, vtkDataArray* array, const BlockLayout& layout,
+  const int valid[6], const int owned[6], const Selection& sel, double bg, bool smoothing,
+  RawBuffer<uint8_t>& bytes, RawBuffer<B>& labels, mm::LabelGrid<B>& grid)
+{
+  if constexpr (std::is_same<B, uint8_t>::value)
+  {
+    labels = std::move(bytes);
+  }
+  if (labels.data())
+  {
+    SetUpGrid(grid, labels.data(), layout, valid, owned);
+    return true;
+  }
+  if (ReadInPlace<B>(array, sel, smoothing))
+  {
+    SetUpGrid(grid, static_cast<const B*>(array->GetVoidPointer(0)), layout, valid, owned);
+    SetVirtualPadding(grid, layout);
+    return true;
+  }
+  ValueSpan span;
+  if (!FillBlock(self, array, layout, static_cast<B>(bg), sel, labels, span))
+  {
+    return false;
+  }
+  SetUpGrid(grid, labels.data(), layout, valid, owned);
+  return true;
+}
+
 //------------------------------------------------------------------------------
 // Step 4, Labels mode: the labels checked, then the core. The core reads the array in place
 // (the background layers around it virtual) when every label is kept and the smallest type that
@@ -1274,28 +1305,10 @@ bool vtkMultiMaterialDualContouring::RunLabels(vtkInformation* inInfo, const Pie
     using B = decltype(tag);
     RawBuffer<B> labels;
     mm::LabelGrid<B> grid;
-    ValueSpan span;
-    if constexpr (std::is_same<B, uint8_t>::value)
-    {
-      labels = std::move(bytes);
-    }
-    if (labels.data())
-    {
-      SetUpGrid(grid, labels.data(), piece.Layout, piece.Valid, piece.Owned);
-    }
-    else if (ReadInPlace<B>(array, sel, this->BoundarySmoothing))
-    {
-      SetUpGrid(grid, static_cast<const B*>(array->GetVoidPointer(0)), piece.Layout, piece.Valid,
-        piece.Owned);
-      SetVirtualPadding(grid, piece.Layout);
-    }
-    else if (!FillBlock(this, array, piece.Layout, static_cast<B>(bg), sel, labels, span))
+    if (!SetUpLabelGrid(this, array, piece.Layout, piece.Valid, piece.Owned, sel, bg,
+          this->BoundarySmoothing, bytes, labels, grid))
     {
       return false;
-    }
-    else
-    {
-      SetUpGrid(grid, labels.data(), piece.Layout, piece.Valid, piece.Owned);
     }
     if (this->CheckAbort())
     {

@@ -671,28 +671,82 @@ void SimplexDeformer::UpdateLevels()
     this->RegionSign };
 }
 
+namespace
+{
+/// Per label the noise: the robust spread (1.4826 x median absolute deviation) of the inside
+/// samples, at least 1e-4 of the typical level (a noise-free image: contrasts below rounding
+/// do not count). The samples are reordered.
+std::map<int64_t, double> LabelNoise(std::map<int64_t, std::vector<double>>& inside)
+{
+  std::map<int64_t, double> noise;
+  for (auto& kv : inside)
+  {
+    std::vector<double>& x = kv.second;
+    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+    const double med = x[x.size() / 2];
+    for (double& y : x)
+      y = std::fabs(y - med);
+    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+    noise[kv.first] = std::max({ 1.4826 * x[x.size() / 2], 1e-4 * std::fabs(med), 1e-12 });
+  }
+  return noise;
+}
+}
+
 void SimplexDeformer::MeasureLevels()
 {
   // Per (vertex, slot) at the initial positions: the median intensity over D / 2 .. D inside
   // and outside along the normal (D: RegionDepth, or half the region's extent if nearer),
   // replaced by the slid windows' where those see clearly more contrast (RegionSlide), then
-  // neighbourhood means; per label the noise: the robust spread (1.4826 x median absolute
-  // deviation) of the inside samples.
+  // neighbourhood means; per label the noise.
   const int64_t nv = this->Mesh.NumberOfVertices();
   const auto& p = this->Params;
   const double voxel =
     std::min(this->Edges->Spacing[0], std::min(this->Edges->Spacing[1], this->Edges->Spacing[2]));
   this->RegionSteps = std::max(1, static_cast<int>(std::ceil(4.0 * p.SearchDistance / voxel)));
+  InitialLevels levels = this->SampleInitialLevels();
+  std::map<int64_t, double> noise = LabelNoise(levels.Inside);
+  // Slid windows replace the vertex's own where those already see part of an edge (a contrast
+  // above the noise: not across a border with none, whose slid windows would find another
+  // edge) and the slid ones see more by twice the noise.
+  std::vector<double>&in = levels.In, &out = levels.Out;
+  const std::vector<double>& slid = levels.Slid;
+  for (int64_t i = 0; p.RegionSlide > 0 && i < 2 * nv; ++i)
+    if (levels.Has[i] && std::fabs(in[i] - out[i]) > noise[this->Mesh.Pairs[i]] &&
+      slid[3 * i + 2] > std::fabs(in[i] - out[i]) + 2 * noise[this->Mesh.Pairs[i]])
+    {
+      in[i] = slid[3 * i];
+      out[i] = slid[3 * i + 1];
+    }
+  std::vector<double> tmp(2 * nv, 0.0);
+  for (int pass = 0; pass < p.RegionSmoothing; ++pass)
+  {
+    this->RingMean(in, tmp, 0, nv);
+    in.swap(tmp);
+    this->RingMean(out, tmp, 0, nv);
+    out.swap(tmp);
+  }
+  this->SetLevels(levels, noise);
+}
+
+SimplexDeformer::InitialLevels SimplexDeformer::SampleInitialLevels() const
+{
+  const int64_t nv = this->Mesh.NumberOfVertices();
+  const auto& p = this->Params;
+  const double voxel =
+    std::min(this->Edges->Spacing[0], std::min(this->Edges->Spacing[1], this->Edges->Spacing[2]));
   constexpr int W = LevelSamples;
-  std::vector<double> in(2 * nv, 0.0), out(2 * nv, 0.0), tmp(2 * nv, 0.0);
-  std::vector<unsigned char> has(2 * nv, 0);
-  std::map<int64_t, std::vector<double>> inside;
+  InitialLevels levels;
+  levels.In.assign(2 * nv, 0.0);
+  levels.Out.assign(2 * nv, 0.0);
+  levels.Has.assign(2 * nv, 0);
   // How far each side's region extends along the normal (up to 2 RegionDepth): a window
   // ends half way through it, so that a thin structure's level is its own. The slid windows
   // also stop half way through a background gap.
   const double reach = 2 * p.RegionDepth;
   const bool slide = p.RegionSlide > 0;
-  std::vector<double> inward, outward, inwardAll, outwardAll, slid(slide ? 6 * nv : 0, -1.0);
+  levels.Slid.assign(slide ? 6 * nv : 0, -1.0);
+  std::vector<double> inward, outward, inwardAll, outwardAll;
   std::vector<double> scratch;
   RegionExtents(this->Ordered, this->P, this->Mesh.Pairs.data(), nv, reach, 0.75 * voxel, inward,
     outward, false);
@@ -710,55 +764,33 @@ void SimplexDeformer::MeasureLevels()
       const double own =
         this->WindowLevels(v, fr.N, 0, WindowDepth(p.RegionDepth, inward[i], reach, 0),
           WindowDepth(p.RegionDepth, outward[i], reach, 0), a, b);
-      in[i] = a[W / 2];
-      out[i] = b[W / 2];
-      has[i] = 1;
-      inside[this->Mesh.Pairs[i]].insert(inside[this->Mesh.Pairs[i]].end(), a, a + W);
+      levels.In[i] = a[W / 2];
+      levels.Out[i] = b[W / 2];
+      levels.Has[i] = 1;
+      auto& inside = levels.Inside[this->Mesh.Pairs[i]];
+      inside.insert(inside.end(), a, a + W);
       if (slide)
-        this->SlideLevels(v, fr.N, inwardAll[i], outwardAll[i], own, scratch, &slid[3 * i]);
+        this->SlideLevels(v, fr.N, inwardAll[i], outwardAll[i], own, scratch, &levels.Slid[3 * i]);
     }
-  // The noise, at least 1e-4 of the typical level (a noise-free image: contrasts below
-  // rounding do not count).
-  std::map<int64_t, double> noise;
-  for (auto& kv : inside)
-  {
-    std::vector<double>& x = kv.second;
-    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
-    const double med = x[x.size() / 2];
-    for (double& y : x)
-      y = std::fabs(y - med);
-    std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
-    noise[kv.first] = std::max({ 1.4826 * x[x.size() / 2], 1e-4 * std::fabs(med), 1e-12 });
-  }
-  // Slid windows replace the vertex's own where those already see part of an edge (a contrast
-  // above the noise: not across a border with none, whose slid windows would find another
-  // edge) and the slid ones see more by twice the noise.
-  for (int64_t i = 0; slide && i < 2 * nv; ++i)
-    if (has[i] && std::fabs(in[i] - out[i]) > noise[this->Mesh.Pairs[i]] &&
-      slid[3 * i + 2] > std::fabs(in[i] - out[i]) + 2 * noise[this->Mesh.Pairs[i]])
-    {
-      in[i] = slid[3 * i];
-      out[i] = slid[3 * i + 1];
-    }
-  for (int pass = 0; pass < p.RegionSmoothing; ++pass)
-  {
-    this->RingMean(in, tmp, 0, nv);
-    in.swap(tmp);
-    this->RingMean(out, tmp, 0, nv);
-    out.swap(tmp);
-  }
+  return levels;
+}
+
+void SimplexDeformer::SetLevels(const InitialLevels& levels, const std::map<int64_t, double>& noise)
+{
+  const int64_t nv = this->Mesh.NumberOfVertices();
+  const double k = this->Params.RegionContrast;
   this->Threshold.assign(2 * nv, 0.0);
   this->RegionWeight.assign(2 * nv, 0.0);
   this->Contrast.assign(2 * nv, 0.0);
   this->RegionSign.assign(2 * nv, 0);
   for (int64_t i = 0; i < 2 * nv; ++i)
   {
-    if (!has[i])
+    if (!levels.Has[i])
       continue;
-    const double c = in[i] - out[i];
-    const double n = noise[this->Mesh.Pairs[i]];
-    const double k = p.RegionContrast;
-    this->Threshold[i] = 0.5 * (in[i] + out[i]);
+    const double in = levels.In[i], out = levels.Out[i];
+    const double c = in - out;
+    const double n = noise.at(this->Mesh.Pairs[i]);
+    this->Threshold[i] = 0.5 * (in + out);
     this->Contrast[i] = std::fabs(c);
     this->RegionSign[i] = c > 0 ? 1 : (c < 0 ? -1 : 0);
     this->RegionWeight[i] = k > 0 ? std::max(0.0, std::min(1.0, (std::fabs(c) / n - k) / k))

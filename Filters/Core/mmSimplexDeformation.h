@@ -215,6 +215,18 @@ private:
   std::vector<signed char> RegionSign;
   int RegionSteps = 1; ///< samples each way of the region force's march
   void MeasureLevels();
+  /// MeasureLevels' samples: per (vertex, slot) the inside and outside levels, whether measured,
+  /// the slid windows' levels and contrast (3 each), and per label every inside sample.
+  struct InitialLevels
+  {
+    std::vector<double> In, Out, Slid;
+    std::vector<unsigned char> Has;
+    std::map<int64_t, std::vector<double>> Inside;
+  };
+  InitialLevels SampleInitialLevels() const;
+  /// The levels' thresholds, contrasts, signs and weights from the measured levels and the
+  /// labels' noise.
+  void SetLevels(const InitialLevels& levels, const std::map<int64_t, double>& noise);
   /// Medians of the level windows of vertex v shifted by t along its normal n, inside
   /// (t - da .. t - da / 2) and outside (t + db / 2 .. t + db), into a and b (LevelSamples
   /// each); their contrast, or -1 if a window is empty.
