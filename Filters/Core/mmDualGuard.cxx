@@ -16,6 +16,69 @@ namespace mm
 namespace
 {
 using namespace detail;
+
+/// Items grouped by key, in the order given (a counting sort): emit(add) calls add(key, item)
+/// for every item, the same way twice (once to count, once to fill).
+template <typename Emit>
+void GroupByKey(
+  int64_t numKeys, Emit emit, std::vector<int64_t>& offsets, std::vector<int64_t>& items)
+{
+  offsets.assign(numKeys + 1, 0);
+  emit([&](int64_t key, int64_t) { ++offsets[key + 1]; });
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  items.resize(offsets[numKeys]);
+  std::vector<int64_t> fill(offsets.begin(), offsets.end() - 1);
+  emit([&](int64_t key, int64_t item) { items[fill[key]++] = item; });
+}
+
+/// Pairs of triangles around a corner that lie in no common face (where sheets of different
+/// labels meet), each once, as (min, max); pairs within a face are covered by its fan test.
+std::vector<int64_t> CrossPairsOf(const SimplexMesh& mesh, int64_t nc,
+  const std::vector<int64_t>& cornerTriOffsets, const std::vector<int64_t>& cornerTris)
+{
+  std::vector<int64_t> faceStart, faceList;
+  GroupByKey(
+    nc,
+    [&](auto add)
+    {
+      for (int64_t f = 0; f < mesh.NumberOfFaces(); ++f)
+        add(mesh.FaceSource[f], f);
+    },
+    faceStart, faceList);
+  auto inFace = [&](int64_t f, int64_t t)
+  {
+    for (int64_t i = mesh.FaceOffsets[f]; i < mesh.FaceOffsets[f + 1]; ++i)
+      if (mesh.FaceVerts[i] == t)
+        return true;
+    return false;
+  };
+  std::vector<std::pair<int64_t, int64_t>> pairs;
+  for (int64_t c = 0; c < nc; ++c)
+  {
+    if (faceStart[c + 1] - faceStart[c] < 2)
+      continue; // one face: every triangle around c is in it
+    for (int64_t i = cornerTriOffsets[c]; i < cornerTriOffsets[c + 1]; ++i)
+      for (int64_t j = i + 1; j < cornerTriOffsets[c + 1]; ++j)
+      {
+        const int64_t t = cornerTris[i], u = cornerTris[j];
+        bool common = false;
+        for (int64_t k = faceStart[c]; k < faceStart[c + 1] && !common; ++k)
+          common = inFace(faceList[k], t) && inFace(faceList[k], u);
+        if (!common)
+          pairs.emplace_back(std::min(t, u), std::max(t, u));
+      }
+  }
+  // A pair sharing an edge is found from both corners: keep it once.
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<int64_t> out;
+  for (const auto& q : pairs)
+  {
+    out.push_back(q.first);
+    out.push_back(q.second);
+  }
+  return out;
+}
 }
 
 struct DualGuard::Grid : TriangleGrid
@@ -39,80 +102,26 @@ DualGuard::DualGuard(const SimplexMesh& mesh, const GuardParameters& p)
   const int64_t nc = this->NumCorners, nv = mesh.NumberOfVertices(), nf = mesh.NumberOfFaces();
   // The simplex vertices that place each corner: the vertices of its faces, faces in index
   // order (the order SimplexMeshToTriangles sums them in, so positions agree bit for bit).
-  this->CornerOffsets.assign(nc + 1, 0);
-  for (int64_t f = 0; f < nf; ++f)
-    this->CornerOffsets[mesh.FaceSource[f] + 1] += mesh.FaceOffsets[f + 1] - mesh.FaceOffsets[f];
-  std::partial_sum(
-    this->CornerOffsets.begin(), this->CornerOffsets.end(), this->CornerOffsets.begin());
-  this->CornerVerts.resize(this->CornerOffsets[nc]);
-  {
-    std::vector<int64_t> fill(this->CornerOffsets.begin(), this->CornerOffsets.end() - 1);
-    for (int64_t f = 0; f < nf; ++f)
-      for (int64_t i = mesh.FaceOffsets[f]; i < mesh.FaceOffsets[f + 1]; ++i)
-        this->CornerVerts[fill[mesh.FaceSource[f]]++] = mesh.FaceVerts[i];
-  }
+  GroupByKey(
+    nc,
+    [&](auto add)
+    {
+      for (int64_t f = 0; f < nf; ++f)
+        for (int64_t i = mesh.FaceOffsets[f]; i < mesh.FaceOffsets[f + 1]; ++i)
+          add(mesh.FaceSource[f], mesh.FaceVerts[i]);
+    },
+    this->CornerOffsets, this->CornerVerts);
   // Triangles around each corner.
-  this->CornerTriOffsets.assign(nc + 1, 0);
-  for (int64_t t = 0; t < nv; ++t)
-    for (int k = 0; k < 3; ++k)
-      ++this->CornerTriOffsets[this->Tris[3 * t + k] + 1];
-  std::partial_sum(
-    this->CornerTriOffsets.begin(), this->CornerTriOffsets.end(), this->CornerTriOffsets.begin());
-  this->CornerTris.resize(this->CornerTriOffsets[nc]);
-  {
-    std::vector<int64_t> fill(this->CornerTriOffsets.begin(), this->CornerTriOffsets.end() - 1);
-    for (int64_t t = 0; t < nv; ++t)
-      for (int k = 0; k < 3; ++k)
-        this->CornerTris[fill[this->Tris[3 * t + k]]++] = t;
-  }
-  // Adjacent pairs in no common face (where sheets of different labels meet): tested one by
-  // one; pairs within a face are covered by its fan test.
-  std::vector<int64_t> faceStart(nc + 1, 0), faceList(nf);
-  for (int64_t f = 0; f < nf; ++f)
-    ++faceStart[mesh.FaceSource[f] + 1];
-  std::partial_sum(faceStart.begin(), faceStart.end(), faceStart.begin());
-  {
-    std::vector<int64_t> fill(faceStart.begin(), faceStart.end() - 1);
-    for (int64_t f = 0; f < nf; ++f)
-      faceList[fill[mesh.FaceSource[f]]++] = f;
-  }
-  auto inFace = [&](int64_t f, int64_t t)
-  {
-    for (int64_t i = mesh.FaceOffsets[f]; i < mesh.FaceOffsets[f + 1]; ++i)
-      if (mesh.FaceVerts[i] == t)
-        return true;
-    return false;
-  };
-  for (int64_t c = 0; c < nc; ++c)
-  {
-    if (faceStart[c + 1] - faceStart[c] < 2)
-      continue; // one face: every triangle around c is in it
-    for (int64_t i = this->CornerTriOffsets[c]; i < this->CornerTriOffsets[c + 1]; ++i)
-      for (int64_t j = i + 1; j < this->CornerTriOffsets[c + 1]; ++j)
-      {
-        const int64_t t = this->CornerTris[i], u = this->CornerTris[j];
-        bool common = false;
-        for (int64_t k = faceStart[c]; k < faceStart[c + 1] && !common; ++k)
-          common = inFace(faceList[k], t) && inFace(faceList[k], u);
-        if (!common)
-        {
-          this->CrossPairs.push_back(std::min(t, u));
-          this->CrossPairs.push_back(std::max(t, u));
-        }
-      }
-  }
-  // A pair sharing an edge is found from both corners: keep it once.
-  std::vector<std::pair<int64_t, int64_t>> pairs(this->CrossPairs.size() / 2);
-  for (size_t i = 0; i < pairs.size(); ++i)
-    pairs[i] = { this->CrossPairs[2 * i], this->CrossPairs[2 * i + 1] };
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  this->CrossPairs.clear();
-  for (const auto& q : pairs)
-  {
-    this->CrossPairs.push_back(q.first);
-    this->CrossPairs.push_back(q.second);
-  }
+  GroupByKey(
+    nc,
+    [&](auto add)
+    {
+      for (int64_t t = 0; t < nv; ++t)
+        for (int k = 0; k < 3; ++k)
+          add(this->Tris[3 * t + k], t);
+    },
+    this->CornerTriOffsets, this->CornerTris);
+  this->CrossPairs = CrossPairsOf(mesh, nc, this->CornerTriOffsets, this->CornerTris);
 }
 
 void DualGuard::Place(const std::vector<double>& P, std::vector<double>& Q) const
@@ -165,150 +174,200 @@ bool FanInjective(const SimplexMesh& mesh, const std::vector<int64_t>& tris,
 
 }
 
-GuardCounts DualGuard::Test(const std::vector<double>& Qo, const std::vector<double>& Qn,
-  const std::vector<unsigned char>& moved, const std::vector<unsigned char>& test,
-  std::vector<unsigned char>& bad)
+namespace
 {
-  const SimplexMesh& mesh = this->Mesh;
-  const int64_t nv = mesh.NumberOfVertices(), nf = mesh.NumberOfFaces();
-  const bool absolute = &Qo == &Qn; // Check(): quality against the bound itself
-  const std::vector<int64_t>& tris = this->Tris;
-  std::vector<int64_t> movedList;
-  for (int64_t t = 0; t < nv; ++t)
-    if (test[t])
-      movedList.push_back(t);
+/// One DualGuard::Test: its inputs, the moved triangles, and per thread the triangles that go
+/// back and the failures counted. Each pass is a member, run in order.
+struct GuardTest
+{
+  const SimplexMesh& Mesh;
+  const std::vector<int64_t>& Tris;
+  const std::vector<double>&Qo, &Qn;
+  const std::vector<unsigned char>&Moved, &Tested;
+  bool Absolute; // Check(): quality against the bound itself
+  std::vector<int64_t> MovedList;
   struct Local
   {
     std::vector<int64_t> Bad;
     GuardCounts Counts;
   };
-  vtkSMPThreadLocal<Local> local;
-  const int64_t nm = static_cast<int64_t>(movedList.size());
-  const double minRatio = this->Params.MinRadiusRatio;
-  // 1. Quality of the moved triangles.
-  vtkSMPTools::For(0, nm, 4096,
-    [&](int64_t b, int64_t e)
-    {
-      Local& l = local.Local();
-      for (int64_t i = b; i < e; ++i)
-      {
-        const int64_t t = movedList[i];
-        const int64_t* c = &tris[3 * t];
-        const double q = Ratio(At(Qn, c[0]), At(Qn, c[1]), At(Qn, c[2]));
-        const double bound =
-          absolute ? minRatio : std::min(minRatio, Ratio(At(Qo, c[0]), At(Qo, c[1]), At(Qo, c[2])));
-        if (!(q >= bound) ||
-          (!absolute &&
-            !KeepsSide(
-              At(Qo, c[0]), At(Qo, c[1]), At(Qo, c[2]), At(Qn, c[0]), At(Qn, c[1]), At(Qn, c[2]))))
-        {
-          l.Bad.push_back(t);
-          ++l.Counts.Quality;
-        }
-      }
-    });
-  // 2. Fans of the faces with a moved triangle; the pairs of a fan that is not one-to-one.
-  std::vector<int64_t> faces;
-  for (int64_t f = 0; f < nf; ++f)
-    for (int64_t i = mesh.FaceOffsets[f]; i < mesh.FaceOffsets[f + 1]; ++i)
-      if (test[mesh.FaceVerts[i]])
-      {
-        faces.push_back(f);
-        break;
-      }
-  vtkSMPTools::For(0, static_cast<int64_t>(faces.size()), 2048,
-    [&](int64_t b, int64_t e)
-    {
-      Local& l = local.Local();
-      for (int64_t i = b; i < e; ++i)
-      {
-        const int64_t f = faces[i];
-        if (FanInjective(mesh, tris, Qn, f))
-          continue;
-        // A face is valid if its fan is one-to-one or all its pairs are apart; where not,
-        // its moved triangles go back (the face was valid before).
-        const int64_t lo = mesh.FaceOffsets[f], hi = mesh.FaceOffsets[f + 1];
-        int64_t failing = 0;
-        for (int64_t x = lo; x < hi; ++x)
-          for (int64_t y = x + 1; y < hi; ++y)
-            failing += !AdjacentApart(tris.data(), Qn.data(), mesh.FaceVerts[x], mesh.FaceVerts[y]);
-        if (failing)
-        {
-          l.Counts.Fans += failing;
-          for (int64_t x = lo; x < hi; ++x)
-            if (moved[mesh.FaceVerts[x]])
-              l.Bad.push_back(mesh.FaceVerts[x]);
-        }
-      }
-    });
-  // 3. Adjacent pairs of different sheets (junctions).
-  vtkSMPTools::For(0, static_cast<int64_t>(this->CrossPairs.size() / 2), 4096,
-    [&](int64_t b, int64_t e)
-    {
-      Local& l = local.Local();
-      for (int64_t i = b; i < e; ++i)
-      {
-        const int64_t t = this->CrossPairs[2 * i], u = this->CrossPairs[2 * i + 1];
-        if ((test[t] || test[u]) && !AdjacentApart(tris.data(), Qn.data(), t, u))
-        {
-          ++l.Counts.Fans;
-          if (moved[t])
-            l.Bad.push_back(t);
-          if (moved[u])
-            l.Bad.push_back(u);
-        }
-      }
-    });
-  // 4. Pairs sharing no corner: a uniform grid of the triangles' boxes (grown by the clearance),
-  // each box listed in every cell it overlaps; a pair is tested in the first cell both boxes
-  // overlap only.
-  const double gap = this->Params.Clearance;
-  if (nv > 0 && nm > 0)
+  vtkSMPThreadLocal<Local> Locals;
+
+  void ListMoved()
   {
-    Grid& g = *this->Cells;
-    g.Build(Qn.data(), tris.data(), nv, gap);
+    for (int64_t t = 0; t < this->Mesh.NumberOfVertices(); ++t)
+      if (this->Tested[t])
+        this->MovedList.push_back(t);
+  }
+
+  /// 1. Quality of the moved triangles: the radius ratio at least the bound (or what it was, if
+  /// less), and the same side of their old plane.
+  void Quality(double minRatio)
+  {
+    vtkSMPTools::For(0, static_cast<int64_t>(this->MovedList.size()), 4096,
+      [&](int64_t b, int64_t e)
+      {
+        Local& l = this->Locals.Local();
+        const auto &Qo = this->Qo, &Qn = this->Qn;
+        for (int64_t i = b; i < e; ++i)
+        {
+          const int64_t t = this->MovedList[i];
+          const int64_t* c = &this->Tris[3 * t];
+          const double q = Ratio(At(Qn, c[0]), At(Qn, c[1]), At(Qn, c[2]));
+          const double bound = this->Absolute
+            ? minRatio
+            : std::min(minRatio, Ratio(At(Qo, c[0]), At(Qo, c[1]), At(Qo, c[2])));
+          if (!(q >= bound) ||
+            (!this->Absolute &&
+              !KeepsSide(At(Qo, c[0]), At(Qo, c[1]), At(Qo, c[2]), At(Qn, c[0]), At(Qn, c[1]),
+                At(Qn, c[2]))))
+          {
+            l.Bad.push_back(t);
+            ++l.Counts.Quality;
+          }
+        }
+      });
+  }
+
+  /// 2. Fans of the faces with a moved triangle; the pairs of a fan that is not one-to-one.
+  void Fans()
+  {
+    const SimplexMesh& mesh = this->Mesh;
+    std::vector<int64_t> faces;
+    for (int64_t f = 0; f < mesh.NumberOfFaces(); ++f)
+      for (int64_t i = mesh.FaceOffsets[f]; i < mesh.FaceOffsets[f + 1]; ++i)
+        if (this->Tested[mesh.FaceVerts[i]])
+        {
+          faces.push_back(f);
+          break;
+        }
+    vtkSMPTools::For(0, static_cast<int64_t>(faces.size()), 2048,
+      [&](int64_t b, int64_t e)
+      {
+        Local& l = this->Locals.Local();
+        for (int64_t i = b; i < e; ++i)
+        {
+          const int64_t f = faces[i];
+          if (FanInjective(mesh, this->Tris, this->Qn, f))
+            continue;
+          // A face is valid if its fan is one-to-one or all its pairs are apart; where not,
+          // its moved triangles go back (the face was valid before).
+          const int64_t lo = mesh.FaceOffsets[f], hi = mesh.FaceOffsets[f + 1];
+          int64_t failing = 0;
+          for (int64_t x = lo; x < hi; ++x)
+            for (int64_t y = x + 1; y < hi; ++y)
+              failing += !AdjacentApart(
+                this->Tris.data(), this->Qn.data(), mesh.FaceVerts[x], mesh.FaceVerts[y]);
+          if (failing)
+          {
+            l.Counts.Fans += failing;
+            for (int64_t x = lo; x < hi; ++x)
+              if (this->Moved[mesh.FaceVerts[x]])
+                l.Bad.push_back(mesh.FaceVerts[x]);
+          }
+        }
+      });
+  }
+
+  /// 3. Adjacent pairs of different sheets (junctions).
+  void Junctions(const std::vector<int64_t>& crossPairs)
+  {
+    vtkSMPTools::For(0, static_cast<int64_t>(crossPairs.size() / 2), 4096,
+      [&](int64_t b, int64_t e)
+      {
+        Local& l = this->Locals.Local();
+        for (int64_t i = b; i < e; ++i)
+        {
+          const int64_t t = crossPairs[2 * i], u = crossPairs[2 * i + 1];
+          if ((this->Tested[t] || this->Tested[u]) &&
+            !AdjacentApart(this->Tris.data(), this->Qn.data(), t, u))
+          {
+            ++l.Counts.Fans;
+            if (this->Moved[t])
+              l.Bad.push_back(t);
+            if (this->Moved[u])
+              l.Bad.push_back(u);
+          }
+        }
+      });
+  }
+
+  /// 4. Pairs sharing no corner: a uniform grid of the triangles' boxes (grown by the
+  /// clearance), each box listed in every cell it overlaps; a pair is tested in the first cell
+  /// both boxes overlap only.
+  void Separation(TriangleGrid& g, double gap)
+  {
+    const int64_t nv = this->Mesh.NumberOfVertices();
+    const int64_t nm = static_cast<int64_t>(this->MovedList.size());
+    if (nv == 0 || nm == 0)
+      return;
+    g.Build(this->Qn.data(), this->Tris.data(), nv, gap);
     vtkSMPTools::For(0, nm, 1024,
       [&](int64_t b, int64_t e)
       {
-        Local& l = local.Local();
+        Local& l = this->Locals.Local();
         for (int64_t i = b; i < e; ++i)
         {
-          const int64_t t = movedList[i];
+          const int64_t t = this->MovedList[i];
           SeparationFailures(
-            g, Qn.data(), tris.data(), t, gap, [&](int64_t u) { return test[u] && u < t; },
+            g, this->Qn.data(), this->Tris.data(), t, gap,
+            [&](int64_t u) { return this->Tested[u] && u < t; },
             [&](int64_t u)
             {
               ++l.Counts.Separated;
               l.Bad.push_back(t);
-              if (moved[u])
+              if (this->Moved[u])
                 l.Bad.push_back(u);
             });
         }
       });
   }
-  // 5. Closed pieces that would turn inside out.
-  if (!absolute)
+
+  /// 5. Closed pieces that would turn inside out.
+  void Pieces(const SurfacePieces& pieces)
   {
-    Local& l = local.Local();
-    InvertedPieces(*this->Pieces, tris.data(), Qo.data(), Qn.data(), movedList,
+    if (this->Absolute)
+      return;
+    Local& l = this->Locals.Local();
+    InvertedPieces(pieces, this->Tris.data(), this->Qo.data(), this->Qn.data(), this->MovedList,
       [&](int64_t t)
       {
         ++l.Counts.Quality;
-        if (moved[t])
+        if (this->Moved[t])
           l.Bad.push_back(t);
       });
   }
-  GuardCounts total;
-  bad.assign(nv, 0);
-  for (auto it = local.begin(); it != local.end(); ++it)
+
+  /// The threads' results: `bad` per triangle, and the counts summed.
+  GuardCounts Collect(std::vector<unsigned char>& bad)
   {
-    for (int64_t t : it->Bad)
-      bad[t] = 1;
-    total.Quality += it->Counts.Quality;
-    total.Fans += it->Counts.Fans;
-    total.Separated += it->Counts.Separated;
+    GuardCounts total;
+    bad.assign(this->Mesh.NumberOfVertices(), 0);
+    for (auto it = this->Locals.begin(); it != this->Locals.end(); ++it)
+    {
+      for (int64_t t : it->Bad)
+        bad[t] = 1;
+      total.Quality += it->Counts.Quality;
+      total.Fans += it->Counts.Fans;
+      total.Separated += it->Counts.Separated;
+    }
+    return total;
   }
-  return total;
+};
+}
+
+GuardCounts DualGuard::Test(const std::vector<double>& Qo, const std::vector<double>& Qn,
+  const std::vector<unsigned char>& moved, const std::vector<unsigned char>& test,
+  std::vector<unsigned char>& bad)
+{
+  GuardTest pass{ this->Mesh, this->Tris, Qo, Qn, moved, test, &Qo == &Qn, {}, {} };
+  pass.ListMoved();
+  pass.Quality(this->Params.MinRadiusRatio);
+  pass.Fans();
+  pass.Junctions(this->CrossPairs);
+  pass.Separation(*this->Cells, this->Params.Clearance);
+  pass.Pieces(*this->Pieces);
+  return pass.Collect(bad);
 }
 
 GuardCounts DualGuard::Check(const std::vector<double>& P)

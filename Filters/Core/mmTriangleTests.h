@@ -417,7 +417,8 @@ struct SurfacePieces
   std::vector<int64_t> TriPieceOffsets, TriPieces; // pieces of each triangle
   std::vector<unsigned char> Closed;               // per piece: every edge in two triangles
 
-  /// `labels`: 2 per triangle.
+  /// `labels`: 2 per triangle. Per label: its triangles' edges, the pieces (triangles joined
+  /// across edges two of them share), which pieces are open, and the pieces appended.
   void Build(const int64_t* tris, int64_t nt, const int64_t* labels)
   {
     std::vector<std::pair<int64_t, int64_t>> inc; // (label, 2 t + side)
@@ -426,7 +427,7 @@ struct SurfacePieces
       for (int k = 0; k < 2; ++k)
         inc.emplace_back(labels[2 * t + k], 2 * t + k);
     std::sort(inc.begin(), inc.end());
-    std::vector<int64_t> parent, triPiece(2 * nt, -1);
+    std::vector<int64_t> triPiece(2 * nt, -1);
     std::vector<std::array<int64_t, 3>> edges;
     for (size_t lo = 0; lo < inc.size();)
     {
@@ -434,81 +435,9 @@ struct SurfacePieces
       while (hi < inc.size() && inc[hi].first == inc[lo].first)
         ++hi;
       const int64_t n = static_cast<int64_t>(hi - lo);
-      parent.resize(n);
-      std::iota(parent.begin(), parent.end(), 0);
-      auto find = [&](int64_t i)
-      {
-        while (parent[i] != i)
-          i = parent[i] = parent[parent[i]];
-        return i;
-      };
-      edges.clear();
-      for (int64_t i = 0; i < n; ++i)
-      {
-        const int64_t* c = tris + 3 * (inc[lo + i].second / 2);
-        for (int k = 0; k < 3; ++k)
-          edges.push_back({ std::min(c[k], c[(k + 1) % 3]), std::max(c[k], c[(k + 1) % 3]), i });
-      }
-      std::sort(edges.begin(), edges.end());
-      for (size_t a = 0; a < edges.size();)
-      {
-        size_t b = a;
-        while (b < edges.size() && edges[b][0] == edges[a][0] && edges[b][1] == edges[a][1])
-          ++b;
-        if (b - a == 2)
-          parent[find(edges[a][2])] = find(edges[a + 1][2]);
-        a = b;
-      }
-      std::vector<int64_t> root(n), piece(n, -1);
-      for (int64_t i = 0; i < n; ++i)
-        root[i] = find(i);
-      // A piece with an edge used an odd number of times by its own triangles is not closed
-      // (a pocket touching the outside along a non-manifold edge still is).
-      std::vector<unsigned char> open(n, 0);
-      std::vector<int64_t> roots;
-      for (size_t a = 0; a < edges.size();)
-      {
-        size_t b = a;
-        while (b < edges.size() && edges[b][0] == edges[a][0] && edges[b][1] == edges[a][1])
-          ++b;
-        roots.clear();
-        for (size_t e = a; e < b; ++e)
-          roots.push_back(root[edges[e][2]]);
-        std::sort(roots.begin(), roots.end());
-        for (size_t i = 0; i < roots.size();)
-        {
-          size_t j = i;
-          while (j < roots.size() && roots[j] == roots[i])
-            ++j;
-          if ((j - i) % 2)
-            open[roots[i]] = 1;
-          i = j;
-        }
-        a = b;
-      }
-      const int64_t first = static_cast<int64_t>(this->Offsets.size()) - 1;
-      int64_t count = 0;
-      for (int64_t i = 0; i < n; ++i)
-        if (piece[root[i]] < 0)
-          piece[root[i]] = first + count++;
-      std::vector<int64_t> sizes(count, 0);
-      for (int64_t i = 0; i < n; ++i)
-        ++sizes[piece[root[i]] - first];
-      for (int64_t c = 0; c < count; ++c)
-        this->Offsets.push_back(this->Offsets.back() + sizes[c]);
-      this->Closed.resize(first + count, 1);
-      for (int64_t i = 0; i < n; ++i)
-        if (open[root[i]])
-          this->Closed[piece[root[i]]] = 0;
-      this->Items.resize(this->Offsets.back());
-      std::vector<int64_t> fill(this->Offsets.begin() + first, this->Offsets.end() - 1);
-      for (int64_t i = 0; i < n; ++i)
-      {
-        const int64_t p = piece[root[i]];
-        const int64_t ts = inc[lo + i].second;
-        this->Items[fill[p - first]++] = 2 * (ts / 2) + (ts % 2);
-        triPiece[ts] = p;
-      }
+      const std::vector<int64_t> root = LabelRoots(tris, inc.data() + lo, n, edges);
+      const std::vector<unsigned char> open = OpenRoots(edges, root);
+      this->AppendPieces(inc.data() + lo, root, open, triPiece);
       lo = hi;
     }
     this->TriPieceOffsets.assign(nt + 1, 0);
@@ -520,6 +449,105 @@ struct SurfacePieces
       this->TriPieceOffsets[t + 1] = static_cast<int64_t>(this->TriPieces.size());
     }
   }
+
+  /// The n triangle sides inc of one label: their edges (min, max, side index), sorted, and
+  /// each side's piece root (union-find across edges used by exactly two sides).
+  static std::vector<int64_t> LabelRoots(const int64_t* tris,
+    const std::pair<int64_t, int64_t>* inc, int64_t n, std::vector<std::array<int64_t, 3>>& edges)
+  {
+    std::vector<int64_t> parent(n);
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int64_t i)
+    {
+      while (parent[i] != i)
+        i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    edges.clear();
+    for (int64_t i = 0; i < n; ++i)
+    {
+      const int64_t* c = tris + 3 * (inc[i].second / 2);
+      for (int k = 0; k < 3; ++k)
+        edges.push_back({ std::min(c[k], c[(k + 1) % 3]), std::max(c[k], c[(k + 1) % 3]), i });
+    }
+    std::sort(edges.begin(), edges.end());
+    for (size_t a = 0; a < edges.size();)
+    {
+      size_t b = a;
+      while (b < edges.size() && edges[b][0] == edges[a][0] && edges[b][1] == edges[a][1])
+        ++b;
+      if (b - a == 2)
+        parent[find(edges[a][2])] = find(edges[a + 1][2]);
+      a = b;
+    }
+    std::vector<int64_t> root(n);
+    for (int64_t i = 0; i < n; ++i)
+      root[i] = find(i);
+    return root;
+  }
+
+  /// Per root: 1 when an edge is used an odd number of times by the piece's own triangles (not
+  /// closed; a pocket touching the outside along a non-manifold edge still is).
+  static std::vector<unsigned char> OpenRoots(
+    const std::vector<std::array<int64_t, 3>>& edges, const std::vector<int64_t>& root)
+  {
+    std::vector<unsigned char> open(root.size(), 0);
+    std::vector<int64_t> roots;
+    for (size_t a = 0; a < edges.size();)
+    {
+      size_t b = a;
+      while (b < edges.size() && edges[b][0] == edges[a][0] && edges[b][1] == edges[a][1])
+        ++b;
+      roots.clear();
+      for (size_t e = a; e < b; ++e)
+        roots.push_back(root[edges[e][2]]);
+      std::sort(roots.begin(), roots.end());
+      for (size_t i = 0; i < roots.size();)
+      {
+        size_t j = i;
+        while (j < roots.size() && roots[j] == roots[i])
+          ++j;
+        if ((j - i) % 2)
+          open[roots[i]] = 1;
+        i = j;
+      }
+      a = b;
+    }
+    return open;
+  }
+
+  /// Appends one label's pieces (numbered in order of their first side) with their sides and
+  /// closedness; triPiece[side] = its piece.
+  void AppendPieces(const std::pair<int64_t, int64_t>* inc, const std::vector<int64_t>& root,
+    const std::vector<unsigned char>& open, std::vector<int64_t>& triPiece)
+  {
+    const int64_t n = static_cast<int64_t>(root.size());
+    std::vector<int64_t> piece(n, -1);
+    const int64_t first = static_cast<int64_t>(this->Offsets.size()) - 1;
+    int64_t count = 0;
+    for (int64_t i = 0; i < n; ++i)
+      if (piece[root[i]] < 0)
+        piece[root[i]] = first + count++;
+    std::vector<int64_t> sizes(count, 0);
+    for (int64_t i = 0; i < n; ++i)
+      ++sizes[piece[root[i]] - first];
+    for (int64_t c = 0; c < count; ++c)
+      this->Offsets.push_back(this->Offsets.back() + sizes[c]);
+    this->Closed.resize(first + count, 1);
+    for (int64_t i = 0; i < n; ++i)
+      if (open[root[i]])
+        this->Closed[piece[root[i]]] = 0;
+    this->Items.resize(this->Offsets.back());
+    std::vector<int64_t> fill(this->Offsets.begin() + first, this->Offsets.end() - 1);
+    for (int64_t i = 0; i < n; ++i)
+    {
+      const int64_t p = piece[root[i]];
+      const int64_t ts = inc[i].second;
+      this->Items[fill[p - first]++] = 2 * (ts / 2) + (ts % 2);
+      triPiece[ts] = p;
+    }
+  }
+
   int64_t Size() const { return static_cast<int64_t>(this->Offsets.size()) - 1; }
   /// The piece's volume at X (relative to its first corner, so exact for a translation).
   double Volume(const double* X, const int64_t* tris, int64_t piece) const
