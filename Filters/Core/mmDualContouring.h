@@ -558,6 +558,24 @@ private:
   bool RunChunked(int64_t n, int64_t rowsPerItem, double p0, double p1, ProgressSink* progress,
     const std::function<void(int64_t, int64_t)>& fn);
   void FindRuns();
+  /// FindRuns' step for point row r: its runs (first x, label) appended to x and v.
+  void RowRunsOf(int64_t r, GrowBuffer<int32_t>& x, GrowBuffer<T>& v) const;
+  /// The runs of the samples seg[0, n) (points x0.. of a row) appended to x and v; a first run
+  /// that continues the last one appended since `before` (across a virtual pad's edge)
+  /// extends it.
+  static void ScanRuns(
+    const T* seg, int64_t x0, int64_t n, size_t before, GrowBuffer<int32_t>& x, GrowBuffer<T>& v);
+  // Build's steps: the state for a new grid; pass 1 (the rows' active cubes, classified, and
+  // per row its dual vertices, decomposed cubes and tetrahedron vertices); pass 2 (numbering).
+  void Reset(const LabelGrid<T>& grid, Placement placement, const double indexToWorld[12]);
+  bool ClassifyCubes(ProgressSink* progress, std::vector<std::array<int64_t, 3>>& rowSums);
+  void NumberCubeVertices(const std::vector<std::array<int64_t, 3>>& rowSums);
+  /// Fill's last step: whether every active cell lies on an owned ring (nothing to compact).
+  bool OwnsWholeGrid() const;
+  /// Fill's last step otherwise: the points no triangle uses dropped; the number kept.
+  template <typename I>
+  int64_t DropUnusedPoints(float* points, I* tris, uint8_t* nodeTypes, int64_t* globalIds,
+    const GlobalIdSpace* space) const;
   /// Calls f(i) for every active cube of cube row (j, k), in increasing i; returns their number.
   template <typename F>
   int64_t ForEachActiveCube(int64_t j, int64_t k, F&& f) const;

@@ -369,9 +369,73 @@ bool DualContouring<T>::RunChunked(int64_t n, int64_t rowsPerItem, double p0, do
 
 //------------------------------------------------------------------------------
 template <typename T>
+void DualContouring<T>::ScanRuns(
+  const T* seg, int64_t x0, int64_t n, size_t before, GrowBuffer<int32_t>& x, GrowBuffer<T>& v)
+{
+  bool extend = n > 0 && x.size() > before && v[v.size() - 1] == seg[0];
+  for (int64_t i = 0; i < n;)
+  {
+    const T value = seg[i];
+    if (!extend)
+    {
+      x.Put(static_cast<int32_t>(x0 + i));
+      v.Put(value);
+    }
+    extend = false;
+    int64_t e = i + 1;
+    // Long runs (most of a label map): 32 samples per test, vectorised.
+    while (e + 32 <= n)
+    {
+      unsigned differ = 0;
+      for (int u = 0; u < 32; ++u)
+      {
+        differ |= seg[e + u] != value ? 1u : 0u;
+      }
+      if (differ)
+      {
+        break;
+      }
+      e += 32;
+    }
+    while (e < n && seg[e] == value)
+    {
+      ++e;
+    }
+    i = e;
+  }
+}
+
+template <typename T>
+void DualContouring<T>::RowRunsOf(int64_t r, GrowBuffer<int32_t>& x, GrowBuffer<T>& v) const
+{
+  const int64_t nx = this->Nx, lo = this->InLo[0], hi = this->InHi[0];
+  const size_t before = x.size();
+  x.Reserve(static_cast<size_t>(nx)); // at most one run per point
+  v.Reserve(static_cast<size_t>(nx));
+  const int64_t j = r % this->Ny, k = r / this->Ny;
+  const T* row = this->RowAt(j, k);
+  const T bg = this->G.Background;
+  const bool padRow = row == this->BgRow.data() + lo;
+  if (padRow || lo > 0)
+  {
+    x.Put(0); // a pad row, or the pad before the row's samples
+    v.Put(bg);
+  }
+  if (!padRow)
+  {
+    ScanRuns(row, lo, hi - lo + 1, before, x, v);
+    if (hi + 1 < nx && v[v.size() - 1] != bg)
+    {
+      x.Put(static_cast<int32_t>(hi + 1)); // the pad after them
+      v.Put(bg);
+    }
+  }
+}
+
+template <typename T>
 void DualContouring<T>::FindRuns()
 {
-  const int64_t rows = this->Ny * this->Nz, nx = this->Nx, lo = this->InLo[0], hi = this->InHi[0];
+  const int64_t rows = this->Ny * this->Nz;
   // Fixed chunks of rows, each with its own buffers, concatenated in row order: the runs do
   // not depend on the thread count.
   constexpr int64_t RowsPerChunk = 256;
@@ -384,69 +448,12 @@ void DualContouring<T>::FindRuns()
     {
       for (int64_t c = cb; c < ce; ++c)
       {
-        GrowBuffer<int32_t>& x = xs[c];
-        GrowBuffer<T>& v = vs[c];
         const int64_t re = std::min(rows, (c + 1) * RowsPerChunk);
         for (int64_t r = c * RowsPerChunk; r < re; ++r)
         {
-          const size_t before = x.size();
-          x.Reserve(static_cast<size_t>(nx)); // at most one run per point
-          v.Reserve(static_cast<size_t>(nx));
-          // The runs of samples seg[0, n), which are points x0.. of the row; a first run that
-          // continues the row's last one (across a virtual pad's edge) extends it.
-          auto scan = [&](const T* seg, int64_t x0, int64_t n)
-          {
-            bool extend = n > 0 && x.size() > before && v[v.size() - 1] == seg[0];
-            for (int64_t i = 0; i < n;)
-            {
-              const T value = seg[i];
-              if (!extend)
-              {
-                x.Put(static_cast<int32_t>(x0 + i));
-                v.Put(value);
-              }
-              extend = false;
-              int64_t e = i + 1;
-              // Long runs (most of a label map): 32 samples per test, vectorised.
-              while (e + 32 <= n)
-              {
-                unsigned differ = 0;
-                for (int u = 0; u < 32; ++u)
-                {
-                  differ |= seg[e + u] != value ? 1u : 0u;
-                }
-                if (differ)
-                {
-                  break;
-                }
-                e += 32;
-              }
-              while (e < n && seg[e] == value)
-              {
-                ++e;
-              }
-              i = e;
-            }
-          };
-          const int64_t j = r % this->Ny, k = r / this->Ny;
-          const T* row = this->RowAt(j, k);
-          const T bg = this->G.Background;
-          const bool padRow = row == this->BgRow.data() + lo;
-          if (padRow || lo > 0)
-          {
-            x.Put(0); // a pad row, or the pad before the row's samples
-            v.Put(bg);
-          }
-          if (!padRow)
-          {
-            scan(row, lo, hi - lo + 1);
-            if (hi + 1 < nx && v[v.size() - 1] != bg)
-            {
-              x.Put(static_cast<int32_t>(hi + 1)); // the pad after them
-              v.Put(bg);
-            }
-          }
-          this->RowRuns[r + 1] = static_cast<int64_t>(x.size() - before);
+          const size_t before = xs[c].size();
+          this->RowRunsOf(r, xs[c], vs[c]);
+          this->RowRuns[r + 1] = static_cast<int64_t>(xs[c].size() - before);
         }
       }
     });
@@ -592,8 +599,8 @@ int64_t DualContouring<T>::ClassifyRow(int64_t row, Cube* out) const
 
 //------------------------------------------------------------------------------
 template <typename T>
-bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
-  const double indexToWorld[12], ProgressSink* progress, PointStorage* storage)
+void DualContouring<T>::Reset(
+  const LabelGrid<T>& grid, Placement placement, const double indexToWorld[12])
 {
   this->G = grid;
   this->Place = placement;
@@ -618,17 +625,12 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   this->Stats = ContourStats();
   this->Cubes.Allocate(0);
   this->NumCubeVerts = this->NumExtra = this->NumTris = 0;
-  if (this->Nx < 2 || this->Ny < 2 || this->Nz < 2)
-  {
-    this->RowStart.assign(1, 0);
-    return true;
-  }
-  this->CubeRowsY = this->Ny - 1;
-  this->NumRows = (this->Ny - 1) * (this->Nz - 1);
+}
 
-  // Pass 0: every point row as runs of one label.
-  FindRuns();
-
+template <typename T>
+bool DualContouring<T>::ClassifyCubes(
+  ProgressSink* progress, std::vector<std::array<int64_t, 3>>& rowSums)
+{
   // Pass 1: the active cubes of each row, classified, into the buffer of its fixed block of
   // rows (so the order does not depend on the thread count), then concatenated.
   constexpr int64_t RowsPerPart = 64;
@@ -636,7 +638,7 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   std::vector<GrowBuffer<Cube>> parts(numParts);
   std::vector<int64_t> counts(this->NumRows + 1, 0);
   // Per row, while its cubes are hot: dual vertices, decomposed cubes, tetrahedron vertices.
-  std::vector<std::array<int64_t, 3>> rowSums(this->NumRows + 1);
+  rowSums.assign(this->NumRows + 1, {});
   if (!RunChunked(numParts, RowsPerPart, 0.0, 0.35, progress,
         [&](int64_t b, int64_t e)
         {
@@ -693,10 +695,15 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
         }
       }
     });
-  parts.clear();
+  return true;
+}
 
+template <typename T>
+void DualContouring<T>::NumberCubeVertices(const std::vector<std::array<int64_t, 3>>& rowSums)
+{
   // Pass 2: a prefix sum of the rows' dual vertices (counted during pass 1) numbers them; each
   // row's cubes are numbered from there in pass 3, while they are hot.
+  const int64_t numCubes = this->RowStart[this->NumRows];
   this->VertOffset.Allocate(numCubes + 1);
   this->RowVertStart.resize(static_cast<size_t>(this->NumRows + 1));
   std::array<int64_t, 3> total = { 0, 0, 0 };
@@ -714,6 +721,31 @@ bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
   this->Stats.DecomposedCubes = total[1];
   this->Stats.ActiveTets = total[2];
   this->Stats.ActiveCubes = numCubes;
+}
+
+template <typename T>
+bool DualContouring<T>::Build(const LabelGrid<T>& grid, Placement placement,
+  const double indexToWorld[12], ProgressSink* progress, PointStorage* storage)
+{
+  this->Reset(grid, placement, indexToWorld);
+  if (this->Nx < 2 || this->Ny < 2 || this->Nz < 2)
+  {
+    this->RowStart.assign(1, 0);
+    return true;
+  }
+  this->CubeRowsY = this->Ny - 1;
+  this->NumRows = (this->Ny - 1) * (this->Nz - 1);
+  // Pass 0: every point row as runs of one label.
+  FindRuns();
+  // Pass 1: the active cubes of each row, classified; per row, while its cubes are hot: dual
+  // vertices, decomposed cubes, tetrahedron vertices.
+  std::vector<std::array<int64_t, 3>> rowSums;
+  if (!this->ClassifyCubes(progress, rowSums))
+  {
+    return false;
+  }
+  // Pass 2: the cubes' dual vertices numbered.
+  this->NumberCubeVertices(rowSums);
   // Passes 3 and 4: vertex positions, then triangles.
   if (!PlaceVertices(indexToWorld, progress, storage) || !CountBlocks())
   {
@@ -1865,7 +1897,19 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
   }
 
   // Drop points that no emitted triangle uses (piece mode, or no padding).
-  int64_t numPts = this->NumCubeVerts + this->NumExtra;
+  const int64_t numPts = this->OwnsWholeGrid()
+    ? this->NumCubeVerts + this->NumExtra
+    : this->DropUnusedPoints(points, tris, nodeTypes, globalIds, space);
+  if (progress)
+  {
+    progress->Report(1.0);
+  }
+  return numPts;
+}
+
+template <typename T>
+bool DualContouring<T>::OwnsWholeGrid() const
+{
   bool full = true;
   for (int a = 0; a < 3; ++a)
   {
@@ -1873,15 +1917,15 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
     full = full && this->G.Owned[2 * a] <= 0 && this->G.Owned[2 * a + 1] >= hi &&
       this->G.Valid[2 * a] <= 0 && this->G.Valid[2 * a + 1] >= hi;
   }
-  if (full)
-  {
-    // Every active cell lies on an owned ring: nothing to compact.
-    if (progress)
-    {
-      progress->Report(1.0);
-    }
-    return numPts;
-  }
+  return full;
+}
+
+template <typename T>
+template <typename I>
+int64_t DualContouring<T>::DropUnusedPoints(
+  float* points, I* tris, uint8_t* nodeTypes, int64_t* globalIds, const GlobalIdSpace* space) const
+{
+  const int64_t numPts = this->NumCubeVerts + this->NumExtra;
   std::vector<int64_t> map(numPts, -1);
   for (int64_t t = 0; t < 3 * this->NumTris; ++t)
   {
@@ -1895,28 +1939,25 @@ int64_t DualContouring<T>::Fill(float* points, I* tris, T* labels, uint8_t* node
       map[p] = used++;
     }
   }
-  if (used != numPts)
+  if (used == numPts)
   {
-    for (int64_t p = 0; p < numPts; ++p)
+    return used;
+  }
+  for (int64_t p = 0; p < numPts; ++p)
+  {
+    if (map[p] >= 0 && map[p] != p)
     {
-      if (map[p] >= 0 && map[p] != p)
+      std::copy(points + 3 * p, points + 3 * p + 3, points + 3 * map[p]);
+      nodeTypes[map[p]] = nodeTypes[p];
+      if (globalIds && space)
       {
-        std::copy(points + 3 * p, points + 3 * p + 3, points + 3 * map[p]);
-        nodeTypes[map[p]] = nodeTypes[p];
-        if (globalIds && space)
-        {
-          globalIds[map[p]] = globalIds[p];
-        }
+        globalIds[map[p]] = globalIds[p];
       }
     }
-    for (int64_t t = 0; t < 3 * this->NumTris; ++t)
-    {
-      tris[t] = static_cast<I>(map[tris[t]]);
-    }
   }
-  if (progress)
+  for (int64_t t = 0; t < 3 * this->NumTris; ++t)
   {
-    progress->Report(1.0);
+    tris[t] = static_cast<I>(map[tris[t]]);
   }
   return used;
 }
