@@ -83,6 +83,28 @@ pqLabelPickerWidget::pqLabelPickerWidget(
   this->Search->setObjectName("Search");
   this->Search->setPlaceholderText("Search name or value");
   this->Search->setClearButtonEnabled(true);
+  layout->addWidget(this->Search);
+  layout->addLayout(this->createButtons());
+  this->createTree();
+  layout->addWidget(this->Tree);
+  this->Summary = new QLabel(this);
+  this->Summary->setObjectName("Summary");
+  this->Summary->setWordWrap(true);
+  layout->addWidget(this->Summary);
+
+  QObject::connect(this->Search, &QLineEdit::textChanged, this, &pqLabelPickerWidget::filter);
+  QObject::connect(this->Tree, &QTreeWidget::itemChanged, this, &pqLabelPickerWidget::itemChanged);
+  this->refresh();
+  this->addPropertyLink(this, "labels", SIGNAL(labelsChanged()), property);
+  // After every update of the filter (its input, or the label names file, may have changed).
+  if (proxy)
+  {
+    pqCoreUtilities::connect(proxy, vtkCommand::UpdateDataEvent, this, SLOT(refresh()));
+  }
+}
+
+QHBoxLayout* pqLabelPickerWidget::createButtons()
+{
   auto* all = new QPushButton("All", this);
   all->setObjectName("SelectAll");
   all->setToolTip("Check every listed label (those the search shows)");
@@ -92,7 +114,6 @@ pqLabelPickerWidget::pqLabelPickerWidget(
   auto* refresh = new QPushButton("Refresh", this);
   refresh->setObjectName("Refresh");
   refresh->setToolTip("List the labels of the input again (after the input changed)");
-  layout->addWidget(this->Search);
   auto* row = new QHBoxLayout();
   for (QPushButton* b : { all, none, refresh })
   {
@@ -101,7 +122,14 @@ pqLabelPickerWidget::pqLabelPickerWidget(
     b->setMinimumWidth(b->fontMetrics().horizontalAdvance(b->text()) + 12);
     row->addWidget(b, 1);
   }
-  layout->addLayout(row);
+  QObject::connect(all, &QPushButton::clicked, this, &pqLabelPickerWidget::selectAll);
+  QObject::connect(none, &QPushButton::clicked, this, &pqLabelPickerWidget::selectNone);
+  QObject::connect(refresh, &QPushButton::clicked, this, &pqLabelPickerWidget::refresh);
+  return row;
+}
+
+void pqLabelPickerWidget::createTree()
+{
   this->Tree = new QTreeWidget(this);
   this->Tree->setObjectName("LabelTree");
   this->Tree->setRootIsDecorated(false);
@@ -111,7 +139,18 @@ pqLabelPickerWidget::pqLabelPickerWidget(
   // keep the widths the user gives them, across sessions.
   this->Tree->setHeaderLabels({ "Value", "Name", "Voxels", "mm\u00b3" });
   this->Tree->setTextElideMode(Qt::ElideRight);
-  QHeaderView* header = this->Tree->header();
+  this->sizeColumns(this->Tree->header());
+  this->Tree->setSortingEnabled(true);
+  this->Tree->sortByColumn(ValueColumn, Qt::AscendingOrder);
+  this->Tree->setMinimumHeight(160);
+  // Never a horizontal scroll bar: the name column gives way (elided), and below the width
+  // where it would drop under ten characters the mm³ column hides (the voxels stay).
+  this->Tree->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  this->Tree->viewport()->installEventFilter(this);
+}
+
+void pqLabelPickerWidget::sizeColumns(QHeaderView* header)
+{
   header->setMinimumSectionSize(24);
   header->setStretchLastSection(false);
   header->setSectionResizeMode(QHeaderView::Interactive);
@@ -126,12 +165,13 @@ pqLabelPickerWidget::pqLabelPickerWidget(
   header->resizeSection(VoxelsColumn, fm.horizontalAdvance("Voxels") + 10);
   this->VolumeWidth = fm.horizontalAdvance("00000") + 10;
   header->resizeSection(VolumeColumn, this->VolumeWidth);
+  // The widths the user gave last (the modes stay ours), saved whenever they change.
   if (pqApplicationCore* core = pqApplicationCore::instance())
   {
     const QByteArray saved = core->settings()->value(HeaderKey).toByteArray();
     if (!saved.isEmpty())
     {
-      header->restoreState(saved); // the widths; the modes stay ours
+      header->restoreState(saved);
       header->setStretchLastSection(false);
       header->setSectionResizeMode(QHeaderView::Interactive);
       header->setSectionResizeMode(NameColumn, QHeaderView::Stretch);
@@ -145,32 +185,6 @@ pqLabelPickerWidget::pqLabelPickerWidget(
         core->settings()->setValue(HeaderKey, header->saveState());
       }
     });
-  this->Tree->setSortingEnabled(true);
-  this->Tree->sortByColumn(ValueColumn, Qt::AscendingOrder);
-  this->Tree->setMinimumHeight(160);
-  // Never a horizontal scroll bar: the name column gives way (elided), and below the width
-  // where it would drop under ten characters the mm³ column hides (the voxels stay).
-  this->Tree->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  this->Tree->viewport()->installEventFilter(this);
-  layout->addWidget(this->Tree);
-  this->Summary = new QLabel(this);
-  this->Summary->setObjectName("Summary");
-  this->Summary->setWordWrap(true);
-  layout->addWidget(this->Summary);
-
-  QObject::connect(this->Search, &QLineEdit::textChanged, this, &pqLabelPickerWidget::filter);
-  QObject::connect(all, &QPushButton::clicked, this, &pqLabelPickerWidget::selectAll);
-  QObject::connect(none, &QPushButton::clicked, this, &pqLabelPickerWidget::selectNone);
-  QObject::connect(refresh, &QPushButton::clicked, this, &pqLabelPickerWidget::refresh);
-  QObject::connect(this->Tree, &QTreeWidget::itemChanged, this, &pqLabelPickerWidget::itemChanged);
-
-  this->refresh();
-  this->addPropertyLink(this, "labels", SIGNAL(labelsChanged()), property);
-  // After every update of the filter (its input, or the label names file, may have changed).
-  if (proxy)
-  {
-    pqCoreUtilities::connect(proxy, vtkCommand::UpdateDataEvent, this, SLOT(refresh()));
-  }
 }
 
 pqLabelPickerWidget::~pqLabelPickerWidget() = default;

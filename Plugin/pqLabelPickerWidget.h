@@ -24,6 +24,8 @@
 #include <QString>
 #include <QVariant>
 
+class QHBoxLayout;
+class QHeaderView;
 class QLabel;
 class QScrollArea;
 class QLineEdit;
@@ -65,6 +67,11 @@ private Q_SLOTS:
   void itemChanged(QTreeWidgetItem* item, int column);
 
 private:
+  // The constructor's parts: the All / None / Refresh row (connected), the label tree, and its
+  // column widths (from the font, or as the user last left them).
+  QHBoxLayout* createButtons();
+  void createTree();
+  void sizeColumns(QHeaderView* header);
   void updateSummary();
   void fitColumns(); // hides the mm³ column when the name would get too narrow
   void fitPanel();   // keeps the picker within the part of the Properties panel in view
