@@ -47,31 +47,10 @@ void AllocateTuples(vtkAOSDataArrayTemplate<V>* array, vtkIdType tuples)
  * it with the first one's array indices: every array after the global ids is read from the
  * wrong slot, and past the end it crashes. With the global ids last the two index lists agree.
  */
-inline void GlobalIdsLast(vtkDataSetAttributes* attributes)
-{
-  const vtkSmartPointer<vtkDataArray> ids = attributes->GetGlobalIds();
-  const int n = attributes->GetNumberOfArrays();
-  if (!ids || attributes->GetAbstractArray(n - 1) == ids.Get())
-  {
-    return;
-  }
-  for (int i = 0; i < n; ++i)
-  {
-    if (attributes->GetAbstractArray(i) == ids.Get())
-    {
-      attributes->RemoveArray(i);
-      break;
-    }
-  }
-  attributes->SetGlobalIds(ids); // appended: the last array
-}
+void GlobalIdsLast(vtkDataSetAttributes* attributes);
 
 /// GlobalIdsLast on the point and the cell data of an output.
-inline void GlobalIdsLast(vtkDataSet* output)
-{
-  GlobalIdsLast(output->GetPointData());
-  GlobalIdsLast(output->GetCellData());
-}
+void GlobalIdsLast(vtkDataSet* output);
 }
 
 #endif

@@ -107,4 +107,29 @@ std::string CheckPointsFinite(vtkPoints* points)
   return std::string();
 }
 
+std::string CheckLabelValues(vtkDataArray* a)
+{
+  const char* name = a->GetName() ? a->GetName() : "";
+  void* p = a->GetVoidPointer(0);
+  const vtkIdType n = a->GetNumberOfValues();
+  switch (a->GetDataType())
+  {
+    case VTK_FLOAT:
+      return detail::FirstBadLabel(static_cast<const float*>(p), n, name);
+    case VTK_DOUBLE:
+      return detail::FirstBadLabel(static_cast<const double*>(p), n, name);
+    case VTK_LONG:
+      return detail::FirstBadLabel(static_cast<const long*>(p), n, name);
+    case VTK_UNSIGNED_LONG:
+      return detail::FirstBadLabel(static_cast<const unsigned long*>(p), n, name);
+    case VTK_LONG_LONG:
+      return detail::FirstBadLabel(static_cast<const long long*>(p), n, name);
+    case VTK_UNSIGNED_LONG_LONG:
+      return detail::FirstBadLabel(static_cast<const unsigned long long*>(p), n, name);
+    case VTK_ID_TYPE:
+      return detail::FirstBadLabel(static_cast<const vtkIdType*>(p), n, name);
+    default:
+      return std::string();
+  }
+}
 }

@@ -152,31 +152,7 @@ std::string FirstBadLabel(const T* v, vtkIdType n, const char* name)
  * Whether every value of a label array is an integer that a double holds exactly (|v| < 2^53);
  * else a message naming the first value that is not. 8-to-32-bit integer arrays always pass.
  */
-inline std::string CheckLabelValues(vtkDataArray* a)
-{
-  const char* name = a->GetName() ? a->GetName() : "";
-  void* p = a->GetVoidPointer(0);
-  const vtkIdType n = a->GetNumberOfValues();
-  switch (a->GetDataType())
-  {
-    case VTK_FLOAT:
-      return detail::FirstBadLabel(static_cast<const float*>(p), n, name);
-    case VTK_DOUBLE:
-      return detail::FirstBadLabel(static_cast<const double*>(p), n, name);
-    case VTK_LONG:
-      return detail::FirstBadLabel(static_cast<const long*>(p), n, name);
-    case VTK_UNSIGNED_LONG:
-      return detail::FirstBadLabel(static_cast<const unsigned long*>(p), n, name);
-    case VTK_LONG_LONG:
-      return detail::FirstBadLabel(static_cast<const long long*>(p), n, name);
-    case VTK_UNSIGNED_LONG_LONG:
-      return detail::FirstBadLabel(static_cast<const unsigned long long*>(p), n, name);
-    case VTK_ID_TYPE:
-      return detail::FirstBadLabel(static_cast<const vtkIdType*>(p), n, name);
-    default:
-      return std::string();
-  }
-}
+std::string CheckLabelValues(vtkDataArray* a);
 }
 
 #endif

@@ -95,4 +95,69 @@ std::map<int64_t, std::array<double, 3>> LabelColors(vtkDataObject* obj)
   return out;
 }
 
+void AddLabelRGB(vtkPolyData* mesh)
+{
+  vtkDataArray* pairs = mesh->GetCellData()->GetArray("BoundaryLabels");
+  if (!pairs || pairs->GetNumberOfComponents() != 2)
+  {
+    return;
+  }
+  const std::map<int64_t, std::array<double, 3>> colors = LabelColors(mesh);
+  auto colourOf = [&colors](int64_t label, unsigned char bytes[3])
+  {
+    const auto it = colors.find(label);
+    const std::array<double, 3> c = it != colors.end()
+      ? it->second
+      : DefaultLabelColor(static_cast<size_t>(label < 0 ? -label : label));
+    for (int k = 0; k < 3; ++k)
+    {
+      bytes[k] = static_cast<unsigned char>(std::lround(255 * std::max(0.0, std::min(1.0, c[k]))));
+    }
+  };
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("LabelRGB");
+  rgb->SetNumberOfComponents(3);
+  AllocateTuples(rgb.Get(), pairs->GetNumberOfTuples());
+  switch (pairs->GetDataType())
+  {
+    vtkTemplateMacro(detail::FillLabelRGB(static_cast<const VTK_TT*>(pairs->GetVoidPointer(0)),
+      pairs->GetNumberOfTuples(), colourOf, rgb->GetPointer(0)));
+  }
+  mesh->GetCellData()->SetScalars(rgb);
+  GlobalIdsLast(mesh);
+}
+void LabelMaps(const std::vector<mm::LabelEntry>& entries, std::map<int64_t, std::string>& names,
+  std::map<int64_t, std::array<double, 3>>& colors)
+{
+  for (size_t i = 0; i < entries.size(); ++i)
+  {
+    names[entries[i].Value] = entries[i].Name;
+    const auto c = DefaultLabelColor(i);
+    colors[entries[i].Value] = entries[i].HasColor
+      ? std::array<double, 3>{ entries[i].Color[0], entries[i].Color[1], entries[i].Color[2] }
+      : c;
+  }
+}
+std::string LabelInventory(const std::map<int64_t, int64_t>& counts,
+  const std::map<int64_t, std::string>& names,
+  const std::map<int64_t, std::array<double, 3>>& colors, const char* counted)
+{
+  std::ostringstream out;
+  if (counted)
+  {
+    out << "#" << counted << "\n";
+  }
+  size_t index = 0;
+  for (const auto& kv : counts)
+  {
+    const auto n = names.find(kv.first);
+    const auto c = colors.find(kv.first);
+    const std::array<double, 3> rgb = c != colors.end() ? c->second : DefaultLabelColor(index);
+    ++index;
+    out << kv.first << "\t" << kv.second << "\t"
+        << (n != names.end() ? n->second : "Label " + std::to_string(kv.first)) << "\t" << rgb[0]
+        << " " << rgb[1] << " " << rgb[2] << "\n";
+  }
+  return out.str();
+}
 }
