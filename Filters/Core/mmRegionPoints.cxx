@@ -139,10 +139,17 @@ std::string FindRegionPoints(const double* P, int64_t numPoints, const int64_t* 
       candidates.emplace_back(perimeter > 0 ? -twiceArea / perimeter : 0.0, pieces.Items[i]);
     }
     // A piece of the background's surface bounds a pocket (its point gives the pocket the
-    // background's label) or the outside (TetGen removes the outside's tetrahedra and
-    // ignores a point there).
+    // background's label) or the outside, which gets no point (TetGen removes the outside's
+    // tetrahedra itself, and a point there can crash TetGen 1.5's hole carving).
     std::sort(candidates.begin(), candidates.end());
-    RegionPoint r{ { 0, 0, 0 }, label, hi - lo };
+    RegionPoint r{ { 0, 0, 0 }, label, hi - lo, 0.0 };
+    for (int64_t i = lo; i < hi; ++i)
+    {
+      const int64_t* c = tris + 3 * (pieces.Items[i] / 2);
+      const V3 a = At(P, c[0]), b = At(P, c[1]), cc = At(P, c[2]);
+      const double v = Dot(a, Cross(b, cc)) / 6.0;
+      r.Volume += pieces.Items[i] % 2 ? -v : v;
+    }
     bool found = false;
     for (size_t j = 0; j < candidates.size() && j < 16 && !found; ++j)
     {
@@ -156,6 +163,8 @@ std::string FindRegionPoints(const double* P, int64_t numPoints, const int64_t* 
          << " triangles) is clear of the other surfaces; the mesh is degenerate there.";
       return os.str();
     }
+    if (label == background && r.Volume < 0)
+      continue; // the outside
     out.push_back(r);
   }
   return std::string();

@@ -9,8 +9,10 @@
  * The pieces are the components of each label's surface (its triangles, oriented out of the
  * label as in mmMeshCheck.h) joined across the edges two of them share (not across the
  * non-manifold edges where pockets of the background touch the outside). Every piece gets a
- * point, the background's too: in a pocket it labels the pocket; outside, TetGen removes the
- * tetrahedra and ignores the point. For each piece
+ * point, the background's pockets too (the point labels the pocket), except the outside: the
+ * background pieces whose surface encloses a negative volume on the background's side. TetGen
+ * removes the outside's tetrahedra itself, and TetGen 1.5 crashes in its hole carving on some
+ * meshes given a point there (seen on a 10 x 9 x 8 label image). For each piece
  * the point is found off the triangle of largest inradius: its centroid c moved into the label
  * by a distance d along the triangle's normal, where no other triangle comes within 2 d of c
  * (d starts at half the inradius and halves until that holds; other triangles are tried if it
@@ -30,6 +32,9 @@ struct RegionPoint
   double X[3];
   int64_t Label;     ///< the label value (the background's for a pocket)
   int64_t Triangles; ///< the size of the piece's surface
+  /// The volume the piece's surface encloses on its label's side (positive for a label's outer
+  /// surface and a pocket; negative for a label's inner surface, around a cavity).
+  double Volume;
 };
 
 /**

@@ -7,8 +7,9 @@
 // - TrianglesCross on hand-built pairs with known answers;
 // - FindIntersections (grid broad phase) against all pairs by TrianglesCross on seeded random
 //   soups: the same pairs;
-// - FindRegionPoints on nested cubes (a shell of label 1 around a cube of label 2): one point
-//   per piece, each strictly inside its label.
+// - FindRegionPoints on nested cubes (a shell of label 1 around a cube of label 2 holding a
+//   pocket of the background): one point per piece, each strictly inside its label, the pocket's
+//   with its volume, and none outside.
 #include "mmExactPredicates.h"
 #include "mmIntersections.h"
 #include "mmRegionPoints.h"
@@ -125,8 +126,9 @@ void Regions()
 {
   std::vector<double> P;
   std::vector<int64_t> T, L;
-  Cube(0, 3, 1, 0, P, T, L); // shell of label 1, background outside
-  Cube(1, 2, 2, 1, P, T, L); // cube of label 2 inside it
+  Cube(0, 3, 1, 0, P, T, L);       // shell of label 1, background outside
+  Cube(1, 2, 2, 1, P, T, L);       // cube of label 2 inside it
+  Cube(1.25, 1.75, 0, 2, P, T, L); // a pocket of the background inside label 2
   std::vector<mm::RegionPoint> out;
   const std::string error = mm::FindRegionPoints(P.data(), static_cast<int64_t>(P.size() / 3),
     T.data(), static_cast<int64_t>(T.size() / 3), L.data(), 0, out);
@@ -144,15 +146,18 @@ void Regions()
     else if (r.Label == 2)
     {
       ++twos;
-      EXPECT(inCube(r.X, 1, 2), "label 2 point misplaced");
+      EXPECT(
+        inCube(r.X, 1, 2) && !inCube(r.X, 1.25 - 1e-12, 1.75 + 1e-12), "label 2 point misplaced");
     }
     else
     {
       ++zeros;
-      EXPECT(r.Label == 0 && !inCube(r.X, 0, 3), "background point misplaced");
+      EXPECT(r.Label == 0 && inCube(r.X, 1.25, 1.75) && std::fabs(r.Volume - 0.125) < 1e-12,
+        "pocket point misplaced (volume %g)", r.Volume);
     }
   }
-  EXPECT(ones == 2 && twos == 1 && zeros == 1, "pieces: %d of label 1, %d of 2, %d background",
+  // The outside gets no point (TetGen 1.5 can crash on one); the pocket does.
+  EXPECT(ones == 2 && twos == 2 && zeros == 1, "pieces: %d of label 1, %d of 2, %d background",
     ones, twos, zeros);
   std::printf("regions: nested cubes, %zu points, each strictly inside its label\n", out.size());
 }
