@@ -33,3 +33,28 @@ if (MM_ENABLE_SANITIZERS)
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(MultiMaterialMeshingCore PUBLIC -fsanitize=address,undefined)
 endif ()
+
+# The tetrahedral mesher (mmTetrahedralMesh): TetGen 1.5's library, compiled from its published
+# source (Testing/fetch-tetgen.sh puts it in the build tree). TetGen is AGPL v3: a plugin built
+# with it is covered by the AGPL (README.md, "Licences"). Without the source the plugin is
+# built without the Multi-Material Tetrahedral Mesh filter.
+set(MM_TETGEN_SOURCE_DIR "${CMAKE_BINARY_DIR}/_deps/tetgen" CACHE PATH
+  "Folder with TetGen 1.5's tetgen.cxx, tetgen.h and predicates.cxx")
+if (EXISTS "${MM_TETGEN_SOURCE_DIR}/tetgen.cxx" AND EXISTS "${MM_TETGEN_SOURCE_DIR}/predicates.cxx")
+  add_library(mmTetGen STATIC
+    "${MM_TETGEN_SOURCE_DIR}/tetgen.cxx" "${MM_TETGEN_SOURCE_DIR}/predicates.cxx")
+  target_compile_definitions(mmTetGen PUBLIC TETLIBRARY)
+  target_include_directories(mmTetGen SYSTEM PUBLIC "${MM_TETGEN_SOURCE_DIR}")
+  set_target_properties(mmTetGen PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(mmTetGen PRIVATE -w)
+  # As TetGen's own makefile: the exact predicates unoptimised.
+  set_source_files_properties("${MM_TETGEN_SOURCE_DIR}/predicates.cxx" PROPERTIES COMPILE_OPTIONS -O0)
+  add_library(MultiMaterialMeshingTet STATIC mmTetrahedralMesh.cxx)
+  add_library(MultiMaterialMeshing::Tet ALIAS MultiMaterialMeshingTet)
+  set_target_properties(MultiMaterialMeshingTet PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(MultiMaterialMeshingTet PUBLIC MultiMaterialMeshingCore PRIVATE mmTetGen)
+  message(STATUS "TetGen source: ${MM_TETGEN_SOURCE_DIR} (Multi-Material Tetrahedral Mesh built)")
+else ()
+  message(STATUS "TetGen source not found in MM_TETGEN_SOURCE_DIR (${MM_TETGEN_SOURCE_DIR}): "
+    "the Multi-Material Tetrahedral Mesh filter is not built. Testing/fetch-tetgen.sh fetches it.")
+endif ()
