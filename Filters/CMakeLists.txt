@@ -1,5 +1,6 @@
 set(classes
   vtkExtractMaterialSurfaces
+  vtkGmshMeshWriter
   vtkImageEdgeMap
   vtkMaterialMeshCheck
   vtkMultiMaterialDualContouring
@@ -12,6 +13,10 @@ set(classes
   vtkTetGenReader
   vtkTetGenWriter
   vtkTrianglesToSimplexMesh)
+# With TetGen (Filters/Core/CMakeLists.txt), the labelled tetrahedra.
+if (TARGET MultiMaterialMeshing::Tet)
+  list(APPEND classes vtkMultiMaterialTetrahedralMesh)
+endif ()
 # The VTK glue between the filters and the core (mmvtk:: functions, not VTK classes): input
 # checks, the labelled mesh and the simplex mesh in and out of vtkPolyData, label tables and
 # colours, array order, and the distributed gather.
@@ -35,3 +40,6 @@ vtk_module_add_module(MultiMaterialMeshing::Filters
   PRIVATE_HEADERS ${glue_headers} mmvtkLabelList.h)
 # The algorithms: the pure core (Filters/Core), its own library.
 vtk_module_link(MultiMaterialMeshing::Filters PRIVATE MultiMaterialMeshing::Core)
+if (TARGET MultiMaterialMeshing::Tet)
+  vtk_module_link(MultiMaterialMeshing::Filters PRIVATE MultiMaterialMeshing::Tet)
+endif ()

@@ -11,7 +11,11 @@ set(xmls
   ../XML/MultiMaterialSurfaceSmoothing.xml
   ../XML/NIfTIWorldReader.xml
   ../XML/TetGenReader.xml
-  ../XML/TetGenWriter.xml)
+  ../XML/TetGenWriter.xml
+  ../XML/GmshMeshWriter.xml)
+if (TARGET MultiMaterialMeshing::Tet)
+  list(APPEND xmls ../XML/MultiMaterialTetrahedralMesh.xml)
+endif ()
 set(interfaces)
 set(sources)
 set(documentation OFF)

@@ -52,6 +52,13 @@ if (MM_TETGEN_EXECUTABLE)
     "${CMAKE_CURRENT_BINARY_DIR}/tetgen-work" "${MM_SHARED_DATA_DIR}")
   set_tests_properties(Filters.TestTetGen PROPERTIES TIMEOUT 1200)
 endif ()
+# The tetrahedral mesh filter (with TetGen's library), beside the tetgen program when found.
+if (TARGET MultiMaterialMeshing::Tet)
+  mm_add_vtk_test(TestTetrahedralMesh "${PROJECT_SOURCE_DIR}/Testing/Data"
+    "${CMAKE_CURRENT_BINARY_DIR}/tetrahedral-work" "${MM_SHARED_DATA_DIR}" "${MM_TETGEN_EXECUTABLE}")
+  target_link_libraries(TestTetrahedralMesh PRIVATE MultiMaterialMeshing::Tet)
+  set_tests_properties(Filters.TestTetrahedralMesh PROPERTIES TIMEOUT 1800)
+endif ()
 # CGAL (Debian libcgal-dev, header-only) is a test-only oracle of crossing triangles.
 find_package(CGAL QUIET)
 if (CGAL_FOUND)
