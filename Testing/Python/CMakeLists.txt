@@ -26,6 +26,9 @@ add_test(NAME Filters.TestBadInput
   COMMAND ParaView::pvpython "${here}/TestBadInput.py" "${plugin_file}" "${data_dir}" --jobs 2
           --pvpython "$<TARGET_FILE:ParaView::pvpython>" ${bad_input_mpi})
 set_tests_properties(Filters.TestBadInput PROPERTIES TIMEOUT 900 RESOURCE_LOCK mpi)
+if (TARGET MultiMaterialMeshing::Tet)
+  set_tests_properties(Filters.TestBadInput PROPERTIES ENVIRONMENT MM_HAVE_TETRAHEDRA=1)
+endif ()
 
 # Every output through the common VTK/ParaView filters and writers, serially and at 2 ranks.
 add_test(NAME Python.TestDownstream
@@ -167,4 +170,22 @@ if (MM_MPIEXEC)
     set_tests_properties(MPI.TestMPI.np${np} PROPERTIES PASS_REGULAR_EXPRESSION "MPI PASS"
       FAIL_REGULAR_EXPRESSION "MPI FAIL;Traceback" TIMEOUT 300 RESOURCE_LOCK mpi)
   endforeach ()
+endif ()
+
+# Multi-Material Tetrahedral Mesh (built with TetGen): the pipeline to .vtu and .msh, then at 2
+# ranks against that serial result.
+if (TARGET MultiMaterialMeshing::Tet)
+  set(tet_work "${CMAKE_BINARY_DIR}/tetrahedral-pipeline")
+  add_test(NAME Python.TestTetrahedralPipeline
+    COMMAND ParaView::pvpython "${here}/TestTetrahedralPipeline.py" "${plugin_file}" "${data_dir}" "${tet_work}")
+  set_tests_properties(Python.TestTetrahedralPipeline PROPERTIES TIMEOUT 600 FIXTURES_SETUP tetref
+    PASS_REGULAR_EXPRESSION "TETRAHEDRAL PIPELINE PASS" FAIL_REGULAR_EXPRESSION "FAIL;Traceback")
+  if (MM_MPIEXEC)
+    add_test(NAME MPI.TestTetrahedralPipeline.np2
+      COMMAND "${MM_MPIEXEC}" --allow-run-as-root -np 2 $<TARGET_FILE:ParaView::pvbatch>
+              "${here}/TestTetrahedralPipeline.py" "${plugin_file}" "${data_dir}" "${tet_work}")
+    set_tests_properties(MPI.TestTetrahedralPipeline.np2 PROPERTIES FIXTURES_REQUIRED tetref
+      TIMEOUT 600 RESOURCE_LOCK mpi
+      PASS_REGULAR_EXPRESSION "TETRAHEDRAL PIPELINE PASS" FAIL_REGULAR_EXPRESSION "FAIL;Traceback")
+  endif ()
 endif ()

@@ -832,6 +832,51 @@ def deform_nan_point(c):
     return deform(c, mesh=nan_point(c.simplex()))
 
 
+# Multi-Material Tetrahedral Mesh and the Gmsh writer (registered when the plugin has them: CMake
+# sets MM_HAVE_TETRAHEDRA where TetGen's library was built) --------------------------------------
+if os.environ.get("MM_HAVE_TETRAHEDRA") == "1":
+    @case("MultiMaterialTetrahedralMesh", error="Point 3 is (")
+    def tetrahedra_nan_point(c):
+        return c.run("MultiMaterialTetrahedralMesh", Input=c.source(nan_point(c.mesh())))[0]
+
+    @case("MultiMaterialTetrahedralMesh", error="surface is not closed and 2-manifold")
+    def tetrahedra_open(c):
+        m = c.mesh()
+        m.BuildCells()
+        for cell in range(5):
+            m.DeleteCell(cell)
+        m.RemoveDeletedCells()
+        return c.run("MultiMaterialTetrahedralMesh", Input=c.source(m))[0]
+
+    @case("MultiMaterialTetrahedralMesh", error="RadiusEdgeRatio is 1.05; it must be 0 (no quality refinement) or at least 1.1")
+    def tetrahedra_ratio(c):
+        return c.run("MultiMaterialTetrahedralMesh", Input=c.source(c.mesh()), RadiusEdgeRatio=1.05)[0]
+
+    @case("MultiMaterialTetrahedralMesh", error="MaxVolume is nan; it must be at least 0 (and finite).", mpi=True)
+    def tetrahedra_volume_nan(c):
+        return c.run("MultiMaterialTetrahedralMesh", Input=c.source(c.mesh()), MaxVolume=float("nan"))[0]
+
+    @case("GmshMeshWriter", error="must end in .msh (a Gmsh mesh)")
+    def gmsh_extension(c):
+        path = os.path.join(c.tmp, "x.txt")
+        t = c.ps.MultiMaterialTetrahedralMesh(Input=c.source(c.mesh()))
+        w = c.ps.GmshMeshWriter(Input=t, FileName=path)
+        w.UpdatePipeline()
+        assert not os.path.exists(path), "a file was written"
+
+    @case("GmshMeshWriter", error="has no 1-component cell array 'Label'")
+    def gmsh_no_labels(c):
+        from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
+        t = c.sm.Fetch(c.ps.MultiMaterialTetrahedralMesh(Input=c.source(c.mesh())))
+        bare = vtkUnstructuredGrid()
+        bare.ShallowCopy(t)
+        bare.GetCellData().RemoveArray("Label")
+        path = os.path.join(c.tmp, "x.msh")
+        w = c.ps.GmshMeshWriter(Input=c.source(bare), FileName=path)
+        w.UpdatePipeline()
+        assert not os.path.exists(path), "a file was written"
+
+
 # TetGen writer and reader --------------------------------------------------------------------
 @case("TetGenWriter", error="Point 3 is (")
 def tetgen_nan_point(c):
