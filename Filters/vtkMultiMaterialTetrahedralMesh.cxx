@@ -226,6 +226,7 @@ int vtkMultiMaterialTetrahedralMesh::RequestData(
   for (const auto& lv : this->LabelMaxVolumes)
     params.LabelMaxVolumes.emplace_back(static_cast<int64_t>(lv.first), lv.second);
   params.SurfaceSteinerPoints = this->SurfaceSteinerPoints;
+  params.ByLabel = this->MeshLabelsApart;
   params.MeshPockets = this->BackgroundPockets == LABELLED;
   params.Background = bg;
   this->UpdateProgress(0.2);
@@ -259,6 +260,7 @@ void vtkMultiMaterialTetrahedralMesh::PrintSelf(ostream& os, vtkIndent indent)
   for (const auto& lv : this->LabelMaxVolumes)
     os << " (" << lv.first << ", " << lv.second << ")";
   os << "\n" << indent << "SurfaceSteinerPoints: " << this->SurfaceSteinerPoints << "\n";
+  os << indent << "MeshLabelsApart: " << this->MeshLabelsApart << "\n";
   os << indent
      << "BackgroundPockets: " << (this->BackgroundPockets == LABELLED ? "Labelled" : "Empty")
      << "\n";

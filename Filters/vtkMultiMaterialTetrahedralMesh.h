@@ -73,6 +73,15 @@ public:
   vtkGetMacro(SurfaceSteinerPoints, bool);
   vtkBooleanMacro(SurfaceSteinerPoints, bool);
   ///@}
+  ///@{
+  /// Mesh each label apart, the labels on the SMP threads at once (default on), or the whole
+  /// surface as one complex (off; as the tetgen program meshes the .smesh export). Both keep
+  /// every surface triangle; only the interior points differ. With SurfaceSteinerPoints or
+  /// Labelled pockets the surface is always one complex.
+  vtkSetMacro(MeshLabelsApart, bool);
+  vtkGetMacro(MeshLabelsApart, bool);
+  vtkBooleanMacro(MeshLabelsApart, bool);
+  ///@}
   enum PocketModes
   {
     EMPTY = 0,
@@ -105,6 +114,7 @@ protected:
   double MaxVolume = 0;
   std::vector<std::pair<double, double>> LabelMaxVolumes;
   bool SurfaceSteinerPoints = false;
+  bool MeshLabelsApart = true;
   int BackgroundPockets = EMPTY;
   double BackgroundLabel = 0;
 

@@ -26,7 +26,7 @@
         smaller is better shaped and more tetrahedra. 0: no refinement.
         - Max Volume and Label Max Volumes: the largest tetrahedron, everywhere or per label. TetGen
         meets them except where the point that would split a tetrahedron would encroach on the kept
-        surface (on the sample: 0.09 % of the tetrahedra, at most 1.64 times the bound).
+        surface (on the sample: 0.08 % of the tetrahedra, at most 2.7 times the bound).
         - Surface Steiner Points: let the mesher split surface triangles (off: the surface is kept).
         - Background Pockets: enclosed pockets of the background left empty, or meshed with the
         background label.
@@ -38,10 +38,11 @@
         Saving: File, Save Data as .vtu (VTK's unstructured grid) for most finite-element tools.
 
         Method: TetGen 1.5's constrained Delaunay refinement (Hang Si, "TetGen, a Delaunay-based
-        quality tetrahedral mesh generator", ACM TOMS 2015), linked as a library; the whole surface is
-        one complex with a region point inside every piece of every label. The same switches as the
-        tetgen program: -pq(ratio)A, -a(volume), -Y. TetGen is AGPL v3. It cannot be interrupted:
-        Abort takes effect before and after it.
+        quality tetrahedral mesh generator", ACM TOMS 2015), linked as a library, with the tetgen
+        program's switches -pq(ratio), -a(volume), -Y. By default each label is meshed apart (its
+        triangles, the cavities it encloses as holes), the labels on all threads at once; otherwise the
+        whole surface is one complex with a region point inside every piece of every label (-A).
+        TetGen is AGPL v3. It cannot be interrupted: Abort takes effect before and after it.
 
         MPI: under mpirun pvbatch every rank meshes the whole (gathered) surface and keeps a share of
         the tetrahedra, with point and cell GlobalIds numbering the whole mesh.
@@ -89,6 +90,17 @@
         <Documentation>Let the mesher add points on the surface, splitting its triangles (default
         off: every input triangle is a face of the output).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MeshLabelsApart" label="Mesh Labels Apart"
+                         command="SetMeshLabelsApart" number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Mesh each label as its own complex, the labels on all threads at once
+        (default on; set VTK_SMP_BACKEND_IN_USE=STDThread), or the whole surface as one complex
+        (off, as the tetgen program meshes the .smesh export). Both keep every surface triangle and
+        every volume; only the interior points differ, and neither depends on the number of threads.
+        With Surface Steiner Points on or pockets Labelled the surface is always one
+        complex.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="BackgroundPockets" label="Background Pockets"
                          command="SetBackgroundPockets" number_of_elements="1"
                          default_values="0">
@@ -107,6 +119,7 @@
         <Property name="RadiusEdgeRatio"/>
         <Property name="MaxVolume"/>
         <Property name="LabelMaxVolumes"/>
+        <Property name="MeshLabelsApart"/>
       </PropertyGroup>
       <PropertyGroup label="Surface and Background">
         <Property name="SurfaceSteinerPoints"/>

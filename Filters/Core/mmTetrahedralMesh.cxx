@@ -7,8 +7,11 @@
 
 #include <tetgen.h>
 
+#include <vtkSMPTools.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <locale>
 #include <map>
 #include <sstream>
@@ -75,6 +78,129 @@ std::string TetGenFailure(int code)
   }
 }
 
+/// One label's share of the mesh (MeshByLabel): its Steiner points and its tetrahedra, whose
+/// point ids are the input's below numPoints and index Steiner after it.
+struct LabelMesh
+{
+  std::vector<double> Steiner;
+  std::vector<int64_t> Tets;
+  std::string Error;
+};
+
+/// The sub-problem of one label: its triangles alone (its points renumbered), the cavities it
+/// encloses as holes (the region points of the other side's bounded pieces), and two points just
+/// beyond the whole mesh's bounding box, so that every sub-problem spans the same box: TetGen
+/// sets its predicates' static error bounds (process-wide) from the input's extent, and sub-
+/// problems meshed at once on several threads must all set the same ones.
+void MeshOneLabel(const double* points, int64_t numPoints, const int64_t* tris, int64_t numTris,
+  const int64_t* pairs, int64_t label, const double box[6], const std::string& switches,
+  LabelMesh& out)
+{
+  const int64_t other = std::numeric_limits<int64_t>::min();
+  std::vector<int64_t> local(numPoints, -1), global, subTris, subPairs;
+  for (int64_t t = 0; t < numTris; ++t)
+  {
+    if (pairs[2 * t] != label && pairs[2 * t + 1] != label)
+      continue;
+    for (int k = 0; k < 3; ++k)
+    {
+      int64_t& id = local[tris[3 * t + k]];
+      if (id < 0)
+      {
+        id = static_cast<int64_t>(global.size());
+        global.push_back(tris[3 * t + k]);
+      }
+      subTris.push_back(id);
+    }
+    for (int k = 0; k < 2; ++k)
+      subPairs.push_back(pairs[2 * t + k] == label ? label : other);
+  }
+  const int64_t np = static_cast<int64_t>(global.size());
+  const int64_t nt = static_cast<int64_t>(subTris.size() / 3);
+  std::vector<double> P(3 * np + 6);
+  for (int64_t i = 0; i < np; ++i)
+    std::copy(points + 3 * global[i], points + 3 * global[i] + 3, &P[3 * i]);
+  for (int d = 0; d < 3; ++d)
+  {
+    P[3 * np + d] = box[2 * d];
+    P[3 * np + 3 + d] = box[2 * d + 1];
+  }
+  std::vector<RegionPoint> regions;
+  out.Error = FindRegionPoints(P.data(), np, subTris.data(), nt, subPairs.data(), other, regions);
+  if (!out.Error.empty())
+    return;
+  tetgenio in, res;
+  FillComplex(P.data(), np + 2, subTris.data(), nt, {}, TetMeshParameters(), in);
+  std::vector<double> holes;
+  for (const RegionPoint& r : regions)
+    if (r.Label == other)
+      holes.insert(holes.end(), r.X, r.X + 3);
+  in.numberofholes = static_cast<int>(holes.size() / 3);
+  in.holelist = new REAL[holes.size() + 1];
+  std::copy(holes.begin(), holes.end(), in.holelist);
+  std::string sw = switches;
+  try
+  {
+    tetrahedralize(&sw[0], &in, &res);
+  }
+  catch (int code)
+  {
+    out.Error = "label " + std::to_string(label) + ": " + TetGenFailure(code);
+    return;
+  }
+  catch (const std::bad_alloc&)
+  {
+    out.Error = "label " + std::to_string(label) + ": " + TetGenFailure(1);
+    return;
+  }
+  // TetGen keeps the label's points first, in order (every one is on a facet); the box corners,
+  // which no tetrahedron keeps, may be dropped or kept after them: the Steiner points are the
+  // others.
+  std::vector<int64_t> steiner(std::max(0, res.numberofpoints - static_cast<int>(np)), -1);
+  for (int v = static_cast<int>(np); v < res.numberofpoints; ++v)
+  {
+    const REAL* x = res.pointlist + 3 * v;
+    const bool corner = (x[0] == P[3 * np] && x[1] == P[3 * np + 1] && x[2] == P[3 * np + 2]) ||
+      (x[0] == P[3 * np + 3] && x[1] == P[3 * np + 4] && x[2] == P[3 * np + 5]);
+    if (corner)
+      continue;
+    steiner[v - np] = static_cast<int64_t>(out.Steiner.size() / 3);
+    out.Steiner.insert(out.Steiner.end(), x, x + 3);
+  }
+  out.Tets.resize(4 * static_cast<size_t>(res.numberoftetrahedra));
+  for (int t = 0; t < res.numberoftetrahedra; ++t)
+    for (int k = 0; k < 4; ++k)
+    {
+      const int64_t v = res.tetrahedronlist[res.numberofcorners * t + k];
+      const int64_t id = v < np ? global[v] : steiner[v - np];
+      if (id < 0)
+      {
+        out.Error = "label " + std::to_string(label) + ": a tetrahedron uses a bounding-box point";
+        return;
+      }
+      out.Tets[4 * t + k] = v < np ? id : numPoints + id;
+    }
+}
+
+/// Appends tetrahedron v with its label, positively oriented (two corners swapped if not).
+void AddTet(TetMesh& mesh, int64_t v[4], int64_t label)
+{
+  const double* p[4];
+  for (int k = 0; k < 4; ++k)
+    p[k] = &mesh.Points[3 * v[k]];
+  double e[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d)
+      e[i][d] = p[i + 1][d] - p[0][d];
+  const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+    e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+    e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  if (det < 0)
+    std::swap(v[2], v[3]);
+  mesh.Tets.insert(mesh.Tets.end(), v, v + 4);
+  mesh.Labels.push_back(label);
+}
+
 /// Step 3: the tetrahedra read back, positively oriented, with the label of their region;
 /// the background's pockets dropped unless meshed.
 std::string ReadResult(const tetgenio& out, const TetMeshParameters& params,
@@ -101,21 +227,75 @@ std::string ReadResult(const tetgenio& out, const TetMeshParameters& params,
     int64_t v[4];
     for (int k = 0; k < 4; ++k)
       v[k] = out.tetrahedronlist[out.numberofcorners * t + k];
-    const double* p[4];
-    for (int k = 0; k < 4; ++k)
-      p[k] = &mesh.Points[3 * v[k]];
-    double e[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int d = 0; d < 3; ++d)
-        e[i][d] = p[i + 1][d] - p[0][d];
-    const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-    if (det < 0)
-      std::swap(v[2], v[3]);
-    mesh.Tets.insert(mesh.Tets.end(), v, v + 4);
-    mesh.Labels.push_back(label);
+    AddTet(mesh, v, label);
   }
+  return std::string();
+}
+/// The labels one by one (each its own complex, MeshOneLabel), on the SMP threads, merged in
+/// label order: the input's points, then each label's Steiner points; the result does not
+/// depend on the number of threads.
+std::string MeshByLabel(const double* points, int64_t numPoints, const int64_t* tris,
+  int64_t numTris, const int64_t* pairs, const TetMeshParameters& params, TetMesh& mesh)
+{
+  std::vector<int64_t> labels(pairs, pairs + 2 * numTris);
+  std::sort(labels.begin(), labels.end());
+  labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+  if (!params.MeshPockets)
+    labels.erase(std::remove(labels.begin(), labels.end(), params.Background), labels.end());
+  double box[6] = { HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL };
+  for (int64_t p = 0; p < numPoints; ++p)
+    for (int d = 0; d < 3; ++d)
+    {
+      box[2 * d] = std::min(box[2 * d], points[3 * p + d]);
+      box[2 * d + 1] = std::max(box[2 * d + 1], points[3 * p + d]);
+    }
+  const double margin = 0.01 *
+      std::sqrt((box[1] - box[0]) * (box[1] - box[0]) + (box[3] - box[2]) * (box[3] - box[2]) +
+        (box[5] - box[4]) * (box[5] - box[4])) +
+    1e-3;
+  for (int d = 0; d < 3; ++d)
+  {
+    box[2 * d] -= margin;
+    box[2 * d + 1] += margin;
+  }
+  std::map<int64_t, double> bound(params.LabelMaxVolumes.begin(), params.LabelMaxVolumes.end());
+  std::vector<LabelMesh> parts(labels.size());
+  vtkSMPTools::For(0, static_cast<int64_t>(labels.size()), 1,
+    [&](int64_t first, int64_t last)
+    {
+      for (int64_t i = first; i < last; ++i)
+      {
+        TetMeshParameters one = params;
+        one.LabelMaxVolumes.clear();
+        const auto it = bound.find(labels[i]);
+        if (it != bound.end() && (one.MaxVolume <= 0 || it->second < one.MaxVolume))
+          one.MaxVolume = it->second;
+        std::string sw = TetGenSwitches(one);
+        sw.erase(sw.find('A'), 1); // one region: no attributes
+        MeshOneLabel(points, numPoints, tris, numTris, pairs, labels[i], box, sw, parts[i]);
+      }
+    });
+  mesh.Points.assign(points, points + 3 * numPoints);
+  for (size_t i = 0; i < parts.size(); ++i)
+    if (!parts[i].Error.empty())
+      return parts[i].Error;
+  for (size_t i = 0; i < parts.size(); ++i)
+  {
+    const int64_t offset = static_cast<int64_t>(mesh.Points.size() / 3);
+    mesh.Points.insert(mesh.Points.end(), parts[i].Steiner.begin(), parts[i].Steiner.end());
+    for (size_t t = 0; t < parts[i].Tets.size() / 4; ++t)
+    {
+      int64_t v[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        const int64_t id = parts[i].Tets[4 * t + k];
+        v[k] = id < numPoints ? id : offset + (id - numPoints);
+      }
+      AddTet(mesh, v, labels[i]);
+    }
+    parts[i] = LabelMesh(); // freed as it is merged
+  }
+  mesh.Regions = static_cast<int64_t>(labels.size());
   return std::string();
 }
 }
@@ -145,6 +325,10 @@ std::string MeshLabelVolumes(const double* points, int64_t numPoints, const int6
   mesh = TetMesh();
   if (numPoints > 2147483647 || numTris > 2147483647)
     return "TetGen numbers points and facets with 32-bit integers: the surface is too large";
+  // Apart, each label would split its surface triangles its own way (Steiner points), and the
+  // background's pockets are found only in the whole complex.
+  if (params.ByLabel && !params.SurfaceSteinerPoints && !params.MeshPockets)
+    return MeshByLabel(points, numPoints, tris, numTris, pairs, params, mesh);
   std::vector<RegionPoint> regions;
   std::string error =
     FindRegionPoints(points, numPoints, tris, numTris, pairs, params.Background, regions);

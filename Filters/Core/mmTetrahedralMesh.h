@@ -42,6 +42,12 @@ struct TetMeshParameters
   /// otherwise they are left empty.
   bool MeshPockets = false;
   int64_t Background = 0;
+  /// Each label meshed as its own complex (its triangles, the cavities it encloses as holes),
+  /// the labels on the SMP threads at once, instead of the whole surface as one complex with a
+  /// region point per piece. Both keep every input triangle; the interior points differ. Used
+  /// only without SurfaceSteinerPoints (each label would split the shared triangles its own
+  /// way) and MeshPockets (pockets are regions of the whole complex).
+  bool ByLabel = true;
 };
 
 struct TetMesh

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Multi-Material Tetrahedral Mesh (TetGen's library, linked) on every label map: the bundled
 // CIT168 sample raw and smoothed, and from ../shared/data CIT168, TotalSegmentator (organs and
-// split), AAL and the frog, smoothed (the sample and TotalSegmentator also raw). Asserted per
+// split), AAL and the frog, smoothed (the sample and TotalSegmentator also raw), at the radius-edge
+// bound 1.4 and (but for AAL and the frog, 4 and 7 M tetrahedra) the default 2. Asserted per
 // surface, exactly:
 //  - conformity: every input triangle is a face of the output, of one tetrahedron on each of
 //    its sides that is a label, and that tetrahedron carries that label;
@@ -11,8 +12,10 @@
 //    TetGen cannot improve next to small input angles without splitting the kept surface, and
 //    the dihedral angles);
 //  - Max Volume and Label Max Volumes bound all but 0.5 % of the tetrahedra they cover, none
-//    beyond twice the bound (TetGen rejects points that would encroach on the kept surface);
-//  - with Background Pockets Labelled, the pockets' tetrahedra fill the pockets exactly.
+//    beyond 4 times the bound (TetGen rejects points that would encroach on the kept surface);
+//  - with Background Pockets Labelled, the pockets' tetrahedra fill the pockets exactly;
+//  - the labels meshed apart (the default) give the same mesh on 1 and 2 threads, and the whole
+//    surface as one complex (Mesh Labels Apart off) holds the same invariants.
 // Bad input: an open surface, crossing triangles, mixed winding, no BoundaryLabels and
 // out-of-range properties each get an error naming the problem and an empty output.
 // With the tetgen program given, the same surface is also meshed by `tetgen -pq1.4AYQ` on the
@@ -37,6 +40,7 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSMPTools.h>
 #include <vtkTimerLog.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLImageDataReader.h>
@@ -182,9 +186,10 @@ void CheckMesh(const std::string& name, vtkPolyData* surface, vtkUnstructuredGri
     (long long)missing, (long long)nt);
   EXPECT(negative == 0, "%s: %lld tetrahedra not positive", name.c_str(), (long long)negative);
   // TetGen meets a volume bound except where the point that would split a tetrahedron is
-  // rejected for encroaching on the kept surface (-Y): measured 0.09 % of the tetrahedra, at
-  // most 1.64 times the bound, on the sample.
-  EXPECT(tooBig <= static_cast<int64_t>(L.size()) / 200 && worstOver <= 2.0,
+  // rejected for encroaching on the kept surface (-Y): measured on the sample 0.08 % of the
+  // tetrahedra, at most 2.7 times the bound (the labels apart; 0.09 % and 1.64 times as one
+  // complex).
+  EXPECT(tooBig <= static_cast<int64_t>(L.size()) / 200 && worstOver <= 4.0,
     "%s: %lld of %lld tetrahedra above their volume bound, the worst %.3g times", name.c_str(),
     (long long)tooBig, (long long)L.size(), worstOver);
   if (maxVolume > 0 || finerLabel >= 0)
@@ -259,8 +264,9 @@ void Row(const std::string& who, const Quality& q)
   std::fflush(stdout);
 }
 
-/// The default bound 2 and the comparison bound 1.4, with the tetgen program at 1.4.
-void Case(const std::string& name, vtkPolyData* surface)
+/// The comparison bound 1.4, with the tetgen program at 1.4, and (unless `large`) the default
+/// bound 2.
+void Case(const std::string& name, vtkPolyData* surface, bool large = false)
 {
   Quality q;
   auto grid = Ours(surface, 1.4, q);
@@ -271,6 +277,8 @@ void Case(const std::string& name, vtkPolyData* surface)
   Quality p;
   if (Program(name, surface, 1.4, p))
     Row(name + ": tetgen program, -pq1.4AY", p);
+  if (large)
+    return;
   grid = Ours(surface, 2.0, q);
   CheckMesh(name + " q2", surface, grid, false, 0, -1, 0);
   EXPECT(q.RatioP95 <= 2.0, "%s: radius-edge P95 %.3f above the bound 2", name.c_str(), q.RatioP95);
@@ -300,6 +308,26 @@ void Properties(vtkPolyData* surface)
   pockets->SetBackgroundPockets(vtkMultiMaterialTetrahedralMesh::LABELLED);
   grid = Ours(surface, 2.0, q, pockets);
   CheckMesh("sample, pockets labelled", surface, grid, true, 0, -1, 0);
+  // The labels apart: the same mesh on 1 and 2 threads; and the whole surface as one complex.
+  const std::string backend = vtkSMPTools::GetBackend();
+  std::vector<double> P[2];
+  std::vector<int64_t> T[2], L[2];
+  const char* backends[2] = { "Sequential", "STDThread" };
+  for (int b = 0; b < 2; ++b)
+  {
+    vtkSMPTools::SetBackend(backends[b]);
+    grid = Ours(surface, 1.4, q);
+    ReadGrid(grid, P[b], T[b], L[b]);
+    Row(std::string("sample: labels apart, ") + backends[b], q);
+  }
+  vtkSMPTools::SetBackend(backend.c_str());
+  EXPECT(P[0] == P[1] && T[0] == T[1] && L[0] == L[1],
+    "labels apart: Sequential and STDThread give different meshes");
+  vtkNew<vtkMultiMaterialTetrahedralMesh> whole;
+  whole->SetMeshLabelsApart(false);
+  grid = Ours(surface, 1.4, q, whole);
+  CheckMesh("sample, one complex", surface, grid, false, 0, -1, 0);
+  Row("sample: one complex", q);
   vtkNew<vtkMultiMaterialTetrahedralMesh> steiner;
   steiner->SetSurfaceSteinerPoints(true);
   grid = Ours(surface, 2.0, q, steiner);
@@ -416,7 +444,8 @@ int main(int argc, char* argv[])
       s->SetInputConnection(c->GetOutputPort());
       if (std::string(f[2]) == "raw")
         Case(std::string(f[1]) + "-raw", Copy(c));
-      Case(std::string(f[1]) + "-smoothed", Copy(s));
+      const std::string atlas = f[1];
+      Case(atlas + "-smoothed", Copy(s), atlas == "aal" || atlas == "frog");
     }
   }
   return mmtest::Failures() ? 1 : 0;
