@@ -42,7 +42,12 @@ set(MM_TETGEN_SOURCE_DIR "${CMAKE_BINARY_DIR}/_deps/tetgen" CACHE PATH
   "Folder with TetGen 1.5's tetgen.cxx, tetgen.h and predicates.cxx")
 if (EXISTS "${MM_TETGEN_SOURCE_DIR}/tetgen.cxx" AND EXISTS "${MM_TETGEN_SOURCE_DIR}/predicates.cxx")
   add_library(mmTetGen STATIC
-    "${MM_TETGEN_SOURCE_DIR}/tetgen.cxx" "${MM_TETGEN_SOURCE_DIR}/predicates.cxx")
+    "${MM_TETGEN_SOURCE_DIR}/tetgen.cxx" "${MM_TETGEN_SOURCE_DIR}/predicates.cxx"
+    mmTetGenRandom.cxx)
+  # TetGen's rand()/srand() shuffles as a sequence per thread (mmTetGenRandom.cxx), so that labels
+  # meshed at once do not share one.
+  set_source_files_properties("${MM_TETGEN_SOURCE_DIR}/tetgen.cxx" PROPERTIES
+    COMPILE_OPTIONS "-include;${CMAKE_CURRENT_SOURCE_DIR}/mmTetGenRandom.h")
   target_compile_definitions(mmTetGen PUBLIC TETLIBRARY)
   target_include_directories(mmTetGen SYSTEM PUBLIC "${MM_TETGEN_SOURCE_DIR}")
   set_target_properties(mmTetGen PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -87,50 +87,68 @@ struct LabelMesh
   std::string Error;
 };
 
+/// One label's surface alone: its triangles renumbered onto its own points (global: their ids in
+/// the whole mesh), its side of each labelled `label` and the other side `other`, and its
+/// points followed by the two corners of `box`.
+struct SubSurface
+{
+  std::vector<int64_t> Global, Tris, Pairs;
+  std::vector<double> P;
+  SubSurface(const double* points, int64_t numPoints, const int64_t* tris, int64_t numTris,
+    const int64_t* pairs, int64_t label, int64_t other, const double box[6])
+  {
+    std::vector<int64_t> local(numPoints, -1);
+    for (int64_t t = 0; t < numTris; ++t)
+    {
+      if (pairs[2 * t] != label && pairs[2 * t + 1] != label)
+        continue;
+      for (int k = 0; k < 3; ++k)
+      {
+        int64_t& id = local[tris[3 * t + k]];
+        if (id < 0)
+        {
+          id = static_cast<int64_t>(this->Global.size());
+          this->Global.push_back(tris[3 * t + k]);
+        }
+        this->Tris.push_back(id);
+      }
+      for (int k = 0; k < 2; ++k)
+        this->Pairs.push_back(pairs[2 * t + k] == label ? label : other);
+    }
+    const int64_t np = static_cast<int64_t>(this->Global.size());
+    this->P.resize(3 * np + 6);
+    for (int64_t i = 0; i < np; ++i)
+      std::copy(points + 3 * this->Global[i], points + 3 * this->Global[i] + 3, &this->P[3 * i]);
+    for (int d = 0; d < 3; ++d)
+    {
+      this->P[3 * np + d] = box[2 * d];
+      this->P[3 * np + 3 + d] = box[2 * d + 1];
+    }
+  }
+};
+
 /// The sub-problem of one label: its triangles alone (its points renumbered), the cavities it
 /// encloses as holes (the region points of the other side's bounded pieces), and two points just
 /// beyond the whole mesh's bounding box, so that every sub-problem spans the same box: TetGen
 /// sets its predicates' static error bounds (process-wide) from the input's extent, and sub-
-/// problems meshed at once on several threads must all set the same ones.
+/// problems meshed at once on several threads must all set the same ones. (Its shuffles draw
+/// from a sequence per thread: mmTetGenRandom.h.)
 void MeshOneLabel(const double* points, int64_t numPoints, const int64_t* tris, int64_t numTris,
   const int64_t* pairs, int64_t label, const double box[6], const std::string& switches,
   LabelMesh& out)
 {
   const int64_t other = std::numeric_limits<int64_t>::min();
-  std::vector<int64_t> local(numPoints, -1), global, subTris, subPairs;
-  for (int64_t t = 0; t < numTris; ++t)
-  {
-    if (pairs[2 * t] != label && pairs[2 * t + 1] != label)
-      continue;
-    for (int k = 0; k < 3; ++k)
-    {
-      int64_t& id = local[tris[3 * t + k]];
-      if (id < 0)
-      {
-        id = static_cast<int64_t>(global.size());
-        global.push_back(tris[3 * t + k]);
-      }
-      subTris.push_back(id);
-    }
-    for (int k = 0; k < 2; ++k)
-      subPairs.push_back(pairs[2 * t + k] == label ? label : other);
-  }
+  const SubSurface sub(points, numPoints, tris, numTris, pairs, label, other, box);
+  const std::vector<int64_t>& global = sub.Global;
+  const std::vector<double>& P = sub.P;
   const int64_t np = static_cast<int64_t>(global.size());
-  const int64_t nt = static_cast<int64_t>(subTris.size() / 3);
-  std::vector<double> P(3 * np + 6);
-  for (int64_t i = 0; i < np; ++i)
-    std::copy(points + 3 * global[i], points + 3 * global[i] + 3, &P[3 * i]);
-  for (int d = 0; d < 3; ++d)
-  {
-    P[3 * np + d] = box[2 * d];
-    P[3 * np + 3 + d] = box[2 * d + 1];
-  }
+  const int64_t nt = static_cast<int64_t>(sub.Tris.size() / 3);
   std::vector<RegionPoint> regions;
-  out.Error = FindRegionPoints(P.data(), np, subTris.data(), nt, subPairs.data(), other, regions);
+  out.Error = FindRegionPoints(P.data(), np, sub.Tris.data(), nt, sub.Pairs.data(), other, regions);
   if (!out.Error.empty())
     return;
   tetgenio in, res;
-  FillComplex(P.data(), np + 2, subTris.data(), nt, {}, TetMeshParameters(), in);
+  FillComplex(P.data(), np + 2, sub.Tris.data(), nt, {}, TetMeshParameters(), in);
   std::vector<double> holes;
   for (const RegionPoint& r : regions)
     if (r.Label == other)
