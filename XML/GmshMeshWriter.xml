@@ -18,6 +18,10 @@
         (the points, numbered from 1) and $Elements (one tetrahedron, type 4, per cell, its physical
         and elementary tags the label).
 
+        Key properties:
+        - File Name: the .msh file to write (File, Save Data asks for it; the extension picks this
+        writer).
+
         Reading it: gmsh mesh.msh; in Python, meshio.read("mesh.msh") gives the tetrahedra and
         cell_data["gmsh:physical"] (the labels); DOLFINx reads it with dolfinx.io.gmshio; Elmer with
         ElmerGrid 14 2 mesh.msh.

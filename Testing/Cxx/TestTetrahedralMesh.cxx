@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Multi-Material Tetrahedral Mesh (TetGen's library, linked) on every label map: the bundled
 // CIT168 sample raw and smoothed, and from ../shared/data CIT168, TotalSegmentator (organs and
-// split), AAL and the frog, smoothed (the sample and TotalSegmentator also raw), at the radius-edge
+// split), AAL, the frog and the voxelized dragon, smoothed (the sample, TotalSegmentator and the
+// dragon also raw), at the radius-edge
 // bound 1.4 and (but for AAL and the frog, 4 and 7 M tetrahedra) the default 2. Asserted per
 // surface, exactly:
 //  - conformity: every input triangle is a face of the output, of one tetrahedron on each of
@@ -429,6 +430,7 @@ int main(int argc, char* argv[])
       { "ct_abdomen_totalsegmentator/example_seg_fast_force_split.nii.gz", "totalseg-split", "" },
       { "brain_colin27_aal/aal.nii.gz", "aal", "" },
       { "frog_tissue_labels/frogtissue.mhd", "frog", "" },
+      { "stanford_dragon_decimated/dragon_binary_h1.mha", "dragon", "raw" },
     };
     for (const auto& f : files)
     {
